@@ -1,0 +1,11 @@
+ariadne_add_library(geometry
+  SOURCES
+    Angles.cpp
+    Pose2.cpp
+    Transform3.cpp
+    OrientedBox.cpp
+    Polygon2.cpp
+    Scan3D.cpp
+  DEPS
+    Eigen3::Eigen
+)
