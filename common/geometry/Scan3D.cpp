@@ -77,12 +77,16 @@ std::vector<std::string> Validate(const Scan3D& scan) {
     check_size(scan.range_m.size(), "range_m");
     check_size(scan.reflectance.size(), "reflectance");
     check_size(scan.valid.size(), "valid");
+    if (!scan.cell_points_robot.empty()) check_size(scan.cell_points_robot.size(), "cell_points_robot");
     if (!errors.empty()) return errors;
     for (double pitch : scan.slice_pitch_rad) {
         if (!std::isfinite(pitch)) { errors.push_back("slice_pitch_rad holds a non-finite value"); break; }
     }
     for (std::size_t i = 0; i < cells; ++i) {
-        if (scan.valid[i] && (!std::isfinite(scan.range_m[i]) || !std::isfinite(scan.reflectance[i]))) {
+        const bool finite_point =
+            scan.cell_points_robot.empty() || scan.cell_points_robot[i].allFinite();
+        if (scan.valid[i] && (!std::isfinite(scan.range_m[i]) ||
+                              !std::isfinite(scan.reflectance[i]) || !finite_point)) {
             errors.push_back("valid cell " + std::to_string(i) + " holds a non-finite range or reflectance");
             break;
         }
@@ -95,6 +99,9 @@ std::vector<std::string> Validate(const Scan3D& scan) {
 }
 
 Eigen::Vector3d CellPointInRobot(const Scan3D& scan, int slice, int point) {
+    if (!scan.cell_points_robot.empty()) {
+        return scan.cell_points_robot[scan.Index(slice, point)].cast<double>();
+    }
     const double pitch = scan.slice_pitch_rad[static_cast<std::size_t>(slice)];
     const double range = scan.range_m[scan.Index(slice, point)];
     return RayOriginInRobot(scan.geometry, pitch) +

@@ -57,6 +57,10 @@ struct Scan3D {
     std::vector<float> reflectance;        ///< 0..1 per cell
     std::vector<std::uint8_t> valid;       ///< 1 where the return is valid
     Pose2 T_odom_robot;                    ///< odometry pose of the robot during acquisition
+    /// Optional explicit point of every cell in the robot frame, m. Empty for scanners whose
+    /// geometry above defines the rays (ours); filled for recorded data sets made with another
+    /// scanner model (e.g. 3DTK uos scans), where ranges alone cannot reproduce the points.
+    std::vector<Eigen::Vector3f> cell_points_robot;
 
     std::size_t CellCount() const {
         return static_cast<std::size_t>(geometry.slices) *
