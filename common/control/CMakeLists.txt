@@ -1,0 +1,10 @@
+ariadne_add_library(control
+  SOURCES
+    Footprint.cpp
+    Unicycle.cpp
+    IndiveriController.cpp
+    VelocityLimiter.cpp
+    TrackingController.cpp
+  DEPS
+    ariadne::geometry
+)

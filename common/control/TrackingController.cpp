@@ -1,0 +1,44 @@
+#include "control/TrackingController.hpp"
+
+namespace ariadne::control {
+
+std::vector<std::string> Validate(const ControllerConfig& config) {
+    std::vector<std::string> errors = Validate(config.law);
+    for (auto& e : Validate(config.limits)) errors.push_back(std::move(e));
+    if (!(config.control_rate_hz >= 50.0 && config.control_rate_hz <= 10000.0)) {
+        errors.push_back("controller.control_rate_hz must be in [50, 10000] Hz");
+    }
+    return errors;
+}
+
+TrackingController::TrackingController(const ControllerConfig& config)
+    : config_(config), period_s_(1.0 / config.control_rate_hz) {}
+
+ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
+                                       const geometry::Pose2& T_map_robot) {
+    const geometry::Pose2 T_goal_robot = geometry::Compose(geometry::Inverse(T_map_goal), T_map_robot);
+    const IndiveriOutput law = ComputeIndiveri(config_.law, T_goal_robot);
+    ControlOutput out;
+    out.mode = law.mode;
+    out.error = law.error;
+    out.curvature_1pm = law.curvature_1pm;
+    LimitedCommand limited;
+    switch (law.mode) {
+        case ControlMode::kTrack:
+            limited = LimitAlongPath(config_.limits, law.u_mps, law.curvature_1pm, last_, period_s_);
+            break;
+        case ControlMode::kAlign:
+            limited = LimitRotation(config_.limits, law.omega_radps, last_, period_s_);
+            break;
+        case ControlMode::kReached:
+            break;  // zero command: the robot stands at the goal
+    }
+    out.command = limited.command;
+    out.flags = limited.flags;
+    last_ = out.command;
+    return out;
+}
+
+void TrackingController::Reset(const VelocityCommand& current) { last_ = current; }
+
+}  // namespace ariadne::control

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/IndiveriController.hpp"
+#include "control/VelocityCommand.hpp"
+#include "control/VelocityLimiter.hpp"
+#include "geometry/Pose2.hpp"
+
+namespace ariadne::control {
+
+/// The controller as the robot runs it: Indiveri's law, the limits, and the control rate. The
+/// motion executor and the planner's rollout both use exactly this, so a rollout predicts the
+/// executed path.
+struct ControllerConfig {
+    IndiveriConfig law;
+    VelocityLimits limits;
+    double control_rate_hz = 50.0;  ///< commands per second of simulated time, >= 50 Hz
+};
+
+/// Empty when usable; otherwise one message per bad field.
+std::vector<std::string> Validate(const ControllerConfig& config);
+
+/// One control step's result.
+struct ControlOutput {
+    VelocityCommand command;  ///< limited command to hold for one period, robot frame
+    ControlMode mode = ControlMode::kReached;
+    PolarError error;             ///< the robot seen from the goal
+    double curvature_1pm = 0.0;   ///< c of the law (kTrack), kept by the limits, 1/m
+    LimitFlags flags;
+};
+
+/// Indiveri's law followed by the limits, at a fixed rate. Holds the last command (the
+/// acceleration limits need it). Not thread-safe; one instance per robot or per rollout.
+class TrackingController {
+public:
+    explicit TrackingController(const ControllerConfig& config);
+
+    /// The command for the next period, to hold for PeriodS(). Goal and robot poses are in the
+    /// same frame (the map frame on the robot).
+    ControlOutput Step(const geometry::Pose2& T_map_goal, const geometry::Pose2& T_map_robot);
+
+    /// Forgets the last command: the robot moves at `current` (zero after a stop).
+    void Reset(const VelocityCommand& current = {});
+
+    /// The command returned by the last Step (or set by Reset).
+    const VelocityCommand& LastCommand() const { return last_; }
+
+    /// The control period, s.
+    double PeriodS() const { return period_s_; }
+
+    const ControllerConfig& Config() const { return config_; }
+
+private:
+    ControllerConfig config_;
+    double period_s_;
+    VelocityCommand last_;
+};
+
+}  // namespace ariadne::control
