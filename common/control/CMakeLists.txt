@@ -5,6 +5,9 @@ ariadne_add_library(control
     IndiveriController.cpp
     VelocityLimiter.cpp
     TrackingController.cpp
+    CollisionQuery.cpp
+    RobotSimulator.cpp
+    SimDrive.cpp
   DEPS
     ariadne::geometry
 )
