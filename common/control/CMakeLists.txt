@@ -8,6 +8,11 @@ ariadne_add_library(control
     CollisionQuery.cpp
     RobotSimulator.cpp
     SimDrive.cpp
+    MapOdomCorrection.cpp
+    GoalStatus.cpp
+    MotionExecutor.cpp
+    DriveLoop.cpp
+    SimPacer.cpp
   DEPS
     ariadne::geometry
 )

@@ -1,0 +1,34 @@
+#pragma once
+
+namespace ariadne::control {
+
+/// Wall-clock watchdog on the writer of the active goal: armed when a goal is accepted, kicked
+/// on each sign of life of its writer (a heartbeat sample, or DDS liveliness), expired when no
+/// sign came for timeout_s. The motor component polls Expired() every poll period and then calls
+/// DriveLoop::Stop(GoalReason::kWriterLost, ...): the robot stops at most timeout_s + poll period
+/// after the writer's last sign of life (e.g. 150 ms + 50 ms = the 200 ms budget). Safety runs on
+/// the wall clock, never on simulated time.
+class Watchdog {
+public:
+    explicit Watchdog(double timeout_s) : timeout_s_(timeout_s) {}
+
+    void Arm(double wall_now_s) {
+        armed_ = true;
+        last_kick_s_ = wall_now_s;
+    }
+    void Kick(double wall_now_s) {
+        if (armed_ && wall_now_s > last_kick_s_) last_kick_s_ = wall_now_s;
+    }
+    void Disarm() { armed_ = false; }
+    bool Armed() const { return armed_; }
+    /// Armed and silent for longer than the timeout.
+    bool Expired(double wall_now_s) const { return armed_ && wall_now_s - last_kick_s_ > timeout_s_; }
+    double TimeoutS() const { return timeout_s_; }
+
+private:
+    double timeout_s_;
+    bool armed_ = false;
+    double last_kick_s_ = 0.0;
+};
+
+}  // namespace ariadne::control
