@@ -13,6 +13,10 @@ ariadne_add_library(control
     MotionExecutor.cpp
     DriveLoop.cpp
     SimPacer.cpp
+    CollisionScene.cpp
+    Rollout.cpp
+    SimulateDrive.cpp
   DEPS
     ariadne::geometry
+    nlohmann_json::nlohmann_json
 )

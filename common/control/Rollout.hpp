@@ -1,0 +1,66 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/CollisionScene.hpp"
+#include "control/Footprint.hpp"
+#include "control/MotionExecutor.hpp"
+#include "control/TrackingController.hpp"
+#include "geometry/Pose2.hpp"
+
+namespace ariadne::control {
+
+/// The planner's trajectory check: the robot's controller and model simulated to the goal.
+struct RolloutConfig {
+    ControllerConfig controller;      ///< must equal the motor's for the prediction to hold
+    RobotFootprint footprint;
+    double clearance_m = 0.0;         ///< free distance required around the body, m
+    double max_sweep_step_m = 0.02;   ///< no body point moves farther between two checks, m
+    double max_duration_s = 300.0;    ///< not reached by then: not collision-free, s
+    bool keep_path = false;           ///< return the pose after each control period
+};
+
+/// Empty when usable; otherwise one message per bad field.
+std::vector<std::string> Validate(const RolloutConfig& config);
+
+/// Where a rollout touched something.
+struct RolloutHit {
+    HitKind kind = HitKind::kNone;  ///< kBox, kEdge or kOutside (start not in free space)
+    std::size_t index = 0;          ///< kBox: index of the scene's input box; kEdge: Edges() index
+    geometry::Pose2 T_map_robot;    ///< the checked pose that touched
+    double time_s = 0.0;            ///< time into the drive, s
+    double distance_m = 0.0;        ///< path length driven before it, m
+};
+
+/// A rollout's verdict and measures.
+struct RolloutResult {
+    bool reached = false;          ///< the controller stopped at the goal within max_duration_s
+    bool collision_free = false;   ///< reached, and the swept body touched nothing
+    std::optional<RolloutHit> hit; ///< the first contact (the rollout stops there)
+    std::string reason;            ///< empty when collision-free; otherwise why not, for logs
+    double path_length_m = 0.0;    ///< driven up to the goal or the hit, m
+    double total_rotation_rad = 0.0;  ///< sum of |yaw changes|, rad
+    double duration_s = 0.0;       ///< simulated drive time, s
+    geometry::Pose2 T_map_final;   ///< last pose
+    std::vector<geometry::Pose2> path;  ///< keep_path: the start, then one pose per period
+};
+
+/// Simulates the drive from T_map_from to T_map_to with the tracking controller at its rate and
+/// exact unicycle steps, and sweeps the footprint along it against the scene. The footprint is
+/// checked (exactly, per check) at sub-steps in which no body point moves more than
+/// max_sweep_step_m, grown by clearance_m + max_sweep_step_m / 2. Between two checks every body
+/// point stays within max_sweep_step_m / 2 of where it was at one of them, so the continuously
+/// swept body lies inside the union of the grown checks: nothing, however thin, is tunnelled
+/// through, and a collision-free verdict guarantees clearance_m along the whole motion.
+RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
+                      const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to);
+
+/// A goal pre-check for the MotionExecutor: unreachable when the rollout on `scene` is not
+/// collision-free (the scene is shared, so the caller may swap in a newer map by a new check).
+ReachabilityCheck MakeRolloutCheck(const RolloutConfig& config,
+                                   std::shared_ptr<const CollisionScene> scene);
+
+}  // namespace ariadne::control
