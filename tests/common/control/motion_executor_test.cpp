@@ -1,6 +1,7 @@
 #include "control/MotionExecutor.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -127,6 +128,7 @@ TEST(MotionExecutor, WatchdogOnALostWriterStopsTheRobotWithin200ms) {
         }
     }
     ASSERT_TRUE(stopped_at.has_value());
+    std::printf("robot stopped %.0f ms after the writer died\n", 1e3 * (*stopped_at - kill_s));
     EXPECT_LE(*stopped_at - kill_s, 0.2);
     EXPECT_GT(*stopped_at - kill_s, 0.1);  // not stopped before the writer was silent long enough
     ASSERT_EQ(ended.size(), 1u);
