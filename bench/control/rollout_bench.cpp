@@ -1,11 +1,11 @@
 // Rollout + collision check of a 10 m trajectory (issue 8: <= 1 ms on one core), and the speed
 // of a simulated drive. Results go to docs/benchmarks.md.
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <random>
 #include <utility>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "control/CollisionScene.hpp"
 #include "control/Rollout.hpp"
@@ -47,7 +47,8 @@ control::CollisionScene MakeHall() {
         for (int i = 0; i < n; ++i) {
             const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
             hall.outer.vertices.push_back(p + Eigen::Vector2d(jitter(rng), jitter(rng)));
-            hall.outer.labels.push_back(i % 5 ? geometry::EdgeLabel::kSeen : geometry::EdgeLabel::kUnseen);
+            hall.outer.labels.push_back(i % 5 ? geometry::EdgeLabel::kSeen
+                                              : geometry::EdgeLabel::kUnseen);
         }
     };
     side({-12, -8}, {12, -8});
@@ -59,11 +60,13 @@ control::CollisionScene MakeHall() {
     pillar.labels.assign(4, geometry::EdgeLabel::kSeen);
     hall.holes.push_back(pillar);
     std::vector<geometry::OrientedBox> boxes;
-    std::uniform_real_distribution<double> x(-11.0, 11.0), y(-7.0, 7.0), s(0.3, 1.6), yaw(-3.14, 3.14);
+    std::uniform_real_distribution<double> x(-11.0, 11.0), y(-7.0, 7.0), s(0.3, 1.6),
+        yaw(-3.14, 3.14);
     while (boxes.size() < 60) {
         const double z0 = boxes.size() % 3 == 0 ? 0.7 : 0.0;  // a third are table tops
         const geometry::OrientedBox b{Eigen::Vector2d(x(rng), y(rng)),
-                                      Eigen::Vector2d(s(rng), s(rng)) * 0.5, yaw(rng), z0, z0 + 0.75};
+                                      Eigen::Vector2d(s(rng), s(rng)) * 0.5, yaw(rng), z0,
+                                      z0 + 0.75};
         if (!NearADrive(b)) boxes.push_back(b);
     }
     return control::CollisionScene(boxes, hall);
@@ -83,9 +86,12 @@ void Rollout(benchmark::State& state, geometry::Pose2 from, geometry::Pose2 to) 
     state.counters["drive_s"] = r.duration_s;
 }
 
-BENCHMARK_CAPTURE(Rollout, straight_10m, kDrives[0].first, kDrives[0].second)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(Rollout, s_curve_10m, kDrives[1].first, kDrives[1].second)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(Rollout, u_turn_10m, kDrives[2].first, kDrives[2].second)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Rollout, straight_10m, kDrives[0].first, kDrives[0].second)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Rollout, s_curve_10m, kDrives[1].first, kDrives[1].second)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Rollout, u_turn_10m, kDrives[2].first, kDrives[2].second)
+    ->Unit(benchmark::kMicrosecond);
 
 void SceneCheck(benchmark::State& state) {
     const control::CollisionScene scene = MakeHall();
@@ -93,7 +99,8 @@ void SceneCheck(benchmark::State& state) {
     std::uniform_real_distribution<double> x(-11.0, 11.0), y(-7.0, 7.0), yaw(-3.14, 3.14);
     std::vector<geometry::OrientedBox> fps;
     for (int i = 0; i < 4096; ++i) {
-        fps.push_back(control::FootprintBox(control::RobotFootprint{}, {x(rng), y(rng), yaw(rng)}, 0.01));
+        fps.push_back(
+            control::FootprintBox(control::RobotFootprint{}, {x(rng), y(rng), yaw(rng)}, 0.01));
     }
     std::size_t i = 0, hits = 0;
     for (auto _ : state) {

@@ -17,8 +17,9 @@ Frame MakeFrame(const geometry::OrientedBox& b) {
 }
 
 void Bounds(const Frame& f, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
-    const Eigen::Vector2d r(f.half.x() * std::abs(f.axis_x.x()) + f.half.y() * std::abs(f.axis_y.x()),
-                            f.half.x() * std::abs(f.axis_x.y()) + f.half.y() * std::abs(f.axis_y.y()));
+    const Eigen::Vector2d r(
+        f.half.x() * std::abs(f.axis_x.x()) + f.half.y() * std::abs(f.axis_y.x()),
+        f.half.x() * std::abs(f.axis_x.y()) + f.half.y() * std::abs(f.axis_y.y()));
     *lo = f.center - r;
     *hi = f.center + r;
 }
@@ -33,8 +34,8 @@ template <typename A, typename B>
 bool Overlap(const A& a, const B& b) {
     const Eigen::Vector2d d = b.center - a.center;
     for (const Eigen::Vector2d& axis : {a.axis_x, a.axis_y, b.axis_x, b.axis_y}) {
-        if (std::abs(d.dot(axis)) > Radius(a.axis_x, a.axis_y, a.half, axis) +
-                                        Radius(b.axis_x, b.axis_y, b.half, axis)) {
+        if (std::abs(d.dot(axis)) >
+            Radius(a.axis_x, a.axis_y, a.half, axis) + Radius(b.axis_x, b.axis_y, b.half, axis)) {
             return false;
         }
     }
@@ -96,7 +97,23 @@ CollisionScene::CollisionScene(const std::vector<geometry::OrientedBox>& boxes,
     BuildGrid(config);
 }
 
+// Compressed rows: items of cell c are ids[start[c] .. start[c + 1]). cells_of(i, add) calls
+// add(c) for every cell c that item i is in; run twice (count, then fill).
+template <typename CellsOf>
+void FillRows(std::size_t cells, std::size_t count, const CellsOf& cells_of,
+              std::vector<std::uint32_t>* start, std::vector<std::uint32_t>* ids) {
+    start->assign(cells + 1, 0);
+    for (std::size_t i = 0; i < count; ++i) cells_of(i, [&](std::size_t c) { ++(*start)[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) (*start)[c + 1] += (*start)[c];
+    ids->resize((*start)[cells]);
+    std::vector<std::uint32_t> cursor(start->begin(), start->end() - 1);
+    for (std::size_t i = 0; i < count; ++i) {
+        cells_of(i, [&](std::size_t c) { (*ids)[cursor[c]++] = static_cast<std::uint32_t>(i); });
+    }
+}
+
 void CollisionScene::BuildGrid(const SceneConfig& config) {
+    if (boxes_.empty() && edges_.empty()) return;
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box_bounds;
@@ -111,7 +128,38 @@ void CollisionScene::BuildGrid(const SceneConfig& config) {
         lo = lo.cwiseMin(e.a.cwiseMin(e.b));
         hi = hi.cwiseMax(e.a.cwiseMax(e.b));
     }
-    if (boxes_.empty() && edges_.empty()) return;
+    SizeGrid(lo, hi, config);
+    const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+    FillRows(
+        cells, boxes_.size(),
+        [&](std::size_t i, auto&& add) {
+            int x0, y0, x1, y1;
+            if (!CellRange(box_bounds[i].first, box_bounds[i].second, &x0, &y0, &x1, &y1)) return;
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) add(static_cast<std::size_t>(y * nx_ + x));
+        },
+        &box_start_, &box_ids_);
+    const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * cell_m_ * (1.0 + 1e-9));
+    FillRows(
+        cells, edges_.size(),
+        [&](std::size_t i, auto&& add) {
+            const auto& e = edges_[i];
+            int x0, y0, x1, y1;
+            if (!CellRange(e.a.cwiseMin(e.b), e.a.cwiseMax(e.b), &x0, &y0, &x1, &y1)) return;
+            for (int y = y0; y <= y1; ++y) {
+                for (int x = x0; x <= x1; ++x) {
+                    // Only the cells the segment crosses (a long diagonal wall is not its box).
+                    const Eigen::Vector2d c = origin_ + cell_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
+                    if (SegmentTouchesRect(e.a - c, e.b - c, half))
+                        add(static_cast<std::size_t>(y * nx_ + x));
+                }
+            }
+        },
+        &edge_start_, &edge_ids_);
+}
+
+void CollisionScene::SizeGrid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                              const SceneConfig& config) {
     cell_m_ = config.cell_size_m;
     const Eigen::Vector2d extent = hi - lo;
     while ((std::floor(extent.x() / cell_m_) + 1) * (std::floor(extent.y() / cell_m_) + 1) >
@@ -121,45 +169,6 @@ void CollisionScene::BuildGrid(const SceneConfig& config) {
     origin_ = lo;
     nx_ = static_cast<int>(std::floor(extent.x() / cell_m_)) + 1;
     ny_ = static_cast<int>(std::floor(extent.y() / cell_m_)) + 1;
-    const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-    // Two passes per kind (count, then fill) into compressed rows.
-    const auto fill = [&](std::size_t count, auto&& cells_of, std::vector<std::uint32_t>* start,
-                          std::vector<std::uint32_t>* ids) {
-        start->assign(cells + 1, 0);
-        for (int pass = 0; pass < 2; ++pass) {
-            std::vector<std::uint32_t> cursor;
-            if (pass == 1) {
-                for (std::size_t c = 0; c < cells; ++c) (*start)[c + 1] += (*start)[c];
-                ids->resize((*start)[cells]);
-                cursor.assign(start->begin(), start->end() - 1);
-            }
-            for (std::size_t i = 0; i < count; ++i) {
-                cells_of(i, [&](std::size_t c) {
-                    if (pass == 0) ++(*start)[c + 1];
-                    else (*ids)[cursor[c]++] = static_cast<std::uint32_t>(i);
-                });
-            }
-        }
-    };
-    fill(boxes_.size(), [&](std::size_t i, auto&& add) {
-        int x0, y0, x1, y1;
-        if (!CellRange(box_bounds[i].first, box_bounds[i].second, &x0, &y0, &x1, &y1)) return;
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) add(static_cast<std::size_t>(y * nx_ + x));
-    }, &box_start_, &box_ids_);
-    fill(edges_.size(), [&](std::size_t i, auto&& add) {
-        const auto& e = edges_[i];
-        int x0, y0, x1, y1;
-        if (!CellRange(e.a.cwiseMin(e.b), e.a.cwiseMax(e.b), &x0, &y0, &x1, &y1)) return;
-        const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * cell_m_ * (1.0 + 1e-9));
-        for (int y = y0; y <= y1; ++y) {
-            for (int x = x0; x <= x1; ++x) {
-                const Eigen::Vector2d c = origin_ + cell_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
-                // Only the cells the segment really crosses (a long diagonal wall is not its box).
-                if (SegmentTouchesRect(e.a - c, e.b - c, half)) add(static_cast<std::size_t>(y * nx_ + x));
-            }
-        }
-    }, &edge_start_, &edge_ids_);
 }
 
 bool CollisionScene::CellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int* x0,
@@ -189,7 +198,8 @@ SceneHit CollisionScene::Check(const geometry::OrientedBox& footprint) const {
                 if (Overlap(f, b)) return {HitKind::kBox, b.source};
             }
             for (std::uint32_t k = edge_start_[c]; k < edge_start_[c + 1]; ++k) {
-                if (SegmentTouchesFrame(f, edges_[edge_ids_[k]])) return {HitKind::kEdge, edge_ids_[k]};
+                if (SegmentTouchesFrame(f, edges_[edge_ids_[k]]))
+                    return {HitKind::kEdge, edge_ids_[k]};
             }
         }
     }

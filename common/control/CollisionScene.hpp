@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Polygon2.hpp"
@@ -15,9 +14,9 @@ namespace ariadne::control {
 
 /// Spatial index settings of a collision scene.
 struct SceneConfig {
-    double cell_size_m = 0.5;        ///< edge of a grid cell, m (grown if the grid gets too big)
-    double robot_height_m = 0.9;     ///< boxes overlapping z in (0, this) are obstacles, m
-    std::size_t max_cells = 1 << 22; ///< upper bound on the number of grid cells
+    double cell_size_m = 0.5;         ///< edge of a grid cell, m (grown if the grid gets too big)
+    double robot_height_m = 0.9;      ///< boxes overlapping z in (0, this) are obstacles, m
+    std::size_t max_cells = 1 << 22;  ///< upper bound on the number of grid cells
 };
 
 /// Empty when usable; otherwise one message per bad field.
@@ -39,7 +38,7 @@ struct SceneHit {
 /// cells under the footprint, not the size of the map. Immutable after construction; Check is
 /// const and thread-safe.
 class CollisionScene {
-public:
+  public:
     /// free_space: the map polygon (all its edges, seen and unseen, are walls for the robot);
     /// without it nothing constrains containment. extra_edges: further segments not to touch.
     CollisionScene(const std::vector<geometry::OrientedBox>& boxes,
@@ -58,12 +57,13 @@ public:
     const std::vector<geometry::LabeledSegment>& Edges() const { return edges_; }
     double CellSizeM() const { return cell_m_; }
 
-private:
+  private:
     struct Box {  // an obstacle box prepared for separating-axis tests
         Eigen::Vector2d center, axis_x, axis_y, half;
         std::size_t source;  // index in the boxes given to the constructor
     };
     void BuildGrid(const SceneConfig& config);
+    void SizeGrid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const SceneConfig& config);
     bool CellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int* x0, int* y0, int* x1,
                    int* y1) const;
 

@@ -11,9 +11,9 @@ namespace ariadne::control {
 /// The drive's odometry: pose of the robot in the odometry frame (which starts at the robot's
 /// start pose in the world, so odom = world = map at the start) and its measured velocity.
 struct OdometryReading {
-    double stamp_s = 0.0;             ///< drive time (simulated time for simulated drives), s
+    double stamp_s = 0.0;  ///< drive time (simulated time for simulated drives), s
     geometry::Pose2 T_odom_robot;
-    VelocityCommand velocity;         ///< mean over the last Advance, robot frame
+    VelocityCommand velocity;  ///< mean over the last Advance, robot frame
 };
 
 /// Why the drive refuses to move, if it does.
@@ -29,7 +29,7 @@ struct DriveFault {
 /// stop at once. Simulated drives (SimDrive, IdealDrive) and a real drive implement it; the
 /// motor component holds one through this interface and never knows which.
 class DriveBackend {
-public:
+  public:
     virtual ~DriveBackend() = default;
 
     /// Holds the command until the next one (robot frame, v >= 0 from the controller).

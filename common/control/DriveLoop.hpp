@@ -26,7 +26,7 @@ struct TickResult {
 /// SimulateDrive uses the same loop. Goals and corrections are in the map frame. Not
 /// thread-safe: call it from the component's run thread only.
 class DriveLoop {
-public:
+  public:
     DriveLoop(const ExecutorConfig& config, std::unique_ptr<DriveBackend> backend,
               const MapCorrectionConfig& correction = {});
 
@@ -60,7 +60,7 @@ public:
     const DriveBackend& Backend() const { return *backend_; }
     DriveBackend& Backend() { return *backend_; }
 
-private:
+  private:
     std::unique_ptr<DriveBackend> backend_;
     MotionExecutor executor_;
     MapOdomCorrection correction_;

@@ -35,8 +35,8 @@ struct GoalStatus {
     std::uint64_t goal_id = 0;
     GoalState state = GoalState::kAccepted;
     GoalReason reason = GoalReason::kNone;
-    std::string message;  ///< human-readable why, e.g. "collision with table top"
-    double stamp_s = 0.0; ///< simulated time of the transition, s
+    std::string message;   ///< human-readable why, e.g. "collision with table top"
+    double stamp_s = 0.0;  ///< simulated time of the transition, s
 };
 
 /// Lower-case names for logs, JSON and the IDL enum mapping ("accepted", "collision", ...).

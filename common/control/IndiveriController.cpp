@@ -12,8 +12,8 @@ std::vector<std::string> Validate(const IndiveriConfig& config) {
     if (!(config.gamma_1ps > 0.0)) errors.push_back("indiveri.gamma_1ps must be > 0");
     if (!(config.h > 1.0)) errors.push_back("indiveri.h must be > 1");
     if (!(config.beta > 2.0 && config.beta < config.h + 1.0)) {
-        errors.push_back("indiveri.beta must satisfy 2 < beta < h + 1 (h = " +
-                         std::to_string(config.h) + ")");
+        errors.push_back(
+            "indiveri.beta must satisfy 2 < beta < h + 1 (h = " + std::to_string(config.h) + ")");
     }
     if (!(config.position_tolerance_m > 0.0)) {
         errors.push_back("indiveri.position_tolerance_m must be > 0");

@@ -15,9 +15,10 @@ struct IndiveriConfig {
     double h = 2.0;                      ///< weight of theta in the Lyapunov function, > 1
     double beta = 2.9;                   ///< damping of alpha, 2 < beta < h + 1
     double position_tolerance_m = 0.01;  ///< e at or below this ends the approach, m
-    double yaw_tolerance_rad = geometry::DegToRad(0.5);  ///< heading error accepted at the goal, rad
-    double min_speed_mps = 0.05;         ///< floor on u while e > tolerance (finite drive time), m/s
-    double align_gain_1ps = 1.5;         ///< in-place final alignment omega = -k yaw error, 1/s
+    double yaw_tolerance_rad =
+        geometry::DegToRad(0.5);  ///< heading error accepted at the goal, rad
+    double min_speed_mps = 0.05;  ///< floor on u while e > tolerance (finite drive time), m/s
+    double align_gain_1ps = 1.5;  ///< in-place final alignment omega = -k yaw error, 1/s
 };
 
 /// Empty when the gains satisfy Indiveri's conditions; otherwise one message per bad field.

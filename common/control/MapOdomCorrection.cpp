@@ -64,7 +64,8 @@ CorrectionResult MapOdomCorrection::Apply(double stamp_s, const geometry::Pose2&
     }
     const auto T_odom_robot = OdometryAt(stamp_s);
     if (!T_odom_robot) {
-        result.reason = "stamp " + std::to_string(stamp_s) + " s is older than the odometry history (from " +
+        result.reason = "stamp " + std::to_string(stamp_s) +
+                        " s is older than the odometry history (from " +
                         std::to_string(history_.front().first) + " s)";
         return result;
     }

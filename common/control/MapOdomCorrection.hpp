@@ -24,8 +24,8 @@ struct CorrectionResult {
     std::string reason;          ///< why it was not applied
     bool held = false;           ///< stamp newer than the odometry: the last reading was used
     geometry::Pose2 T_map_odom;  ///< the correction in force afterwards
-    double jump_m = 0.0;         ///< how far the robot's map pose moved by it (at the last reading), m
-    double jump_rad = 0.0;       ///< how much its map heading turned by it, rad
+    double jump_m = 0.0;    ///< how far the robot's map pose moved by it (at the last reading), m
+    double jump_rad = 0.0;  ///< how much its map heading turned by it, rad
 };
 
 /// Keeps T_map_odom, the pose of the odometry frame in the map: the robot's map pose is
@@ -35,7 +35,7 @@ struct CorrectionResult {
 /// is never reset, so its history stays consistent; only T_map_odom jumps. Starts at identity
 /// (map = odom = world at the start). Not thread-safe.
 class MapOdomCorrection {
-public:
+  public:
     explicit MapOdomCorrection(const MapCorrectionConfig& config = {});
 
     /// Records the odometry at stamp_s (stamps non-decreasing; older ones are ignored).
@@ -51,7 +51,7 @@ public:
     geometry::Pose2 ToMap(const geometry::Pose2& T_odom_robot) const;
     const geometry::Pose2& T_map_odom() const { return T_map_odom_; }
 
-private:
+  private:
     MapCorrectionConfig config_;
     geometry::Pose2 T_map_odom_;
     std::deque<std::pair<double, geometry::Pose2>> history_;

@@ -52,7 +52,8 @@ std::vector<GoalStatus> MotionExecutor::Accept(const DriveGoal& goal,
         refusal = reachability_(T_map_robot, goal.T_map_goal);
     }
     if (refusal) {
-        return {GoalStatus{goal.id, GoalState::kAborted, GoalReason::kUnreachable, *refusal, now_s}};
+        return {
+            GoalStatus{goal.id, GoalState::kAborted, GoalReason::kUnreachable, *refusal, now_s}};
     }
     std::vector<GoalStatus> updates;
     if (Busy()) {
@@ -110,8 +111,9 @@ bool MotionExecutor::Stuck(const ExecutorInput& in) {
     const VelocityCommand& held = controller_.LastCommand();
     if (last_odom_) {
         window_commanded_m_ += (std::abs(held.v_mps) + r * std::abs(held.omega_radps)) * dt;
-        window_moved_m_ += Distance(*last_odom_, in.T_odom_robot) +
-                           r * std::abs(geometry::AngleDiff(in.T_odom_robot.yaw_rad, last_odom_->yaw_rad));
+        window_moved_m_ +=
+            Distance(*last_odom_, in.T_odom_robot) +
+            r * std::abs(geometry::AngleDiff(in.T_odom_robot.yaw_rad, last_odom_->yaw_rad));
     }
     last_odom_ = in.T_odom_robot;
     if (in.now_s - window_start_s_ < config_.stuck_window_s) return false;

@@ -52,7 +52,7 @@ struct ExecutorOutput {
 /// one; Stop() ends it at once; the drive's collision fault, the time bound and lack of
 /// progress abort it. Knows nothing of DDS or of the drive; not thread-safe.
 class MotionExecutor {
-public:
+  public:
     explicit MotionExecutor(const ExecutorConfig& config);
 
     /// Installs (or clears, with an empty function) the pre-check applied to new goals.
@@ -78,7 +78,7 @@ public:
     const std::optional<DriveGoal>& Goal() const { return goal_; }
     double PeriodS() const { return controller_.PeriodS(); }
 
-private:
+  private:
     GoalStatus End(GoalState state, GoalReason reason, std::string message, double now_s);
     std::optional<GoalStatus> CheckAbort(const ExecutorInput& input);
     bool Stuck(const ExecutorInput& input);

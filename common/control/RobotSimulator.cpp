@@ -48,8 +48,10 @@ void RobotSimulator::SetCommand(const VelocityCommand& command) {
     command_ = command;
     // The motor controller converts with the nominal geometry it was configured with.
     const double half_base = 0.5 * config_.wheel_base_m;
-    wheel_rate_left_radps_ = (command.v_mps - command.omega_radps * half_base) / config_.wheel_radius_m;
-    wheel_rate_right_radps_ = (command.v_mps + command.omega_radps * half_base) / config_.wheel_radius_m;
+    wheel_rate_left_radps_ =
+        (command.v_mps - command.omega_radps * half_base) / config_.wheel_radius_m;
+    wheel_rate_right_radps_ =
+        (command.v_mps + command.omega_radps * half_base) / config_.wheel_radius_m;
 }
 
 void RobotSimulator::Stop() {
@@ -114,10 +116,10 @@ void RobotSimulator::Step() {
     wheel_angle_left_rad_ += d_angle_left;
     wheel_angle_right_rad_ += d_angle_right;
     const double rad_per_tick = 2.0 * std::numbers::pi / config_.encoder_ticks_per_rev;
-    const double m_left =
-        static_cast<double>(Ticks(wheel_angle_left_rad_) - left0) * rad_per_tick * config_.wheel_radius_m;
-    const double m_right =
-        static_cast<double>(Ticks(wheel_angle_right_rad_) - right0) * rad_per_tick * config_.wheel_radius_m;
+    const double m_left = static_cast<double>(Ticks(wheel_angle_left_rad_) - left0) * rad_per_tick *
+                          config_.wheel_radius_m;
+    const double m_right = static_cast<double>(Ticks(wheel_angle_right_rad_) - right0) *
+                           rad_per_tick * config_.wheel_radius_m;
     const double ds_odo = 0.5 * (m_left + m_right);
     const double dyaw_odo = (m_right - m_left) / config_.wheel_base_m;
     T_odom_robot_ = MoveAlongArc(T_odom_robot_, ds_odo, dyaw_odo);

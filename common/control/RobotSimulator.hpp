@@ -20,7 +20,7 @@ struct OdometryErrorModel {
     double wheel_radius_error_left = 0.001;    ///< r_true = r_nominal (1 + this), relative
     double wheel_radius_error_right = -0.001;  ///< r_true = r_nominal (1 + this), relative
     double wheel_base_error = 0.01;            ///< b_true = b_nominal (1 + this), relative
-    double slip_sigma_sqrt_m = 0.005;          ///< k: slip std of a wheel after d metres is k sqrt(d)
+    double slip_sigma_sqrt_m = 0.005;  ///< k: slip std of a wheel after d metres is k sqrt(d)
 };
 
 /// An odometry model with no error at all.
@@ -42,9 +42,9 @@ std::vector<std::string> Validate(const RobotSimConfig& config);
 
 /// A collision of the true body with an object of the world.
 struct CollisionEvent {
-    double stamp_s = 0.0;          ///< simulated time, s
-    std::string object_name;       ///< as the collision query named it
-    geometry::Pose2 T_world_robot; ///< true pose where the robot stopped (last free pose)
+    double stamp_s = 0.0;           ///< simulated time, s
+    std::string object_name;        ///< as the collision query named it
+    geometry::Pose2 T_world_robot;  ///< true pose where the robot stopped (last free pose)
 };
 
 /// Absolute encoder counts of both wheels.
@@ -62,7 +62,7 @@ struct EncoderReading {
 /// a collision undoes the step, is recorded with the object's name, and halts the robot (every
 /// command is ignored) until ClearHalt(). Not thread-safe.
 class RobotSimulator {
-public:
+  public:
     RobotSimulator(const RobotSimConfig& config, const geometry::Pose2& T_world_robot_start,
                    CollisionQuery query = {}, double start_time_s = 0.0);
 
@@ -89,7 +89,7 @@ public:
     double TrueRotation() const { return true_rotation_rad_; }
     const RobotSimConfig& Config() const { return config_; }
 
-private:
+  private:
     void Step();
     bool Collides(const geometry::Pose2& T_world_robot);
     std::int64_t Ticks(double wheel_angle_rad) const;

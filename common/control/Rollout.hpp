@@ -15,12 +15,12 @@ namespace ariadne::control {
 
 /// The planner's trajectory check: the robot's controller and model simulated to the goal.
 struct RolloutConfig {
-    ControllerConfig controller;      ///< must equal the motor's for the prediction to hold
+    ControllerConfig controller;  ///< must equal the motor's for the prediction to hold
     RobotFootprint footprint;
-    double clearance_m = 0.0;         ///< free distance required around the body, m
-    double max_sweep_step_m = 0.02;   ///< no body point moves farther between two checks, m
-    double max_duration_s = 300.0;    ///< not reached by then: not collision-free, s
-    bool keep_path = false;           ///< return the pose after each control period
+    double clearance_m = 0.0;        ///< free distance required around the body, m
+    double max_sweep_step_m = 0.02;  ///< no body point moves farther between two checks, m
+    double max_duration_s = 300.0;   ///< not reached by then: not collision-free, s
+    bool keep_path = false;          ///< return the pose after each control period
 };
 
 /// Empty when usable; otherwise one message per bad field.
@@ -37,14 +37,14 @@ struct RolloutHit {
 
 /// A rollout's verdict and measures.
 struct RolloutResult {
-    bool reached = false;          ///< the controller stopped at the goal within max_duration_s
-    bool collision_free = false;   ///< reached, and the swept body touched nothing
-    std::optional<RolloutHit> hit; ///< the first contact (the rollout stops there)
-    std::string reason;            ///< empty when collision-free; otherwise why not, for logs
-    double path_length_m = 0.0;    ///< driven up to the goal or the hit, m
+    bool reached = false;             ///< the controller stopped at the goal within max_duration_s
+    bool collision_free = false;      ///< reached, and the swept body touched nothing
+    std::optional<RolloutHit> hit;    ///< the first contact (the rollout stops there)
+    std::string reason;               ///< empty when collision-free; otherwise why not, for logs
+    double path_length_m = 0.0;       ///< driven up to the goal or the hit, m
     double total_rotation_rad = 0.0;  ///< sum of |yaw changes|, rad
-    double duration_s = 0.0;       ///< simulated drive time, s
-    geometry::Pose2 T_map_final;   ///< last pose
+    double duration_s = 0.0;          ///< simulated drive time, s
+    geometry::Pose2 T_map_final;      ///< last pose
     std::vector<geometry::Pose2> path;  ///< keep_path: the start, then one pose per period
 };
 

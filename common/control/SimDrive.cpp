@@ -24,7 +24,8 @@ void SimDrive::Advance(double dt_s) {
     if (elapsed <= 0.0) return;
     // Mean velocity over the interval, measured as the odometry sees it (robot frame).
     const geometry::Pose2 delta = geometry::Compose(geometry::Inverse(before), OdometryPose());
-    velocity_ = {delta.x_m / elapsed, geometry::AngleDiff(OdometryPose().yaw_rad, before.yaw_rad) / elapsed};
+    velocity_ = {delta.x_m / elapsed,
+                 geometry::AngleDiff(OdometryPose().yaw_rad, before.yaw_rad) / elapsed};
 }
 
 OdometryReading SimDrive::Odometry() const { return {sim_.Now(), OdometryPose(), velocity_}; }
@@ -32,7 +33,8 @@ OdometryReading SimDrive::Odometry() const { return {sim_.Now(), OdometryPose(),
 DriveFault SimDrive::Fault() const {
     if (!sim_.Halted()) return {};
     const auto& hits = sim_.Collisions();
-    return {DriveFaultKind::kCollision, hits.empty() ? std::string("halted") : hits.back().object_name};
+    return {DriveFaultKind::kCollision,
+            hits.empty() ? std::string("halted") : hits.back().object_name};
 }
 
 IdealDrive::IdealDrive(const RobotSimConfig& config, const geometry::Pose2& T_world_robot_start,

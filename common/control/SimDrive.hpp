@@ -9,7 +9,7 @@ namespace ariadne::control {
 /// dead reckoning from its encoders with the configured systematic and random errors. The
 /// ground truth (true pose, collisions) is available through Simulator() for evaluation only.
 class SimDrive : public DriveBackend {
-public:
+  public:
     SimDrive(const RobotSimConfig& config, const geometry::Pose2& T_world_robot_start,
              CollisionQuery query = {}, double start_time_s = 0.0);
 
@@ -25,11 +25,11 @@ public:
     /// Ground truth of the simulation (never used to drive).
     const RobotSimulator& Simulator() const { return sim_; }
 
-protected:
+  protected:
     /// The pose this drive reports as odometry.
     virtual geometry::Pose2 OdometryPose() const { return sim_.OdometryPose(); }
 
-private:
+  private:
     RobotSimulator sim_;
     VelocityCommand velocity_;
 };
@@ -37,12 +37,12 @@ private:
 /// The ideal drive (backend `ideal`): the body does exactly what it is told (no wheel errors,
 /// no slip) and the odometry is the true pose. Collisions are still detected.
 class IdealDrive : public SimDrive {
-public:
+  public:
     /// config.odometry_error is ignored (replaced by PerfectOdometry()).
     IdealDrive(const RobotSimConfig& config, const geometry::Pose2& T_world_robot_start,
                CollisionQuery query = {}, double start_time_s = 0.0);
 
-protected:
+  protected:
     geometry::Pose2 OdometryPose() const override { return Simulator().TruePose(); }
 };
 

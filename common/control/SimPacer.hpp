@@ -10,7 +10,7 @@ namespace ariadne::control {
 /// (sim, wall); re-anchor whenever the simulated clock jumps (e.g. to a newer message stamp),
 /// since a jump is not time to wait for.
 class SimPacer {
-public:
+  public:
     explicit SimPacer(double time_scale) : time_scale_(time_scale) {}
 
     void Anchor(double sim_now_s, double wall_now_s) {
@@ -29,7 +29,7 @@ public:
     }
     double TimeScale() const { return time_scale_; }
 
-private:
+  private:
     double time_scale_;
     double sim_anchor_s_ = 0.0;
     double wall_anchor_s_ = 0.0;

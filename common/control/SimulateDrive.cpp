@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "control/DriveLoop.hpp"
@@ -20,7 +19,8 @@ void Finish(const SimDrive& drive, DriveResult* r) {
     const RobotSimulator& sim = drive.Simulator();
     r->T_world_robot_final = sim.TruePose();
     r->T_odom_robot_final = drive.Odometry().T_odom_robot;
-    r->position_error_m = std::hypot(sim.TruePose().x_m - r->to.x_m, sim.TruePose().y_m - r->to.y_m);
+    r->position_error_m =
+        std::hypot(sim.TruePose().x_m - r->to.x_m, sim.TruePose().y_m - r->to.y_m);
     r->yaw_error_rad = geometry::AngleDiff(sim.TruePose().yaw_rad, r->to.yaw_rad);
     r->odometry_position_error_m = std::hypot(r->T_odom_robot_final.x_m - sim.TruePose().x_m,
                                               r->T_odom_robot_final.y_m - sim.TruePose().y_m);
@@ -39,7 +39,9 @@ std::optional<DriveBackendKind> ParseDriveBackendKind(std::string_view name) {
     return std::nullopt;
 }
 
-const char* ToString(DriveBackendKind kind) { return kind == DriveBackendKind::kSim ? "sim" : "ideal"; }
+const char* ToString(DriveBackendKind kind) {
+    return kind == DriveBackendKind::kSim ? "sim" : "ideal";
+}
 
 std::vector<std::string> Validate(const DriveSimConfig& config) {
     std::vector<std::string> errors = Validate(config.executor);
@@ -55,15 +57,14 @@ DriveResult SimulateDrive(const DriveSimConfig& config, const geometry::Pose2& f
     r.from = from;
     r.to = to;
     r.errors = Validate(config);
-    if (r.errors.empty() && !(std::isfinite(from.x_m) && std::isfinite(from.y_m) &&
-                              std::isfinite(from.yaw_rad))) {
+    if (r.errors.empty() &&
+        !(std::isfinite(from.x_m) && std::isfinite(from.y_m) && std::isfinite(from.yaw_rad))) {
         r.errors.push_back("start pose is not finite");
     }
     if (!r.errors.empty()) return r;
-    std::unique_ptr<SimDrive> owned =
-        config.backend == DriveBackendKind::kIdeal
-            ? std::make_unique<IdealDrive>(config.robot, from, query)
-            : std::make_unique<SimDrive>(config.robot, from, query);
+    std::unique_ptr<SimDrive> owned = config.backend == DriveBackendKind::kIdeal
+                                          ? std::make_unique<IdealDrive>(config.robot, from, query)
+                                          : std::make_unique<SimDrive>(config.robot, from, query);
     const SimDrive& drive = *owned;
     DriveLoop loop(config.executor, std::move(owned));
     const DriveGoal goal{1, to};
@@ -92,7 +93,9 @@ DriveResult SimulateDrive(const DriveSimConfig& config, const geometry::Pose2& f
 nlohmann::json ToJson(const DriveResult& r) {
     nlohmann::json collisions = nlohmann::json::array();
     for (const CollisionEvent& c : r.collisions) {
-        collisions.push_back({{"object", c.object_name}, {"time_s", c.stamp_s}, {"pose", PoseJson(c.T_world_robot)}});
+        collisions.push_back({{"object", c.object_name},
+                              {"time_s", c.stamp_s},
+                              {"pose", PoseJson(c.T_world_robot)}});
     }
     nlohmann::json j = {
         {"backend", ToString(r.backend)},
@@ -104,9 +107,11 @@ nlohmann::json ToJson(const DriveResult& r) {
         {"to", PoseJson(r.to)},
         {"final_pose", PoseJson(r.T_world_robot_final)},
         {"final_odometry_pose", PoseJson(r.T_odom_robot_final)},
-        {"final_error", {{"position_m", r.position_error_m}, {"yaw_deg", geometry::RadToDeg(r.yaw_error_rad)}}},
-        {"odometry_error", {{"position_m", r.odometry_position_error_m},
-                            {"yaw_deg", geometry::RadToDeg(r.odometry_yaw_error_rad)}}},
+        {"final_error",
+         {{"position_m", r.position_error_m}, {"yaw_deg", geometry::RadToDeg(r.yaw_error_rad)}}},
+        {"odometry_error",
+         {{"position_m", r.odometry_position_error_m},
+          {"yaw_deg", geometry::RadToDeg(r.odometry_yaw_error_rad)}}},
         {"path_length_m", r.path_length_m},
         {"rotation_deg", geometry::RadToDeg(r.rotation_rad)},
         {"duration_s", r.duration_s},

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "control/CollisionQuery.hpp"
 #include "control/GoalStatus.hpp"
@@ -28,8 +27,9 @@ struct DriveSimConfig {
     DriveBackendKind backend = DriveBackendKind::kSim;
     ExecutorConfig executor;
     RobotSimConfig robot;
-    double max_sim_time_s = 900.0;  ///< hard stop of the simulation (the goal's time bound ends it first), s
-    bool keep_path = false;         ///< record the true pose after every control period
+    double max_sim_time_s =
+        900.0;  ///< hard stop of the simulation (the goal's time bound ends it first), s
+    bool keep_path = false;  ///< record the true pose after every control period
 };
 
 /// Empty when usable; otherwise one message per bad field.
@@ -38,21 +38,21 @@ std::vector<std::string> Validate(const DriveSimConfig& config);
 /// Outcome of one simulated drive. Poses in the world frame (= map = odom at the start).
 struct DriveResult {
     DriveBackendKind backend = DriveBackendKind::kSim;
-    bool reached = false;            ///< the goal succeeded (by the robot's own odometry)
-    GoalStatus final_status;         ///< last transition of the goal
+    bool reached = false;     ///< the goal succeeded (by the robot's own odometry)
+    GoalStatus final_status;  ///< last transition of the goal
     geometry::Pose2 from, to;
-    geometry::Pose2 T_world_robot_final;  ///< ground truth at the end
-    geometry::Pose2 T_odom_robot_final;   ///< what the robot believes at the end
-    double position_error_m = 0.0;   ///< true final position to goal, m
-    double yaw_error_rad = 0.0;      ///< true final heading minus goal heading, (-pi, pi]
+    geometry::Pose2 T_world_robot_final;     ///< ground truth at the end
+    geometry::Pose2 T_odom_robot_final;      ///< what the robot believes at the end
+    double position_error_m = 0.0;           ///< true final position to goal, m
+    double yaw_error_rad = 0.0;              ///< true final heading minus goal heading, (-pi, pi]
     double odometry_position_error_m = 0.0;  ///< odometry minus truth at the end, m
     double odometry_yaw_error_rad = 0.0;     ///< odometry minus truth at the end, rad
-    double path_length_m = 0.0;      ///< true distance driven, m
-    double rotation_rad = 0.0;       ///< true absolute rotation, rad
-    double duration_s = 0.0;         ///< simulated time from goal to its end, s
+    double path_length_m = 0.0;              ///< true distance driven, m
+    double rotation_rad = 0.0;               ///< true absolute rotation, rad
+    double duration_s = 0.0;                 ///< simulated time from goal to its end, s
     std::vector<CollisionEvent> collisions;
     std::vector<geometry::Pose2> true_path;  ///< keep_path: start, then one pose per period
-    std::vector<std::string> errors;  ///< invalid configuration: nothing was simulated
+    std::vector<std::string> errors;         ///< invalid configuration: nothing was simulated
 };
 
 /// Simulates one drive from `from` to `to` through the same DriveLoop the motor component runs,

@@ -16,7 +16,8 @@ TrackingController::TrackingController(const ControllerConfig& config)
 
 ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
                                        const geometry::Pose2& T_map_robot) {
-    const geometry::Pose2 T_goal_robot = geometry::Compose(geometry::Inverse(T_map_goal), T_map_robot);
+    const geometry::Pose2 T_goal_robot =
+        geometry::Compose(geometry::Inverse(T_map_goal), T_map_robot);
     const IndiveriOutput law = ComputeIndiveri(config_.law, T_goal_robot);
     ControlOutput out;
     out.mode = law.mode;
@@ -25,7 +26,8 @@ ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
     LimitedCommand limited;
     switch (law.mode) {
         case ControlMode::kTrack:
-            limited = LimitAlongPath(config_.limits, law.u_mps, law.curvature_1pm, last_, period_s_);
+            limited =
+                LimitAlongPath(config_.limits, law.u_mps, law.curvature_1pm, last_, period_s_);
             break;
         case ControlMode::kAlign:
             limited = LimitRotation(config_.limits, law.omega_radps, last_, period_s_);

@@ -26,15 +26,15 @@ std::vector<std::string> Validate(const ControllerConfig& config);
 struct ControlOutput {
     VelocityCommand command;  ///< limited command to hold for one period, robot frame
     ControlMode mode = ControlMode::kReached;
-    PolarError error;             ///< the robot seen from the goal
-    double curvature_1pm = 0.0;   ///< c of the law (kTrack), kept by the limits, 1/m
+    PolarError error;            ///< the robot seen from the goal
+    double curvature_1pm = 0.0;  ///< c of the law (kTrack), kept by the limits, 1/m
     LimitFlags flags;
 };
 
 /// Indiveri's law followed by the limits, at a fixed rate. Holds the last command (the
 /// acceleration limits need it). Not thread-safe; one instance per robot or per rollout.
 class TrackingController {
-public:
+  public:
     explicit TrackingController(const ControllerConfig& config);
 
     /// The command for the next period, to hold for PeriodS(). Goal and robot poses are in the
@@ -52,7 +52,7 @@ public:
 
     const ControllerConfig& Config() const { return config_; }
 
-private:
+  private:
     ControllerConfig config_;
     double period_s_;
     VelocityCommand last_;

@@ -9,10 +9,10 @@ namespace ariadne::control {
 
 /// Limits of the drive. ARIADNE reaches 0.8 m/s.
 struct VelocityLimits {
-    double max_speed_mps = 0.8;                     ///< |v| limit, m/s
-    double max_angular_speed_radps = 1.0;           ///< |omega| limit, rad/s
-    double max_acceleration_mps2 = 0.5;             ///< |dv/dt| limit, m/s^2
-    double max_angular_acceleration_radps2 = 1.5;   ///< |domega/dt| limit, rad/s^2
+    double max_speed_mps = 0.8;                    ///< |v| limit, m/s
+    double max_angular_speed_radps = 1.0;          ///< |omega| limit, rad/s
+    double max_acceleration_mps2 = 0.5;            ///< |dv/dt| limit, m/s^2
+    double max_angular_acceleration_radps2 = 1.5;  ///< |domega/dt| limit, rad/s^2
 };
 
 /// Empty when every limit is positive and finite; otherwise one message per bad field.
@@ -21,10 +21,10 @@ std::vector<std::string> Validate(const VelocityLimits& limits);
 /// Which limits shaped a command. Speed and turn-rate limits always hold; an acceleration limit
 /// is broken (flagged) only where no command on the path satisfies it, see LimitAlongPath.
 struct LimitFlags {
-    bool speed_limited = false;         ///< |v| hit max_speed_mps
-    bool turn_limited = false;          ///< |omega| hit max_angular_speed_radps
-    bool acceleration_limited = false;  ///< an acceleration limit changed the command
-    bool acceleration_exceeded = false; ///< an acceleration limit could not be met
+    bool speed_limited = false;          ///< |v| hit max_speed_mps
+    bool turn_limited = false;           ///< |omega| hit max_angular_speed_radps
+    bool acceleration_limited = false;   ///< an acceleration limit changed the command
+    bool acceleration_exceeded = false;  ///< an acceleration limit could not be met
 };
 
 /// A limited command and how it was limited.

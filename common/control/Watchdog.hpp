@@ -9,7 +9,7 @@ namespace ariadne::control {
 /// after the writer's last sign of life (e.g. 150 ms + 50 ms = the 200 ms budget). Safety runs on
 /// the wall clock, never on simulated time.
 class Watchdog {
-public:
+  public:
     explicit Watchdog(double timeout_s) : timeout_s_(timeout_s) {}
 
     void Arm(double wall_now_s) {
@@ -22,10 +22,12 @@ public:
     void Disarm() { armed_ = false; }
     bool Armed() const { return armed_; }
     /// Armed and silent for longer than the timeout.
-    bool Expired(double wall_now_s) const { return armed_ && wall_now_s - last_kick_s_ > timeout_s_; }
+    bool Expired(double wall_now_s) const {
+        return armed_ && wall_now_s - last_kick_s_ > timeout_s_;
+    }
     double TimeoutS() const { return timeout_s_; }
 
-private:
+  private:
     double timeout_s_;
     bool armed_ = false;
     double last_kick_s_ = 0.0;

@@ -1,11 +1,10 @@
-#include "control/CollisionScene.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "TestWorlds.hpp"
+#include "control/CollisionScene.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::control {
@@ -23,7 +22,8 @@ LabeledPolygon StarRoom(std::mt19937& rng, int n) {
         const double a = 2.0 * std::numbers::pi * i / n;
         const double ri = r(rng);
         poly.outer.vertices.emplace_back(ri * std::cos(a), ri * std::sin(a));
-        poly.outer.labels.push_back(i % 3 ? geometry::EdgeLabel::kSeen : geometry::EdgeLabel::kUnseen);
+        poly.outer.labels.push_back(i % 3 ? geometry::EdgeLabel::kSeen
+                                          : geometry::EdgeLabel::kUnseen);
     }
     return poly;
 }
@@ -32,7 +32,8 @@ LabeledPolygon StarRoom(std::mt19937& rng, int n) {
 bool BruteForceHit(const std::vector<OrientedBox>& boxes, const std::vector<LabeledSegment>& edges,
                    const OrientedBox& fp, double height) {
     for (const auto& b : boxes) {
-        if (b.z_min_m < height && b.z_max_m > 0.0 && geometry::FootprintsOverlap(fp, b)) return true;
+        if (b.z_min_m < height && b.z_max_m > 0.0 && geometry::FootprintsOverlap(fp, b))
+            return true;
     }
     for (const auto& e : edges) {
         if (geometry::FootprintIntersectsSegment(fp, e.a, e.b)) return true;
@@ -48,7 +49,8 @@ TEST(CollisionScene, GridAgreesWithBruteForce) {
         std::vector<OrientedBox> boxes;
         for (int i = 0; i < 80; ++i) {
             const double z0 = z(rng);
-            boxes.push_back(test::Box(pos(rng), pos(rng), size(rng), size(rng), z0, z0 + size(rng), yaw(rng)));
+            boxes.push_back(
+                test::Box(pos(rng), pos(rng), size(rng), size(rng), z0, z0 + size(rng), yaw(rng)));
         }
         std::vector<LabeledSegment> extra;
         for (int i = 0; i < 30; ++i) {
@@ -62,10 +64,12 @@ TEST(CollisionScene, GridAgreesWithBruteForce) {
         ASSERT_EQ(scene.Edges().size(), 70u);
         int hits = 0;
         for (int i = 0; i < 20000; ++i) {
-            const OrientedBox fp = test::Box(pos(rng) * 1.1, pos(rng) * 1.1, 0.8, 0.6, 0.0, 0.9, yaw(rng));
+            const OrientedBox fp =
+                test::Box(pos(rng) * 1.1, pos(rng) * 1.1, 0.8, 0.6, 0.0, 0.9, yaw(rng));
             const bool expected = BruteForceHit(boxes, scene.Edges(), fp, 0.9);
             const SceneHit hit = scene.Check(fp);
-            ASSERT_EQ(hit.kind != HitKind::kNone, expected) << "cell " << cell << " footprint " << i;
+            ASSERT_EQ(hit.kind != HitKind::kNone, expected)
+                << "cell " << cell << " footprint " << i;
             if (hit.kind == HitKind::kBox) {
                 EXPECT_TRUE(geometry::FootprintsOverlap(fp, boxes[hit.index]));
             } else if (hit.kind == HitKind::kEdge) {

@@ -1,11 +1,11 @@
 // Global stability of Indiveri's law as the robot runs it (discrete, 50 Hz, saturated): from
 // 1000+ random starts the goal is reached within 2 cm and 1 deg, and the robot never backs up.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "control/TrackingController.hpp"
 #include "control/Unicycle.hpp"
@@ -44,9 +44,10 @@ Drive RunToGoal(const ControllerConfig& config, const Pose2& start, const Pose2&
         d.max_abs_omega_radps = std::max(d.max_abs_omega_radps, std::abs(out.command.omega_radps));
         const Pose2 next = IntegrateUnicycle(pose, out.command.v_mps, out.command.omega_radps, dt);
         // Independent check of "forward only": project the step on the mean heading.
-        const double mean_yaw = pose.yaw_rad + 0.5 * geometry::AngleDiff(next.yaw_rad, pose.yaw_rad);
-        const double forward = (next.x_m - pose.x_m) * std::cos(mean_yaw) +
-                               (next.y_m - pose.y_m) * std::sin(mean_yaw);
+        const double mean_yaw =
+            pose.yaw_rad + 0.5 * geometry::AngleDiff(next.yaw_rad, pose.yaw_rad);
+        const double forward =
+            (next.x_m - pose.x_m) * std::cos(mean_yaw) + (next.y_m - pose.y_m) * std::sin(mean_yaw);
         d.min_forward_step_m = std::min(d.min_forward_step_m, forward);
         pose = next;
     }
@@ -70,8 +71,8 @@ void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, un
         const bool ok = d.reached && pos_err <= 0.02 && yaw_err <= geometry::DegToRad(1.0);
         if (!ok && ++failures <= 5) {
             ADD_FAILURE() << "start (" << start.x_m << ", " << start.y_m << ", "
-                          << geometry::RadToDeg(start.yaw_rad) << " deg) goal (" << goal.x_m
-                          << ", " << goal.y_m << ", " << geometry::RadToDeg(goal.yaw_rad)
+                          << geometry::RadToDeg(start.yaw_rad) << " deg) goal (" << goal.x_m << ", "
+                          << goal.y_m << ", " << geometry::RadToDeg(goal.yaw_rad)
                           << " deg): reached " << d.reached << ", error " << pos_err << " m, "
                           << geometry::RadToDeg(yaw_err) << " deg";
         }
@@ -85,7 +86,8 @@ void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, un
     }
     EXPECT_EQ(failures, 0);
     ::testing::Test::RecordProperty("worst_position_error_m", std::to_string(worst_pos));
-    ::testing::Test::RecordProperty("worst_yaw_error_deg", std::to_string(geometry::RadToDeg(worst_yaw)));
+    ::testing::Test::RecordProperty("worst_yaw_error_deg",
+                                    std::to_string(geometry::RadToDeg(worst_yaw)));
     ::testing::Test::RecordProperty("longest_drive_s", std::to_string(longest));
     std::printf("worst error %.4f m %.3f deg, longest drive %.1f s\n", worst_pos,
                 geometry::RadToDeg(worst_yaw), longest);

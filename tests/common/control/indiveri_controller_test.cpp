@@ -1,10 +1,9 @@
-#include "control/IndiveriController.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
+#include "control/IndiveriController.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::control {

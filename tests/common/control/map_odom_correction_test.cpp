@@ -1,11 +1,10 @@
-#include "control/MapOdomCorrection.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
-#include <gtest/gtest.h>
-
 #include "control/DriveLoop.hpp"
+#include "control/MapOdomCorrection.hpp"
 #include "control/SimDrive.hpp"
 #include "geometry/Angles.hpp"
 

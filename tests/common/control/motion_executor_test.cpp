@@ -1,14 +1,13 @@
-#include "control/MotionExecutor.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 
-#include <gtest/gtest.h>
-
 #include "TestWorlds.hpp"
 #include "control/DriveLoop.hpp"
+#include "control/MotionExecutor.hpp"
 #include "control/SimDrive.hpp"
 #include "control/Watchdog.hpp"
 #include "geometry/Angles.hpp"
@@ -118,7 +117,8 @@ TEST(MotionExecutor, WatchdogOnALostWriterStopsTheRobotWithin200ms) {
         const double wall = ms * 1e-3;
         if (wall < kill_s && ms % 20 == 0) watchdog.Kick(wall);
         if (ms % 50 == 0 && watchdog.Expired(wall)) {
-            for (auto& u : loop.Stop(GoalReason::kWriterLost, "goal writer lost")) ended.push_back(u);
+            for (auto& u : loop.Stop(GoalReason::kWriterLost, "goal writer lost"))
+                ended.push_back(u);
             watchdog.Disarm();
         }
         if (ms % 20 == 0) loop.Tick();  // 50 Hz, sim time = wall time
@@ -178,7 +178,7 @@ TEST(MotionExecutor, TimeBoundAborts) {
 
 // A drive whose wheels are blocked: it takes commands, its odometry never moves.
 class BlockedDrive : public DriveBackend {
-public:
+  public:
     void Command(const VelocityCommand&) override {}
     void Stop() override {}
     void Advance(double dt_s) override { now_ += dt_s; }
@@ -188,7 +188,7 @@ public:
     DriveFault Fault() const override { return {}; }
     void ClearFault() override {}
 
-private:
+  private:
     double now_ = 0.0;
 };
 

@@ -1,11 +1,10 @@
-#include "control/RobotSimulator.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "TestWorlds.hpp"
+#include "control/RobotSimulator.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::control {
@@ -132,7 +131,8 @@ TEST(RobotSimulator, SlipErrorGrowsWithTheSquareRootOfDistance) {
             // x is s cos-ish of a small heading: compare its spread to that of s.
             EXPECT_NEAR(sd_s, k * std::sqrt(distance / 2), 0.15 * k * std::sqrt(distance / 2))
                 << "step " << step << " distance " << distance;
-            EXPECT_NEAR(sd_yaw, k * std::sqrt(2 * distance) / b, 0.15 * k * std::sqrt(2 * distance) / b);
+            EXPECT_NEAR(sd_yaw, k * std::sqrt(2 * distance) / b,
+                        0.15 * k * std::sqrt(2 * distance) / b);
             EXPECT_LT(max_odo_err, 5e-4);
         }
     }
@@ -198,7 +198,8 @@ TEST(RobotSimulator, ObjectsAboveTheRobotDoNotCollide) {
 
 TEST(RobotSimulator, StartingInsideAnObjectHaltsAndReports) {
     RobotSimulator sim(Exact(), {1.0, 0.0, 0.0},
-                       MakeBoxListQuery({{"pillar", test::Box(1.2, 0.0, 0.3, 0.3, 0.0, 2.0)}}), 7.0);
+                       MakeBoxListQuery({{"pillar", test::Box(1.2, 0.0, 0.3, 0.3, 0.0, 2.0)}}),
+                       7.0);
     EXPECT_TRUE(sim.Halted());
     ASSERT_EQ(sim.Collisions().size(), 1u);
     EXPECT_EQ(sim.Collisions()[0].object_name, "pillar");

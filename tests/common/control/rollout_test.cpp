@@ -1,10 +1,10 @@
 #include "control/Rollout.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "TestWorlds.hpp"
 #include "control/DriveLoop.hpp"
@@ -76,9 +76,11 @@ TEST(Rollout, StandingTableIsACollisionThoughItsLegsLetThrough) {
     const auto legs_only = test::Table(0.0, 0.0, 1.6, 1.0, /*with_top=*/false);
     const auto table = test::Table(0.0, 0.0, 1.6, 1.0, /*with_top=*/true);
     const Pose2 from{-4, 0, 0}, to{4, 0, 0};
-    const RolloutResult pass = Rollout(RolloutConfig{}, CollisionScene(Boxes(legs_only), Rect(-6, -3, 6, 3)), from, to);
+    const RolloutResult pass =
+        Rollout(RolloutConfig{}, CollisionScene(Boxes(legs_only), Rect(-6, -3, 6, 3)), from, to);
     EXPECT_TRUE(pass.collision_free) << pass.reason;
-    const RolloutResult blocked = Rollout(RolloutConfig{}, CollisionScene(Boxes(table), Rect(-6, -3, 6, 3)), from, to);
+    const RolloutResult blocked =
+        Rollout(RolloutConfig{}, CollisionScene(Boxes(table), Rect(-6, -3, 6, 3)), from, to);
     EXPECT_FALSE(blocked.collision_free);
     ASSERT_TRUE(blocked.hit.has_value());
     EXPECT_EQ(blocked.hit->kind, HitKind::kBox);
@@ -146,21 +148,26 @@ TEST(Rollout, NeverTunnelsThroughTinyObstacles) {
         for (int k = 0; k < 20000; ++k) {
             const ControlOutput out = ctl.Step(to, p);
             if (out.mode == ControlMode::kReached) break;
-            const double travel = (out.command.v_mps + std::abs(out.command.omega_radps) * CornerRadius(fp)) * ctl.PeriodS();
+            const double travel =
+                (out.command.v_mps + std::abs(out.command.omega_radps) * CornerRadius(fp)) *
+                ctl.PeriodS();
             const int subs = std::max(1, static_cast<int>(std::ceil(travel / 0.001)));
             for (int j = 1; j <= subs; ++j) {
-                dense.push_back(IntegrateUnicycle(p, out.command.v_mps, out.command.omega_radps, ctl.PeriodS() * j / subs));
+                dense.push_back(IntegrateUnicycle(p, out.command.v_mps, out.command.omega_radps,
+                                                  ctl.PeriodS() * j / subs));
             }
             p = dense.back();
         }
         ASSERT_FALSE(dense.empty());
         // Slivers near body corners at random moments of the drive, pushed slightly outwards.
         for (int s = 0; s < 10; ++s) {
-            const Pose2& at = dense[static_cast<std::size_t>(u(rng) * static_cast<double>(dense.size() - 1))];
+            const Pose2& at =
+                dense[static_cast<std::size_t>(u(rng) * static_cast<double>(dense.size() - 1))];
             const auto corners = geometry::FootprintCorners(FootprintBox(fp, at));
             const Eigen::Vector2d c = corners[static_cast<std::size_t>(u(rng) * 3.999)];
             const Eigen::Vector2d out_dir = (c - at.Translation()).normalized();
-            const Eigen::Vector2d a = c + out_dir * (0.015 * u(rng)), b = a + Eigen::Vector2d(0.001, 0.0005);
+            const Eigen::Vector2d a = c + out_dir * (0.015 * u(rng)),
+                                  b = a + Eigen::Vector2d(0.001, 0.0005);
             bool truth = false;
             for (const Pose2& q : dense) {
                 if (geometry::FootprintIntersectsSegment(FootprintBox(fp, q), a, b)) {
@@ -169,7 +176,8 @@ TEST(Rollout, NeverTunnelsThroughTinyObstacles) {
                 }
             }
             if (geometry::FootprintIntersectsSegment(FootprintBox(fp, from), a, b)) continue;
-            const RolloutResult r = Rollout(config, CollisionScene({}, std::nullopt, {{a, b}}), from, to);
+            const RolloutResult r =
+                Rollout(config, CollisionScene({}, std::nullopt, {{a, b}}), from, to);
             const bool hit = r.hit.has_value();
             if (truth) {
                 ++truth_hits;

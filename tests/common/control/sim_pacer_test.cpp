@@ -1,9 +1,8 @@
-#include "control/SimPacer.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
+#include "control/SimPacer.hpp"
 #include "control/Watchdog.hpp"
 
 namespace ariadne::control {

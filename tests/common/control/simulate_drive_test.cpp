@@ -1,13 +1,12 @@
-#include "control/SimulateDrive.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "TestWorlds.hpp"
 #include "control/Rollout.hpp"
+#include "control/SimulateDrive.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::control {
@@ -45,7 +44,8 @@ TEST(SimulateDrive, IdealExecutionMatchesTheRollout) {
         const std::size_t n = std::min(drive.true_path.size(), plan.path.size());
         EXPECT_LE(std::max(drive.true_path.size(), plan.path.size()) - n, 2u);
         for (std::size_t k = 0; k < n; ++k) {
-            worst = std::max(worst, (drive.true_path[k].Translation() - plan.path[k].Translation()).norm());
+            worst = std::max(
+                worst, (drive.true_path[k].Translation() - plan.path[k].Translation()).norm());
         }
         EXPECT_NEAR(drive.path_length_m, plan.path_length_m, 0.05);
         EXPECT_NEAR(drive.rotation_rad, plan.total_rotation_rad, DegToRad(2.0));
@@ -62,7 +62,8 @@ TEST(SimulateDrive, SimBackendReachesByOdometryAndReportsTheTrueError) {
     ASSERT_TRUE(r.errors.empty());
     EXPECT_TRUE(r.reached);
     // Odometry believes it is at the goal (within the stop tolerance)...
-    EXPECT_LT(std::hypot(r.T_odom_robot_final.x_m - to.x_m, r.T_odom_robot_final.y_m - to.y_m), 0.011);
+    EXPECT_LT(std::hypot(r.T_odom_robot_final.x_m - to.x_m, r.T_odom_robot_final.y_m - to.y_m),
+              0.011);
     // ...truth is off by the odometry drift, which the result reports consistently.
     EXPECT_GT(r.position_error_m, 0.01);
     EXPECT_NEAR(r.odometry_position_error_m, r.position_error_m, 0.011);

@@ -1,4 +1,4 @@
-#include "control/VelocityLimiter.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,9 @@
 #include <random>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "control/TrackingController.hpp"
 #include "control/Unicycle.hpp"
+#include "control/VelocityLimiter.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::control {
@@ -39,8 +38,7 @@ TEST(LimitAlongPath, UntouchedWithinLimits) {
 TEST(LimitAlongPath, EveryLimitHoldsAndCurvatureIsKept) {
     const VelocityLimits l;
     std::mt19937 rng(21);
-    std::uniform_real_distribution<double> u(0.01, 15.0), c(-20.0, 20.0), v(0.0, 0.8),
-        w(-1.0, 1.0);
+    std::uniform_real_distribution<double> u(0.01, 15.0), c(-20.0, 20.0), v(0.0, 0.8), w(-1.0, 1.0);
     const double dt = 0.02;
     for (int i = 0; i < 20000; ++i) {
         const double u_d = u(rng), c_d = c(rng);
@@ -50,11 +48,13 @@ TEST(LimitAlongPath, EveryLimitHoldsAndCurvatureIsKept) {
         EXPECT_LE(out.command.v_mps, l.max_speed_mps * (1 + 1e-12));
         EXPECT_LE(std::abs(out.command.omega_radps), l.max_angular_speed_radps * (1 + 1e-12));
         if (out.command.v_mps > 1e-9) {
-            EXPECT_NEAR(out.command.omega_radps / out.command.v_mps, c_d, 1e-9 * std::abs(c_d) + 1e-12);
+            EXPECT_NEAR(out.command.omega_radps / out.command.v_mps, c_d,
+                        1e-9 * std::abs(c_d) + 1e-12);
         }
         EXPECT_LE(out.command.v_mps - prev.v_mps, l.max_acceleration_mps2 * dt * (1 + 1e-9));
         if (!out.flags.acceleration_exceeded) {
-            EXPECT_LE(std::abs(out.command.v_mps - prev.v_mps), l.max_acceleration_mps2 * dt * (1 + 1e-9));
+            EXPECT_LE(std::abs(out.command.v_mps - prev.v_mps),
+                      l.max_acceleration_mps2 * dt * (1 + 1e-9));
             EXPECT_LE(std::abs(out.command.omega_radps - prev.omega_radps),
                       l.max_angular_acceleration_radps2 * dt * (1 + 1e-9));
         }
@@ -120,10 +120,12 @@ struct PathSample {
     Pose2 pose;
 };
 
-using Limiter = std::function<VelocityCommand(const IndiveriOutput&, const VelocityCommand&, double)>;
+using Limiter =
+    std::function<VelocityCommand(const IndiveriOutput&, const VelocityCommand&, double)>;
 
 // Runs the law at 1 kHz until the tracking phase ends; records the path by arc length.
-std::vector<PathSample> TrackPath(const IndiveriConfig& law, const Limiter& limit, const Pose2& start) {
+std::vector<PathSample> TrackPath(const IndiveriConfig& law, const Limiter& limit,
+                                  const Pose2& start) {
     std::vector<PathSample> path{{0.0, start}};
     Pose2 pose = start;
     VelocityCommand prev;
@@ -190,10 +192,11 @@ TEST(Saturation, ScalingUKeepsThePathWhileClampingEachDoesNot) {
         EXPECT_LT(dev, 0.01) << "start " << i;
         EXPECT_LT(dlen, 0.01) << "start " << i;
         worst_scaled = std::max(worst_scaled, dev);
-        best_clamped = std::min(best_clamped,
-                                PathDeviation(TrackPath(law, clamped, start), reference).first);
+        best_clamped =
+            std::min(best_clamped, PathDeviation(TrackPath(law, clamped, start), reference).first);
     }
-    std::printf("path deviation: scaled <= %.4f m, clamped >= %.3f m\n", worst_scaled, best_clamped);
+    std::printf("path deviation: scaled <= %.4f m, clamped >= %.3f m\n", worst_scaled,
+                best_clamped);
     EXPECT_GT(best_clamped, 0.05) << "the comparison cannot tell a kept path from a bent one";
 }
 
