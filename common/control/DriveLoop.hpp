@@ -50,13 +50,20 @@ class DriveLoop {
     /// One control period: read odometry, step the executor, command the drive, advance it.
     TickResult Tick();
 
+    /// Installs the pre-check applied to new goals (see MotionExecutor::SetReachabilityCheck).
     void SetReachabilityCheck(ReachabilityCheck check);
 
+    /// The drive's clock, s (simulated time for simulated drives).
     double Now() const { return backend_->Now(); }
+    /// The control period, s: one Tick() advances the drive by this much.
     double PeriodS() const { return executor_.PeriodS(); }
+    /// The robot's corrected pose now, map frame.
     geometry::Pose2 T_map_robot() const;
+    /// The goal state machine, for status queries.
     const MotionExecutor& Executor() const { return executor_; }
+    /// The map correction in force (T_map_odom).
     const MapOdomCorrection& Correction() const { return correction_; }
+    /// The drive this loop owns (a SimDrive gives access to its ground truth).
     const DriveBackend& Backend() const { return *backend_; }
     DriveBackend& Backend() { return *backend_; }
 

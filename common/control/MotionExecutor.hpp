@@ -75,7 +75,9 @@ class MotionExecutor {
     bool Busy() const { return status_ && !IsTerminal(status_->state); }
     /// Latest status of the current (or last) goal.
     const std::optional<GoalStatus>& Current() const { return status_; }
+    /// The current (or last) goal.
     const std::optional<DriveGoal>& Goal() const { return goal_; }
+    /// The control period at which Step() must be called, s.
     double PeriodS() const { return controller_.PeriodS(); }
 
   private:

@@ -74,19 +74,27 @@ class RobotSimulator {
     /// so the motion does not depend on how the caller slices time.
     void Advance(double dt_s);
 
+    /// Simulated time of the last whole step, s.
     double Now() const { return start_time_s_ + static_cast<double>(steps_) * config_.step_s; }
+    /// Ground truth: the true pose, world frame.
     const geometry::Pose2& TruePose() const { return T_world_robot_; }
+    /// Dead reckoning from the encoders, odometry frame (= world frame at the start).
     const geometry::Pose2& OdometryPose() const { return T_odom_robot_; }
+    /// The command held now (zero after Stop or a collision).
     const VelocityCommand& Command() const { return command_; }
+    /// Absolute encoder counts now.
     EncoderReading Encoders() const;
 
+    /// Stopped by a collision; commands are ignored until ClearHalt().
     bool Halted() const { return halted_; }
     void ClearHalt() { halted_ = false; }
+    /// Every collision so far, oldest first.
     const std::vector<CollisionEvent>& Collisions() const { return collisions_; }
 
     /// Distance and absolute rotation the true body travelled, m and rad.
     double TruePathLength() const { return true_path_m_; }
     double TrueRotation() const { return true_rotation_rad_; }
+    /// The configuration the simulator was built with.
     const RobotSimConfig& Config() const { return config_; }
 
   private:

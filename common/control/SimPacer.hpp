@@ -11,8 +11,10 @@ namespace ariadne::control {
 /// since a jump is not time to wait for.
 class SimPacer {
   public:
+    /// time_scale: simulated s per wall s, >= 0 (see ValidateTimeScale); 0 = as fast as possible.
     explicit SimPacer(double time_scale) : time_scale_(time_scale) {}
 
+    /// Pairs simulated time sim_now_s with wall time wall_now_s (at start and after clock jumps).
     void Anchor(double sim_now_s, double wall_now_s) {
         sim_anchor_s_ = sim_now_s;
         wall_anchor_s_ = wall_now_s;
@@ -27,6 +29,7 @@ class SimPacer {
         const double wait = WallTimeFor(sim_time_s) - wall_now_s;
         return wait > 0.0 ? wait : 0.0;
     }
+    /// Simulated seconds per wall second.
     double TimeScale() const { return time_scale_; }
 
   private:

@@ -50,6 +50,7 @@ class TrackingController {
     /// The control period, s.
     double PeriodS() const { return period_s_; }
 
+    /// The configuration the controller was built with.
     const ControllerConfig& Config() const { return config_; }
 
   private:
