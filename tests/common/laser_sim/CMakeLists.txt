@@ -1,0 +1,6 @@
+file(GLOB laser_sim_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(SORT laser_sim_tests)
+foreach(src IN LISTS laser_sim_tests)
+  get_filename_component(name ${src} NAME)
+  ariadne_add_gtest(${name} LIBS ariadne::laser_sim ariadne::world)
+endforeach()
