@@ -17,10 +17,10 @@ MeshImportResult ImportMesh(const std::filesystem::path& file) {
     }
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    // Points and lines are skipped below (not removed by assimp, which would then refuse a file
+    // without triangles as unreadable).
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                           aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                           aiProcess_FindDegenerates;
+                           aiProcess_PreTransformVertices;
     const aiScene* scene = importer.ReadFile(file.string(), flags);
     if (scene == nullptr) {
         result.error = "cannot read mesh file '" + file.string() + "': " + importer.GetErrorString();
