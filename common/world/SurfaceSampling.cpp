@@ -8,7 +8,9 @@
 namespace ariadne::world {
 namespace {
 
-constexpr double kProbe = 1e-3;  // how far in front of a sample the hidden test looks, m
+// How far in front of a sample the hidden test looks, m: small enough that a joint face between
+// two pieces is hidden up to 1 um from the corner where it reaches the outside.
+constexpr double kProbe = 1e-6;
 
 class HiddenTest {
 public:

@@ -34,7 +34,7 @@ struct SurfaceSamples {
     std::size_t size() const { return points.size(); }
 };
 
-/// Samples every surface. With drop_hidden, a sample is dropped when the point 1 mm in front of
+/// Samples every surface. With drop_hidden, a sample is dropped when the point 1 um in front of
 /// it lies inside another solid, below the floor or above the ceiling (faces where two pieces
 /// touch, the bottoms of things standing on the floor, leg ends under table tops); mesh
 /// triangles count as two-sided (dropped only when hidden on both sides). Faces that are
