@@ -24,20 +24,24 @@ std::string ErrorText(RTCError e) {
     }
 }
 
-// Distance along a ray to the nearer of floor (z = 0) and ceiling, +inf when it meets neither.
+// Distance along a ray to the floor (z = 0, unbounded) or the ceiling (bounded by the world's
+// planar extent: beyond it, through a window, lies open sky), +inf when it meets neither.
 struct Planes {
     bool floor;
     bool ceiling;
     float ceiling_z;
-    float Distance(float oz, float dz, bool* hit_ceiling) const {
-        float t = kInf;
+    Eigen::Vector2f lo, hi;  ///< the ceiling's extent
+    float Distance(float ox, float oy, float oz, float dx, float dy, float dz, bool* hit_ceiling) const {
         *hit_ceiling = false;
-        if (floor && dz < 0.0F && oz >= 0.0F) t = -oz / dz;
+        if (floor && dz < 0.0F && oz >= 0.0F) return -oz / dz;
         if (ceiling && dz > 0.0F && oz <= ceiling_z) {
-            t = (ceiling_z - oz) / dz;
+            const float t = (ceiling_z - oz) / dz;
+            const float x = ox + t * dx, y = oy + t * dy;
+            if (x < lo.x() || x > hi.x() || y < lo.y() || y > hi.y()) return kInf;
             *hit_ceiling = true;
+            return t;
         }
-        return t;
+        return kInf;
     }
 };
 
@@ -102,6 +106,9 @@ std::unique_ptr<RayCaster> RayCaster::Create(const world::World& world, std::str
     caster->floor_index_ = world.floor_index;
     caster->ceiling_index_ = world.ceiling_index;
     caster->ceiling_m_ = static_cast<float>(world.ceiling_m.value_or(0.0));
+    const auto [lo, hi] = world::PlanarExtent(world);
+    caster->ceiling_lo_ = lo.cast<float>();
+    caster->ceiling_hi_ = hi.cast<float>();
     return caster;
 }
 
@@ -127,7 +134,7 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
 }
 
 void RayCaster::CastPacket(const RayPacket& rays, HitPacket& hits) const {
-    const Planes planes{floor_index_ >= 0, ceiling_index_ >= 0, ceiling_m_};
+    const Planes planes{floor_index_ >= 0, ceiling_index_ >= 0, ceiling_m_, ceiling_lo_, ceiling_hi_};
     RTCRayHit16 rh;
     alignas(64) int valid[RayPacket::kSize];
     alignas(64) float plane_t[RayPacket::kSize];
@@ -147,7 +154,8 @@ void RayCaster::CastPacket(const RayPacket& rays, HitPacket& hits) const {
         rh.ray.mask[i] = 0xFFFFFFFFU;
         rh.ray.id[i] = static_cast<unsigned>(i);
         rh.ray.flags[i] = 0;
-        plane_t[i] = planes.Distance(rays.org_z[k], rh.ray.dir_z[i], &plane_is_ceiling[i]);
+        plane_t[i] = planes.Distance(rays.org_x[k], rays.org_y[k], rays.org_z[k], rh.ray.dir_x[i],
+                                     rh.ray.dir_y[i], rh.ray.dir_z[i], &plane_is_ceiling[i]);
         rh.ray.tfar[i] = std::min(rays.max_range[k], plane_t[i]);
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;

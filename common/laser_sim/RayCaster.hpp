@@ -52,7 +52,9 @@ struct alignas(64) HitPacket {
 };
 
 /// Ray casting against a world: its triangles in an Embree 3 scene (built once, high-quality
-/// BVH, robust watertight mode), and the floor and ceiling as exact analytic planes. Owns the
+/// BVH, robust watertight mode), and the floor and ceiling as exact analytic planes (the floor
+/// unbounded; the ceiling over the world's planar extent, PlanarExtent(), so that rays leaving
+/// through a window see open sky). Owns the
 /// Embree device and scene (released at destruction) and copies what it needs from the world.
 /// Const queries are thread-safe.
 class RayCaster {
@@ -85,6 +87,8 @@ private:
     std::int32_t floor_index_ = -1;
     std::int32_t ceiling_index_ = -1;
     float ceiling_m_ = 0.0F;
+    Eigen::Vector2f ceiling_lo_ = Eigen::Vector2f::Zero();  ///< the ceiling covers [lo, hi] in x, y
+    Eigen::Vector2f ceiling_hi_ = Eigen::Vector2f::Zero();
 };
 
 }  // namespace ariadne::laser_sim

@@ -36,6 +36,19 @@ TEST(RayCaster, HitsABoxWithDistanceObjectAndNormal) {
     EXPECT_FLOAT_EQ(ceiling.normal.z(), -1.0F);
 }
 
+TEST(RayCaster, WindowsOpenOntoTheSkyNotOntoTheCeilingPlane) {
+    std::string yaml = BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]");
+    yaml.replace(yaml.find("name: walls}"), 12,
+                 "name: walls, openings: [{segment: 0, offset: 3.0, width: 2.0, bottom: 1.0, top: 2.5}]}");
+    const world::World world = LoadWorld(yaml);
+    const auto caster = RayCaster::Create(world);
+    // From (4, 1.5, 0.85) up and south through the window (x 3..5, z 1..2.5 at y = 0).
+    const RayHit out = caster->Cast({4.0, 1.5, 0.85}, {0.0, -1.5, 1.0}, 50.0);
+    EXPECT_FALSE(out.Hit()) << out.object_index << " at " << out.distance_m;
+    // Up and north: the ceiling.
+    EXPECT_EQ(caster->Cast({4.0, 1.5, 0.85}, {0.0, 1.5, 1.0}, 50.0).object_index, world.ceiling_index);
+}
+
 TEST(RayCaster, NormalFacesTheRayFromEitherSide) {
     const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]"));
     const auto caster = RayCaster::Create(world);
