@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -65,8 +66,15 @@ struct Row {
     std::string world;
     std::size_t triangles;
     int points, slices, threads;
-    double ms_median, ms_min;
+    double ms_median, ms_min, cpu_ms_median;
 };
+
+// CPU time of the whole process, ms (all threads).
+double CpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 Row Measure(const std::string& name, const world::World& w, int points, int threads, int repeat) {
     laser_sim::LaserSimConfig config;
@@ -77,19 +85,24 @@ Row Measure(const std::string& name, const world::World& w, int points, int thre
         std::fprintf(stderr, "%s\n", created.errors.front().c_str());
         std::exit(1);
     }
-    std::vector<double> ms;
+    std::vector<double> ms, cpu_ms;
     std::size_t valid = 0;
     for (int k = 0; k < repeat + 1; ++k) {
+        const double c0 = CpuMs();
         const auto t0 = Clock::now();
         const auto scan = created.simulator->Simulate(w.robot_start, {}, static_cast<std::uint64_t>(k), 0.0);
         const auto t1 = Clock::now();
+        const double c1 = CpuMs();
         valid += static_cast<std::size_t>(std::count(scan.scan.valid.begin(), scan.scan.valid.end(), 1));
-        if (k > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());  // k = 0 warms up
+        if (k == 0) continue;  // warm-up
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        cpu_ms.push_back(c1 - c0);
     }
     std::sort(ms.begin(), ms.end());
+    std::sort(cpu_ms.begin(), cpu_ms.end());
     if (valid == 0) std::fprintf(stderr, "warning: no valid return in %s\n", name.c_str());
     return {name, created.simulator->caster().TriangleCount(), points, config.geometry.slices,
-            laser_sim::ResolveThreads(threads), ms[ms.size() / 2], ms.front()};
+            laser_sim::ResolveThreads(threads), ms[ms.size() / 2], ms.front(), cpu_ms[cpu_ms.size() / 2]};
 }
 
 }  // namespace
@@ -110,8 +123,9 @@ int main(int argc, char** argv) {
     const std::size_t terrain_triangles = WriteTerrain(obj);
     const world::World terrain = MeshWorld(obj);
     std::printf("terrain mesh: %zu triangles in %s\n\n", terrain_triangles, obj.c_str());
-    std::printf("| world | triangles | scan | threads | ms/scan (median) | ms/scan (min) | Mrays/s (median) |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("| world | triangles | scan | threads | wall ms/scan (median) | wall ms/scan (min) | "
+                "CPU ms/scan (median) | Mrays/s (wall median) | Mrays/s per CPU-s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     const int all = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     for (const auto& [name, w] : {std::pair<std::string, const world::World&>{"castle_hall", castle_hall},
                                   {"terrain mesh", terrain}}) {
@@ -119,8 +133,9 @@ int main(int argc, char** argv) {
             for (const int threads : {1, all}) {
                 const Row r = Measure(name, w, points, threads, points == 721 ? std::max(1, repeat / 4) : repeat);
                 const double rays = static_cast<double>(r.points) * r.slices;
-                std::printf("| %s | %zu | %d x %d | %d | %.2f | %.2f | %.1f |\n", r.world.c_str(), r.triangles,
-                            r.points, r.slices, r.threads, r.ms_median, r.ms_min, rays / r.ms_median / 1e3);
+                std::printf("| %s | %zu | %d x %d | %d | %.2f | %.2f | %.2f | %.1f | %.1f |\n", r.world.c_str(),
+                            r.triangles, r.points, r.slices, r.threads, r.ms_median, r.ms_min, r.cpu_ms_median,
+                            rays / r.ms_median / 1e3, rays / r.cpu_ms_median / 1e3);
             }
         }
     }

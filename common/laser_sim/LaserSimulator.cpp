@@ -1,6 +1,7 @@
 #include "laser_sim/LaserSimulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "laser_sim/CounterNoise.hpp"
@@ -80,60 +81,85 @@ SimulatedScan LaserSimulator::Simulate(const geometry::Pose2& T_world_robot,
     out.T_world_robot = T_world_robot;
     out.object_index.assign(out.scan.CellCount(), -1);
     out.true_range_m.assign(out.scan.CellCount(), kInf);
-    ParallelFor(config_.geometry.slices, config_.threads,
-                [&](int slice) { SimulateSlice(slice, T_world_robot, sequence, out); });
+    const int bands = (config_.geometry.slices + kBandSlices - 1) / kBandSlices;
+    ParallelFor(bands, config_.threads, [&](int band) { SimulateBand(band, T_world_robot, sequence, out); });
     return out;
 }
 
-void LaserSimulator::SimulateSlice(int slice, const geometry::Pose2& T_world_robot,
-                                   std::uint64_t sequence, SimulatedScan& out) const {
+void LaserSimulator::SimulateBand(int band, const geometry::Pose2& T_world_robot,
+                                  std::uint64_t sequence, SimulatedScan& out) const {
     const geometry::ScannerGeometry& g = config_.geometry;
     const int n = g.points_per_slice;
-    const std::size_t first = static_cast<std::size_t>(slice) * static_cast<std::size_t>(n);
-    const double c = std::cos(T_world_robot.yaw_rad);
-    const double s = std::sin(T_world_robot.yaw_rad);
-    const Eigen::Vector3d& o = origin_robot_[static_cast<std::size_t>(slice)];
-    const Eigen::Vector3d origin(T_world_robot.x_m + c * o.x() - s * o.y(),
-                                 T_world_robot.y_m + s * o.x() + c * o.y(), o.z());
-    std::vector<float> noise_range(static_cast<std::size_t>(n)), noise_refl(static_cast<std::size_t>(n));
-    GaussianPairs(config_.seed, sequence, first, n, noise_range.data(), noise_refl.data());
-    const ReturnModel model{static_cast<float>(config_.range_noise_sigma_m),
-                            static_cast<float>(config_.reflectance_noise_sigma),
-                            static_cast<float>(1.0 / (config_.reflectance_half_range_m * config_.reflectance_half_range_m)),
-                            static_cast<float>(g.min_range_m), static_cast<float>(g.max_range_m)};
-    // A little beyond max range, so that noise can carry returns just past it out of range.
-    const float search_range = model.max_range + 5.0F * model.sigma_range;
+    const int s0 = band * kBandSlices;
+    const int band_slices = std::min(kBandSlices, g.slices - s0);
+    const Eigen::Rotation2Dd R(T_world_robot.yaw_rad);
+    // Per slice of the band: the rays' origin in the world and the noise of its cells.
+    std::array<Eigen::Vector3f, kBandSlices> origin;
+    std::vector<float> noise_range(static_cast<std::size_t>(band_slices * n)), noise_refl(noise_range.size());
+    for (int k = 0; k < band_slices; ++k) {
+        const Eigen::Vector3d& o = origin_robot_[static_cast<std::size_t>(s0 + k)];
+        const Eigen::Vector2d xy = T_world_robot.Translation() + R * o.head<2>();
+        origin[static_cast<std::size_t>(k)] = Eigen::Vector3d(xy.x(), xy.y(), o.z()).cast<float>();
+        GaussianPairs(config_.seed, sequence, Cell(s0 + k, 0), n, noise_range.data() + k * n,
+                      noise_refl.data() + k * n);
+    }
+    // Packets are tiles of kBandSlices slices x (16 / kBandSlices) neighbouring rays: narrower
+    // bundles than 16 rays of one slice, so Embree's packet traversal visits fewer nodes.
+    constexpr int kTileWidth = RayPacket::kSize / kBandSlices;
+    const float search_range = static_cast<float>(g.max_range_m + 5.0 * config_.range_noise_sigma_m);
     RayPacket rays;
     HitPacket hits;
-    for (int p0 = 0; p0 < n; p0 += RayPacket::kSize) {
-        rays.count = std::min(RayPacket::kSize, n - p0);
-        for (int i = 0; i < rays.count; ++i) {
-            const Eigen::Vector3d& d = direction_robot_[first + static_cast<std::size_t>(p0 + i)];
-            rays.org_x[i] = static_cast<float>(origin.x());
-            rays.org_y[i] = static_cast<float>(origin.y());
-            rays.org_z[i] = static_cast<float>(origin.z());
-            rays.dir_x[i] = static_cast<float>(c * d.x() - s * d.y());
-            rays.dir_y[i] = static_cast<float>(s * d.x() + c * d.y());
-            rays.dir_z[i] = static_cast<float>(d.z());
-            rays.max_range[i] = search_range;
+    std::array<std::size_t, RayPacket::kSize> lane_cell{}, lane_noise{};
+    for (int p0 = 0; p0 < n; p0 += kTileWidth) {
+        rays.count = 0;
+        for (int k = 0; k < band_slices; ++k) {
+            for (int p = p0; p < std::min(n, p0 + kTileWidth); ++p) {
+                const int i = rays.count++;
+                lane_cell[static_cast<std::size_t>(i)] = Cell(s0 + k, p);
+                lane_noise[static_cast<std::size_t>(i)] = static_cast<std::size_t>(k * n + p);
+                const Eigen::Vector3d& d = direction_robot_[Cell(s0 + k, p)];
+                const Eigen::Vector2d d_xy = R * d.head<2>();
+                const Eigen::Vector3f& o = origin[static_cast<std::size_t>(k)];
+                rays.org_x[i] = o.x();
+                rays.org_y[i] = o.y();
+                rays.org_z[i] = o.z();
+                rays.dir_x[i] = static_cast<float>(d_xy.x());
+                rays.dir_y[i] = static_cast<float>(d_xy.y());
+                rays.dir_z[i] = static_cast<float>(d.z());
+                rays.max_range[i] = search_range;
+            }
         }
         caster_->CastPacket(rays, hits);
         for (int i = 0; i < rays.count; ++i) {
-            const std::size_t cell = first + static_cast<std::size_t>(p0 + i);
-            const auto k = static_cast<std::size_t>(p0 + i);
-            if (hits.object[i] < 0) continue;
-            const float range = hits.distance[i] + model.sigma_range * noise_range[k];
-            const float cos_incidence = std::abs(hits.normal_x[i] * rays.dir_x[i] + hits.normal_y[i] * rays.dir_y[i] +
-                                                 hits.normal_z[i] * rays.dir_z[i]);
-            out.object_index[cell] = hits.object[i];
-            out.true_range_m[cell] = hits.distance[i];
-            if (range < model.min_range || range > model.max_range) continue;  // stays invalid
-            out.scan.range_m[cell] = range;
-            out.scan.reflectance[cell] = model.Reflectance(
-                object_reflectance_[static_cast<std::size_t>(hits.object[i])], cos_incidence, range, noise_refl[k]);
-            out.scan.valid[cell] = 1;
+            const std::size_t noise = lane_noise[static_cast<std::size_t>(i)];
+            StoreReturn(rays, hits, i, lane_cell[static_cast<std::size_t>(i)], noise_range[noise],
+                        noise_refl[noise], out);
         }
     }
+}
+
+void LaserSimulator::StoreReturn(const RayPacket& rays, const HitPacket& hits, int lane,
+                                 std::size_t cell, float noise_range, float noise_refl,
+                                 SimulatedScan& out) const {
+    const std::int32_t object = hits.object[lane];
+    if (object < 0) return;  // a miss stays invalid
+    const ReturnModel model{static_cast<float>(config_.range_noise_sigma_m),
+                            static_cast<float>(config_.reflectance_noise_sigma),
+                            static_cast<float>(1.0 / (config_.reflectance_half_range_m *
+                                                      config_.reflectance_half_range_m)),
+                            static_cast<float>(config_.geometry.min_range_m),
+                            static_cast<float>(config_.geometry.max_range_m)};
+    const float range = hits.distance[lane] + model.sigma_range * noise_range;
+    out.object_index[cell] = object;
+    out.true_range_m[cell] = hits.distance[lane];
+    if (range < model.min_range || range > model.max_range) return;  // stays invalid
+    const float cos_incidence = std::abs(hits.normal_x[lane] * rays.dir_x[lane] +
+                                         hits.normal_y[lane] * rays.dir_y[lane] +
+                                         hits.normal_z[lane] * rays.dir_z[lane]);
+    out.scan.range_m[cell] = range;
+    out.scan.reflectance[cell] = model.Reflectance(object_reflectance_[static_cast<std::size_t>(object)],
+                                                   cos_incidence, range, noise_refl);
+    out.scan.valid[cell] = 1;
 }
 
 }  // namespace ariadne::laser_sim

@@ -61,8 +61,15 @@ public:
 private:
     LaserSimulator(std::shared_ptr<const RayCaster> caster, const world::World& world,
                    const LaserSimConfig& config);
-    void SimulateSlice(int slice, const geometry::Pose2& T_world_robot, std::uint64_t sequence,
-                       SimulatedScan& out) const;
+    static constexpr int kBandSlices = 4;  ///< slices per task and per ray packet
+    void SimulateBand(int band, const geometry::Pose2& T_world_robot, std::uint64_t sequence,
+                      SimulatedScan& out) const;
+    void StoreReturn(const RayPacket& rays, const HitPacket& hits, int lane, std::size_t cell,
+                     float noise_range, float noise_refl, SimulatedScan& out) const;
+    std::size_t Cell(int slice, int point) const {
+        return static_cast<std::size_t>(slice) * static_cast<std::size_t>(config_.geometry.points_per_slice) +
+               static_cast<std::size_t>(point);
+    }
 
     std::shared_ptr<const RayCaster> caster_;
     LaserSimConfig config_;
