@@ -57,8 +57,10 @@ world::World MeshWorld(const std::string& obj) {
     const std::string yaml =
         "format: ariadne-world/1\nname: bench_terrain\nrobot: {start: [4, 7.5, 0]}\nfloor: false\n"
         "ceiling: 4.0\nobjects:\n"
-        "  - walls: {points: [[0, 0], [20, 0], [20, 15], [0, 15]], closed: true, height: 4, thickness: 0.3}\n"
-        "  - mesh: {file: " + obj + ", scale: 1, position: [0, 0, 0], yaw: 0}\n";
+        "  - walls: {points: [[0, 0], [20, 0], [20, 15], [0, 15]], closed: true, height: 4, "
+        "thickness: 0.3}\n"
+        "  - mesh: {file: " +
+        obj + ", scale: 1, position: [0, 0, 0], yaw: 0}\n";
     return LoadOrExit(world::LoadWorldText(yaml, "/", "bench_terrain.yaml"));
 }
 
@@ -90,10 +92,12 @@ Row Measure(const std::string& name, const world::World& w, int points, int thre
     for (int k = 0; k < repeat + 1; ++k) {
         const double c0 = CpuMs();
         const auto t0 = Clock::now();
-        const auto scan = created.simulator->Simulate(w.robot_start, {}, static_cast<std::uint64_t>(k), 0.0);
+        const auto scan =
+            created.simulator->Simulate(w.robot_start, {}, static_cast<std::uint64_t>(k), 0.0);
         const auto t1 = Clock::now();
         const double c1 = CpuMs();
-        valid += static_cast<std::size_t>(std::count(scan.scan.valid.begin(), scan.scan.valid.end(), 1));
+        valid +=
+            static_cast<std::size_t>(std::count(scan.scan.valid.begin(), scan.scan.valid.end(), 1));
         if (k == 0) continue;  // warm-up
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         cpu_ms.push_back(c1 - c0);
@@ -101,8 +105,14 @@ Row Measure(const std::string& name, const world::World& w, int points, int thre
     std::sort(ms.begin(), ms.end());
     std::sort(cpu_ms.begin(), cpu_ms.end());
     if (valid == 0) std::fprintf(stderr, "warning: no valid return in %s\n", name.c_str());
-    return {name, created.simulator->caster().TriangleCount(), points, config.geometry.slices,
-            laser_sim::ResolveThreads(threads), ms[ms.size() / 2], ms.front(), cpu_ms[cpu_ms.size() / 2]};
+    return {name,
+            created.simulator->caster().TriangleCount(),
+            points,
+            config.geometry.slices,
+            laser_sim::ResolveThreads(threads),
+            ms[ms.size() / 2],
+            ms.front(),
+            cpu_ms[cpu_ms.size() / 2]};
 }
 
 }  // namespace
@@ -123,19 +133,23 @@ int main(int argc, char** argv) {
     const std::size_t terrain_triangles = WriteTerrain(obj);
     const world::World terrain = MeshWorld(obj);
     std::printf("terrain mesh: %zu triangles in %s\n\n", terrain_triangles, obj.c_str());
-    std::printf("| world | triangles | scan | threads | wall ms/scan (median) | wall ms/scan (min) | "
-                "CPU ms/scan (median) | Mrays/s (wall median) | Mrays/s per CPU-s |\n");
+    std::printf(
+        "| world | triangles | scan | threads | wall ms/scan (median) | wall ms/scan (min) | "
+        "CPU ms/scan (median) | Mrays/s (wall median) | Mrays/s per CPU-s |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     const int all = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    for (const auto& [name, w] : {std::pair<std::string, const world::World&>{"castle_hall", castle_hall},
-                                  {"terrain mesh", terrain}}) {
+    for (const auto& [name, w] :
+         {std::pair<std::string, const world::World&>{"castle_hall", castle_hall},
+          {"terrain mesh", terrain}}) {
         for (const int points : {181, 721}) {
             for (const int threads : {1, all}) {
-                const Row r = Measure(name, w, points, threads, points == 721 ? std::max(1, repeat / 4) : repeat);
+                const Row r = Measure(name, w, points, threads,
+                                      points == 721 ? std::max(1, repeat / 4) : repeat);
                 const double rays = static_cast<double>(r.points) * r.slices;
-                std::printf("| %s | %zu | %d x %d | %d | %.2f | %.2f | %.2f | %.1f | %.1f |\n", r.world.c_str(),
-                            r.triangles, r.points, r.slices, r.threads, r.ms_median, r.ms_min, r.cpu_ms_median,
-                            rays / r.ms_median / 1e3, rays / r.cpu_ms_median / 1e3);
+                std::printf("| %s | %zu | %d x %d | %d | %.2f | %.2f | %.2f | %.1f | %.1f |\n",
+                            r.world.c_str(), r.triangles, r.points, r.slices, r.threads,
+                            r.ms_median, r.ms_min, r.cpu_ms_median, rays / r.ms_median / 1e3,
+                            rays / r.cpu_ms_median / 1e3);
             }
         }
     }

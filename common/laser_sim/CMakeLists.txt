@@ -14,3 +14,4 @@ ariadne_add_library(laser_sim
     embree
     Threads::Threads
 )
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/config/scanner.yaml DESTINATION share/ariadne/config)

@@ -17,7 +17,8 @@ std::vector<std::string> Validate(const LaserSimConfig& c) {
           "reflectance_half_range_m must be positive");
     check(std::isfinite(c.slice_time_1deg_s) && c.slice_time_1deg_s > 0.0,
           "slice_time_1deg_s must be positive");
-    check(std::isfinite(c.scan_overhead_s) && c.scan_overhead_s >= 0.0, "scan_overhead_s must be >= 0");
+    check(std::isfinite(c.scan_overhead_s) && c.scan_overhead_s >= 0.0,
+          "scan_overhead_s must be >= 0");
     check(c.threads >= 0, "threads must be >= 0 (0 = all hardware threads)");
     return errors;
 }

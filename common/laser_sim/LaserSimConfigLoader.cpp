@@ -17,8 +17,8 @@ using world::YamlField;
 using world::YamlReader;
 
 // Overwrites `value` with the key's number when present and valid.
-void ReadNumber(YamlReader& r, const YamlField& map, std::string_view key, double& value,
-                double lo, double hi, std::string_view unit) {
+void ReadNumber(YamlReader& r, const YamlField& map, std::string_view key, double& value, double lo,
+                double hi, std::string_view unit) {
     if (const auto f = r.Optional(map, key)) {
         if (const auto v = r.InRange(*f, lo, hi, unit)) value = *v;
     }
@@ -28,7 +28,8 @@ void ReadInt(YamlReader& r, const YamlField& map, std::string_view key, int& val
              long long hi) {
     const auto f = r.Optional(map, key);
     if (!f) return;
-    const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::string expected =
+        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     const auto v = r.Integer(*f, expected);
     if (!v) return;
     if (*v < lo || *v > hi) {
@@ -40,9 +41,9 @@ void ReadInt(YamlReader& r, const YamlField& map, std::string_view key, int& val
 
 void ReadGeometry(YamlReader& r, const YamlField& f, geometry::ScannerGeometry& g) {
     if (!r.ExpectMap(f, "a map of the scanner geometry's keys")) return;
-    r.CheckKeys(f, {"points_per_slice", "slices", "fan_deg", "pitch_min_deg", "pitch_max_deg",
-                    "mount_x_m", "mount_y_m", "mount_z_m", "optical_offset_z_m", "min_range_m",
-                    "max_range_m"});
+    r.CheckKeys(
+        f, {"points_per_slice", "slices", "fan_deg", "pitch_min_deg", "pitch_max_deg", "mount_x_m",
+            "mount_y_m", "mount_z_m", "optical_offset_z_m", "min_range_m", "max_range_m"});
     constexpr double kBig = 1e6;
     ReadInt(r, f, "points_per_slice", g.points_per_slice, 2, 100000);
     ReadInt(r, f, "slices", g.slices, 2, 100000);
@@ -71,7 +72,8 @@ void ReadConfig(YamlReader& r, const YamlField& root, LaserSimConfig& c) {
     ReadInt(r, root, "threads", c.threads, 0, 4096);
     if (const auto f = r.Optional(root, "seed")) {
         const auto v = r.Integer(*f, "a non-negative integer seed");
-        if (v && *v < 0) r.Error(*f, "expected a non-negative integer seed, got " + std::to_string(*v));
+        if (v && *v < 0)
+            r.Error(*f, "expected a non-negative integer seed, got " + std::to_string(*v));
         if (v && *v >= 0) c.seed = static_cast<std::uint64_t>(*v);
     }
 }
@@ -84,7 +86,8 @@ std::string LaserSimConfigLoadResult::ErrorText() const {
     return text;
 }
 
-LaserSimConfigLoadResult LoadLaserSimConfigText(const std::string& yaml, const std::string& display_name) {
+LaserSimConfigLoadResult LoadLaserSimConfigText(const std::string& yaml,
+                                                const std::string& display_name) {
     LaserSimConfigLoadResult result;
     YamlReader r(display_name, &result.errors);
     try {
@@ -105,7 +108,8 @@ LaserSimConfigLoadResult LoadLaserSimConfigFile(const std::filesystem::path& fil
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         LaserSimConfigLoadResult result;
-        result.errors.push_back({file.string(), 0, 0, "", "cannot open the scanner file (missing or unreadable)"});
+        result.errors.push_back(
+            {file.string(), 0, 0, "", "cannot open the scanner file (missing or unreadable)"});
         return result;
     }
     std::ostringstream text;

@@ -24,6 +24,7 @@ struct LaserSimConfigLoadResult {
 LaserSimConfigLoadResult LoadLaserSimConfigFile(const std::filesystem::path& file);
 
 /// The same from text; display_name stands for the file in messages.
-LaserSimConfigLoadResult LoadLaserSimConfigText(const std::string& yaml, const std::string& display_name);
+LaserSimConfigLoadResult LoadLaserSimConfigText(const std::string& yaml,
+                                                const std::string& display_name);
 
 }  // namespace ariadne::laser_sim

@@ -64,7 +64,8 @@ LaserSimulator::LaserSimulator(std::shared_ptr<const RayCaster> caster, const wo
         const double pitch = geometry::NominalSlicePitchRad(g, s);
         origin_robot_.push_back(geometry::RayOriginInRobot(g, pitch));
         for (int p = 0; p < g.points_per_slice; ++p) {
-            direction_robot_.push_back(geometry::RayDirectionInRobot(pitch, geometry::RayAzimuthRad(g, p)));
+            direction_robot_.push_back(
+                geometry::RayDirectionInRobot(pitch, geometry::RayAzimuthRad(g, p)));
         }
     }
 }
@@ -82,7 +83,8 @@ SimulatedScan LaserSimulator::Simulate(const geometry::Pose2& T_world_robot,
     out.object_index.assign(out.scan.CellCount(), -1);
     out.true_range_m.assign(out.scan.CellCount(), kInf);
     const int bands = (config_.geometry.slices + kBandSlices - 1) / kBandSlices;
-    ParallelFor(bands, config_.threads, [&](int band) { SimulateBand(band, T_world_robot, sequence, out); });
+    ParallelFor(bands, config_.threads,
+                [&](int band) { SimulateBand(band, T_world_robot, sequence, out); });
     return out;
 }
 
@@ -95,7 +97,8 @@ void LaserSimulator::SimulateBand(int band, const geometry::Pose2& T_world_robot
     const Eigen::Rotation2Dd R(T_world_robot.yaw_rad);
     // Per slice of the band: the rays' origin in the world and the noise of its cells.
     std::array<Eigen::Vector3f, kBandSlices> origin;
-    std::vector<float> noise_range(static_cast<std::size_t>(band_slices * n)), noise_refl(noise_range.size());
+    std::vector<float> noise_range(static_cast<std::size_t>(band_slices * n)),
+        noise_refl(noise_range.size());
     for (int k = 0; k < band_slices; ++k) {
         const Eigen::Vector3d& o = origin_robot_[static_cast<std::size_t>(s0 + k)];
         const Eigen::Vector2d xy = T_world_robot.Translation() + R * o.head<2>();
@@ -106,7 +109,8 @@ void LaserSimulator::SimulateBand(int band, const geometry::Pose2& T_world_robot
     // Packets are tiles of kBandSlices slices x (16 / kBandSlices) neighbouring rays: narrower
     // bundles than 16 rays of one slice, so Embree's packet traversal visits fewer nodes.
     constexpr int kTileWidth = RayPacket::kSize / kBandSlices;
-    const float search_range = static_cast<float>(g.max_range_m + 5.0 * config_.range_noise_sigma_m);
+    const float search_range =
+        static_cast<float>(g.max_range_m + 5.0 * config_.range_noise_sigma_m);
     RayPacket rays;
     HitPacket hits;
     std::array<std::size_t, RayPacket::kSize> lane_cell{}, lane_noise{};
@@ -153,12 +157,12 @@ void LaserSimulator::StoreReturn(const RayPacket& rays, const HitPacket& hits, i
     out.object_index[cell] = object;
     out.true_range_m[cell] = hits.distance[lane];
     if (range < model.min_range || range > model.max_range) return;  // stays invalid
-    const float cos_incidence = std::abs(hits.normal_x[lane] * rays.dir_x[lane] +
-                                         hits.normal_y[lane] * rays.dir_y[lane] +
-                                         hits.normal_z[lane] * rays.dir_z[lane]);
+    const float cos_incidence =
+        std::abs(hits.normal_x[lane] * rays.dir_x[lane] + hits.normal_y[lane] * rays.dir_y[lane] +
+                 hits.normal_z[lane] * rays.dir_z[lane]);
     out.scan.range_m[cell] = range;
-    out.scan.reflectance[cell] = model.Reflectance(object_reflectance_[static_cast<std::size_t>(object)],
-                                                   cos_incidence, range, noise_refl);
+    out.scan.reflectance[cell] = model.Reflectance(
+        object_reflectance_[static_cast<std::size_t>(object)], cos_incidence, range, noise_refl);
     out.scan.valid[cell] = 1;
 }
 

@@ -14,13 +14,20 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 std::string ErrorText(RTCError e) {
     switch (e) {
-        case RTC_ERROR_NONE: return "no error";
-        case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-        case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-        case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-        case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-        case RTC_ERROR_CANCELLED: return "cancelled";
-        default: return "unknown error";
+        case RTC_ERROR_NONE:
+            return "no error";
+        case RTC_ERROR_INVALID_ARGUMENT:
+            return "invalid argument";
+        case RTC_ERROR_INVALID_OPERATION:
+            return "invalid operation";
+        case RTC_ERROR_OUT_OF_MEMORY:
+            return "out of memory";
+        case RTC_ERROR_UNSUPPORTED_CPU:
+            return "unsupported CPU";
+        case RTC_ERROR_CANCELLED:
+            return "cancelled";
+        default:
+            return "unknown error";
     }
 }
 
@@ -31,7 +38,8 @@ struct Planes {
     bool ceiling;
     float ceiling_z;
     Eigen::Vector2f lo, hi;  ///< the ceiling's extent
-    float Distance(float ox, float oy, float oz, float dx, float dy, float dz, bool* hit_ceiling) const {
+    float Distance(float ox, float oy, float oz, float dx, float dy, float dz,
+                   bool* hit_ceiling) const {
         *hit_ceiling = false;
         if (floor && dz < 0.0F && oz >= 0.0F) return -oz / dz;
         if (ceiling && dz > 0.0F && oz <= ceiling_z) {
@@ -83,9 +91,9 @@ std::unique_ptr<RayCaster> RayCaster::Create(const world::World& world, std::str
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                               mesh.vertices.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
-                                                                 RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                                 mesh.triangles.size()));
+        auto* t = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), mesh.triangles.size()));
         if (v == nullptr || t == nullptr) {
             rtcReleaseGeometry(geometry);
             return fail("cannot allocate the Embree buffers");
@@ -94,7 +102,8 @@ std::unique_ptr<RayCaster> RayCaster::Create(const world::World& world, std::str
             for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
         }
         for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-            for (int k = 0; k < 3; ++k) t[3 * i + k] = mesh.triangles[i][static_cast<std::size_t>(k)];
+            for (int k = 0; k < 3; ++k)
+                t[3 * i + k] = mesh.triangles[i][static_cast<std::size_t>(k)];
         }
         rtcCommitGeometry(geometry);
         rtcAttachGeometry(e.scene, geometry);
@@ -134,7 +143,8 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
 }
 
 void RayCaster::CastPacket(const RayPacket& rays, HitPacket& hits) const {
-    const Planes planes{floor_index_ >= 0, ceiling_index_ >= 0, ceiling_m_, ceiling_lo_, ceiling_hi_};
+    const Planes planes{floor_index_ >= 0, ceiling_index_ >= 0, ceiling_m_, ceiling_lo_,
+                        ceiling_hi_};
     RTCRayHit16 rh;
     alignas(64) int valid[RayPacket::kSize];
     alignas(64) float plane_t[RayPacket::kSize];
@@ -169,7 +179,8 @@ void RayCaster::CastPacket(const RayPacket& rays, HitPacket& hits) const {
         if (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID) {
             Eigen::Vector3f n(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]);
             n.normalize();
-            if (n.x() * rays.dir_x[k] + n.y() * rays.dir_y[k] + n.z() * rays.dir_z[k] > 0.0F) n = -n;
+            if (n.x() * rays.dir_x[k] + n.y() * rays.dir_y[k] + n.z() * rays.dir_z[k] > 0.0F)
+                n = -n;
             hits.distance[i] = rh.ray.tfar[i];
             hits.object[i] = triangle_object_[rh.hit.primID[i]];
             hits.normal_x[i] = n.x();
@@ -194,11 +205,16 @@ void RayCaster::CastBatch(std::span<const Ray> rays, std::span<RayHit> hits, int
     ParallelFor(packets, threads, [&](int p) {
         const std::size_t first = static_cast<std::size_t>(p) * RayPacket::kSize;
         RayPacket packet;
-        packet.count = static_cast<int>(std::min<std::size_t>(RayPacket::kSize, rays.size() - first));
+        packet.count =
+            static_cast<int>(std::min<std::size_t>(RayPacket::kSize, rays.size() - first));
         for (int i = 0; i < packet.count; ++i) {
             const Ray& r = rays[first + static_cast<std::size_t>(i)];
-            packet.org_x[i] = r.origin.x(); packet.org_y[i] = r.origin.y(); packet.org_z[i] = r.origin.z();
-            packet.dir_x[i] = r.direction.x(); packet.dir_y[i] = r.direction.y(); packet.dir_z[i] = r.direction.z();
+            packet.org_x[i] = r.origin.x();
+            packet.org_y[i] = r.origin.y();
+            packet.org_z[i] = r.origin.z();
+            packet.dir_x[i] = r.direction.x();
+            packet.dir_y[i] = r.direction.y();
+            packet.dir_z[i] = r.direction.z();
             packet.max_range[i] = r.max_range_m;
         }
         HitPacket out;

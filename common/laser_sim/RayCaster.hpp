@@ -1,13 +1,12 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "world/World.hpp"
 
@@ -58,16 +57,18 @@ struct alignas(64) HitPacket {
 /// Embree device and scene (released at destruction) and copies what it needs from the world.
 /// Const queries are thread-safe.
 class RayCaster {
-public:
+  public:
     /// Builds the scene; returns nullptr with a message when Embree cannot start or build.
-    static std::unique_ptr<RayCaster> Create(const world::World& world, std::string* error = nullptr);
+    static std::unique_ptr<RayCaster> Create(const world::World& world,
+                                             std::string* error = nullptr);
 
     ~RayCaster();
     RayCaster(const RayCaster&) = delete;
     RayCaster& operator=(const RayCaster&) = delete;
 
     /// Nearest hit along origin + t * direction, 0 <= t <= max_range_m (direction made unit).
-    RayHit Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m) const;
+    RayHit Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                double max_range_m) const;
 
     /// Casts many rays, in packets of 16 in input order, on `threads` threads (0 = all hardware
     /// threads). The results do not depend on the thread count.
@@ -78,7 +79,7 @@ public:
 
     std::size_t TriangleCount() const { return triangle_object_.size(); }
 
-private:
+  private:
     struct Embree;
     RayCaster() = default;
 

@@ -29,3 +29,6 @@ ariadne_add_library(world
 # Where FindWorld() looks for worlds by name in a build tree (after $ARIADNE_WORLDS_DIR).
 set_source_files_properties(WorldLookup.cpp PROPERTIES
   COMPILE_DEFINITIONS "ARIADNE_WORLDS_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}/deploy/worlds\"")
+# Installed beside the programs: FindWorld() also looks in <bin>/../share/ariadne/worlds.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/worlds/ DESTINATION share/ariadne/worlds
+        PATTERN "*.py" EXCLUDE)

@@ -14,7 +14,10 @@ constexpr int kMaxCellsPerAxis = 1024;
 struct Aabb2 {
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
-    void Add(const Eigen::Vector2d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    void Add(const Eigen::Vector2d& p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
 };
 
 Aabb2 BoxAabb(const geometry::OrientedBox& box) {
@@ -48,7 +51,8 @@ CollisionChecker::CollisionChecker(const World& world, double cell_size_m)
             Insert({oi, ItemType::kCylinder, i}, c.center_xy - r, c.center_xy + r);
         }
         if (!object.surface_only) continue;
-        for (std::uint32_t t = object.first_triangle; t < object.first_triangle + object.triangle_count; ++t) {
+        for (std::uint32_t t = object.first_triangle;
+             t < object.first_triangle + object.triangle_count; ++t) {
             Aabb2 a;
             for (const auto v : world.mesh.triangles[t]) a.Add(world.mesh.vertices[v].head<2>());
             Insert({oi, ItemType::kTriangle, t}, a.lo, a.hi);
@@ -56,15 +60,21 @@ CollisionChecker::CollisionChecker(const World& world, double cell_size_m)
     }
 }
 
-void CollisionChecker::Insert(const Item& item, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+void CollisionChecker::Insert(const Item& item, const Eigen::Vector2d& lo,
+                              const Eigen::Vector2d& hi) {
     const auto id = static_cast<std::uint32_t>(items_.size());
     items_.push_back(item);
-    const int c0 = std::clamp(static_cast<int>(std::floor((lo.x() - grid_origin_.x()) / cell_size_m_)), 0, cols_ - 1);
-    const int c1 = std::clamp(static_cast<int>(std::floor((hi.x() - grid_origin_.x()) / cell_size_m_)), 0, cols_ - 1);
-    const int r0 = std::clamp(static_cast<int>(std::floor((lo.y() - grid_origin_.y()) / cell_size_m_)), 0, rows_ - 1);
-    const int r1 = std::clamp(static_cast<int>(std::floor((hi.y() - grid_origin_.y()) / cell_size_m_)), 0, rows_ - 1);
+    const int c0 = std::clamp(
+        static_cast<int>(std::floor((lo.x() - grid_origin_.x()) / cell_size_m_)), 0, cols_ - 1);
+    const int c1 = std::clamp(
+        static_cast<int>(std::floor((hi.x() - grid_origin_.x()) / cell_size_m_)), 0, cols_ - 1);
+    const int r0 = std::clamp(
+        static_cast<int>(std::floor((lo.y() - grid_origin_.y()) / cell_size_m_)), 0, rows_ - 1);
+    const int r1 = std::clamp(
+        static_cast<int>(std::floor((hi.y() - grid_origin_.y()) / cell_size_m_)), 0, rows_ - 1);
     for (int r = r0; r <= r1; ++r) {
-        for (int c = c0; c <= c1; ++c) cells_[static_cast<std::size_t>(r * cols_ + c)].push_back(id);
+        for (int c = c0; c <= c1; ++c)
+            cells_[static_cast<std::size_t>(r * cols_ + c)].push_back(id);
     }
 }
 
@@ -76,8 +86,10 @@ std::vector<std::uint32_t> CollisionChecker::ItemsNear(const Eigen::Vector2d& lo
     const double fr0 = std::floor((lo.y() - grid_origin_.y()) / cell_size_m_);
     const double fr1 = std::floor((hi.y() - grid_origin_.y()) / cell_size_m_);
     if (!(fc1 >= 0 && fr1 >= 0 && fc0 < cols_ && fr0 < rows_)) return ids;  // also rejects NaN
-    const int c0 = std::max(0, static_cast<int>(fc0)), c1 = std::min(cols_ - 1, static_cast<int>(fc1));
-    const int r0 = std::max(0, static_cast<int>(fr0)), r1 = std::min(rows_ - 1, static_cast<int>(fr1));
+    const int c0 = std::max(0, static_cast<int>(fc0)),
+              c1 = std::min(cols_ - 1, static_cast<int>(fc1));
+    const int r0 = std::max(0, static_cast<int>(fr0)),
+              r1 = std::min(rows_ - 1, static_cast<int>(fr1));
     for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
             const auto& cell = cells_[static_cast<std::size_t>(r * cols_ + c)];
@@ -92,8 +104,10 @@ std::vector<std::uint32_t> CollisionChecker::ItemsNear(const Eigen::Vector2d& lo
 bool CollisionChecker::ItemIntersects(const Item& item, const geometry::OrientedBox& box) const {
     const WorldObject& object = world_->objects[static_cast<std::size_t>(item.object)];
     switch (item.type) {
-        case ItemType::kPrism: return Intersects(object.prisms[item.index], box);
-        case ItemType::kCylinder: return Intersects(object.cylinders[item.index], box);
+        case ItemType::kPrism:
+            return Intersects(object.prisms[item.index], box);
+        case ItemType::kCylinder:
+            return Intersects(object.cylinders[item.index], box);
         case ItemType::kTriangle: {
             const auto& t = world_->mesh.triangles[item.index];
             const auto& v = world_->mesh.vertices;
@@ -111,7 +125,8 @@ std::vector<int> CollisionChecker::CollidingObjects(const geometry::OrientedBox&
         if (std::find(hits.begin(), hits.end(), item.object) != hits.end()) continue;
         if (ItemIntersects(item, box)) hits.push_back(item.object);
     }
-    if (world_->ceiling_m && box.z_max_m >= *world_->ceiling_m) hits.push_back(world_->ceiling_index);
+    if (world_->ceiling_m && box.z_max_m >= *world_->ceiling_m)
+        hits.push_back(world_->ceiling_index);
     std::sort(hits.begin(), hits.end());
     return hits;
 }
@@ -132,8 +147,9 @@ int CollisionChecker::SolidAt(const Eigen::Vector3d& p) const {
         const Item& item = items_[id];
         if (found >= 0 && item.object >= found) continue;
         const WorldObject& object = world_->objects[static_cast<std::size_t>(item.object)];
-        const bool inside = (item.type == ItemType::kPrism && Contains(object.prisms[item.index], p)) ||
-                            (item.type == ItemType::kCylinder && Contains(object.cylinders[item.index], p));
+        const bool inside =
+            (item.type == ItemType::kPrism && Contains(object.prisms[item.index], p)) ||
+            (item.type == ItemType::kCylinder && Contains(object.cylinders[item.index], p));
         if (inside) found = item.object;
     }
     return found;

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/OrientedBox.hpp"
 #include "world/World.hpp"
@@ -24,7 +23,7 @@ struct CollisionResult {
 /// does not count), the ceiling as the half space above it. The floor is never a collision.
 /// Holds a reference to the world, which must outlive the checker. Thread-safe const queries.
 class CollisionChecker {
-public:
+  public:
     /// Indexes the world's solids and mesh triangles in a planar grid of cell_size_m cells.
     explicit CollisionChecker(const World& world, double cell_size_m = 1.0);
 
@@ -41,7 +40,7 @@ public:
 
     const World& world() const { return *world_; }
 
-private:
+  private:
     enum class ItemType : std::uint8_t { kPrism, kCylinder, kTriangle };
     struct Item {
         std::int32_t object;
@@ -50,7 +49,8 @@ private:
     };
 
     void Insert(const Item& item, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
-    std::vector<std::uint32_t> ItemsNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
+    std::vector<std::uint32_t> ItemsNear(const Eigen::Vector2d& lo,
+                                         const Eigen::Vector2d& hi) const;
     bool ItemIntersects(const Item& item, const geometry::OrientedBox& box) const;
 
     const World* world_;

@@ -1,9 +1,8 @@
 #include "world/FreeSpace.hpp"
 
-#include <polyclipping/clipper.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <polyclipping/clipper.hpp>
 
 #include "world/Solids.hpp"
 #include "world/WorldBuilder.hpp"
@@ -15,7 +14,8 @@ namespace cl = ClipperLib;
 constexpr double kScale = 1e4;  // Clipper integer units per metre (0.1 mm)
 
 cl::IntPoint ToInt(const Eigen::Vector2d& p) {
-    return {static_cast<cl::cInt>(std::llround(p.x() * kScale)), static_cast<cl::cInt>(std::llround(p.y() * kScale))};
+    return {static_cast<cl::cInt>(std::llround(p.x() * kScale)),
+            static_cast<cl::cInt>(std::llround(p.y() * kScale))};
 }
 
 Eigen::Vector2d FromInt(const cl::IntPoint& p) {
@@ -40,7 +40,8 @@ bool InBand(double z_min, double z_max, const FreeSpaceConfig& c) {
 }
 
 // The part of a triangle inside the band, projected onto the plane (empty when outside).
-std::vector<Eigen::Vector2d> TriangleInBand(std::vector<Eigen::Vector3d> poly, const FreeSpaceConfig& c) {
+std::vector<Eigen::Vector2d> TriangleInBand(std::vector<Eigen::Vector3d> poly,
+                                            const FreeSpaceConfig& c) {
     for (const double sign : {1.0, -1.0}) {
         const double limit = sign > 0 ? c.z_min_m : -c.z_max_m;  // keep sign * z >= limit
         std::vector<Eigen::Vector3d> out;
@@ -61,7 +62,8 @@ std::vector<Eigen::Vector2d> TriangleInBand(std::vector<Eigen::Vector3d> poly, c
 void AddMeshCuts(const World& world, const WorldObject& object, const FreeSpaceConfig& c,
                  cl::Paths& areas, cl::ClipperOffset& widen) {
     const auto& m = world.mesh;
-    for (std::uint32_t t = object.first_triangle; t < object.first_triangle + object.triangle_count; ++t) {
+    for (std::uint32_t t = object.first_triangle; t < object.first_triangle + object.triangle_count;
+         ++t) {
         const auto& tri = m.triangles[t];
         auto xy = TriangleInBand({m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]}, c);
         if (xy.empty()) continue;
@@ -104,7 +106,8 @@ std::vector<geometry::LabeledPolygon> Components(const cl::PolyTree& tree) {
         if (node->IsHole()) continue;
         geometry::LabeledPolygon polygon;
         polygon.outer = ToRing(node->Contour);
-        for (const cl::PolyNode* hole : node->Childs) polygon.holes.push_back(ToRing(hole->Contour));
+        for (const cl::PolyNode* hole : node->Childs)
+            polygon.holes.push_back(ToRing(hole->Contour));
         out.push_back(std::move(polygon));
     }
     return out;
@@ -114,8 +117,10 @@ cl::Path Frame(const cl::Paths& obstacles, double margin_m) {
     cl::cInt x0 = cl::hiRange, y0 = cl::hiRange, x1 = -cl::hiRange, y1 = -cl::hiRange;
     for (const auto& path : obstacles) {
         for (const auto& p : path) {
-            x0 = std::min(x0, p.X); y0 = std::min(y0, p.Y);
-            x1 = std::max(x1, p.X); y1 = std::max(y1, p.Y);
+            x0 = std::min(x0, p.X);
+            y0 = std::min(y0, p.Y);
+            x1 = std::max(x1, p.X);
+            y1 = std::max(y1, p.Y);
         }
     }
     const auto m = static_cast<cl::cInt>(std::llround(margin_m * kScale));

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/Polygon2.hpp"
 #include "world/World.hpp"
@@ -22,12 +21,13 @@ enum class FreeRegion : std::uint8_t {
 /// What to cut: obstacles that reach into the band [z_min_m, z_max_m] occupy the plane
 /// (z_min = z_max cuts at one height). Defaults: the paper's 0.5 m +- 0.05 m slice.
 struct FreeSpaceConfig {
-    double z_min_m = 0.45;                  ///< bottom of the band, m
-    double z_max_m = 0.55;                  ///< top of the band, m
+    double z_min_m = 0.45;  ///< bottom of the band, m
+    double z_max_m = 0.55;  ///< top of the band, m
     FreeRegion region = FreeRegion::kReachable;
-    std::optional<Eigen::Vector2d> seed_xy; ///< seed of kReachable, world frame; default robot start
-    double mesh_thickness_m = 0.01;         ///< width given to mesh triangles' cross-sections, m
-    double margin_m = 1.0;                  ///< frame around the obstacles' extent (kAll), m
+    std::optional<Eigen::Vector2d>
+        seed_xy;                     ///< seed of kReachable, world frame; default robot start
+    double mesh_thickness_m = 0.01;  ///< width given to mesh triangles' cross-sections, m
+    double margin_m = 1.0;           ///< frame around the obstacles' extent (kAll), m
 };
 
 /// Checks a configuration; one message per violated constraint.
@@ -38,8 +38,8 @@ std::vector<std::string> Validate(const FreeSpaceConfig& config);
 struct FreeSpaceResult {
     std::vector<geometry::LabeledPolygon> free;       ///< the selected free regions
     std::vector<geometry::LabeledPolygon> obstacles;  ///< union of the obstacles' cross-sections
-    double free_area_m2 = 0.0;                         ///< area of `free`
-    std::string error;                                 ///< set when nothing could be selected
+    double free_area_m2 = 0.0;                        ///< area of `free`
+    std::string error;                                ///< set when nothing could be selected
 };
 
 /// Cuts every object's solids (walls pieces: openings are free between their bottom and top;
@@ -52,7 +52,7 @@ FreeSpaceResult ComputeFreeSpace(const World& world, const FreeSpaceConfig& conf
 /// [origin + (col, row) * resolution, origin + (col + 1, row + 1) * resolution].
 struct FreeSpaceRaster {
     Eigen::Vector2d origin_xy = Eigen::Vector2d::Zero();  ///< lower-left corner of cell (0, 0), m
-    double resolution_m = 0.05;                            ///< cell size, m
+    double resolution_m = 0.05;                           ///< cell size, m
     int cols = 0;
     int rows = 0;
     std::vector<std::uint8_t> free;  ///< row-major from row 0 (lowest y); 1 = cell centre is free
@@ -65,6 +65,7 @@ struct FreeSpaceRaster {
 
 /// Rasterizes polygons (e.g. FreeSpaceResult::free): a cell is free when its centre is inside a
 /// polygon (even-odd over all rings). The raster covers the polygons' extent.
-FreeSpaceRaster Rasterize(const std::vector<geometry::LabeledPolygon>& polygons, double resolution_m);
+FreeSpaceRaster Rasterize(const std::vector<geometry::LabeledPolygon>& polygons,
+                          double resolution_m);
 
 }  // namespace ariadne::world

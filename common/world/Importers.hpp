@@ -33,7 +33,7 @@ struct OccupancyImportResult {
     int height_px = 0;
     std::vector<std::uint8_t> occupied;  ///< row-major from the top row, 1 = occupied
     std::size_t occupied_count = 0;
-    std::string error;                   ///< empty on success
+    std::string error;  ///< empty on success
 };
 
 /// Reads a PGM or PNG (grey or colour, read as luminance L in 0..255) and classifies each

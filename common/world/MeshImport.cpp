@@ -1,7 +1,7 @@
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <system_error>
 
 #include "world/Importers.hpp"
@@ -19,11 +19,12 @@ MeshImportResult ImportMesh(const std::filesystem::path& file) {
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     // Points and lines are skipped below (not removed by assimp, which would then refuse a file
     // without triangles as unreadable).
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                           aiProcess_PreTransformVertices;
+    const unsigned flags =
+        aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
     const aiScene* scene = importer.ReadFile(file.string(), flags);
     if (scene == nullptr) {
-        result.error = "cannot read mesh file '" + file.string() + "': " + importer.GetErrorString();
+        result.error =
+            "cannot read mesh file '" + file.string() + "': " + importer.GetErrorString();
         return result;
     }
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -36,8 +37,8 @@ MeshImportResult ImportMesh(const std::filesystem::path& file) {
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices != 3) continue;
-            result.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1],
-                                        base + face.mIndices[2]});
+            result.triangles.push_back(
+                {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
         }
     }
     if (result.triangles.empty()) {

@@ -100,15 +100,17 @@ bool ParseOccupancyMap(YamlReader& r, const YamlField& f, const std::filesystem:
 
 bool ParseObject(YamlReader& reader, const YamlField& entry, const std::filesystem::path& base_dir,
                  WorldBuilder& builder) {
-    const std::string expected = "a map with exactly one key: walls, box, cylinder, prism, table, "
-                                 "mesh or occupancy_map";
+    const std::string expected =
+        "a map with exactly one key: walls, box, cylinder, prism, table, "
+        "mesh or occupancy_map";
     if (!entry.node.IsMap() || entry.node.size() != 1) {
         reader.Error(entry, "expected " + expected + ", got " +
                                 (entry.node.IsMap() ? std::to_string(entry.node.size()) + " keys"
                                                     : Describe(entry.node)));
         return false;
     }
-    reader.CheckKeys(entry, {"walls", "box", "cylinder", "prism", "table", "mesh", "occupancy_map"});
+    reader.CheckKeys(entry,
+                     {"walls", "box", "cylinder", "prism", "table", "mesh", "occupancy_map"});
     const std::string kind = entry.node.begin()->first.Scalar();
     const auto body = reader.Optional(entry, kind);
     if (!body || !reader.ExpectMap(*body, "a map of the " + kind + "'s keys")) return false;

@@ -35,21 +35,29 @@ PrismSolid Piece(const MapFrame& f, std::initializer_list<Eigen::Vector2d> corne
 // Rectangles of occupied pixels: each row's runs, merged downwards with identical runs.
 void AppendRectangles(const OccupancyMapSpec& spec, const MapFrame& f,
                       std::vector<PrismSolid>& out) {
-    struct Open { int first_row; int last_row; };
+    struct Open {
+        int first_row;
+        int last_row;
+    };
     std::map<std::pair<int, int>, Open> open;  // run [c0, c1) -> rows it spans so far
     const auto flush = [&](const std::pair<int, int>& run, const Open& rows) {
         const double x0 = run.first, x1 = run.second;
         const double y_top = spec.height_px - rows.first_row;
         const double y_bottom = spec.height_px - rows.last_row - 1;
-        out.push_back(Piece(f, {{x0, y_bottom}, {x1, y_bottom}, {x1, y_top}, {x0, y_top}},
-                            spec.height_m));
+        out.push_back(
+            Piece(f, {{x0, y_bottom}, {x1, y_bottom}, {x1, y_top}, {x0, y_top}}, spec.height_m));
     };
     for (int row = 0; row <= spec.height_px; ++row) {
         std::map<std::pair<int, int>, Open> next;
         for (int col = 0; row < spec.height_px && col < spec.width;) {
-            if (!spec.occupied[static_cast<std::size_t>(row * spec.width + col)]) { ++col; continue; }
+            if (!spec.occupied[static_cast<std::size_t>(row * spec.width + col)]) {
+                ++col;
+                continue;
+            }
             const int c0 = col;
-            while (col < spec.width && spec.occupied[static_cast<std::size_t>(row * spec.width + col)]) ++col;
+            while (col < spec.width &&
+                   spec.occupied[static_cast<std::size_t>(row * spec.width + col)])
+                ++col;
             const auto run = std::make_pair(c0, col);
             const auto it = open.find(run);
             if (it != open.end()) {
@@ -75,7 +83,7 @@ void AppendBridges(const OccupancyMapSpec& spec, const MapFrame& f, std::vector<
             const bool c = occ(col, row + 1), d = occ(col + 1, row + 1);
             const double X = col + 1.0;
             const double Y = spec.height_px - row - 1.0;  // shared corner, y up
-            if (a && d && !b && !c) {  // upper-left and lower-right occupied
+            if (a && d && !b && !c) {                     // upper-left and lower-right occupied
                 out.push_back(Piece(f, {{X, Y}, {X + h, Y}, {X, Y + h}}, spec.height_m));
                 out.push_back(Piece(f, {{X, Y}, {X - h, Y}, {X, Y - h}}, spec.height_m));
             } else if (b && c && !a && !d) {  // upper-right and lower-left occupied

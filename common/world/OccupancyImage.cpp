@@ -1,5 +1,4 @@
 #include <opencv2/imgcodecs.hpp>
-
 #include <system_error>
 
 #include "world/Importers.hpp"
@@ -22,12 +21,14 @@ OccupancyImportResult ImportOccupancyImage(const std::filesystem::path& file,
         return result;
     }
     if (image.empty() || image.depth() != CV_8U) {
-        result.error = "cannot read map image '" + file.string() + "' (expected an 8-bit PGM or PNG)";
+        result.error =
+            "cannot read map image '" + file.string() + "' (expected an 8-bit PGM or PNG)";
         return result;
     }
     result.width = image.cols;
     result.height_px = image.rows;
-    result.occupied.assign(static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows), 0);
+    result.occupied.assign(
+        static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows), 0);
     for (int row = 0; row < image.rows; ++row) {
         const auto* pixels = image.ptr<std::uint8_t>(row);
         for (int col = 0; col < image.cols; ++col) {

@@ -68,7 +68,8 @@ std::optional<WallOpening> ParseOpening(YamlReader& r, const YamlField& f, const
     if (!seg || !offset || !width || !bottom || !top) return std::nullopt;
     if (*seg < 0 || *seg >= static_cast<long long>(segments)) {
         r.Error(*seg_field, "the opening lies outside the wall: segment " + std::to_string(*seg) +
-                                " does not exist (expected 0.." + std::to_string(segments - 1) + ")");
+                                " does not exist (expected 0.." + std::to_string(segments - 1) +
+                                ")");
         return std::nullopt;
     }
     const auto i = static_cast<std::size_t>(*seg);
@@ -81,7 +82,8 @@ std::optional<WallOpening> ParseOpening(YamlReader& r, const YamlField& f, const
         ok = false;
     }
     if (*top <= *bottom) {
-        r.Error(*top_field, "expected top above bottom, got top " + Num(*top) + " <= bottom " + Num(*bottom));
+        r.Error(*top_field,
+                "expected top above bottom, got top " + Num(*top) + " <= bottom " + Num(*bottom));
         ok = false;
     } else if (*top > walls.height_m) {
         r.Error(*top_field, "the opening is taller than the wall: top " + Num(*top) +
@@ -96,7 +98,8 @@ std::optional<WallOpening> ParseOpening(YamlReader& r, const YamlField& f, const
 bool CheckSegments(YamlReader& r, const YamlField& points_field, const WallsSpec& spec) {
     const std::size_t n = spec.points.size();
     if (spec.closed && n < 3) {
-        r.Error(points_field, "a closed walls polyline needs at least 3 points, got " + std::to_string(n));
+        r.Error(points_field,
+                "a closed walls polyline needs at least 3 points, got " + std::to_string(n));
         return false;
     }
     const std::size_t segments = spec.closed ? n : n - 1;
@@ -104,8 +107,8 @@ bool CheckSegments(YamlReader& r, const YamlField& points_field, const WallsSpec
         const std::size_t j = (i + 1) % n;
         if ((spec.points[j] - spec.points[i]).norm() < 1e-9) {
             r.Error(r.Element(points_field, j), "point " + std::to_string(j) + " repeats point " +
-                                                    std::to_string(i) + ": segment " + std::to_string(i) +
-                                                    " has zero length");
+                                                    std::to_string(i) + ": segment " +
+                                                    std::to_string(i) + " has zero length");
             return false;
         }
     }
@@ -152,7 +155,8 @@ std::optional<std::vector<double>> RequiredNumbers(YamlReader& r, const YamlFiel
 bool ParseWalls(YamlReader& r, const YamlField& f, WorldBuilder& builder) {
     r.CheckKeys(f, {"points", "closed", "height", "thickness", "openings", "name", "reflectance"});
     const auto info = ParseInfo(r, f);
-    const auto points_field = r.Required(f, "points", "a polyline [[x, y], ...] of at least 2 points");
+    const auto points_field =
+        r.Required(f, "points", "a polyline [[x, y], ...] of at least 2 points");
     const auto points = points_field ? r.Points2(*points_field, 2) : std::nullopt;
     const auto closed_field = r.Optional(f, "closed");
     const auto closed = closed_field ? r.Bool(*closed_field) : std::optional<bool>(false);
@@ -185,10 +189,12 @@ bool ParseBox(YamlReader& r, const YamlField& f, WorldBuilder& builder) {
     const auto center = RequiredNumbers(r, f, "center", 3, "the box's centre [x, y, z] in m");
     const auto size = RequiredSizes(r, f, "size", 3, "sizes [x, y, z] in m");
     const auto yaw_field = r.Optional(f, "yaw");
-    const auto yaw = yaw_field ? r.Number(*yaw_field, "a yaw in degrees") : std::optional<double>(0.0);
+    const auto yaw =
+        yaw_field ? r.Number(*yaw_field, "a yaw in degrees") : std::optional<double>(0.0);
     if (!info || !center || !size || !yaw) return false;
-    builder.AddBox({{(*center)[0], (*center)[1], (*center)[2]}, {(*size)[0], (*size)[1], (*size)[2]}, *yaw},
-                   *info);
+    builder.AddBox(
+        {{(*center)[0], (*center)[1], (*center)[2]}, {(*size)[0], (*size)[1], (*size)[2]}, *yaw},
+        *info);
     return true;
 }
 
@@ -199,7 +205,8 @@ bool ParseCylinder(YamlReader& r, const YamlField& f, WorldBuilder& builder) {
     const auto radius = RequiredPositive(r, f, "radius", "m");
     const auto extent = BottomTop(r, f);
     if (!info || !center || !radius || !extent) return false;
-    builder.AddCylinder({{(*center)[0], (*center)[1]}, *radius, extent->first, extent->second}, *info);
+    builder.AddCylinder({{(*center)[0], (*center)[1]}, *radius, extent->first, extent->second},
+                        *info);
     return true;
 }
 
@@ -235,21 +242,30 @@ bool ParseTable(YamlReader& r, const YamlField& f, WorldBuilder& builder) {
     const auto inset_field = r.Required(f, "leg_inset", "a distance in m inside the top's edges");
     const auto inset = inset_field ? r.NonNegative(*inset_field, "m") : std::nullopt;
     const auto yaw = RequiredNumber(r, f, "yaw", "a yaw in degrees");
-    if (!info || !center || !size || !height || !thickness || !radius || !inset || !yaw) return false;
+    if (!info || !center || !size || !height || !thickness || !radius || !inset || !yaw)
+        return false;
     if (*thickness >= *height) {
-        r.Error(*thickness_field, "the top (" + Num(*thickness) + " m thick) must be thinner than the "
-                                  "table is high (" + Num(*height) + " m)");
+        r.Error(*thickness_field, "the top (" + Num(*thickness) +
+                                      " m thick) must be thinner than the "
+                                      "table is high (" +
+                                      Num(*height) + " m)");
         return false;
     }
     const double min_size = std::min((*size)[0], (*size)[1]);
     if (*inset < *radius || *inset > min_size - *radius) {
-        r.Error(*inset_field, "the legs would stand outside the top: expected leg_radius " + Num(*radius) +
-                                  " <= leg_inset <= smaller top size - leg_radius = " +
-                                  Num(min_size - *radius) + " m, got " + Num(*inset));
+        r.Error(*inset_field,
+                "the legs would stand outside the top: expected leg_radius " + Num(*radius) +
+                    " <= leg_inset <= smaller top size - leg_radius = " + Num(min_size - *radius) +
+                    " m, got " + Num(*inset));
         return false;
     }
-    builder.AddTable({{(*center)[0], (*center)[1]}, {(*size)[0], (*size)[1]}, *height, *thickness,
-                      *radius, *inset, *yaw},
+    builder.AddTable({{(*center)[0], (*center)[1]},
+                      {(*size)[0], (*size)[1]},
+                      *height,
+                      *thickness,
+                      *radius,
+                      *inset,
+                      *yaw},
                      *info);
     return true;
 }

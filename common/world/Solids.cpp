@@ -57,14 +57,16 @@ bool Contains(const PrismSolid& prism, const Eigen::Vector3d& p) {
 
 bool Contains(const CylinderSolid& cylinder, const Eigen::Vector3d& p) {
     if (p.z() < cylinder.z_min_m || p.z() > cylinder.z_max_m) return false;
-    return (p.head<2>() - cylinder.center_xy).squaredNorm() <= cylinder.radius_m * cylinder.radius_m;
+    return (p.head<2>() - cylinder.center_xy).squaredNorm() <=
+           cylinder.radius_m * cylinder.radius_m;
 }
 
 bool Intersects(const PrismSolid& prism, const geometry::OrientedBox& box) {
     if (!ZOverlap(prism.z_min_m, prism.z_max_m, box.z_min_m, box.z_max_m)) return false;
     const std::size_t n = prism.outline.size();
     for (std::size_t i = 0; i < n; ++i) {
-        if (geometry::FootprintIntersectsSegment(box, prism.outline[i], prism.outline[(i + 1) % n])) {
+        if (geometry::FootprintIntersectsSegment(box, prism.outline[i],
+                                                 prism.outline[(i + 1) % n])) {
             return true;
         }
     }
@@ -86,8 +88,8 @@ bool TriangleIntersectsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
     // normal and the 9 cross products of edges and axes.
     const double cy = std::cos(box.yaw_rad);
     const double sy = std::sin(box.yaw_rad);
-    const std::array<Eigen::Vector3d, 3> axes{Eigen::Vector3d(cy, sy, 0), Eigen::Vector3d(-sy, cy, 0),
-                                              Eigen::Vector3d::UnitZ()};
+    const std::array<Eigen::Vector3d, 3> axes{
+        Eigen::Vector3d(cy, sy, 0), Eigen::Vector3d(-sy, cy, 0), Eigen::Vector3d::UnitZ()};
     const Eigen::Vector3d center(box.center_xy.x(), box.center_xy.y(),
                                  0.5 * (box.z_min_m + box.z_max_m));
     const Eigen::Vector3d half(box.half_extent.x(), box.half_extent.y(),
@@ -122,7 +124,8 @@ geometry::Ring2 CirclePolygon(const Eigen::Vector2d& center_xy, double radius_m,
     ring.reserve(static_cast<std::size_t>(segments));
     for (int i = 0; i < segments; ++i) {
         const double angle = 2.0 * half_step * i;
-        ring.push_back(center_xy + vertex_radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+        ring.push_back(center_xy +
+                       vertex_radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
     }
     return ring;
 }
@@ -157,7 +160,10 @@ geometry::OrientedBox MinAreaBox(const std::vector<Eigen::Vector2d>& points, dou
     const geometry::Ring2 hull = ConvexHull(points);
     if (hull.size() < 3) {
         Eigen::Vector2d lo = points.front(), hi = points.front();
-        for (const auto& p : points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+        for (const auto& p : points) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
         const Eigen::Vector2d d = hi - lo;
         best.center_xy = 0.5 * (lo + hi);
         best.yaw_rad = std::atan2(d.y(), d.x());
@@ -170,8 +176,10 @@ geometry::OrientedBox MinAreaBox(const std::vector<Eigen::Vector2d>& points, dou
         const Eigen::Vector2d n(-e.y(), e.x());
         double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
         for (const auto& p : hull) {
-            u_lo = std::min(u_lo, p.dot(e)); u_hi = std::max(u_hi, p.dot(e));
-            v_lo = std::min(v_lo, p.dot(n)); v_hi = std::max(v_hi, p.dot(n));
+            u_lo = std::min(u_lo, p.dot(e));
+            u_hi = std::max(u_hi, p.dot(e));
+            v_lo = std::min(v_lo, p.dot(n));
+            v_hi = std::max(v_hi, p.dot(n));
         }
         const double area = (u_hi - u_lo) * (v_hi - v_lo);
         if (area < best_area - 1e-12) {

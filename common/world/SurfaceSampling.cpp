@@ -13,7 +13,7 @@ namespace {
 constexpr double kProbe = 1e-6;
 
 class HiddenTest {
-public:
+  public:
     explicit HiddenTest(const World& world) : world_(world), checker_(world) {}
     // True when the point just in front of p (along n) is not free space.
     bool Covered(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
@@ -23,7 +23,7 @@ public:
         return checker_.SolidAt(q) >= 0;
     }
 
-private:
+  private:
     const World& world_;
     CollisionChecker checker_;
 };
@@ -37,10 +37,13 @@ struct Sampler {
 
     double Uniform() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
     std::size_t Count(double area) {
-        return static_cast<std::size_t>(std::floor(area / (config.spacing_m * config.spacing_m) + Uniform()));
+        return static_cast<std::size_t>(
+            std::floor(area / (config.spacing_m * config.spacing_m) + Uniform()));
     }
-    void Keep(const Eigen::Vector3d& p, const Eigen::Vector3d& n, std::int32_t object, bool two_sided) {
-        if (config.drop_hidden && hidden.Covered(p, n) && (!two_sided || hidden.Covered(p, -n))) return;
+    void Keep(const Eigen::Vector3d& p, const Eigen::Vector3d& n, std::int32_t object,
+              bool two_sided) {
+        if (config.drop_hidden && hidden.Covered(p, n) && (!two_sided || hidden.Covered(p, -n)))
+            return;
         out.points.push_back(p);
         out.normals.push_back(n);
         out.object_index.push_back(object);
@@ -56,7 +59,8 @@ struct Sampler {
         for (std::size_t k = 0; k < count; ++k) {
             const double s = std::sqrt(Uniform());
             const double u = Uniform();
-            const Eigen::Vector3d p = (1.0 - s) * m.vertices[tri[0]] + s * (1.0 - u) * m.vertices[tri[1]] +
+            const Eigen::Vector3d p = (1.0 - s) * m.vertices[tri[0]] +
+                                      s * (1.0 - u) * m.vertices[tri[1]] +
                                       s * u * m.vertices[tri[2]];
             Keep(p, n, object, two_sided);
         }
@@ -66,7 +70,8 @@ struct Sampler {
         const Eigen::Vector2d size = hi - lo;
         const std::size_t count = Count(size.x() * size.y());
         for (std::size_t k = 0; k < count; ++k) {
-            const Eigen::Vector3d p(lo.x() + Uniform() * size.x(), lo.y() + Uniform() * size.y(), z);
+            const Eigen::Vector3d p(lo.x() + Uniform() * size.x(), lo.y() + Uniform() * size.y(),
+                                    z);
             Keep(p, n, object, false);
         }
     }
@@ -90,15 +95,18 @@ SurfaceSamples SampleSurfaces(const World& world, const SurfaceSamplingConfig& c
     auto [lo, hi] = PlanarExtent(world);
     lo -= Eigen::Vector2d::Constant(config.floor_margin_m);
     hi += Eigen::Vector2d::Constant(config.floor_margin_m);
-    const double plane_area = (hi - lo).prod() * ((world.floor_index >= 0) + (world.ceiling_index >= 0));
+    const double plane_area =
+        (hi - lo).prod() * ((world.floor_index >= 0) + (world.ceiling_index >= 0));
     if ((area + plane_area) * per_m2 > static_cast<double>(config.max_samples)) {
         SurfaceSamples out;
-        out.error = "about " + std::to_string(static_cast<long long>((area + plane_area) * per_m2)) +
+        out.error = "about " +
+                    std::to_string(static_cast<long long>((area + plane_area) * per_m2)) +
                     " samples exceed max_samples; use a larger spacing";
         return out;
     }
     for (std::size_t t = 0; t < world.mesh.TriangleCount(); ++t) sampler.Triangle(t);
-    if (world.floor_index >= 0) sampler.Plane(0.0, Eigen::Vector3d::UnitZ(), world.floor_index, lo, hi);
+    if (world.floor_index >= 0)
+        sampler.Plane(0.0, Eigen::Vector3d::UnitZ(), world.floor_index, lo, hi);
     if (world.ceiling_index >= 0) {
         sampler.Plane(*world.ceiling_m, -Eigen::Vector3d::UnitZ(), world.ceiling_index, lo, hi);
     }

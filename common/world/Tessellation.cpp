@@ -1,6 +1,5 @@
 #include "world/Tessellation.hpp"
 
-
 #include "world/Solids.hpp"
 
 namespace ariadne::world {
@@ -58,8 +57,12 @@ std::vector<std::array<std::uint32_t, 3>> TriangulatePolygon(const geometry::Rin
             double best = -1e300;
             for (std::size_t k = 0; k < idx.size(); ++k) {
                 const std::size_t n = idx.size();
-                const double c = Cross(ring[idx[(k + n - 1) % n]], ring[idx[k]], ring[idx[(k + 1) % n]]);
-                if (c > best) { best = c; ear = k; }
+                const double c =
+                    Cross(ring[idx[(k + n - 1) % n]], ring[idx[k]], ring[idx[(k + 1) % n]]);
+                if (c > best) {
+                    best = c;
+                    ear = k;
+                }
             }
         }
         const std::size_t n = idx.size();

@@ -83,8 +83,8 @@ SegmentEnds SlabCorners(const WallsSpec& spec, std::size_t i, std::size_t segmen
 }
 
 // Solid z intervals of [0, height] minus the union of the removed intervals.
-std::vector<std::pair<double, double>> SolidIntervals(double height,
-                                                      std::vector<std::pair<double, double>> removed) {
+std::vector<std::pair<double, double>> SolidIntervals(
+    double height, std::vector<std::pair<double, double>> removed) {
     std::sort(removed.begin(), removed.end());
     std::vector<std::pair<double, double>> solid;
     double z = 0.0;

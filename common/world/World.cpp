@@ -6,15 +6,24 @@ namespace ariadne::world {
 
 std::string_view KindName(ObjectKind kind) {
     switch (kind) {
-        case ObjectKind::kWalls: return "walls";
-        case ObjectKind::kBox: return "box";
-        case ObjectKind::kCylinder: return "cylinder";
-        case ObjectKind::kPrism: return "prism";
-        case ObjectKind::kTable: return "table";
-        case ObjectKind::kMesh: return "mesh";
-        case ObjectKind::kOccupancyMap: return "occupancy_map";
-        case ObjectKind::kFloor: return "floor";
-        case ObjectKind::kCeiling: return "ceiling";
+        case ObjectKind::kWalls:
+            return "walls";
+        case ObjectKind::kBox:
+            return "box";
+        case ObjectKind::kCylinder:
+            return "cylinder";
+        case ObjectKind::kPrism:
+            return "prism";
+        case ObjectKind::kTable:
+            return "table";
+        case ObjectKind::kMesh:
+            return "mesh";
+        case ObjectKind::kOccupancyMap:
+            return "occupancy_map";
+        case ObjectKind::kFloor:
+            return "floor";
+        case ObjectKind::kCeiling:
+            return "ceiling";
     }
     return "unknown";
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -7,8 +8,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Polygon2.hpp"
@@ -68,13 +67,13 @@ struct TriangleMesh {
 /// Solids (prisms, cylinders) are exact closed volumes used for collision, free space and the
 /// hidden-surface test; mesh objects have no solid, only their triangles (surface_only).
 struct WorldObject {
-    std::string name;             ///< from the file, or "<kind>_<index>" (e.g. "table_3")
+    std::string name;  ///< from the file, or "<kind>_<index>" (e.g. "table_3")
     ObjectKind kind = ObjectKind::kBox;
-    int file_index = -1;          ///< position in the file's `objects` list; -1 for floor/ceiling
-    float reflectance = 0.5F;     ///< 0..1, diffuse reflectance for the scanner model
+    int file_index = -1;       ///< position in the file's `objects` list; -1 for floor/ceiling
+    float reflectance = 0.5F;  ///< 0..1, diffuse reflectance for the scanner model
     std::vector<PrismSolid> prisms;
     std::vector<CylinderSolid> cylinders;
-    bool surface_only = false;    ///< true for meshes: triangles without an inside
+    bool surface_only = false;  ///< true for meshes: triangles without an inside
     /// Bounding box of the whole object (minimum-area footprint rectangle, full z extent).
     /// Floor and ceiling have none (their box is empty, all zero).
     geometry::OrientedBox bounding_box;
@@ -89,15 +88,15 @@ struct WorldObject {
 struct World {
     std::string name;
     std::string description;
-    std::filesystem::path source_file;   ///< the YAML file it came from (empty if built in code)
-    geometry::Pose2 robot_start;         ///< T_world_robot of the first scan pose
+    std::filesystem::path source_file;  ///< the YAML file it came from (empty if built in code)
+    geometry::Pose2 robot_start;        ///< T_world_robot of the first scan pose
     double default_reflectance = 0.5;
-    bool has_floor = true;               ///< infinite plane z = 0
-    std::optional<double> ceiling_m;     ///< flat ceiling height; nullopt = open sky
-    std::vector<WorldObject> objects;    ///< file order, then floor, then ceiling (if present)
-    TriangleMesh mesh;                   ///< all objects' triangles (floor/ceiling are analytic)
-    int floor_index = -1;                ///< index of the floor object, -1 without floor
-    int ceiling_index = -1;              ///< index of the ceiling object, -1 without ceiling
+    bool has_floor = true;             ///< infinite plane z = 0
+    std::optional<double> ceiling_m;   ///< flat ceiling height; nullopt = open sky
+    std::vector<WorldObject> objects;  ///< file order, then floor, then ceiling (if present)
+    TriangleMesh mesh;                 ///< all objects' triangles (floor/ceiling are analytic)
+    int floor_index = -1;              ///< index of the floor object, -1 without floor
+    int ceiling_index = -1;            ///< index of the ceiling object, -1 without ceiling
     /// Regions that the wall-bearing objects enclose, counter-clockwise: the polygon of every
     /// walls polyline that is closed or has at least 3 points, and every occupancy map's extent.
     std::vector<geometry::Ring2> enclosures;

@@ -37,7 +37,8 @@ PrismSolid RectanglePrism(const geometry::OrientedBox& box) {
 }
 
 geometry::OrientedBox CylinderBox(const CylinderSolid& c) {
-    return BoxOf(c.center_xy, Eigen::Vector2d::Constant(2.0 * c.radius_m), 0.0, c.z_min_m, c.z_max_m);
+    return BoxOf(c.center_xy, Eigen::Vector2d::Constant(2.0 * c.radius_m), 0.0, c.z_min_m,
+                 c.z_max_m);
 }
 
 // Minimum-area box around all solids of an object (cylinders by their polygons).
@@ -51,7 +52,8 @@ geometry::OrientedBox SolidsBox(const WorldObject& object) {
         z_max = std::max(z_max, p.z_max_m);
     }
     for (const auto& c : object.cylinders) {
-        for (const auto& corner : geometry::FootprintCorners(CylinderBox(c))) points.push_back(corner);
+        for (const auto& corner : geometry::FootprintCorners(CylinderBox(c)))
+            points.push_back(corner);
         z_min = std::min(z_min, c.z_min_m);
         z_max = std::max(z_max, c.z_max_m);
     }
@@ -97,16 +99,19 @@ void WorldBuilder::AddSolids(WorldObject& object, int segments_per_circle) {
 int WorldBuilder::AddWalls(const WallsSpec& spec, const ObjectInfo& info) {
     WorldObject& object = NewObject(ObjectKind::kWalls, info);
     object.prisms = WallPieces(spec);
-    for (const auto& p : object.prisms) object.part_boxes.push_back(MinAreaBox(p.outline, p.z_min_m, p.z_max_m));
+    for (const auto& p : object.prisms)
+        object.part_boxes.push_back(MinAreaBox(p.outline, p.z_min_m, p.z_max_m));
     AddSolids(object);
-    if (spec.closed || spec.points.size() >= 3) world_.enclosures.push_back(CounterClockwise(spec.points));
+    if (spec.closed || spec.points.size() >= 3)
+        world_.enclosures.push_back(CounterClockwise(spec.points));
     return static_cast<int>(world_.objects.size() - 1);
 }
 
 int WorldBuilder::AddBox(const BoxSpec& spec, const ObjectInfo& info) {
     WorldObject& object = NewObject(ObjectKind::kBox, info);
-    const auto box = BoxOf(spec.center.head<2>(), spec.size.head<2>(), geometry::DegToRad(spec.yaw_deg),
-                           spec.center.z() - 0.5 * spec.size.z(), spec.center.z() + 0.5 * spec.size.z());
+    const auto box =
+        BoxOf(spec.center.head<2>(), spec.size.head<2>(), geometry::DegToRad(spec.yaw_deg),
+              spec.center.z() - 0.5 * spec.size.z(), spec.center.z() + 0.5 * spec.size.z());
     object.prisms.push_back(RectanglePrism(box));
     object.part_boxes.push_back(box);
     AddSolids(object);
@@ -155,13 +160,15 @@ int WorldBuilder::AddMesh(const MeshSpec& spec, const ObjectInfo& info) {
     WorldObject& object = NewObject(ObjectKind::kMesh, info);
     object.surface_only = true;
     const auto index = static_cast<std::int32_t>(world_.objects.size() - 1);
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(geometry::DegToRad(spec.yaw_deg), Eigen::Vector3d::UnitZ())
-                                  .toRotationMatrix();
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(geometry::DegToRad(spec.yaw_deg), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
     const auto first_vertex = static_cast<std::uint32_t>(world_.mesh.vertices.size());
     std::vector<Eigen::Vector2d> xy;
     double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
     for (const auto& v_file : spec.vertices) {
-        const Eigen::Vector3d v_up = spec.y_up ? Eigen::Vector3d(v_file.x(), -v_file.z(), v_file.y()) : v_file;
+        const Eigen::Vector3d v_up =
+            spec.y_up ? Eigen::Vector3d(v_file.x(), -v_file.z(), v_file.y()) : v_file;
         const Eigen::Vector3d v = spec.position + R * (spec.scale * v_up);
         world_.mesh.vertices.push_back(v);
         xy.push_back(v.head<2>());
@@ -170,7 +177,8 @@ int WorldBuilder::AddMesh(const MeshSpec& spec, const ObjectInfo& info) {
     }
     object.first_triangle = static_cast<std::uint32_t>(world_.mesh.triangles.size());
     for (const auto& t : spec.triangles) {
-        world_.mesh.triangles.push_back({first_vertex + t[0], first_vertex + t[1], first_vertex + t[2]});
+        world_.mesh.triangles.push_back(
+            {first_vertex + t[0], first_vertex + t[1], first_vertex + t[2]});
         world_.mesh.triangle_object.push_back(index);
     }
     object.triangle_count = static_cast<std::uint32_t>(spec.triangles.size());
@@ -183,7 +191,8 @@ int WorldBuilder::AddOccupancyMap(const OccupancyMapSpec& spec, const ObjectInfo
     WorldObject& object = NewObject(ObjectKind::kOccupancyMap, info);
     object.prisms = OccupancyPieces(spec);
     for (const auto& p : object.prisms) {
-        if (p.outline.size() == 4) object.part_boxes.push_back(MinAreaBox(p.outline, p.z_min_m, p.z_max_m));
+        if (p.outline.size() == 4)
+            object.part_boxes.push_back(MinAreaBox(p.outline, p.z_min_m, p.z_max_m));
     }
     AddSolids(object);
     world_.enclosures.push_back(OccupancyExtent(spec));

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/Polygon2.hpp"
 #include "geometry/Pose2.hpp"
@@ -21,8 +20,8 @@ struct ObjectInfo {
 
 /// A door or window cut through segment `segment` of a wall polyline (world-format.md).
 struct WallOpening {
-    int segment = 0;       ///< segment i runs from points[i] to points[i+1]
-    double offset_m = 0.0; ///< start of the opening, measured from points[i] along the segment
+    int segment = 0;        ///< segment i runs from points[i] to points[i+1]
+    double offset_m = 0.0;  ///< start of the opening, measured from points[i] along the segment
     double width_m = 0.0;
     double bottom_m = 0.0;
     double top_m = 0.0;
@@ -86,15 +85,16 @@ struct OccupancyMapSpec {
     int width = 0;
     int height_px = 0;
     std::vector<std::uint8_t> occupied;  ///< row-major, 1 = occupied
-    double resolution_m = 0.05;           ///< metres per pixel
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< x, y (m), yaw (deg) of the lower-left pixel
-    double height_m = 0.0;                ///< extrusion height of occupied pixels
+    double resolution_m = 0.05;          ///< metres per pixel
+    Eigen::Vector3d origin =
+        Eigen::Vector3d::Zero();  ///< x, y (m), yaw (deg) of the lower-left pixel
+    double height_m = 0.0;        ///< extrusion height of occupied pixels
 };
 
 /// Builds a world in code with exactly the geometry the loader builds from a file. Does not
 /// validate: give it what world-format.md allows (LoadWorld* checks files before building).
 class WorldBuilder {
-public:
+  public:
     WorldBuilder(std::string name, const geometry::Pose2& robot_start);
 
     void SetDescription(std::string description) { world_.description = std::move(description); }
@@ -114,7 +114,7 @@ public:
     /// Appends floor and ceiling objects and hands the world over (the builder is spent).
     World Finish();
 
-private:
+  private:
     WorldObject& NewObject(ObjectKind kind, const ObjectInfo& info);
     void AddSolids(WorldObject& object, int segments_per_circle = 0);
 

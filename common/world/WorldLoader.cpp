@@ -28,7 +28,8 @@ bool ParseFormat(YamlReader& r, const YamlField& root) {
     const auto field = r.Required(root, "format", "the string " + std::string(kFormat));
     if (!field) return false;
     if (!field->node.IsScalar() || field->node.Scalar() != kFormat) {
-        r.Error(*field, "expected exactly '" + std::string(kFormat) + "', got " + Describe(field->node));
+        r.Error(*field,
+                "expected exactly '" + std::string(kFormat) + "', got " + Describe(field->node));
         return false;
     }
     return true;
@@ -36,7 +37,8 @@ bool ParseFormat(YamlReader& r, const YamlField& root) {
 
 std::optional<YamlField> ParseStart(YamlReader& r, const YamlField& root, geometry::Pose2& start) {
     const auto robot = r.Required(root, "robot", "a map with the robot's start: [x, y, yaw]");
-    if (!robot || !r.ExpectMap(*robot, "a map with the robot's start: [x, y, yaw]")) return std::nullopt;
+    if (!robot || !r.ExpectMap(*robot, "a map with the robot's start: [x, y, yaw]"))
+        return std::nullopt;
     r.CheckKeys(*robot, {"start"});
     const auto field = r.Required(*robot, "start", "[x, y, yaw] in m and degrees");
     const auto xyyaw = field ? r.Numbers(*field, 3, "[x, y, yaw] in m and degrees") : std::nullopt;
@@ -81,7 +83,8 @@ std::optional<Header> ParseHeader(YamlReader& r, const YamlField& root) {
 std::string StartText(const geometry::Pose2& pose) {
     std::ostringstream out;
     out.precision(3);
-    out << "(" << pose.x_m << ", " << pose.y_m << ", " << geometry::RadToDeg(pose.yaw_rad) << " deg)";
+    out << "(" << pose.x_m << ", " << pose.y_m << ", " << geometry::RadToDeg(pose.yaw_rad)
+        << " deg)";
     return out.str();
 }
 
@@ -101,7 +104,8 @@ std::vector<std::string> CheckRobotStart(const World& world, const geometry::Pos
         const WorldObject& o = world.objects[static_cast<std::size_t>(index)];
         std::ostringstream msg;
         msg << "the robot's " << body.length_m << " x " << body.width_m << " m footprint at "
-            << StartText(T_world_robot) << " intersects " << KindName(o.kind) << " '" << o.name << "'";
+            << StartText(T_world_robot) << " intersects " << KindName(o.kind) << " '" << o.name
+            << "'";
         if (o.file_index >= 0) msg << " (objects[" << o.file_index << "])";
         problems.push_back(msg.str());
     }
@@ -125,11 +129,12 @@ WorldLoadResult LoadWorldText(const std::string& yaml, const std::filesystem::pa
     YamlReader r(display_name, &result.errors);
     try {
         const auto root = r.Parse(yaml);
-        if (!root || !r.ExpectMap(*root, "a world file (a map with format, name, robot, objects)")) {
+        if (!root ||
+            !r.ExpectMap(*root, "a world file (a map with format, name, robot, objects)")) {
             return result;
         }
-        r.CheckKeys(*root, {"format", "name", "description", "robot", "default_reflectance", "floor",
-                            "ceiling", "objects"});
+        r.CheckKeys(*root, {"format", "name", "description", "robot", "default_reflectance",
+                            "floor", "ceiling", "objects"});
         const auto header = ParseHeader(r, *root);
         const auto objects = r.Required(*root, "objects", "a sequence of objects (may be empty)");
         const bool have_objects =
@@ -150,7 +155,8 @@ WorldLoadResult LoadWorldText(const std::string& yaml, const std::filesystem::pa
         if (!result.errors.empty()) return result;
         result.world = std::move(world);
     } catch (const std::exception& e) {
-        result.errors.push_back({display_name, 0, 0, "", std::string("cannot load the world: ") + e.what()});
+        result.errors.push_back(
+            {display_name, 0, 0, "", std::string("cannot load the world: ") + e.what()});
         result.world.reset();
     }
     return result;
@@ -160,7 +166,8 @@ WorldLoadResult LoadWorldFile(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         WorldLoadResult result;
-        result.errors.push_back({file.string(), 0, 0, "", "cannot open the world file (missing or unreadable)"});
+        result.errors.push_back(
+            {file.string(), 0, 0, "", "cannot open the world file (missing or unreadable)"});
         return result;
     }
     std::ostringstream text;

@@ -13,8 +13,8 @@ namespace ariadne::world {
 
 /// The world of a file, or every problem found in it.
 struct WorldLoadResult {
-    std::optional<World> world;      ///< set exactly when errors is empty
-    std::vector<YamlError> errors;   ///< each names file:line:column, the key path and the fix
+    std::optional<World> world;     ///< set exactly when errors is empty
+    std::vector<YamlError> errors;  ///< each names file:line:column, the key path and the fix
 
     bool ok() const { return world.has_value(); }
     /// All errors, one "file:line:column: key: message" per line.

@@ -80,9 +80,10 @@ WorldLocation FindWorld(const std::string& name_or_path, const std::vector<fs::p
     std::string available, searched;
     for (const auto& name : ListWorlds(dirs)) available += (available.empty() ? "" : ", ") + name;
     for (const auto& dir : dirs) searched += (searched.empty() ? "" : ", ") + dir.string();
-    location.error = "unknown world '" + name_or_path + "'; available worlds: " +
-                     (available.empty() ? "none" : available) + " (searched: " +
-                     (searched.empty() ? "no folder; set ARIADNE_WORLDS_DIR" : searched) + ")";
+    location.error =
+        "unknown world '" + name_or_path +
+        "'; available worlds: " + (available.empty() ? "none" : available) +
+        " (searched: " + (searched.empty() ? "no folder; set ARIADNE_WORLDS_DIR" : searched) + ")";
     return location;
 }
 

@@ -8,7 +8,8 @@ namespace ariadne::world {
 
 /// Folders searched for worlds by name, in order: every folder of $ARIADNE_WORLDS_DIR
 /// (':'-separated), the source tree's deploy/worlds (compiled in), and
-/// <folder of the running executable>/../share/ariadne/worlds. Folders that do not exist are left out.
+/// <folder of the running executable>/../share/ariadne/worlds. Folders that do not exist are left
+/// out.
 std::vector<std::filesystem::path> DefaultWorldDirs();
 
 /// Where a world file is, or why it cannot be found.
@@ -26,6 +27,7 @@ WorldLocation FindWorld(const std::string& name_or_path,
                         const std::vector<std::filesystem::path>& dirs = DefaultWorldDirs());
 
 /// Names of the worlds (*.yaml stems) in the folders, sorted, without duplicates.
-std::vector<std::string> ListWorlds(const std::vector<std::filesystem::path>& dirs = DefaultWorldDirs());
+std::vector<std::string> ListWorlds(
+    const std::vector<std::filesystem::path>& dirs = DefaultWorldDirs());
 
 }  // namespace ariadne::world

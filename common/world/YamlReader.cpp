@@ -36,11 +36,16 @@ std::string YamlError::ToString() const {
 
 std::string Describe(const YAML::Node& node) {
     switch (node.Type()) {
-        case YAML::NodeType::Null: return "nothing";
-        case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-        case YAML::NodeType::Sequence: return "a sequence";
-        case YAML::NodeType::Map: return "a map";
-        default: return "an undefined value";
+        case YAML::NodeType::Null:
+            return "nothing";
+        case YAML::NodeType::Scalar:
+            return "'" + node.Scalar() + "'";
+        case YAML::NodeType::Sequence:
+            return "a sequence";
+        case YAML::NodeType::Map:
+            return "a map";
+        default:
+            return "an undefined value";
     }
 }
 
@@ -53,15 +58,17 @@ std::optional<YamlField> YamlReader::Parse(const std::string& text) {
         root.mark = root.node.IsNull() ? YAML::Mark() : root.node.Mark();
         return root;
     } catch (const YAML::Exception& e) {
-        errors_->push_back({file_, e.mark.line + 1, e.mark.column + 1, "",
-                            "invalid YAML: " + e.msg});
+        errors_->push_back(
+            {file_, e.mark.line + 1, e.mark.column + 1, "", "invalid YAML: " + e.msg});
     }
     return std::nullopt;
 }
 
-void YamlReader::Error(const YAML::Mark& mark, const std::string& path, const std::string& message) {
+void YamlReader::Error(const YAML::Mark& mark, const std::string& path,
+                       const std::string& message) {
     const bool known = mark.line >= 0 && mark.pos >= 0;
-    errors_->push_back({file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, path, message});
+    errors_->push_back(
+        {file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, path, message});
 }
 
 void YamlReader::Error(const YamlField& field, const std::string& message) {
@@ -100,7 +107,8 @@ std::optional<YamlField> YamlReader::Optional(const YamlField& map, std::string_
     if (!map.node.IsMap()) return std::nullopt;
     for (auto it = map.node.begin(); it != map.node.end(); ++it) {
         if (!it->first.IsScalar() || it->first.Scalar() != key) continue;
-        const std::string path = map.path.empty() ? std::string(key) : map.path + "." + std::string(key);
+        const std::string path =
+            map.path.empty() ? std::string(key) : map.path + "." + std::string(key);
         return YamlField{it->second, path, ValueMark(it->second, it->first.Mark())};
     }
     return std::nullopt;
@@ -110,16 +118,19 @@ std::optional<YamlField> YamlReader::Required(const YamlField& map, std::string_
                                               std::string_view expected) {
     auto field = Optional(map, key);
     if (!field) {
-        const std::string path = map.path.empty() ? std::string(key) : map.path + "." + std::string(key);
+        const std::string path =
+            map.path.empty() ? std::string(key) : map.path + "." + std::string(key);
         Error(map.mark, path,
-              "missing required key '" + std::string(key) + "' (expected " + std::string(expected) + ")");
+              "missing required key '" + std::string(key) + "' (expected " + std::string(expected) +
+                  ")");
     }
     return field;
 }
 
 YamlField YamlReader::Element(const YamlField& sequence, std::size_t i) const {
     const YAML::Node node = sequence.node[i];
-    return YamlField{node, sequence.path + "[" + std::to_string(i) + "]", ValueMark(node, sequence.mark)};
+    return YamlField{node, sequence.path + "[" + std::to_string(i) + "]",
+                     ValueMark(node, sequence.mark)};
 }
 
 std::optional<double> YamlReader::Number(const YamlField& field, std::string_view expected) {

@@ -1,13 +1,13 @@
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 namespace ariadne::world {
 
@@ -34,7 +34,7 @@ struct YamlField {
 /// Typed, reporting access to a YAML document. Every failed read appends one YamlError and
 /// returns nullopt, so a loader can collect all problems of a file in one pass. Never throws.
 class YamlReader {
-public:
+  public:
     /// `file` is used in messages only; `errors` receives the problems and must outlive the reader.
     YamlReader(std::string file, std::vector<YamlError>* errors);
 
@@ -79,7 +79,8 @@ public:
     /// One of the given words.
     std::optional<std::string> Choice(const YamlField& field,
                                       std::initializer_list<std::string_view> choices);
-    /// A sequence of exactly n finite numbers; `expected` describes it ("[x, y, yaw] in m and deg").
+    /// A sequence of exactly n finite numbers; `expected` describes it ("[x, y, yaw] in m and
+    /// deg").
     std::optional<std::vector<double>> Numbers(const YamlField& field, std::size_t n,
                                                std::string_view expected);
     /// A sequence of at least `min_count` 2D points [[x, y], ...].
@@ -88,7 +89,7 @@ public:
 
     const std::string& file() const { return file_; }
 
-private:
+  private:
     std::string file_;
     std::vector<YamlError>* errors_;
 };

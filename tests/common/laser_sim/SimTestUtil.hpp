@@ -1,8 +1,8 @@
 #pragma once
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "world/WorldLoader.hpp"
 
@@ -21,8 +21,8 @@ inline std::string BoxRoom(double sx, double sy, double height, const std::strin
                            const std::string& extra = "") {
     const std::string x = std::to_string(sx), y = std::to_string(sy), h = std::to_string(height);
     return "format: ariadne-world/1\nname: box_room\nrobot: {start: " + start + "}\nceiling: " + h +
-           "\nobjects:\n  - walls: {points: [[0, 0], [" + x + ", 0], [" + x + ", " + y + "], [0, " + y +
-           "]], closed: true, height: " + h + ", thickness: 0.2, name: walls}\n" + extra;
+           "\nobjects:\n  - walls: {points: [[0, 0], [" + x + ", 0], [" + x + ", " + y + "], [0, " +
+           y + "]], closed: true, height: " + h + ", thickness: 0.2, name: walls}\n" + extra;
 }
 
 }  // namespace ariadne::laser_sim::test

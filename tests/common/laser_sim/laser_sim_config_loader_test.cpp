@@ -1,14 +1,14 @@
-#include "laser_sim/LaserSimConfigLoader.hpp"
-
 #include <gtest/gtest.h>
 
+#include "laser_sim/LaserSimConfigLoader.hpp"
 #include "support/TestPaths.hpp"
 
 namespace ariadne::laser_sim {
 namespace {
 
 TEST(LaserSimConfigLoader, ShippedScannerFileHoldsThePaperDefaults) {
-    const auto result = LoadLaserSimConfigFile(ariadne::test::SourceDir() / "deploy/config/scanner.yaml");
+    const auto result =
+        LoadLaserSimConfigFile(ariadne::test::SourceDir() / "deploy/config/scanner.yaml");
     ASSERT_TRUE(result.ok()) << result.ErrorText();
     const LaserSimConfig defaults;
     const LaserSimConfig& c = result.config;
@@ -27,7 +27,8 @@ TEST(LaserSimConfigLoader, ShippedScannerFileHoldsThePaperDefaults) {
 }
 
 TEST(LaserSimConfigLoader, OverridesOnlyTheGivenKeys) {
-    const auto result = LoadLaserSimConfigText("geometry: {points_per_slice: 721, slices: 128}\nseed: 99\n", "s.yaml");
+    const auto result = LoadLaserSimConfigText(
+        "geometry: {points_per_slice: 721, slices: 128}\nseed: 99\n", "s.yaml");
     ASSERT_TRUE(result.ok()) << result.ErrorText();
     EXPECT_EQ(result.config.geometry.points_per_slice, 721);
     EXPECT_EQ(result.config.geometry.slices, 128);
@@ -37,25 +38,32 @@ TEST(LaserSimConfigLoader, OverridesOnlyTheGivenKeys) {
 }
 
 TEST(LaserSimConfigLoader, RefusesUnknownKeysWithTheirPosition) {
-    const auto result = LoadLaserSimConfigText("geometry:\n  slices: 256\n  pitch_range: 120\n", "s.yaml");
+    const auto result =
+        LoadLaserSimConfigText("geometry:\n  slices: 256\n  pitch_range: 120\n", "s.yaml");
     ASSERT_EQ(result.errors.size(), 1u) << result.ErrorText();
-    EXPECT_EQ(result.errors[0].ToString().rfind("s.yaml:3:3: geometry.pitch_range: unknown key", 0), 0u)
+    EXPECT_EQ(result.errors[0].ToString().rfind("s.yaml:3:3: geometry.pitch_range: unknown key", 0),
+              0u)
         << result.ErrorText();
 }
 
 TEST(LaserSimConfigLoader, RefusesBadValuesWithTheirPosition) {
-    const auto result = LoadLaserSimConfigText("range_noise_sigma_m: -0.01\nthreads: 1.5\n", "s.yaml");
+    const auto result =
+        LoadLaserSimConfigText("range_noise_sigma_m: -0.01\nthreads: 1.5\n", "s.yaml");
     ASSERT_EQ(result.errors.size(), 2u) << result.ErrorText();
-    EXPECT_EQ(result.errors[0].ToString().rfind("s.yaml:1:22: range_noise_sigma_m: expected a number in [0, ", 0), 0u)
+    EXPECT_EQ(result.errors[0].ToString().rfind(
+                  "s.yaml:1:22: range_noise_sigma_m: expected a number in [0, ", 0),
+              0u)
         << result.ErrorText();
     EXPECT_EQ(result.errors[1].ToString().rfind("s.yaml:2:10: threads: expected an integer", 0), 0u)
         << result.ErrorText();
 }
 
 TEST(LaserSimConfigLoader, RefusesInconsistentSettings) {
-    const auto result = LoadLaserSimConfigText("geometry: {pitch_min_deg: 30, pitch_max_deg: 10}\n", "s.yaml");
+    const auto result =
+        LoadLaserSimConfigText("geometry: {pitch_min_deg: 30, pitch_max_deg: 10}\n", "s.yaml");
     ASSERT_EQ(result.errors.size(), 1u) << result.ErrorText();
-    EXPECT_NE(result.errors[0].ToString().find("s.yaml: pitch_min_deg must be below pitch_max_deg"), std::string::npos);
+    EXPECT_NE(result.errors[0].ToString().find("s.yaml: pitch_min_deg must be below pitch_max_deg"),
+              std::string::npos);
 }
 
 TEST(LaserSimConfigLoader, RefusesAMissingFile) {

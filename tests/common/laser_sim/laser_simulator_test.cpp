@@ -1,14 +1,13 @@
-#include "laser_sim/LaserSimulator.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "SimTestUtil.hpp"
 #include "geometry/Angles.hpp"
+#include "laser_sim/LaserSimulator.hpp"
 
 namespace ariadne::laser_sim {
 namespace {
@@ -16,7 +15,8 @@ namespace {
 using test::BoxRoom;
 using test::LoadWorld;
 
-std::unique_ptr<LaserSimulator> MakeSimulator(const world::World& world, const LaserSimConfig& config) {
+std::unique_ptr<LaserSimulator> MakeSimulator(const world::World& world,
+                                              const LaserSimConfig& config) {
     auto created = LaserSimulator::Create(world, config);
     EXPECT_TRUE(created.errors.empty()) << (created.errors.empty() ? "" : created.errors.front());
     return std::move(created.simulator);
@@ -29,7 +29,8 @@ std::vector<std::pair<std::size_t, Eigen::Vector3d>> WorldPoints(const Simulated
     for (int slice = 0; slice < s.scan.geometry.slices; ++slice) {
         for (int p = 0; p < s.scan.geometry.points_per_slice; ++p) {
             const std::size_t i = s.scan.Index(slice, p);
-            if (s.scan.valid[i]) points.emplace_back(i, T * geometry::CellPointInRobot(s.scan, slice, p));
+            if (s.scan.valid[i])
+                points.emplace_back(i, T * geometry::CellPointInRobot(s.scan, slice, p));
         }
     }
     return points;
@@ -48,13 +49,16 @@ TEST(LaserSimulator, BoxRoomPointsLieOnWallsFloorOrCeiling) {
         const geometry::Pose2 pose{ux(rng), uy(rng), yaw(rng)};
         const SimulatedScan s = sim->Simulate(pose, {}, static_cast<std::uint64_t>(trial), 0.0);
         // A closed room with a ceiling within range: every ray returns.
-        ASSERT_EQ(std::count(s.scan.valid.begin(), s.scan.valid.end(), 1), static_cast<long>(s.scan.CellCount()));
+        ASSERT_EQ(std::count(s.scan.valid.begin(), s.scan.valid.end(), 1),
+                  static_cast<long>(s.scan.CellCount()));
         for (const auto& [cell, q] : WorldPoints(s)) {
-            const double d = std::min({std::abs(q.x() - 0.1), std::abs(q.x() - (sx - 0.1)), std::abs(q.y() - 0.1),
-                                       std::abs(q.y() - (sy - 0.1)), std::abs(q.z()), std::abs(q.z() - h)});
+            const double d = std::min({std::abs(q.x() - 0.1), std::abs(q.x() - (sx - 0.1)),
+                                       std::abs(q.y() - 0.1), std::abs(q.y() - (sy - 0.1)),
+                                       std::abs(q.z()), std::abs(q.z() - h)});
             // Gaussian noise: 6 sigma bounds every point (P = 2e-9 each), while 4 sigma is
             // exceeded by at most 6.3e-5 of them (along the range; less across the surface).
-            ASSERT_LE(d, 6.0 * sigma) << "cell " << cell << " at " << q.transpose() << " pose " << trial;
+            ASSERT_LE(d, 6.0 * sigma)
+                << "cell " << cell << " at " << q.transpose() << " pose " << trial;
             beyond_4_sigma += d > 4.0 * sigma ? 1 : 0;
             ++points;
             const auto& kind = world.objects[static_cast<std::size_t>(s.object_index[cell])].kind;
@@ -63,7 +67,8 @@ TEST(LaserSimulator, BoxRoomPointsLieOnWallsFloorOrCeiling) {
             }
         }
     }
-    EXPECT_LE(static_cast<double>(beyond_4_sigma), 2.0 * 6.3e-5 * static_cast<double>(points) + 10.0)
+    EXPECT_LE(static_cast<double>(beyond_4_sigma),
+              2.0 * 6.3e-5 * static_cast<double>(points) + 10.0)
         << beyond_4_sigma << " of " << points;
 }
 
@@ -74,15 +79,17 @@ TEST(LaserSimulator, NoiselessPointsLieExactlyOnTheSurfaces) {
     const auto sim = MakeSimulator(world, config);
     const SimulatedScan s = sim->Simulate({3.0, 2.5, 0.7}, {}, 0, 0.0);
     for (const auto& [cell, q] : WorldPoints(s)) {
-        const double d = std::min({std::abs(q.x() - 0.1), std::abs(q.x() - 7.9), std::abs(q.y() - 0.1),
-                                   std::abs(q.y() - 5.9), std::abs(q.z()), std::abs(q.z() - 3.0)});
+        const double d =
+            std::min({std::abs(q.x() - 0.1), std::abs(q.x() - 7.9), std::abs(q.y() - 0.1),
+                      std::abs(q.y() - 5.9), std::abs(q.z()), std::abs(q.z() - 3.0)});
         ASSERT_LE(d, 2e-5) << q.transpose();
     }
 }
 
 TEST(LaserSimulator, TableTopIsHitAboveItsLegsAndJutsOut) {
     // Robot 2 m west of a standing table facing it; top 1.6 x 0.8 at 1.05 m, legs 0.25 m inset.
-    const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[1.5, 3, 0]",
+    const world::World world = LoadWorld(BoxRoom(
+        8.0, 6.0, 3.0, "[1.5, 3, 0]",
         "  - table: {center: [4.0, 3.0], size: [0.8, 1.6], height: 1.05, top_thickness: 0.04,\n"
         "            leg_radius: 0.03, leg_inset: 0.25, yaw: 0, name: table}\n"));
     LaserSimConfig config;
@@ -131,15 +138,17 @@ TEST(LaserSimulator, GridCountsOrderAndStampsForEveryResolution) {
             EXPECT_DOUBLE_EQ(s.scan.T_odom_robot.x_m, 1.0);
             EXPECT_DOUBLE_EQ(s.scan.T_odom_robot.yaw_rad, 0.3);
             const double slice_time = 0.013 * (points - 1) / 180.0;
-            EXPECT_NEAR(s.scan.stamp_end_s - s.scan.stamp_start_s, slices * slice_time + 0.072, 1e-9);
+            EXPECT_NEAR(s.scan.stamp_end_s - s.scan.stamp_start_s, slices * slice_time + 0.072,
+                        1e-9);
             EXPECT_DOUBLE_EQ(s.scan.stamp_start_s, 100.0);
             // Slice-major order: within a slice azimuth grows from the right (-90) to the left
             // (+90); slices go from looking down to looking up.
             const int mid = slices / 2;
             double last_azimuth = -10.0;
             for (int p = 0; p < points; p += points / 12) {
-                const Eigen::Vector3d q = geometry::CellPointInRobot(s.scan, mid, p) -
-                                          geometry::RayOriginInRobot(s.scan.geometry, s.scan.slice_pitch_rad[mid]);
+                const Eigen::Vector3d q =
+                    geometry::CellPointInRobot(s.scan, mid, p) -
+                    geometry::RayOriginInRobot(s.scan.geometry, s.scan.slice_pitch_rad[mid]);
                 const double azimuth = std::atan2(q.y(), q.x());
                 EXPECT_NEAR(azimuth, geometry::RayAzimuthRad(s.scan.geometry, p), 1e-4);
                 EXPECT_GT(azimuth, last_azimuth);
@@ -163,8 +172,8 @@ TEST(LaserSimulator, OpenSkyIsInvalid) {
     for (int slice = 0; slice < s.scan.geometry.slices; ++slice) {
         for (int p = 0; p < s.scan.geometry.points_per_slice; ++p) {
             const std::size_t i = s.scan.Index(slice, p);
-            const Eigen::Vector3d d = geometry::RayDirectionInRobot(s.scan.slice_pitch_rad[slice],
-                                                                    geometry::RayAzimuthRad(s.scan.geometry, p));
+            const Eigen::Vector3d d = geometry::RayDirectionInRobot(
+                s.scan.slice_pitch_rad[slice], geometry::RayAzimuthRad(s.scan.geometry, p));
             // Steeper than 44 deg, a ray from 0.85 m clears the 3 m walls >= 2.9 m away.
             if (d.z() > 0.7) {
                 EXPECT_FALSE(s.scan.valid[i]);
@@ -202,8 +211,9 @@ TEST(LaserSimulator, ReturnsBeyondMaxRangeAreInvalid) {
 }
 
 TEST(LaserSimulator, ReturnsCloserThanMinRangeAreInvalid) {
-    const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[4, 3, 0]",
-        "  - box: {center: [4.5, 3.0, 0.85], size: [0.1, 0.6, 0.3]}\n"));
+    const world::World world =
+        LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[4, 3, 0]",
+                          "  - box: {center: [4.5, 3.0, 0.85], size: [0.1, 0.6, 0.3]}\n"));
     LaserSimConfig config;
     config.geometry.min_range_m = 0.5;
     const auto sim = MakeSimulator(world, config);
@@ -223,20 +233,25 @@ TEST(LaserSimulator, ReturnsCloserThanMinRangeAreInvalid) {
 }
 
 TEST(LaserSimulator, SameSeedSameScanForAnyThreadCount) {
-    const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]",
-        "  - cylinder: {center: [6, 4], radius: 0.3, bottom: 0, top: 3}\n"));
+    const world::World world =
+        LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]",
+                          "  - cylinder: {center: [6, 4], radius: 0.3, bottom: 0, top: 3}\n"));
     LaserSimConfig config;
     config.seed = 1234;
     config.threads = 1;
-    const SimulatedScan reference = MakeSimulator(world, config)->Simulate({2.5, 2.2, 0.4}, {}, 3, 0.0);
+    const SimulatedScan reference =
+        MakeSimulator(world, config)->Simulate({2.5, 2.2, 0.4}, {}, 3, 0.0);
     const auto same = [&](const SimulatedScan& s) {
-        return std::memcmp(s.scan.range_m.data(), reference.scan.range_m.data(), s.scan.range_m.size() * 4) == 0 &&
-               std::memcmp(s.scan.reflectance.data(), reference.scan.reflectance.data(), s.scan.reflectance.size() * 4) == 0 &&
+        return std::memcmp(s.scan.range_m.data(), reference.scan.range_m.data(),
+                           s.scan.range_m.size() * 4) == 0 &&
+               std::memcmp(s.scan.reflectance.data(), reference.scan.reflectance.data(),
+                           s.scan.reflectance.size() * 4) == 0 &&
                s.scan.valid == reference.scan.valid && s.object_index == reference.object_index;
     };
     for (const int threads : {1, 2, 3, 0}) {
         config.threads = threads;
-        EXPECT_TRUE(same(MakeSimulator(world, config)->Simulate({2.5, 2.2, 0.4}, {}, 3, 0.0))) << threads;
+        EXPECT_TRUE(same(MakeSimulator(world, config)->Simulate({2.5, 2.2, 0.4}, {}, 3, 0.0)))
+            << threads;
     }
     config.seed = 1235;
     EXPECT_FALSE(same(MakeSimulator(world, config)->Simulate({2.5, 2.2, 0.4}, {}, 3, 0.0)));
@@ -278,7 +293,8 @@ TEST(LaserSimulator, ReflectanceFollowsObjectIncidenceAndDistance) {
     const int slices = s.scan.geometry.slices;
     int best_slice = 0;
     for (int k = 0; k < slices; ++k) {
-        if (std::abs(s.scan.slice_pitch_rad[k]) < std::abs(s.scan.slice_pitch_rad[best_slice])) best_slice = k;
+        if (std::abs(s.scan.slice_pitch_rad[k]) < std::abs(s.scan.slice_pitch_rad[best_slice]))
+            best_slice = k;
     }
     const std::size_t head_on = s.scan.Index(best_slice, 90);
     const float r = s.scan.range_m[head_on];

@@ -1,11 +1,10 @@
-#include "laser_sim/RayCaster.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "SimTestUtil.hpp"
+#include "laser_sim/RayCaster.hpp"
 
 namespace ariadne::laser_sim {
 namespace {
@@ -14,8 +13,9 @@ using test::BoxRoom;
 using test::LoadWorld;
 
 TEST(RayCaster, HitsABoxWithDistanceObjectAndNormal) {
-    const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]",
-        "  - box: {center: [5, 3, 0.5], size: [1, 1, 1], name: crate}\n"));
+    const world::World world =
+        LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]",
+                          "  - box: {center: [5, 3, 0.5], size: [1, 1, 1], name: crate}\n"));
     const auto caster = RayCaster::Create(world);
     ASSERT_NE(caster, nullptr);
     const RayHit hit = caster->Cast({2.0, 3.0, 0.5}, {1.0, 0.0, 0.0}, 20.0);
@@ -38,15 +38,17 @@ TEST(RayCaster, HitsABoxWithDistanceObjectAndNormal) {
 
 TEST(RayCaster, WindowsOpenOntoTheSkyNotOntoTheCeilingPlane) {
     std::string yaml = BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]");
-    yaml.replace(yaml.find("name: walls}"), 12,
-                 "name: walls, openings: [{segment: 0, offset: 3.0, width: 2.0, bottom: 1.0, top: 2.5}]}");
+    yaml.replace(
+        yaml.find("name: walls}"), 12,
+        "name: walls, openings: [{segment: 0, offset: 3.0, width: 2.0, bottom: 1.0, top: 2.5}]}");
     const world::World world = LoadWorld(yaml);
     const auto caster = RayCaster::Create(world);
     // From (4, 1.5, 0.85) up and south through the window (x 3..5, z 1..2.5 at y = 0).
     const RayHit out = caster->Cast({4.0, 1.5, 0.85}, {0.0, -1.5, 1.0}, 50.0);
     EXPECT_FALSE(out.Hit()) << out.object_index << " at " << out.distance_m;
     // Up and north: the ceiling.
-    EXPECT_EQ(caster->Cast({4.0, 1.5, 0.85}, {0.0, 1.5, 1.0}, 50.0).object_index, world.ceiling_index);
+    EXPECT_EQ(caster->Cast({4.0, 1.5, 0.85}, {0.0, 1.5, 1.0}, 50.0).object_index,
+              world.ceiling_index);
 }
 
 TEST(RayCaster, NormalFacesTheRayFromEitherSide) {
@@ -68,7 +70,9 @@ TEST(RayCaster, NearlyAxisParallelRaysInPacketsDoNotSlipThrough) {
     for (int i = 0; i < 64; ++i) {
         const double az = 2.0 * 3.14159265358979 * i / 64.0;
         const float tiny = (i % 2 == 0 ? -1.0F : 1.0F) * 1e-19F * static_cast<float>(i + 1);
-        rays.push_back({{2.0F, 2.0F, 0.85F}, {static_cast<float>(std::cos(az)), static_cast<float>(std::sin(az)), tiny}, 30.0F});
+        rays.push_back({{2.0F, 2.0F, 0.85F},
+                        {static_cast<float>(std::cos(az)), static_cast<float>(std::sin(az)), tiny},
+                        30.0F});
     }
     std::vector<RayHit> hits(rays.size());
     caster->CastBatch(rays, hits);
@@ -79,7 +83,8 @@ TEST(RayCaster, NearlyAxisParallelRaysInPacketsDoNotSlipThrough) {
 }
 
 TEST(RayCaster, BatchAgreesWithSingleRaysForAnyThreadCount) {
-    const world::World world = LoadWorld(BoxRoom(8.0, 6.0, 3.0, "[2, 2, 0]",
+    const world::World world = LoadWorld(BoxRoom(
+        8.0, 6.0, 3.0, "[2, 2, 0]",
         "  - cylinder: {center: [5, 3], radius: 0.5, bottom: 0, top: 2}\n"
         "  - table: {center: [3, 4.5], size: [1.2, 0.8], height: 0.75, top_thickness: 0.03,\n"
         "            leg_radius: 0.03, leg_inset: 0.1, yaw: 20}\n"));
@@ -99,7 +104,8 @@ TEST(RayCaster, BatchAgreesWithSingleRaysForAnyThreadCount) {
         ASSERT_TRUE(one[i].Hit());  // closed room with ceiling
         EXPECT_EQ(one[i].object_index, many[i].object_index);
         EXPECT_EQ(one[i].distance_m, many[i].distance_m);
-        const RayHit single = caster->Cast(rays[i].origin.cast<double>(), rays[i].direction.cast<double>(), 30.0);
+        const RayHit single =
+            caster->Cast(rays[i].origin.cast<double>(), rays[i].direction.cast<double>(), 30.0);
         EXPECT_EQ(single.object_index, one[i].object_index);
         EXPECT_NEAR(single.distance_m, one[i].distance_m, 1e-4);
         // The hit point lies on the normal's plane side facing the origin.
@@ -108,8 +114,9 @@ TEST(RayCaster, BatchAgreesWithSingleRaysForAnyThreadCount) {
 }
 
 TEST(RayCaster, EmptyWorldWithoutFloorMissesEverything) {
-    const world::World world = LoadWorld("format: ariadne-world/1\nname: void\nrobot: {start: [0, 0, 0]}\n"
-                                         "floor: false\nobjects: []\n");
+    const world::World world = LoadWorld(
+        "format: ariadne-world/1\nname: void\nrobot: {start: [0, 0, 0]}\n"
+        "floor: false\nobjects: []\n");
     const auto caster = RayCaster::Create(world);
     ASSERT_NE(caster, nullptr);
     EXPECT_EQ(caster->TriangleCount(), 0u);

@@ -1,10 +1,9 @@
-#include "world/CollisionChecker.hpp"
+#include <gtest/gtest.h>
 
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "WorldTestUtil.hpp"
+#include "world/CollisionChecker.hpp"
 #include "world/Solids.hpp"
 
 namespace ariadne::world {
@@ -47,10 +46,10 @@ TEST(CollisionChecker, HighTableTopPassesOverTheRobotButItsLegsDoNot) {
 }
 
 TEST(CollisionChecker, DoorsLetTheRobotThroughAndWindowsDoNot) {
-    const World w = LoadOk(RoomHeader(
-        "      openings:\n"
-        "        - {segment: 0, offset: 2.0, width: 1.2, bottom: 0.0, top: 2.2}\n"
-        "        - {segment: 0, offset: 6.0, width: 1.2, bottom: 1.0, top: 2.2}\n"));
+    const World w = LoadOk(
+        RoomHeader("      openings:\n"
+                   "        - {segment: 0, offset: 2.0, width: 1.2, bottom: 0.0, top: 2.2}\n"
+                   "        - {segment: 0, offset: 6.0, width: 1.2, bottom: 1.0, top: 2.2}\n"));
     const CollisionChecker checker(w);
     // Robot turned to pass through the south wall (y = 0) in the door (x 2.0 .. 3.2).
     EXPECT_FALSE(checker.Check(Footprint(2.6, 0.0, 90)).collides);
@@ -64,7 +63,8 @@ TEST(CollisionChecker, DoorsLetTheRobotThroughAndWindowsDoNot) {
 }
 
 TEST(CollisionChecker, CylinderIsRoundNotSquare) {
-    const World w = LoadOk(RoomHeader("  - cylinder: {center: [5, 4], radius: 0.5, bottom: 0, top: 3}\n"));
+    const World w =
+        LoadOk(RoomHeader("  - cylinder: {center: [5, 4], radius: 0.5, bottom: 0, top: 3}\n"));
     const CollisionChecker checker(w);
     // Footprint corner (x + 0.4, y + 0.3) on the diagonal towards the pillar.
     const double d = 0.5 / std::sqrt(2.0);
@@ -74,9 +74,12 @@ TEST(CollisionChecker, CylinderIsRoundNotSquare) {
 
 TEST(CollisionChecker, MeshTrianglesAndCeilingCollide) {
     const test::TempDir dir;
-    dir.Write("panel.obj", "v 0 0 0\nv 2 0 0\nv 0 0 2\nf 1 2 3\n");  // a vertical triangle in the x-z plane
-    const WorldLoadResult r =
-        Load(RoomHeader("  - mesh: {file: panel.obj, scale: 1, position: [4, 5, 0], yaw: 0, name: panel}\n"), dir.path());
+    dir.Write("panel.obj",
+              "v 0 0 0\nv 2 0 0\nv 0 0 2\nf 1 2 3\n");  // a vertical triangle in the x-z plane
+    const WorldLoadResult r = Load(
+        RoomHeader(
+            "  - mesh: {file: panel.obj, scale: 1, position: [4, 5, 0], yaw: 0, name: panel}\n"),
+        dir.path());
     ASSERT_TRUE(r.ok()) << r.ErrorText();
     const CollisionChecker checker(*r.world);
     EXPECT_EQ(checker.Check(Footprint(4.5, 5.0, 0)).object_name, "panel");
@@ -102,11 +105,13 @@ TEST(CollisionChecker, AgreesWithDenseSamplingOfTheFootprint) {
     std::uniform_real_distribution<double> ux(0.8, 9.2), uy(0.8, 7.2), yaw(-3.14, 3.14);
     // True when a grid point (step_m) of the box grown by grow_m lies inside a solid at a height
     // that meets some object (table top 0.75..0.8, cylinder from 0.2).
-    const auto sampled_inside = [&](const geometry::OrientedBox& box, double grow_m, double step_m) {
+    const auto sampled_inside = [&](const geometry::OrientedBox& box, double grow_m,
+                                    double step_m) {
         const Eigen::Vector2d half = box.half_extent + Eigen::Vector2d::Constant(grow_m);
         for (double u = -half.x(); u <= half.x() + 1e-9; u += step_m) {
             for (double v = -half.y(); v <= half.y() + 1e-9; v += step_m) {
-                const Eigen::Vector2d p = box.center_xy + Eigen::Rotation2Dd(box.yaw_rad) * Eigen::Vector2d(u, v);
+                const Eigen::Vector2d p =
+                    box.center_xy + Eigen::Rotation2Dd(box.yaw_rad) * Eigen::Vector2d(u, v);
                 for (const double z : {0.05, 0.3, 0.5, 0.77, 0.89}) {
                     if (checker.SolidAt({p.x(), p.y(), z}) >= 0) return true;
                 }
@@ -116,7 +121,8 @@ TEST(CollisionChecker, AgreesWithDenseSamplingOfTheFootprint) {
     };
     int collisions = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        const geometry::OrientedBox box = Footprint(ux(rng), uy(rng), yaw(rng) * 180.0 / std::numbers::pi);
+        const geometry::OrientedBox box =
+            Footprint(ux(rng), uy(rng), yaw(rng) * 180.0 / std::numbers::pi);
         const bool collides = checker.Check(box).collides;
         collisions += collides ? 1 : 0;
         // A point of the footprint inside a solid forces a collision ...
@@ -129,12 +135,13 @@ TEST(CollisionChecker, AgreesWithDenseSamplingOfTheFootprint) {
 }
 
 TEST(CollisionChecker, ReportsEveryCollidingObject) {
-    const World w = LoadOk(RoomHeader(
-        "  - box: {center: [5, 4, 0.4], size: [0.2, 0.2, 0.8]}\n"
-        "  - box: {center: [5.3, 4, 0.4], size: [0.2, 0.2, 0.8]}\n"));
+    const World w =
+        LoadOk(RoomHeader("  - box: {center: [5, 4, 0.4], size: [0.2, 0.2, 0.8]}\n"
+                          "  - box: {center: [5.3, 4, 0.4], size: [0.2, 0.2, 0.8]}\n"));
     const CollisionChecker checker(w);
     EXPECT_EQ(checker.CollidingObjects(Footprint(5.1, 4.0, 0)), (std::vector<int>{1, 2}));
-    EXPECT_EQ(checker.CollidingObjects(Footprint(0.3, 4.0, 0)), (std::vector<int>{0}));  // west wall
+    EXPECT_EQ(checker.CollidingObjects(Footprint(0.3, 4.0, 0)),
+              (std::vector<int>{0}));  // west wall
     EXPECT_TRUE(checker.CollidingObjects(Footprint(2.0, 2.0, 0)).empty());
     // Far outside the world: nothing.
     EXPECT_TRUE(checker.CollidingObjects(Footprint(100.0, 100.0, 0)).empty());

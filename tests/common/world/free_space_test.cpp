@@ -1,8 +1,7 @@
-#include "world/FreeSpace.hpp"
-
 #include <gtest/gtest.h>
 
 #include "WorldTestUtil.hpp"
+#include "world/FreeSpace.hpp"
 
 namespace ariadne::world {
 namespace {
@@ -34,7 +33,7 @@ TEST(FreeSpace, RoomAreaIsTheInsideOfItsWalls) {
     EXPECT_NEAR(r.free_area_m2, kRoomArea, 1e-4);
     EXPECT_TRUE(r.free[0].holes.empty());
     EXPECT_GT(geometry::SignedArea(r.free[0].outer.vertices), 0.0);  // counter-clockwise
-    ASSERT_EQ(r.obstacles.size(), 1u);  // the wall ring with its hole
+    ASSERT_EQ(r.obstacles.size(), 1u);                               // the wall ring with its hole
     EXPECT_NEAR(geometry::Area(r.obstacles[0]), 10.2 * 8.2 - kRoomArea, 1e-4);
 }
 
@@ -97,10 +96,12 @@ TEST(FreeSpace, SeedInsideAnObstacleIsAnError) {
 
 TEST(FreeSpace, MeshCrossSectionsBlockTheCut) {
     const test::TempDir dir;
-    // A vertical 2 x 2 m square panel (two triangles) across the room at x = 5, y 0..8 -> splits it.
+    // A vertical 2 x 2 m square panel (two triangles) across the room at x = 5, y 0..8 -> splits
+    // it.
     dir.Write("panel.obj", "v 0 0 0\nv 0 8 0\nv 0 8 2\nv 0 0 2\nf 1 2 3\nf 1 3 4\n");
     const WorldLoadResult loaded =
-        Load(RoomHeader("  - mesh: {file: panel.obj, scale: 1, position: [5, 0, 0], yaw: 0}\n"), dir.path());
+        Load(RoomHeader("  - mesh: {file: panel.obj, scale: 1, position: [5, 0, 0], yaw: 0}\n"),
+             dir.path());
     ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
     const FreeSpaceResult r = ComputeFreeSpace(*loaded.world, Band(0.45, 0.55));
     ASSERT_TRUE(r.error.empty()) << r.error;
@@ -109,14 +110,15 @@ TEST(FreeSpace, MeshCrossSectionsBlockTheCut) {
 }
 
 TEST(FreeSpace, RasterMatchesThePolygons) {
-    const World w = LoadOk(RoomHeader("  - cylinder: {center: [5, 4], radius: 1.0, bottom: 0, top: 3}\n"));
+    const World w =
+        LoadOk(RoomHeader("  - cylinder: {center: [5, 4], radius: 1.0, bottom: 0, top: 3}\n"));
     const FreeSpaceResult r = ComputeFreeSpace(w);
     const FreeSpaceRaster raster = Rasterize(r.free, 0.05);
     EXPECT_NEAR(raster.FreeArea(), r.free_area_m2, 0.05 * (2 * (9.8 + 7.8) + 2 * std::numbers::pi));
     EXPECT_TRUE(raster.IsFree({2.0, 2.0}));
-    EXPECT_FALSE(raster.IsFree({5.0, 4.0}));    // pillar
-    EXPECT_FALSE(raster.IsFree({0.05, 4.0}));   // wall
-    EXPECT_FALSE(raster.IsFree({50.0, 4.0}));   // outside the raster
+    EXPECT_FALSE(raster.IsFree({5.0, 4.0}));   // pillar
+    EXPECT_FALSE(raster.IsFree({0.05, 4.0}));  // wall
+    EXPECT_FALSE(raster.IsFree({50.0, 4.0}));  // outside the raster
     EXPECT_NEAR(r.free_area_m2, kRoomArea - std::numbers::pi, 2e-3);
 }
 

@@ -1,6 +1,6 @@
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "geometry/Angles.hpp"
 #include "world/Solids.hpp"
@@ -10,7 +10,8 @@
 namespace ariadne::world {
 namespace {
 
-double TrianglesArea(const geometry::Ring2& ring, const std::vector<std::array<std::uint32_t, 3>>& tris) {
+double TrianglesArea(const geometry::Ring2& ring,
+                     const std::vector<std::array<std::uint32_t, 3>>& tris) {
     double area = 0.0;
     for (const auto& t : tris) area += geometry::SignedArea({ring[t[0]], ring[t[1]], ring[t[2]]});
     return area;
@@ -31,7 +32,8 @@ TEST(Tessellation, EarClippingCoversSimplePolygons) {
         const auto tris = TriangulatePolygon(ring);
         ASSERT_EQ(tris.size(), static_cast<std::size_t>(n - 2));
         EXPECT_NEAR(TrianglesArea(ring, tris), geometry::SignedArea(ring), 1e-12);
-        for (const auto& t : tris) EXPECT_GT(geometry::SignedArea({ring[t[0]], ring[t[1]], ring[t[2]]}), 0.0);
+        for (const auto& t : tris)
+            EXPECT_GT(geometry::SignedArea({ring[t[0]], ring[t[1]], ring[t[2]]}), 0.0);
     }
 }
 
@@ -44,7 +46,8 @@ TEST(Tessellation, PrismFacesPointOutAndCloseTheSolid) {
     double volume = 0.0;
     for (std::size_t i = 0; i < mesh.TriangleCount(); ++i) {
         const auto& t = mesh.triangles[i];
-        const Eigen::Vector3d c = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+        const Eigen::Vector3d c =
+            (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
         volume += c.dot(mesh.Normal(i)) * mesh.Area(i) / 3.0;
     }
     EXPECT_NEAR(volume, geometry::SignedArea(prism.outline) * 1.0, 1e-12);
@@ -126,7 +129,8 @@ TEST(WallGeometry, OpeningsSplitTheSlab) {
     // [..2] full, [2,3] above door, [3,5] full, [5,6] below+above window 1, [6,7] both windows
     // overlap: 0..0.5 and 2..3, [7,8] window 2 only: 0..0.5, 1.5..3, [8..] full.
     double volume = 0.0;
-    for (const auto& p : pieces) volume += geometry::SignedArea(p.outline) * (p.z_max_m - p.z_min_m);
+    for (const auto& p : pieces)
+        volume += geometry::SignedArea(p.outline) * (p.z_max_m - p.z_min_m);
     const double removed = 1.0 * 2.2 + 1.0 * 1.0 + 1.0 * 1.5 + 1.0 * 1.0;
     EXPECT_NEAR(volume, (10.0 * 3.0 - removed) * 0.2, 1e-9);
     int above_door = 0;

@@ -16,12 +16,14 @@ const char* kCubeObj =
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
 
 const char* kTetraPly =
-    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float "
+    "z\n"
     "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
     "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 const char* kTriangleStl =
-    "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+    "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 "
+    "0\n"
     "  endloop\n endfacet\nendsolid t\n";
 
 const char* kTriangleDae = R"(<?xml version="1.0" encoding="utf-8"?>
@@ -52,7 +54,8 @@ const char* kTriangleGltf = R"({"asset": {"version": "2.0"},
 )";
 
 std::string MeshObject(const std::string& file, const std::string& extra = "") {
-    return "  - mesh: {file: " + file + ", scale: 0.5, position: [4, 4, 0], yaw: 90" + extra + "}\n";
+    return "  - mesh: {file: " + file + ", scale: 0.5, position: [4, 4, 0], yaw: 90" + extra +
+           "}\n";
 }
 
 TEST(MeshImport, ReadsEveryFormat) {
@@ -69,7 +72,8 @@ TEST(MeshImport, ReadsEveryFormat) {
         EXPECT_TRUE(mesh.error.empty()) << name << ": " << mesh.error;
         EXPECT_EQ(mesh.triangles.size(), triangles) << name;
         double max_coordinate = 0.0;
-        for (const auto& v : mesh.vertices) max_coordinate = std::max(max_coordinate, v.cwiseAbs().maxCoeff());
+        for (const auto& v : mesh.vertices)
+            max_coordinate = std::max(max_coordinate, v.cwiseAbs().maxCoeff());
         EXPECT_NEAR(max_coordinate, 1.0, 1e-6) << name;  // units and frame left as in the file
     }
 }
@@ -77,7 +81,8 @@ TEST(MeshImport, ReadsEveryFormat) {
 TEST(MeshImport, PlacesTheMeshWithScaleYawAndPosition) {
     const TempDir dir;
     dir.Write("cube.obj", kCubeObj);
-    const WorldLoadResult result = Load(RoomHeader(MeshObject("cube.obj", ", name: cube")), dir.path());
+    const WorldLoadResult result =
+        Load(RoomHeader(MeshObject("cube.obj", ", name: cube")), dir.path());
     ASSERT_TRUE(result.ok()) << result.ErrorText();
     const World& w = *result.world;
     const WorldObject& cube = w.objects[1];
@@ -85,7 +90,8 @@ TEST(MeshImport, PlacesTheMeshWithScaleYawAndPosition) {
     EXPECT_TRUE(cube.surface_only);
     EXPECT_EQ(cube.triangle_count, 12u);
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
-    for (std::uint32_t t = cube.first_triangle; t < cube.first_triangle + cube.triangle_count; ++t) {
+    for (std::uint32_t t = cube.first_triangle; t < cube.first_triangle + cube.triangle_count;
+         ++t) {
         EXPECT_EQ(w.mesh.triangle_object[t], 1);
         for (const auto v : w.mesh.triangles[t]) {
             lo = lo.cwiseMin(w.mesh.vertices[v]);
@@ -106,8 +112,9 @@ TEST(MeshImport, PlacesTheMeshWithScaleYawAndPosition) {
 TEST(MeshImport, TurnsYUpFilesUpright) {
     const TempDir dir;
     dir.Write("tri.stl", kTriangleStl);  // triangle in the file's x-y plane
-    const WorldLoadResult result =
-        Load(RoomHeader("  - mesh: {file: tri.stl, scale: 2, position: [5, 5, 0], yaw: 0, up: y}\n"), dir.path());
+    const WorldLoadResult result = Load(
+        RoomHeader("  - mesh: {file: tri.stl, scale: 2, position: [5, 5, 0], yaw: 0, up: y}\n"),
+        dir.path());
     ASSERT_TRUE(result.ok()) << result.ErrorText();
     const World& w = *result.world;
     double z_max = 0.0;
@@ -133,7 +140,8 @@ TEST(MeshImport, RefusesAnUnreadableMeshFile) {
     const WorldLoadResult result = Load(RoomHeader(MeshObject("broken.ply")), dir.path());
     ASSERT_EQ(result.errors.size(), 1u) << result.ErrorText();
     EXPECT_EQ(result.errors[0].key_path, "objects[1].mesh.file");
-    EXPECT_NE(result.errors[0].message.find("cannot read mesh file"), std::string::npos) << result.ErrorText();
+    EXPECT_NE(result.errors[0].message.find("cannot read mesh file"), std::string::npos)
+        << result.ErrorText();
 }
 
 TEST(MeshImport, RefusesAMeshWithoutTriangles) {
@@ -142,7 +150,8 @@ TEST(MeshImport, RefusesAMeshWithoutTriangles) {
     const WorldLoadResult result = Load(RoomHeader(MeshObject("lines.obj")), dir.path());
     ASSERT_EQ(result.errors.size(), 1u) << result.ErrorText();
     EXPECT_EQ(result.errors[0].key_path, "objects[1].mesh.file");
-    EXPECT_NE(result.errors[0].ToString().find("holds no triangles"), std::string::npos) << result.ErrorText();
+    EXPECT_NE(result.errors[0].ToString().find("holds no triangles"), std::string::npos)
+        << result.ErrorText();
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
-#include "world/SurfaceSampling.hpp"
-
 #include <gtest/gtest.h>
 
 #include "WorldTestUtil.hpp"
 #include "world/CollisionChecker.hpp"
+#include "world/SurfaceSampling.hpp"
 
 namespace ariadne::world {
 namespace {
@@ -25,7 +24,8 @@ TEST(SurfaceSampling, CoversExposedFacesUniformly) {
     ASSERT_TRUE(s.error.empty());
     // Floor and ceiling inside (wall tops meet the ceiling, bottoms the floor: hidden), the
     // walls' inner and outer faces.
-    const double inner = 9.8 * 7.8, perimeter_in = 2 * (9.8 + 7.8), perimeter_out = 2 * (10.2 + 8.2);
+    const double inner = 9.8 * 7.8, perimeter_in = 2 * (9.8 + 7.8),
+                 perimeter_out = 2 * (10.2 + 8.2);
     const double area = 2 * inner + (perimeter_in + perimeter_out) * 3.0;
     EXPECT_NEAR(static_cast<double>(s.size()), area / 0.01, 0.02 * area / 0.01);
     std::size_t floor = 0;
@@ -39,9 +39,10 @@ TEST(SurfaceSampling, CoversExposedFacesUniformly) {
             EXPECT_LE(p.x(), 9.9 + 1e-9);
         } else if (s.object_index[i] == 0) {
             // On a wall face: inner or outer, never a hidden joint.
-            const double d = std::min({std::abs(p.x() - 0.1), std::abs(p.x() - 9.9), std::abs(p.x() + 0.1),
-                                       std::abs(p.x() - 10.1), std::abs(p.y() - 0.1), std::abs(p.y() - 7.9),
-                                       std::abs(p.y() + 0.1), std::abs(p.y() - 8.1)});
+            const double d =
+                std::min({std::abs(p.x() - 0.1), std::abs(p.x() - 9.9), std::abs(p.x() + 0.1),
+                          std::abs(p.x() - 10.1), std::abs(p.y() - 0.1), std::abs(p.y() - 7.9),
+                          std::abs(p.y() + 0.1), std::abs(p.y() - 8.1)});
             EXPECT_LT(d, 1e-9) << p.transpose();
             EXPECT_LT(std::abs(s.normals[i].z()), 1e-12);
         }
@@ -68,7 +69,8 @@ TEST(SurfaceSampling, NormalsPointIntoFreeSpaceAndHiddenCapsAreDropped) {
             table_top_upper += std::abs(s.points[i].z() - 1.05) < 1e-9 ? 1 : 0;
             table_top_lower += std::abs(s.points[i].z() - 1.01) < 1e-9 ? 1 : 0;
         }
-        EXPECT_TRUE(s.object_index[i] != 2 || s.points[i].z() > 0.0);  // box bottom stands on the floor
+        EXPECT_TRUE(s.object_index[i] != 2 ||
+                    s.points[i].z() > 0.0);  // box bottom stands on the floor
     }
     EXPECT_NEAR(table_top_upper, 1.28 / 0.0009, 0.05 * 1.28 / 0.0009);
     // The underside minus the four legs' ends.

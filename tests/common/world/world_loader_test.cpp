@@ -1,8 +1,7 @@
-#include "world/WorldLoader.hpp"
-
 #include <gtest/gtest.h>
 
 #include "WorldTestUtil.hpp"
+#include "world/WorldLoader.hpp"
 
 namespace ariadne::world {
 namespace {
@@ -18,11 +17,17 @@ struct Position {
 // 1-based line and column of the n-th occurrence of `needle` in `text`.
 Position Find(const std::string& text, const std::string& needle, int occurrence = 1) {
     std::size_t at = std::string::npos;
-    for (int k = 0; k < occurrence; ++k) at = text.find(needle, at == std::string::npos ? 0 : at + 1);
+    for (int k = 0; k < occurrence; ++k)
+        at = text.find(needle, at == std::string::npos ? 0 : at + 1);
     EXPECT_NE(at, std::string::npos) << "test bug: '" << needle << "' not in the YAML";
     Position p{1, 1};
     for (std::size_t i = 0; i < at; ++i) {
-        if (text[i] == '\n') { ++p.line; p.column = 1; } else { ++p.column; }
+        if (text[i] == '\n') {
+            ++p.line;
+            p.column = 1;
+        } else {
+            ++p.column;
+        }
     }
     return p;
 }
@@ -87,22 +92,27 @@ TEST(WorldLoader, LoadsTheSpecExampleShapes) {
 
 TEST(WorldLoader, RefusesAMissingRequiredKey) {
     const std::string yaml = RoomHeader("  - box: {center: [5, 5, 0.4], yaw: 30}\n");
-    ExpectRefused(yaml, Find(yaml, "{center"), "objects[1].box.size", "missing required key 'size'");
+    ExpectRefused(yaml, Find(yaml, "{center"), "objects[1].box.size",
+                  "missing required key 'size'");
 }
 
 TEST(WorldLoader, RefusesAWrongType) {
     const std::string yaml = RoomHeader("  - box: {center: [5, 5, 0.4], size: big}\n");
-    ExpectRefused(yaml, Find(yaml, "big"), "objects[1].box.size", "expected sizes [x, y, z] in m (3 numbers), got 'big'");
+    ExpectRefused(yaml, Find(yaml, "big"), "objects[1].box.size",
+                  "expected sizes [x, y, z] in m (3 numbers), got 'big'");
 }
 
 TEST(WorldLoader, RefusesANegativeSize) {
     const std::string yaml = RoomHeader("  - box: {center: [5, 5, 0.4], size: [1, -2, 0.8]}\n");
-    ExpectRefused(yaml, Find(yaml, "-2"), "objects[1].box.size[1]", "expected a positive size (m), got -2 (negative)");
+    ExpectRefused(yaml, Find(yaml, "-2"), "objects[1].box.size[1]",
+                  "expected a positive size (m), got -2 (negative)");
 }
 
 TEST(WorldLoader, RefusesAZeroRadius) {
-    const std::string yaml = RoomHeader("  - cylinder: {center: [8, 6], radius: 0, bottom: 0, top: 3}\n");
-    ExpectRefused(yaml, Find(yaml, "0, bottom"), "objects[1].cylinder.radius", "expected a positive number (m), got '0' (zero)");
+    const std::string yaml =
+        RoomHeader("  - cylinder: {center: [8, 6], radius: 0, bottom: 0, top: 3}\n");
+    ExpectRefused(yaml, Find(yaml, "0, bottom"), "objects[1].cylinder.radius",
+                  "expected a positive number (m), got '0' (zero)");
 }
 
 TEST(WorldLoader, RefusesAZeroThickness) {
@@ -114,12 +124,14 @@ TEST(WorldLoader, RefusesAZeroThickness) {
 }
 
 TEST(WorldLoader, RefusesANegativeHeight) {
-    const std::string yaml = RoomHeader("  - prism: {polygon: [[1, 5], [2, 5], [1.5, 6]], bottom: 1.0, top: 0.5}\n");
+    const std::string yaml =
+        RoomHeader("  - prism: {polygon: [[1, 5], [2, 5], [1.5, 6]], bottom: 1.0, top: 0.5}\n");
     ExpectRefused(yaml, Find(yaml, "0.5}"), "objects[1].prism.top", "expected top above bottom");
 }
 
 TEST(WorldLoader, RefusesAWallWithOnePoint) {
-    const std::string yaml = RoomHeader("  - walls: {points: [[1, 1]], height: 2, thickness: 0.1}\n");
+    const std::string yaml =
+        RoomHeader("  - walls: {points: [[1, 1]], height: 2, thickness: 0.1}\n");
     ExpectRefused(yaml, Find(yaml, "[[1, 1]]"), "objects[1].walls.points", "at least 2 points");
 }
 
@@ -128,7 +140,8 @@ TEST(WorldLoader, RefusesAnOpeningPastTheEndOfItsSegment) {
         "      openings:\n"
         "        - {segment: 1, offset: 7.5, width: 1.2, bottom: 0.0, top: 2.2}\n");
     ExpectRefused(yaml, Find(yaml, "7.5"), "objects[0].walls.openings[0].offset",
-                  "the opening lies outside its segment: offset 7.5 + width 1.2 m exceeds segment 1's length 8 m");
+                  "the opening lies outside its segment: offset 7.5 + width 1.2 m exceeds segment "
+                  "1's length 8 m");
 }
 
 TEST(WorldLoader, RefusesAnOpeningOnAMissingSegment) {
@@ -148,8 +161,8 @@ TEST(WorldLoader, RefusesAnOpeningTallerThanTheWall) {
 }
 
 TEST(WorldLoader, RefusesASelfIntersectingPrism) {
-    const std::string yaml = RoomHeader(
-        "  - prism: {polygon: [[1, 4], [3, 6], [3, 4], [1, 6]], bottom: 0, top: 1}\n");
+    const std::string yaml =
+        RoomHeader("  - prism: {polygon: [[1, 4], [3, 6], [3, 4], [1, 6]], bottom: 0, top: 1}\n");
     ExpectRefused(yaml, Find(yaml, "[[1, 4]"), "objects[1].prism.polygon", "intersects itself");
 }
 
@@ -157,16 +170,20 @@ TEST(WorldLoader, RefusesTableLegsOutsideTheTop) {
     const std::string yaml = RoomHeader(
         "  - table: {center: [7, 2.5], size: [1.6, 0.8], height: 1.05, top_thickness: 0.04,\n"
         "            leg_radius: 0.03, leg_inset: 0.01, yaw: 0}\n");
-    ExpectRefused(yaml, Find(yaml, "0.01"), "objects[1].table.leg_inset", "the legs would stand outside the top");
+    ExpectRefused(yaml, Find(yaml, "0.01"), "objects[1].table.leg_inset",
+                  "the legs would stand outside the top");
 }
 
 TEST(WorldLoader, RefusesReflectanceAboveOne) {
-    const std::string yaml = RoomHeader("  - box: {center: [5, 5, 0.4], size: [1, 1, 0.8], reflectance: 1.5}\n");
-    ExpectRefused(yaml, Find(yaml, "1.5"), "objects[1].box.reflectance", "expected a number in [0, 1] (reflectance), got '1.5'");
+    const std::string yaml =
+        RoomHeader("  - box: {center: [5, 5, 0.4], size: [1, 1, 0.8], reflectance: 1.5}\n");
+    ExpectRefused(yaml, Find(yaml, "1.5"), "objects[1].box.reflectance",
+                  "expected a number in [0, 1] (reflectance), got '1.5'");
 }
 
 TEST(WorldLoader, RefusesAnUnknownKey) {
-    const std::string yaml = RoomHeader("  - box: {center: [5, 5, 0.4], size: [1, 1, 0.8], colour: red}\n");
+    const std::string yaml =
+        RoomHeader("  - box: {center: [5, 5, 0.4], size: [1, 1, 0.8], colour: red}\n");
     ExpectRefused(yaml, Find(yaml, "colour"), "objects[1].box.colour", "unknown key 'colour'");
 }
 
@@ -178,13 +195,16 @@ TEST(WorldLoader, RefusesAnUnknownObjectKind) {
 TEST(WorldLoader, RefusesAWrongFormat) {
     std::string yaml = RoomHeader();
     yaml.replace(0, 23, "format: ariadne-world/2");
-    ExpectRefused(yaml, Find(yaml, "ariadne-world/2"), "format", "expected exactly 'ariadne-world/1'");
+    ExpectRefused(yaml, Find(yaml, "ariadne-world/2"), "format",
+                  "expected exactly 'ariadne-world/1'");
 }
 
 TEST(WorldLoader, RefusesAStartInsideAnObstacle) {
-    std::string yaml = RoomHeader("  - box: {center: [2.5, 2.0, 0.5], size: [0.5, 0.5, 1.0], name: crate}\n");
-    ExpectRefused(yaml, Find(yaml, "[2.0, 2.0, 0]"), "robot.start",
-                  "the robot's 0.8 x 0.6 m footprint at (2, 2, 0 deg) intersects box 'crate' (objects[1])");
+    std::string yaml =
+        RoomHeader("  - box: {center: [2.5, 2.0, 0.5], size: [0.5, 0.5, 1.0], name: crate}\n");
+    ExpectRefused(
+        yaml, Find(yaml, "[2.0, 2.0, 0]"), "robot.start",
+        "the robot's 0.8 x 0.6 m footprint at (2, 2, 0 deg) intersects box 'crate' (objects[1])");
 }
 
 TEST(WorldLoader, RefusesAStartOutsideEveryWall) {
@@ -218,12 +238,14 @@ TEST(WorldLoader, ReportsEveryProblemOfAFile) {
 TEST(WorldLoader, RefusesAMissingFile) {
     const WorldLoadResult result = LoadWorldFile("/nonexistent/world.yaml");
     ASSERT_EQ(result.errors.size(), 1u);
-    EXPECT_EQ(result.errors[0].ToString(), "/nonexistent/world.yaml: cannot open the world file (missing or unreadable)");
+    EXPECT_EQ(result.errors[0].ToString(),
+              "/nonexistent/world.yaml: cannot open the world file (missing or unreadable)");
 }
 
 TEST(WorldLoader, EmptyObjectListAndOpenSkyLoad) {
     const std::string yaml =
-        "format: ariadne-world/1\nname: empty\nrobot: {start: [0, 0, 45]}\nfloor: false\nobjects: []\n";
+        "format: ariadne-world/1\nname: empty\nrobot: {start: [0, 0, 45]}\nfloor: false\nobjects: "
+        "[]\n";
     const WorldLoadResult result = Load(yaml);
     ASSERT_TRUE(result.ok()) << result.ErrorText();
     EXPECT_TRUE(result.world->objects.empty());

@@ -1,11 +1,10 @@
-#include "world/WorldLookup.hpp"
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include <gtest/gtest.h>
-
 #include "WorldTestUtil.hpp"
 #include "support/TestPaths.hpp"
+#include "world/WorldLookup.hpp"
 
 namespace ariadne::world {
 namespace {
@@ -23,8 +22,11 @@ TEST(WorldLookup, FindsShippedWorldsByName) {
 TEST(WorldLookup, UnknownNameListsTheAvailableWorlds) {
     const WorldLocation none = FindWorld("castle_hal");
     EXPECT_FALSE(none.ok());
-    EXPECT_NE(none.error.find("unknown world 'castle_hal'; available worlds: "), std::string::npos) << none.error;
-    EXPECT_NE(none.error.find("castle_hall, cluttered_hall, office_floor, small_room"), std::string::npos) << none.error;
+    EXPECT_NE(none.error.find("unknown world 'castle_hal'; available worlds: "), std::string::npos)
+        << none.error;
+    EXPECT_NE(none.error.find("castle_hall, cluttered_hall, office_floor, small_room"),
+              std::string::npos)
+        << none.error;
     EXPECT_NE(none.error.find("searched: "), std::string::npos);
 }
 
@@ -47,7 +49,8 @@ TEST(WorldLookup, SearchesTheEnvironmentFolderFirst) {
     EXPECT_EQ(dirs.front(), dir.path());
     EXPECT_EQ(FindWorld("castle_hall", dirs).file, dir.path() / "castle_hall.yaml");
     EXPECT_EQ(FindWorld("my_lab", dirs).file, dir.path() / "my_lab.yaml");
-    EXPECT_EQ(FindWorld("small_room", dirs).file.filename(), "small_room.yaml");  // from the source tree
+    EXPECT_EQ(FindWorld("small_room", dirs).file.filename(),
+              "small_room.yaml");  // from the source tree
 }
 
 TEST(WorldLookup, NoFolderSaysSo) {
