@@ -8,6 +8,7 @@
 #include "SimTestUtil.hpp"
 #include "geometry/Angles.hpp"
 #include "laser_sim/LaserSimulator.hpp"
+#include "support/TestPaths.hpp"
 
 namespace ariadne::laser_sim {
 namespace {
@@ -307,6 +308,28 @@ TEST(LaserSimulator, ReflectanceFollowsObjectIncidenceAndDistance) {
     for (std::size_t i = 0; i < s.scan.CellCount(); ++i) {
         EXPECT_GE(s.scan.reflectance[i], 0.0F);
         EXPECT_LE(s.scan.reflectance[i], 1.0F);
+    }
+}
+
+TEST(LaserSimulator, ScansEveryShippedWorldFromItsStart) {
+    for (const char* name : {"castle_hall", "small_room", "office_floor", "cluttered_hall"}) {
+        const auto loaded = world::LoadWorldFile(ariadne::test::SourceDir() / "deploy/worlds" /
+                                                 (std::string(name) + ".yaml"));
+        ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+        const world::World& world = *loaded.world;
+        const SimulatedScan s =
+            MakeSimulator(world, LaserSimConfig{})->Simulate(world.robot_start, {}, 0, 0.0);
+        const auto [lo, hi] = world::PlanarExtent(world);
+        const auto points = WorldPoints(s);
+        EXPECT_GT(static_cast<double>(points.size()),
+                  0.95 * static_cast<double>(s.scan.CellCount()))
+            << name;
+        for (const auto& [cell, q] : points) {
+            ASSERT_GE(s.object_index[cell], 0);
+            EXPECT_TRUE(q.x() > lo.x() - 0.06 && q.x() < hi.x() + 0.06 && q.y() > lo.y() - 0.06 &&
+                        q.y() < hi.y() + 0.06 && q.z() > -0.06 && q.z() < *world.ceiling_m + 0.06)
+                << name << ": " << q.transpose();
+        }
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include "SimTestUtil.hpp"
 #include "laser_sim/RayCaster.hpp"
+#include "support/TestPaths.hpp"
 
 namespace ariadne::laser_sim {
 namespace {
@@ -111,6 +112,25 @@ TEST(RayCaster, BatchAgreesWithSingleRaysForAnyThreadCount) {
         // The hit point lies on the normal's plane side facing the origin.
         EXPECT_LE(one[i].normal.dot(rays[i].direction), 0.0F);
     }
+}
+
+TEST(RayCaster, HitsMeshObjects) {
+    const auto loaded =
+        world::LoadWorldFile(ariadne::test::SourceDir() / "deploy/worlds/cluttered_hall.yaml");
+    ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+    const world::World& world = *loaded.world;
+    const auto caster = RayCaster::Create(world);
+    // The sculpture: a bumpy sphere of radius 0.45 m (+- 10 %) centred at (10, 7.5, 1.25).
+    const RayHit hit = caster->Cast({10.0, 5.0, 1.25}, {0.0, 1.0, 0.0}, 20.0);
+    ASSERT_TRUE(hit.Hit());
+    EXPECT_EQ(hit.object_index, world.FindObject("sculpture"));
+    EXPECT_GT(hit.distance_m, 2.5 - 0.45 * 1.1);
+    EXPECT_LT(hit.distance_m, 2.5 - 0.45 * 0.9);
+    EXPECT_LT(hit.normal.y(), -0.5F);
+    // A chair modelled y-up stands upright: its back (0.46..0.90 m) is hit at 0.7 m, above the
+    // seat.
+    const RayHit chair = caster->Cast({3.0, 9.5, 0.7}, {0.0, 1.0, 0.0}, 20.0);
+    EXPECT_EQ(chair.object_index, world.FindObject("chair_1"));
 }
 
 TEST(RayCaster, EmptyWorldWithoutFloorMissesEverything) {
