@@ -130,7 +130,10 @@ TEST(MeshImport, RefusesAMissingMeshFile) {
     const WorldLoadResult result = Load(RoomHeader(MeshObject("missing.obj")), dir.path());
     ASSERT_EQ(result.errors.size(), 1u) << result.ErrorText();
     EXPECT_EQ(result.errors[0].key_path, "objects[1].mesh.file");
-    EXPECT_EQ(result.errors[0].line, 12);
+    EXPECT_EQ(
+        result.errors[0].ToString().rfind("test.yaml:12:18: objects[1].mesh.file: mesh file '", 0),
+        0u)
+        << result.ErrorText();
     EXPECT_NE(result.errors[0].message.find("missing.obj' does not exist"), std::string::npos);
 }
 

@@ -150,7 +150,10 @@ TEST(OccupancyMap, RefusesAMissingImage) {
     const WorldLoadResult r = Load(MapWorld("none.pgm", "[0, 0, 0]"), dir.path());
     ASSERT_EQ(r.errors.size(), 1u) << r.ErrorText();
     EXPECT_EQ(r.errors[0].key_path, "objects[0].occupancy_map.image");
-    EXPECT_EQ(r.errors[0].line, 5);
+    EXPECT_EQ(r.errors[0].ToString().rfind(
+                  "test.yaml:5:28: objects[0].occupancy_map.image: map image '", 0),
+              0u)
+        << r.ErrorText();
     EXPECT_NE(r.errors[0].message.find("none.pgm' does not exist"), std::string::npos);
 }
 

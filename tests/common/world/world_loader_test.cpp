@@ -129,6 +129,13 @@ TEST(WorldLoader, RefusesANegativeHeight) {
     ExpectRefused(yaml, Find(yaml, "0.5}"), "objects[1].prism.top", "expected top above bottom");
 }
 
+TEST(WorldLoader, RefusesANegativeWallHeight) {
+    std::string yaml = RoomHeader();
+    yaml.replace(yaml.find("height: 3.0"), 11, "height: -3.0");
+    ExpectRefused(yaml, Find(yaml, "-3.0"), "objects[0].walls.height",
+                  "expected a positive number (m), got '-3.0' (negative)");
+}
+
 TEST(WorldLoader, RefusesAWallWithOnePoint) {
     const std::string yaml =
         RoomHeader("  - walls: {points: [[1, 1]], height: 2, thickness: 0.1}\n");
