@@ -28,7 +28,7 @@ endfunction()
 # Adds every immediate subfolder of <dir> that has a CMakeLists.txt, in sorted order.
 # Modules are self-describing: adding one means adding its folder, nothing else.
 function(ariadne_add_subdirectories dir)
-  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${dir}
+  file(GLOB children LIST_DIRECTORIES true CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${dir}
        ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*)
   list(SORT children)
   foreach(child IN LISTS children)

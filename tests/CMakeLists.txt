@@ -27,7 +27,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(dependency_rule)
-file(GLOB_RECURSE test_lists ${CMAKE_CURRENT_SOURCE_DIR}/common/*/CMakeLists.txt
+file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*/CMakeLists.txt
      ${CMAKE_CURRENT_SOURCE_DIR}/components/*/CMakeLists.txt
      ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
 list(SORT test_lists)
