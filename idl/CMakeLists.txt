@@ -32,7 +32,8 @@ add_custom_command(
 
 add_library(ariadne_idl STATIC ${gen_sources})
 add_library(ariadne::idl ALIAS ariadne_idl)
-target_include_directories(ariadne_idl PUBLIC ${gen_root})
+# SYSTEM: warnings in generated headers are not ours to fix.
+target_include_directories(ariadne_idl SYSTEM PUBLIC ${gen_root})
 target_link_libraries(ariadne_idl PUBLIC fastcdr fastrtps)
 target_compile_features(ariadne_idl PUBLIC cxx_std_20)
 # Generated code: built without the project's warning flags (we do not edit it).
