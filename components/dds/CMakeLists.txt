@@ -5,6 +5,7 @@ find_package(tinyxml2 REQUIRED)
 add_library(ariadne_dds STATIC
   dds/DdsOptions.cpp
   dds/Endpoints.cpp
+  dds/FastDdsLog.cpp
   dds/Participant.cpp
   dds/Profiles.cpp
   dds/ReturnCode.cpp

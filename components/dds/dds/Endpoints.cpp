@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
 
+#include "dds/FastDdsLog.hpp"
 #include "dds/Reader.hpp"
 #include "dds/Writer.hpp"
 
@@ -33,10 +33,10 @@ fdds::DataWriter* CreateWriter(ParticipantCore& core, fdds::Topic& topic, std::s
     fdds::DataWriter* writer =
         core.publisher().create_datawriter_with_profile(&topic, std::string(profile));
     if (writer == nullptr) {
-        fdds::Log::Flush();
-        throw std::runtime_error("Fast DDS could not create a writer on '" +
-                                 topic.get_name() + "' with data_writer profile '" +
-                                 std::string(profile) + "' (inconsistent QoS? see above)");
+        const auto errors = TakeFastDdsErrors();
+        throw std::runtime_error("Fast DDS could not create a writer on '" + topic.get_name() +
+                                 "' with data_writer profile '" + std::string(profile) + "': " +
+                                 (errors.empty() ? "inconsistent QoS?" : errors.front()));
     }
     return writer;
 }
@@ -63,10 +63,10 @@ fdds::DataReader* CreateReader(ParticipantCore& core, fdds::Topic& topic, std::s
     if (data_in_listener) mask << fdds::StatusMask::data_available();
     fdds::DataReader* reader = core.subscriber().create_datareader(&topic, qos, listener, mask);
     if (reader == nullptr) {
-        fdds::Log::Flush();
+        const auto errors = TakeFastDdsErrors();
         throw std::runtime_error("Fast DDS could not create a reader on '" + topic.get_name() +
-                                 "' with data_reader profile '" + std::string(profile) +
-                                 "' (inconsistent QoS? see above)");
+                                 "' with data_reader profile '" + std::string(profile) + "': " +
+                                 (errors.empty() ? "inconsistent QoS?" : errors.front()));
     }
     return reader;
 }

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
 
+#include "dds/FastDdsLog.hpp"
 #include "dds/ReturnCode.hpp"
 #include "idl/AriadneCommonTypeObject.h"
 #include "idl/AriadneMapTypeObject.h"
@@ -44,10 +44,11 @@ ParticipantCore::ParticipantCore(const ParticipantConfig& config, ProfilesSummar
     qos.name(config_.name);
     participant_ = factory->create_participant(config_.domain_id, qos);
     if (participant_ == nullptr) {
-        fdds::Log::Flush();
+        const auto errors = TakeFastDdsErrors();
         throw std::runtime_error("Fast DDS could not create a participant on domain " +
                                  std::to_string(config_.domain_id) + " with profile '" +
-                                 config_.profile + "' (see its error lines above)");
+                                 config_.profile + "'" +
+                                 (errors.empty() ? std::string() : ": " + errors.front()));
     }
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -10,6 +10,7 @@
 #include <fastdds/dds/log/Log.hpp>
 #include <tinyxml2.h>
 
+#include "dds/FastDdsLog.hpp"
 #include "dds/ReturnCode.hpp"
 
 namespace ariadne::dds {
@@ -75,9 +76,12 @@ ProfilesSummary ReadProfilesSummary(const std::filesystem::path& file) {
     }
     tinyxml2::XMLDocument doc;
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+        // tinyxml2's text reads "Error=<name> ErrorID=.. Line number=N: <detail>": keep the detail.
+        std::string detail = doc.ErrorStr();
+        if (const auto at = detail.find(": "); at != std::string::npos) detail = detail.substr(at + 2);
         throw std::runtime_error("DDS profiles file " + file.string() + ":" +
-                                 std::to_string(doc.ErrorLineNum()) + ": malformed XML: " +
-                                 doc.ErrorStr());
+                                 std::to_string(doc.ErrorLineNum()) + ": malformed XML (" +
+                                 doc.ErrorName() + ": " + detail + ")");
     }
     const tinyxml2::XMLElement* root = doc.RootElement();
     const tinyxml2::XMLElement* profiles = nullptr;
@@ -102,13 +106,16 @@ ProfilesSummary LoadProfiles(const std::filesystem::path& file) {
     std::lock_guard lock(mutex);
     if (const auto it = loaded.find(key); it != loaded.end()) return it->second;
     ProfilesSummary summary = ReadProfilesSummary(file);
+    RouteFastDdsLog();
+    (void)TakeFastDdsErrors();  // only this file's errors below
     const ReturnCode rc =
         fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file.string());
     if (rc != ReturnCode::RETCODE_OK) {
-        fdds::Log::Flush();  // Fast DDS's own [XMLPARSER Error] lines name the bad element
+        // Fast DDS's first parser error names the element it did not accept.
+        const auto errors = TakeFastDdsErrors();
         throw std::runtime_error("DDS profiles file " + file.string() +
-                                 " was rejected by Fast DDS's XML parser (" + ReturnCodeName(rc) +
-                                 "; its error lines above name the element)");
+                                 " was rejected by Fast DDS's XML parser: " +
+                                 (errors.empty() ? ReturnCodeName(rc) : errors.front()));
     }
     loaded.emplace(key, summary);
     return summary;
