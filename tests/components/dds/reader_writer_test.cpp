@@ -1,0 +1,140 @@
+// Writer and Reader in one process (Fast DDS delivers intra-process): both reader modes,
+// decoding, rejection counting, matching.
+#include <condition_variable>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "conversions/MotionConversions.hpp"
+#include "conversions/PoseConversions.hpp"
+#include "dds/Reader.hpp"
+#include "dds/Writer.hpp"
+#include "support/Process.hpp"
+#include "support/TestPaths.hpp"
+
+namespace ariadne::dds {
+namespace {
+
+using namespace std::chrono_literals;
+
+ParticipantConfig Config(const test::DomainLease& domain) {
+    return {domain.id(), "default",
+            (test::SourceDir() / "deploy" / "dds" / "ariadne_profiles.xml").string(), "rw-test"};
+}
+
+idl::Odometry Odom(std::uint64_t i, double x) {
+    idl::Odometry o;
+    o.sequence_number(i);
+    o.stamp(conversions::ToIdlTime(0.02 * static_cast<double>(i)));
+    o.odom_pose(conversions::ToIdl(geometry::Pose2{x, 0.0, 0.0}));
+    return o;
+}
+
+TEST(ReaderWriter, WaitsetReaderGetsEverySampleInOrder) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    Writer writer(participant, topics::kOdometry);
+    Reader reader(participant, topics::kOdometry);
+    ASSERT_TRUE(writer.WaitForMatch(1, 5s));
+    ASSERT_TRUE(reader.WaitForMatch(1, 5s));
+    for (std::uint64_t i = 0; i < 50; ++i) ASSERT_TRUE(writer.Write(Odom(i, static_cast<double>(i))));
+    std::vector<std::uint64_t> got;
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (got.size() < 50 && std::chrono::steady_clock::now() < deadline) {
+        for (auto& r : reader.Wait(500ms)) got.push_back(r.value.sequence_number());
+    }
+    ASSERT_EQ(got.size(), 50u);
+    for (std::uint64_t i = 0; i < 50; ++i) EXPECT_EQ(got[i], i);
+    EXPECT_EQ(reader.Counters().accepted, 50u);
+    EXPECT_EQ(reader.Counters().rejected, 0u);
+    EXPECT_TRUE(reader.Wait(50ms).empty()) << "nothing left";
+}
+
+TEST(ReaderWriter, DecoderRejectionsAreCountedAndTheReaderGoesOn) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    Writer writer(participant, topics::kOdometry);
+    ReaderOptions<idl::Odometry, idl::Odometry> options;
+    options.decode = [](const idl::Odometry& o) { return conversions::Validated(o); };
+    Reader<idl::OdometryPubSubType> reader(participant, topics::kOdometry, options);
+    ASSERT_TRUE(writer.WaitForMatch(1, 5s));
+    ASSERT_TRUE(reader.WaitForMatch(1, 5s));
+    ASSERT_TRUE(writer.Write(Odom(0, 1.0)));
+    ASSERT_TRUE(writer.Write(Odom(1, std::nan(""))));
+    ASSERT_TRUE(writer.Write(Odom(2, std::nan(""))));
+    ASSERT_TRUE(writer.Write(Odom(3, 2.0)));
+    std::vector<std::uint64_t> got;
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (got.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+        for (auto& r : reader.Wait(500ms)) got.push_back(r.value.sequence_number());
+    }
+    EXPECT_EQ(got, (std::vector<std::uint64_t>{0, 3}));
+    EXPECT_EQ(reader.Counters().rejected, 2u);
+    EXPECT_EQ(reader.LastRejection(), "Odometry 2: odom_pose is not finite");
+}
+
+TEST(ReaderWriter, CallbackReaderAndWake) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::vector<double> xs;
+    ReaderOptions<idl::Odometry, geometry::Pose2> options;
+    options.decode = [](const idl::Odometry& o) {
+        return Decoded<geometry::Pose2>::Ok(conversions::FromIdl(o.odom_pose()));
+    };
+    options.on_value = [&](const geometry::Pose2& pose, const SampleMeta& meta) {
+        EXPECT_GT(meta.writer_sequence, 0);
+        std::lock_guard lock(mutex);
+        xs.push_back(pose.x_m);
+        cv.notify_all();
+    };
+    Reader<idl::OdometryPubSubType, geometry::Pose2> reader(participant, topics::kOdometry, options);
+    Writer writer(participant, topics::kOdometry);
+    ASSERT_TRUE(writer.WaitForMatch(1, 5s));
+    for (int i = 0; i < 10; ++i) ASSERT_TRUE(writer.Write(Odom(static_cast<std::uint64_t>(i), 0.5 * i)));
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return xs.size() == 10; }));
+    EXPECT_DOUBLE_EQ(xs[9], 4.5);
+}
+
+TEST(ReaderWriter, WakeEndsAWaitEarly) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    Reader reader(participant, topics::kStop);
+    std::thread waker([&] {
+        std::this_thread::sleep_for(100ms);
+        reader.Wake();
+    });
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(reader.Wait(20s).empty());
+    waker.join();
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 10s) << "Wake() did not end the wait";
+}
+
+TEST(ReaderWriter, TopicTypeClashAndMissingProfileAreClearErrors) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    Writer writer(participant, topics::kOdometry);
+    const TopicDef<idl::StopPubSubType> clash{"ariadne/odometry"};
+    try {
+        Writer<idl::StopPubSubType> bad(participant, clash);
+        FAIL() << "a topic with two types was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("is used with type ariadne::idl::Odometry"),
+                  std::string::npos)
+            << e.what();
+    }
+    const TopicDef<idl::StopPubSubType> unknown{"ariadne/no_such_topic"};
+    try {
+        Writer<idl::StopPubSubType> bad(participant, unknown);
+        FAIL() << "a topic without a profile was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("no data_writer profile 'ariadne/no_such_topic'"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace ariadne::dds
