@@ -64,7 +64,7 @@ public:
                                                    : std::chrono::duration<double>(0.0);
         const auto start = Clock::now();
         std::size_t bytes = 0, failed = 0;
-        std::vector<double> rtt_ms;
+        std::vector<double> rtt_ms, write_ms;
         const std::uint64_t count = CountFor(options_, Kind::kName);
         for (std::uint64_t i = 0; i < count && !dds::ShutdownRequested(); ++i) {
             std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(i)));
@@ -73,6 +73,7 @@ public:
             const double sent = WallSeconds();
             Kind::Stamp(sample, sent);
             if (!writer_.Write(sample)) ++failed;
+            write_ms.push_back((WallSeconds() - sent) * 1e3);
             if (echo_ && !AwaitEcho(i, sent, rtt_ms)) ++failed;
             // Malformed samples go between good ones, with indices no good sample has.
             if (i < bad.size()) {
@@ -85,10 +86,11 @@ public:
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
         const bool acked = writer_.WaitForAcknowledgments(milliseconds(options_.timeout_ms));
         const LatencyStats rtt = Summarize(rtt_ms);
+        const LatencyStats write = Summarize(write_ms);
         Say("SENT topic={} count={} failed={} acked={} bytes={} seconds={:.6f} rtt_median_ms={:.4f} "
-            "rtt_p95_ms={:.4f} rtt_max_ms={:.4f}",
+            "rtt_p95_ms={:.4f} rtt_max_ms={:.4f} write_median_ms={:.4f} write_max_ms={:.4f}",
             Kind::kTopic.name, count, failed, acked ? 1 : 0, bytes, seconds, rtt.median_ms,
-            rtt.p95_ms, rtt.max_ms);
+            rtt.p95_ms, rtt.max_ms, write.median_ms, write.max_ms);
         return failed == 0 && acked;
     }
 

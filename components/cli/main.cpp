@@ -1,0 +1,48 @@
+// ariadne: the user's command line. Each subcommand lives in its own file and registers itself
+// with one line below (RegisterXxx(app, context)), so subcommands are added without conflicts.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "CliContext.hpp"
+#include "Explore.hpp"
+#include "dds/DdsOptions.hpp"
+
+int main(int argc, char** argv) {
+    namespace cli = ariadne::cli;
+    CLI::App app{"Ariadne: autonomous 3D digitalization of indoor environments", "ariadne"};
+    app.set_version_flag("--version", "ariadne " ARIADNE_VERSION);
+    app.require_subcommand(1);
+    app.fallthrough();  // the main app's options may follow the subcommand
+    cli::CliContext context;
+    context.dds.name = "ariadne";
+    ariadne::dds::AddDdsOptions(app, context.dds);
+
+    // One line per subcommand.
+    cli::RegisterExplore(app, context);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // "ariadne fly": CLI11 would only say that a subcommand is required.
+        const auto extra = app.remaining();
+        if (app.get_subcommands().empty() && !extra.empty() && extra.front().rfind('-', 0) != 0) {
+            std::string known;
+            for (const CLI::App* sub : app.get_subcommands({})) {
+                known += (known.empty() ? "" : ", ") + sub->get_name();
+            }
+            std::fprintf(stderr, "ariadne: unknown subcommand '%s' (available: %s); see ariadne --help\n",
+                         extra.front().c_str(), known.c_str());
+            return 2;
+        }
+        return app.exit(e);  // --help/--version: 0; unknown flag etc.: message, non-zero
+    } catch (const cli::CommandExit& e) {
+        return e.code;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ariadne: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
