@@ -278,4 +278,29 @@ private:
 template <class PubSubType>
 Reader(Participant&, TopicDef<PubSubType>) -> Reader<PubSubType>;
 
+namespace detail {
+template <class T>
+struct DecodedValue;
+template <class T>
+struct DecodedValue<Decoded<T>> {
+    using type = T;
+};
+template <class PubSubType, class Decode>
+using DecodedValueOf = typename DecodedValue<
+    std::invoke_result_t<Decode, const typename PubSubType::type&>>::type;
+}  // namespace detail
+
+/// A reader that delivers what `decode` makes of each sample (its Decoded<Value>), e.g.
+///   auto scans = MakeReader(participant, topics::kScan,
+///                           [](const idl::Scan3D& s) { return conversions::FromIdl(s); });
+/// Readers cannot move (Fast DDS holds their listener), hence the unique_ptr.
+template <class PubSubType, class Decode>
+auto MakeReader(Participant& participant, TopicDef<PubSubType> topic, Decode decode,
+                ReaderOptions<typename PubSubType::type, detail::DecodedValueOf<PubSubType, Decode>>
+                    options = {}) {
+    using Value = detail::DecodedValueOf<PubSubType, Decode>;
+    options.decode = std::move(decode);
+    return std::make_unique<Reader<PubSubType, Value>>(participant, topic, std::move(options));
+}
+
 }  // namespace ariadne::dds

@@ -7,6 +7,7 @@
 
 #include "conversions/MotionConversions.hpp"
 #include "conversions/PoseConversions.hpp"
+#include "conversions/ScanConversions.hpp"
 #include "dds/Reader.hpp"
 #include "dds/Writer.hpp"
 #include "support/Process.hpp"
@@ -96,6 +97,26 @@ TEST(ReaderWriter, CallbackReaderAndWake) {
     std::unique_lock lock(mutex);
     ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return xs.size() == 10; }));
     EXPECT_DOUBLE_EQ(xs[9], 4.5);
+}
+
+TEST(ReaderWriter, MakeReaderDeliversConvertedScans) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant participant(Config(domain));
+    auto scans = MakeReader(participant, topics::kScan,
+                            [](const idl::Scan3D& s) { return conversions::FromIdl(s); });
+    Writer writer(participant, topics::kScan);
+    ASSERT_TRUE(writer.WaitForMatch(1, 5s));
+    conversions::ScanMessage m{geometry::MakeEmptyScan({}), 7, "test"};
+    m.scan.range_m[5] = 2.5f;
+    m.scan.valid[5] = 1;
+    ASSERT_TRUE(writer.Write(conversions::ToIdl(m)));
+    std::vector<Received<conversions::ScanMessage>> got;
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (got.empty() && std::chrono::steady_clock::now() < deadline) got = scans->Wait(500ms);
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].value.request_id, 7u);
+    EXPECT_EQ(got[0].value.scan.range_m[5], 2.5f);
+    EXPECT_EQ(got[0].value.scan.CellCount(), 181u * 256u);
 }
 
 TEST(ReaderWriter, WakeEndsAWaitEarly) {
