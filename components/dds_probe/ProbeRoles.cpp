@@ -25,12 +25,19 @@ dds::TopicDef<typename Kind::PubSubType> EchoTopic() {
     return {name};
 }
 
+// Wall time at which the latest sample of a kind was taken (decoding starts right after take).
+template <class Kind>
+std::atomic<double> g_taken_at{0.0};
+
 template <class Kind>
 dds::ReaderOptions<typename Kind::Sample, typename Kind::Value> DecodingOptions(
     std::string qos_profile = {}) {
     dds::ReaderOptions<typename Kind::Sample, typename Kind::Value> o;
     o.qos_profile = std::move(qos_profile);
-    o.decode = &Kind::Decode;
+    o.decode = [](const typename Kind::Sample& sample) {
+        g_taken_at<Kind>.store(WallSeconds());
+        return Kind::Decode(sample);
+    };
     o.on_liveliness_changed = [](int alive) {
         Say("LIVELINESS topic={} alive={} wall={:.6f}", Kind::kTopic.name, alive, WallSeconds());
     };
@@ -138,20 +145,22 @@ public:
                     return std::chrono::duration<double>(tp.time_since_epoch()).count();
                 };
                 transport_ms_.push_back((to_s(r.meta.reception_time) - Kind::SentAt(r.value)) * 1e3);
+                taken_ms_.push_back((g_taken_at<Kind>.load() - Kind::SentAt(r.value)) * 1e3);
                 Account(r.value, now);
             }
         }
         const auto counters = reader_.Counters();
         const LatencyStats lat = Summarize(latency_ms_);
         const LatencyStats transport = Summarize(transport_ms_);
+        const LatencyStats taken = Summarize(taken_ms_);
         const std::uint64_t missing = expect_ - std::min(expect_, received_);
         const double span = last_s - first_s;
         Say("RESULT topic={} received={} rejected={} missing={} duplicates={} unexpected={} "
             "mismatched={} dds_lost={} lat_median_ms={:.4f} lat_p95_ms={:.4f} lat_max_ms={:.4f} "
-            "reception_median_ms={:.4f} rate_hz={:.2f} first_error=\"{}\" last_rejection=\"{}\"",
+            "reception_median_ms={:.4f} taken_median_ms={:.4f} rate_hz={:.2f} first_error=\"{}\" last_rejection=\"{}\"",
             Kind::kTopic.name, received_, counters.rejected, missing, duplicates_, unexpected_,
             mismatched_, counters.lost, lat.median_ms, lat.p95_ms, lat.max_ms,
-            transport.median_ms, span > 0.0 ? static_cast<double>(received_) / span : 0.0, first_error_,
+            transport.median_ms, taken.median_ms, span > 0.0 ? static_cast<double>(received_) / span : 0.0, first_error_,
             reader_.LastRejection());
         return missing == 0 && duplicates_ == 0 && unexpected_ == 0 && mismatched_ == 0 &&
                counters.rejected == options_.expect_rejected;
@@ -187,7 +196,7 @@ private:
     std::uint64_t expect_;
     std::vector<bool> seen_;
     std::uint64_t received_ = 0, duplicates_ = 0, unexpected_ = 0, mismatched_ = 0;
-    std::vector<double> latency_ms_, transport_ms_;
+    std::vector<double> latency_ms_, transport_ms_, taken_ms_;
     std::string first_error_;
 };
 

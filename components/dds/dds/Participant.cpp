@@ -1,5 +1,7 @@
 #include "dds/Participant.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -31,6 +33,16 @@ std::vector<std::string> Validate(const ParticipantConfig& config) {
     }
     if (config.profile.empty()) errors.push_back("DDS participant profile name is empty");
     return errors;
+}
+
+bool ConfigureAllocatorForLargeSamples() {
+    static const bool ok = [] {
+        const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, 64 << 20) == 1;
+        const bool trim_ok = mallopt(M_TRIM_THRESHOLD, 256 << 20) == 1;
+        if (!mmap_ok || !trim_ok) spdlog::warn("glibc refused the allocator thresholds for large samples");
+        return mmap_ok && trim_ok;
+    }();
+    return ok;
 }
 
 namespace detail {
@@ -127,6 +139,7 @@ std::shared_ptr<detail::ParticipantCore> MakeCore(const ParticipantConfig& confi
                                  JoinNames(profiles.participants) + ")");
     }
     RegisterTypeObjects();
+    if (config.tune_allocator) ConfigureAllocatorForLargeSamples();
     return std::make_shared<detail::ParticipantCore>(config, std::move(profiles));
 }
 

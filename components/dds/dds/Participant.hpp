@@ -29,7 +29,16 @@ struct ParticipantConfig {
     std::string profile = "default";   ///< participant profile name in profiles_file
     std::string profiles_file;         ///< XML profiles; empty = DefaultProfilesFile()
     std::string name = "ariadne";      ///< participant name shown by DDS tools
+    /// Raise glibc's mmap and trim thresholds once per process (ConfigureAllocatorForLargeSamples).
+    bool tune_allocator = true;
 };
+
+/// Makes glibc serve large blocks from its heap instead of fresh mmap()s: every sample of an
+/// unbounded type (a scan is 0.4-1.7 MB) allocates and frees buffers above the default mmap and
+/// trim thresholds, so each one page-faults its memory in anew. Measured on loopback: 181x256
+/// scans 7.6 -> 0.86 ms one way (median), 721x256 26.6 -> 2.0 ms. Idempotent; false if glibc
+/// refused. The cost: freed memory up to 256 MB stays with the process.
+bool ConfigureAllocatorForLargeSamples();
 
 /// One message per problem of the config (empty when valid).
 std::vector<std::string> Validate(const ParticipantConfig& config);
