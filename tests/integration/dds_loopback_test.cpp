@@ -98,7 +98,7 @@ TEST(DdsLoopback, MalformedSamplesAreRejectedCountedAndTheReaderKeepsRunning) {
     auto scan = ParseFields(*p.sub->WaitForLine("RESULT topic=ariadne/scan", 1s));
     EXPECT_NE(scan["last_rejection"].find("non-finite"), std::string::npos) << scan["last_rejection"];
     // The rejection is logged once, the second one only counted.
-    const std::string out = p.sub->Stdout();
+    const std::string out = p.sub->Stderr();  // the probe logs to stderr
     EXPECT_NE(out.find("values for a 128 x 181 grid"), std::string::npos) << p.Describe();
     EXPECT_EQ(p.sub->WaitForExit(10s), 0) << p.Describe();
 }
