@@ -67,12 +67,13 @@ public:
     bool Publish() {
         std::vector<Corruption> bad;
         for (const auto& m : options_.malformed) bad.push_back(m == "size" ? Corruption::kGridSize : Corruption::kNaN);
-        const auto period = options_.rate_hz > 0.0 ? std::chrono::duration<double>(1.0 / options_.rate_hz)
-                                                   : std::chrono::duration<double>(0.0);
+        const double rate_hz = options_.rate_hz.For(Kind::kName);
+        const auto period = rate_hz > 0.0 ? std::chrono::duration<double>(1.0 / rate_hz)
+                                          : std::chrono::duration<double>(0.0);
         const auto start = Clock::now();
         std::size_t bytes = 0, failed = 0;
         std::vector<double> rtt_ms, write_ms;
-        const std::uint64_t count = CountFor(options_, Kind::kName);
+        const auto count = static_cast<std::uint64_t>(options_.count.For(Kind::kName));
         for (std::uint64_t i = 0; i < count && !dds::ShutdownRequested(); ++i) {
             std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(i)));
             typename Kind::Sample sample = Kind::Make(options_.params, i);
@@ -127,7 +128,8 @@ class TopicSubscriber {
 public:
     TopicSubscriber(dds::Participant& participant, const ProbeOptions& options)
         : options_(options), reader_(participant, Kind::kTopic, DecodingOptions<Kind>()),
-          expect_(CountFor(options, Kind::kName)), seen_(expect_, false) {}
+          expect_(static_cast<std::uint64_t>(options.expect.For(Kind::kName))),
+          seen_(expect_, false) {}
 
     bool WaitForMatch() { return reader_.WaitForMatch(1, milliseconds(options_.match_timeout_ms)); }
 
@@ -271,10 +273,32 @@ bool MatchOrSay(bool matched, const char* role) {
 
 }  // namespace
 
-std::uint64_t CountFor(const ProbeOptions& o, const std::string& kind_name) {
-    const bool scan = kind_name == ScanKind::kName;
-    if (o.role == Role::kPublish) return scan && o.scan_count ? *o.scan_count : o.count;
-    return scan && o.scan_expect ? *o.scan_expect : o.expect;
+// Adds a per-topic option: "N" for every topic, "topic=N" for one, comma separated.
+CLI::Option* AddPerTopic(CLI::App* app, const std::string& name, PerTopic& value,
+                         const std::string& help) {
+    return app->add_option_function<std::vector<std::string>>(
+                  name,
+                  [&value, name](const std::vector<std::string>& items) {
+                      for (const auto& item : items) {
+                          const auto eq = item.find('=');
+                          const std::string topic = eq == std::string::npos ? "" : item.substr(0, eq);
+                          const std::string number = eq == std::string::npos ? item : item.substr(eq + 1);
+                          if (!topic.empty() && topic != "scan" && topic != "odometry" && topic != "goal") {
+                              throw CLI::ValidationError(name, "unknown topic '" + topic + "' in '" + item + "'");
+                          }
+                          double v = 0.0;
+                          try {
+                              std::size_t used = 0;
+                              v = std::stod(number, &used);
+                              if (used != number.size() || v < 0.0) throw std::invalid_argument(item);
+                          } catch (const std::exception&) {
+                              throw CLI::ValidationError(name, "'" + item + "' is not N or topic=N with N >= 0");
+                          }
+                          if (topic.empty()) value.all = v; else value.by_topic[topic] = v;
+                      }
+                  },
+                  help + " (N, or topic=N, comma separated)")
+        ->delimiter(',');
 }
 
 void AddProbeOptions(CLI::App& app, ProbeOptions& o) {
@@ -294,12 +318,10 @@ void AddProbeOptions(CLI::App& app, ProbeOptions& o) {
     };
     CLI::App* pub = app.add_subcommand("pub", "publish checked samples");
     common(pub);
-    pub->add_option("--count", o.count, "good samples per topic")->capture_default_str();
-    pub->add_option("--scan-count", o.scan_count, "good scans (default: --count)");
+    AddPerTopic(pub, "--count", o.count, "good samples per topic, default 10");
     pub->add_option("--linger-ms", o.linger_ms, "stay alive after publishing (late readers)")
         ->check(CLI::NonNegativeNumber);
-    pub->add_option("--rate-hz", o.rate_hz, "samples per second per topic (0 = burst)")
-        ->check(CLI::NonNegativeNumber)->capture_default_str();
+    AddPerTopic(pub, "--rate-hz", o.rate_hz, "samples per second per topic (0 = burst), default 10");
     pub->add_option("--malformed", o.malformed, "also send malformed samples: size, nan")
         ->delimiter(',')->check(CLI::IsMember({"size", "nan"}));
     pub->add_flag("--go-signal", o.go_signal, "after matching, wait for SIGUSR1 to start");
@@ -309,8 +331,7 @@ void AddProbeOptions(CLI::App& app, ProbeOptions& o) {
 
     CLI::App* sub = app.add_subcommand("sub", "receive, count and check samples");
     common(sub);
-    sub->add_option("--expect", o.expect, "good samples to receive per topic")->capture_default_str();
-    sub->add_option("--scan-expect", o.scan_expect, "good scans to receive (default: --expect)");
+    AddPerTopic(sub, "--expect", o.expect, "good samples to receive per topic, default 10");
     sub->add_option("--expect-rejected", o.expect_rejected, "malformed samples to see rejected")
         ->capture_default_str();
     sub->add_flag("!--no-verify", o.verify, "do not compare values");

@@ -53,14 +53,17 @@ void ScansOdometryAndGoalsCrossIntact(const std::string& profile) {
     DomainLease domain(CurrentTestName());
     const std::vector<std::string> common{"--topic", "scan,odometry,goal", "--points", "721",
                                           "--slices", "256", "--dds-profile", profile};
+    // Odometry at twice the motor's 50 Hz, goals far faster than a mission sends them (one per
+    // planning round); both stay within what their KEEP_LAST depth absorbs (docs/interfaces.md).
+    const std::string counts = "scan=4,odometry=200,goal=20";
     auto sub_args = common;
-    sub_args.insert(sub_args.end(), {"--scan-expect", "4", "--expect", "300"});
+    sub_args.insert(sub_args.end(), {"--expect", counts});
     auto pub_args = common;
-    pub_args.insert(pub_args.end(), {"--scan-count", "4", "--count", "300", "--rate-hz", "200"});
+    pub_args.insert(pub_args.end(), {"--count", counts, "--rate-hz", "scan=5,odometry=100,goal=10"});
     Pair p = StartMatched(domain, sub_args, pub_args);
     ExpectAllArrived(p, "ariadne/scan", "4");
-    ExpectAllArrived(p, "ariadne/odometry", "300");
-    ExpectAllArrived(p, "ariadne/motion_goal", "300");
+    ExpectAllArrived(p, "ariadne/odometry", "200");
+    ExpectAllArrived(p, "ariadne/motion_goal", "20");
     EXPECT_EQ(p.sub->WaitForExit(10s), 0) << p.Describe();
     EXPECT_EQ(p.pub->WaitForExit(10s), 0) << p.Describe();
     const auto sent = p.pub->WaitForLine("SENT topic=ariadne/scan", 1s);
