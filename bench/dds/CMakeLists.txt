@@ -3,7 +3,7 @@
 #   bench_dds_transport    two processes (ariadne-dds-probe): latency and throughput of scans and
 #                          odometry over SHM and UDP-only, RELIABLE, counting losses
 add_executable(bench_dds_scan_codec scan_codec_bench.cpp)
-target_link_libraries(bench_dds_scan_codec PRIVATE ariadne::conversions benchmark::benchmark)
+target_link_libraries(bench_dds_scan_codec PRIVATE ariadne::conversions ariadne::dds benchmark::benchmark)
 ariadne_set_target_options(bench_dds_scan_codec)
 
 # Reuses the process harness of the loopback tests (tests/integration/support).

@@ -5,7 +5,10 @@
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 
+#include <cstring>
+
 #include "conversions/ScanConversions.hpp"
+#include "dds/Participant.hpp"
 
 namespace ariadne {
 namespace {
@@ -55,4 +58,22 @@ BENCHMARK(BM_CdrRoundTrip)->Arg(181)->Arg(721)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace ariadne
 
-BENCHMARK_MAIN();
+// As the components run (the DDS layer tunes glibc's allocator when it creates a participant),
+// unless --untuned-allocator asks for glibc's defaults.
+int main(int argc, char** argv) {
+    bool tune = true;
+    std::vector<char*> args;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--untuned-allocator") == 0) {
+            tune = false;
+        } else {
+            args.push_back(argv[i]);
+        }
+    }
+    if (tune) ariadne::dds::ConfigureAllocatorForLargeSamples();
+    int n = static_cast<int>(args.size());
+    benchmark::Initialize(&n, args.data());
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

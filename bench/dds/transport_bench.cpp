@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,13 @@ void Run(const Case& c, int domain) {
     std::fflush(stdout);
 }
 
+std::string LoadAverage() {
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    in >> one >> five >> fifteen;
+    return one + " " + five + " " + fifteen;
+}
+
 }  // namespace
 }  // namespace ariadne::bench
 
@@ -106,8 +114,10 @@ int main(int argc, char** argv) {
         cases.push_back({"odometry, burst", profile, "odometry", 181, 20000 / n, 0.0});
     }
     ariadne::test::DomainLease domain("bench_dds_transport");
+    std::printf("load average at start: %s\n\n", ariadne::bench::LoadAverage().c_str());
     std::printf("| case | transport | sample | samples | one-way latency median / p95 / max | "
                 "throughput | losses |\n|---|---|---|---|---|---|---|\n");
     for (const Case& c : cases) ariadne::bench::Run(c, domain.id());
+    std::printf("\nload average at end: %s\n", ariadne::bench::LoadAverage().c_str());
     return 0;
 }

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
     dds::ParticipantConfig dds_config;
     dds_config.name = "ariadne-dds-probe";
     dds::AddDdsOptions(app, dds_config);
+    bool untuned = false;
+    app.add_flag("--untuned-allocator", untuned,
+                 "keep glibc's malloc thresholds (to measure what the tuning buys)");
     probe::ProbeOptions options;
     probe::AddProbeOptions(app, options);
     try {
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
+    dds_config.tune_allocator = !untuned;
     try {
         return probe::Run(options, dds_config);
     } catch (const std::exception& e) {
