@@ -6,6 +6,9 @@
       udp      UDPv4 only, 4 MB socket buffers (what crosses between hosts; also used in tests)
   * data_writer / data_reader profiles are named after their topic (components/dds/dds/Topics.hpp);
     a writer or reader is created with the profile of its topic's name.
+  Data sharing is OFF everywhere: Fast DDS would otherwise pick it on its own for the bounded
+  types (odometry, goals, ...) between processes of one host, bypassing the transports that the
+  participant profile names (a "udp" run would not be UDP).
   Why each QoS is what it is: docs/interfaces.md. Measured Fast DDS 2.9 behaviour:
   ../../docs/benchmarks.md (## DDS transport).
 -->
@@ -73,6 +76,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>5</sec><nanosec>0</nanosec></max_blocking_time>
@@ -95,6 +99,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -107,6 +112,7 @@
     <data_writer profile_name="ariadne/scan_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -114,6 +120,7 @@
     <data_reader profile_name="ariadne/scan_request">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -123,6 +130,7 @@
     <data_writer profile_name="ariadne/scan_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -130,6 +138,7 @@
     <data_reader profile_name="ariadne/scan_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -150,6 +159,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
@@ -165,6 +175,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>0</sec><nanosec>200000000</nanosec></period></deadline>
@@ -179,6 +190,7 @@
     <data_writer profile_name="ariadne/motion_goal">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
@@ -191,6 +203,7 @@
     <data_reader profile_name="ariadne/motion_goal">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
@@ -206,6 +219,7 @@
     <data_writer profile_name="ariadne/motion_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
@@ -218,6 +232,7 @@
     <data_reader profile_name="ariadne/motion_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
@@ -231,6 +246,7 @@
     <data_writer profile_name="ariadne/stop">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -238,6 +254,7 @@
     <data_reader profile_name="ariadne/stop">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -254,6 +271,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -268,6 +286,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -279,6 +298,7 @@
     <data_writer profile_name="ariadne/pose_correction">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -286,6 +306,7 @@
     <data_reader profile_name="ariadne/pose_correction">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -296,6 +317,7 @@
     <data_writer profile_name="ariadne/map">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -304,6 +326,7 @@
     <data_reader profile_name="ariadne/map">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -313,6 +336,7 @@
     <data_writer profile_name="ariadne/objects">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -321,6 +345,7 @@
     <data_reader profile_name="ariadne/objects">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -331,6 +356,7 @@
     <data_writer profile_name="ariadne/plan">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -339,6 +365,7 @@
     <data_reader profile_name="ariadne/plan">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>

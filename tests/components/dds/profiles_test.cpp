@@ -79,6 +79,8 @@ TEST(Profiles, QosOfEveryTopicIsAsDocumented) {
                   ReturnCode::RETCODE_OK);
         ASSERT_EQ(core.subscriber().get_datareader_qos_from_profile(std::string(e.topic), r),
                   ReturnCode::RETCODE_OK);
+        EXPECT_EQ(w.data_sharing().kind(), fdds::OFF) << "transports come from the participant profile";
+        EXPECT_EQ(r.data_sharing().kind(), fdds::OFF);
         EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
         EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
         EXPECT_EQ(w.durability().kind, e.durability);

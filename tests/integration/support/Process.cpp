@@ -76,6 +76,7 @@ Process::Process(ProcessSpec spec) : spec_(std::move(spec)) {
     const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
     if (out < 0 || err < 0 || null < 0) throw std::runtime_error("cannot open logs in " + spec_.log_dir.string());
     const pid_t parent = ::getpid();
+    started_ = Clock::now();
     pid_ = ::fork();
     if (pid_ == 0) {
         ::setpgid(0, 0);
@@ -131,7 +132,16 @@ void Process::Stop() {
         if (!WaitForExit(std::chrono::milliseconds(3000))) Kill();
     }
     ::kill(-pid_, SIGKILL);  // stray members of the group, if any
-    if (killed_) dds::RemoveZombieSharedMemory(std::chrono::seconds(1));
+    if (killed_) {
+        // RemoveZombieSharedMemory spares lock files younger than kMinAge (a live process may be
+        // creating them): let the killed process's own files reach that age first.
+        constexpr auto kMinAge = std::chrono::seconds(1);
+        const auto age = Clock::now() - started_;
+        if (age < kMinAge + std::chrono::milliseconds(100)) {
+            std::this_thread::sleep_for(kMinAge + std::chrono::milliseconds(100) - age);
+        }
+        dds::RemoveZombieSharedMemory(kMinAge);
+    }
 }
 
 std::optional<int> Process::WaitForExit(std::chrono::milliseconds timeout) {

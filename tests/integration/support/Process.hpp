@@ -59,6 +59,7 @@ private:
     ProcessSpec spec_;
     std::filesystem::path out_path_, err_path_;
     pid_t pid_ = -1;
+    std::chrono::steady_clock::time_point started_;
     std::optional<int> exit_status_;
     bool killed_ = false;
 };
