@@ -16,7 +16,7 @@ done
 
 build_pkgs=(
   build-essential cmake pkg-config git ninja-build
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools libtinyxml2-dev
   libeigen3-dev libceres-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev libassimp-dev libyaml-cpp-dev libnanoflann-dev libpolyclipping-dev
@@ -25,7 +25,7 @@ build_pkgs=(
 )
 bench_pkgs=(python3 python3-numpy python3-open3d)
 runtime_pkgs=(
-  libfastrtps2.9 fastdds-tools libceres3 libopencv-imgcodecs406 libembree3-3 libassimp5
+  libfastrtps2.9 fastdds-tools libtinyxml2-9 libceres3 libopencv-imgcodecs406 libembree3-3 libassimp5
   libyaml-cpp0.7 libpolyclipping22 libspdlog1.10 iproute2
 )
 

@@ -1,7 +1,6 @@
 // The in-process part of a scan's way: conversion to IDL, CDR serialisation (what write()
 // does), deserialisation (what take() does), conversion back with validation.
 #include <benchmark/benchmark.h>
-
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 

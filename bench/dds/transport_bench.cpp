@@ -23,9 +23,9 @@ using test::Process;
 using test::ProcessSpec;
 
 struct Case {
-    std::string label;        // what the row measures
-    std::string profile;      // default (SHM + UDP) or udp
-    std::string topic;        // scan, odometry
+    std::string label;    // what the row measures
+    std::string profile;  // default (SHM + UDP) or udp
+    std::string topic;    // scan, odometry
     int points = 181;
     int count = 50;
     double rate_hz = 10.0;    // 0 = burst (throughput)
@@ -35,7 +35,10 @@ struct Case {
 ProcessSpec Probe(const std::string& name, const std::vector<std::string>& args, int domain) {
     std::vector<std::string> a = args;
     a.insert(a.end(), {"--domain", std::to_string(domain)});
-    return {name, test::BinaryDir() / "bin" / "ariadne-dds-probe", a, {},
+    return {name,
+            test::BinaryDir() / "bin" / "ariadne-dds-probe",
+            a,
+            {},
             test::BinaryDir() / "bench-logs" / "dds"};
 }
 
@@ -46,10 +49,14 @@ std::string Num(const std::map<std::string, std::string>& f, const std::string& 
 
 void Run(const Case& c, int domain) {
     const std::string count = std::to_string(c.count);
-    const std::vector<std::string> common{"--topic", c.topic, "--points", std::to_string(c.points),
-                                          "--slices", "256", "--dds-profile", c.profile,
-                                          "--timeout-ms", c.rate_hz == 0.0 && c.topic == "odometry" ? "5000" : "60000"};
-    std::vector<std::string> pub_args{"pub", "--count", count, "--rate-hz", std::to_string(c.rate_hz), "--go-signal"};
+    const std::vector<std::string> common{
+        "--topic",       c.topic,
+        "--points",      std::to_string(c.points),
+        "--slices",      "256",
+        "--dds-profile", c.profile,
+        "--timeout-ms",  c.rate_hz == 0.0 && c.topic == "odometry" ? "5000" : "60000"};
+    std::vector<std::string> pub_args{
+        "pub", "--count", count, "--rate-hz", std::to_string(c.rate_hz), "--go-signal"};
     pub_args.insert(pub_args.end(), common.begin(), common.end());
     std::vector<std::string> peer_args{c.round_trip ? "echo" : "sub"};
     if (!c.round_trip) peer_args.insert(peer_args.end(), {"--expect", count, "--no-verify"});
@@ -60,7 +67,8 @@ void Run(const Case& c, int domain) {
     Process peer(Probe(c.label + "-peer", peer_args, domain));
     Process pub(Probe(c.label + "-pub", pub_args, domain));
     if (!peer.WaitForLine("MATCHED", 20s) || !pub.WaitForLine("MATCHED", 20s)) {
-        std::printf("| %s | no match: %s |\n", c.label.c_str(), (peer.Describe() + pub.Describe()).c_str());
+        std::printf("| %s | no match: %s |\n", c.label.c_str(),
+                    (peer.Describe() + pub.Describe()).c_str());
         return;
     }
     pub.Signal(SIGUSR1);
@@ -68,10 +76,11 @@ void Run(const Case& c, int domain) {
     const auto fields = sent ? ParseFields(*sent) : std::map<std::string, std::string>{};
     const double bytes = sent ? std::stod(Num(fields, "bytes")) : 0.0;
     if (c.round_trip) {
-        std::printf("| %s | %s | %s B | %s | RTT median %s / p95 %s / max %s ms | | failed writes %s |\n",
-                    c.label.c_str(), c.profile.c_str(), Num(fields, "bytes").c_str(), count.c_str(),
-                    Num(fields, "rtt_median_ms").c_str(), Num(fields, "rtt_p95_ms").c_str(),
-                    Num(fields, "rtt_max_ms").c_str(), Num(fields, "failed").c_str());
+        std::printf(
+            "| %s | %s | %s B | %s | RTT median %s / p95 %s / max %s ms | | failed writes %s |\n",
+            c.label.c_str(), c.profile.c_str(), Num(fields, "bytes").c_str(), count.c_str(),
+            Num(fields, "rtt_median_ms").c_str(), Num(fields, "rtt_p95_ms").c_str(),
+            Num(fields, "rtt_max_ms").c_str(), Num(fields, "failed").c_str());
         return;
     }
     const auto result = peer.WaitForLine("RESULT", 120s);
@@ -81,11 +90,12 @@ void Run(const Case& c, int domain) {
     }
     auto r = ParseFields(*result);
     const double rate = std::stod(Num(r, "rate_hz"));
-    std::printf("| %s | %s | %.0f B | %s | %s / %s / %s ms | %.1f/s, %.1f MB/s | %s lost (%s received) |\n",
-                c.label.c_str(), c.profile == "default" ? "SHM (default)" : "UDP only", bytes,
-                count.c_str(), Num(r, "lat_median_ms").c_str(), Num(r, "lat_p95_ms").c_str(),
-                Num(r, "lat_max_ms").c_str(), rate, rate * bytes / 1e6, Num(r, "missing").c_str(),
-                Num(r, "received").c_str());
+    std::printf(
+        "| %s | %s | %.0f B | %s | %s / %s / %s ms | %.1f/s, %.1f MB/s | %s lost (%s received) |\n",
+        c.label.c_str(), c.profile == "default" ? "SHM (default)" : "UDP only", bytes,
+        count.c_str(), Num(r, "lat_median_ms").c_str(), Num(r, "lat_p95_ms").c_str(),
+        Num(r, "lat_max_ms").c_str(), rate, rate * bytes / 1e6, Num(r, "missing").c_str(),
+        Num(r, "received").c_str());
     std::fflush(stdout);
 }
 
@@ -115,8 +125,9 @@ int main(int argc, char** argv) {
     }
     ariadne::test::DomainLease domain("bench_dds_transport");
     std::printf("load average at start: %s\n\n", ariadne::bench::LoadAverage().c_str());
-    std::printf("| case | transport | sample | samples | one-way latency median / p95 / max | "
-                "throughput | losses |\n|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| case | transport | sample | samples | one-way latency median / p95 / max | "
+        "throughput | losses |\n|---|---|---|---|---|---|---|\n");
     for (const Case& c : cases) ariadne::bench::Run(c, domain.id());
     std::printf("\nload average at end: %s\n", ariadne::bench::LoadAverage().c_str());
     return 0;

@@ -1,10 +1,9 @@
 // ariadne: the user's command line. Each subcommand lives in its own file and registers itself
 // with one line below (RegisterXxx(app, context)), so subcommands are added without conflicts.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "CliContext.hpp"
 #include "Explore.hpp"
@@ -33,7 +32,8 @@ int main(int argc, char** argv) {
             for (const CLI::App* sub : app.get_subcommands({})) {
                 known += (known.empty() ? "" : ", ") + sub->get_name();
             }
-            std::fprintf(stderr, "ariadne: unknown subcommand '%s' (available: %s); see ariadne --help\n",
+            std::fprintf(stderr,
+                         "ariadne: unknown subcommand '%s' (available: %s); see ariadne --help\n",
                          extra.front().c_str(), known.c_str());
             return 2;
         }

@@ -1,7 +1,5 @@
 # ariadne_dds (alias ariadne::dds): the DDS layer every component builds on. Participants from the
 # XML profiles of deploy/dds/, typed writers and readers, topic names, CLI options for DDS.
-find_package(tinyxml2 REQUIRED)
-
 add_library(ariadne_dds STATIC
   dds/DdsOptions.cpp
   dds/Endpoints.cpp

@@ -36,14 +36,15 @@ geometry::Scan3D ExpectedScan(const ProbeParams& params, std::uint64_t index) {
         scan.range_m[i] = scan.valid[i] ? static_cast<float>(0.1 + 31.8 * Unit(h)) : 0.0f;
         scan.reflectance[i] = static_cast<float>((h >> 8) & 1023u) / 1023.0f;
     }
-    scan.T_odom_robot = {0.01 * static_cast<double>(index), -0.5, 0.001 * static_cast<double>(index)};
+    scan.T_odom_robot = {0.01 * static_cast<double>(index), -0.5,
+                         0.001 * static_cast<double>(index)};
     return scan;
 }
 
 idl::Pose2D PoseFor(std::uint64_t index, double offset) {
-    return conversions::ToIdl(geometry::Pose2{0.001 * static_cast<double>(index) + offset,
-                                              std::sin(0.01 * static_cast<double>(index)),
-                                              std::remainder(0.003 * static_cast<double>(index), 6.283)});
+    return conversions::ToIdl(geometry::Pose2{
+        0.001 * static_cast<double>(index) + offset, std::sin(0.01 * static_cast<double>(index)),
+        std::remainder(0.003 * static_cast<double>(index), 6.283)});
 }
 
 template <class T>
@@ -62,8 +63,8 @@ double WallSeconds() {
 // ---- scans ----
 
 ScanKind::Sample ScanKind::Make(const ProbeParams& params, std::uint64_t index) {
-    return conversions::ToIdl(conversions::ScanMessage{ExpectedScan(params, index), index + 1,
-                                                       "ariadne-dds-probe"});
+    return conversions::ToIdl(
+        conversions::ScanMessage{ExpectedScan(params, index), index + 1, "ariadne-dds-probe"});
 }
 
 void ScanKind::Stamp(Sample& sample, double wall_s) {
@@ -92,7 +93,8 @@ std::string ScanKind::Compare(const ProbeParams& params, std::uint64_t index, co
     const geometry::Scan3D e = ExpectedScan(params, index);
     const geometry::Scan3D& a = v.scan;
     const auto same_floats = [](const std::vector<float>& x, const std::vector<float>& y) {
-        return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+        return x.size() == y.size() &&
+               std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
     };
     for (const std::string& error :
          {Field<ScanKind>(a.geometry.points_per_slice == e.geometry.points_per_slice &&
@@ -120,7 +122,8 @@ OdometryKind::Sample OdometryKind::Make(const ProbeParams&, std::uint64_t index)
     o.odom_pose(PoseFor(index, 0.0));
     o.linear_mps(0.8 * Unit(Mix(index)));
     o.angular_radps(Unit(Mix(index + 7)) - 0.5);
-    for (std::size_t i = 0; i < 9; ++i) o.pose_covariance()[i] = (i % 4 == 0) ? 1e-4 * static_cast<double>(1 + index % 5) : 0.0;
+    for (std::size_t i = 0; i < 9; ++i)
+        o.pose_covariance()[i] = (i % 4 == 0) ? 1e-4 * static_cast<double>(1 + index % 5) : 0.0;
     return o;
 }
 

@@ -1,12 +1,12 @@
 #pragma once
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <mutex>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 namespace ariadne::probe {
 
@@ -33,7 +33,8 @@ inline LatencyStats Summarize(std::vector<double> ms) {
     if (ms.empty()) return s;
     std::sort(ms.begin(), ms.end());
     const auto at = [&](double q) {
-        return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5))];
+        return ms[std::min(ms.size() - 1,
+                           static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5))];
     };
     s.median_ms = at(0.5);
     s.p95_ms = at(0.95);

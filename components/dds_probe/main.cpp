@@ -4,12 +4,12 @@
 //   ariadne-dds-probe sub  --topic scan --points 721 --slices 256 --expect 10
 //   ariadne-dds-probe echo --topic scan
 // Exit status: 0 on success, 1 when samples were lost/mismatched, 2 on bad usage or DDS setup.
-#include <cstdio>
-#include <exception>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 
 #include "ProbeRoles.hpp"
 #include "dds/DdsOptions.hpp"
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     namespace probe = ariadne::probe;
     // stdout carries the probe's protocol lines (READY, MATCHED, RESULT...): logs go to stderr.
     spdlog::set_default_logger(spdlog::stderr_color_mt("ariadne-dds-probe"));
-    CLI::App app{"Ariadne DDS probe: sends, receives and echoes checked samples", "ariadne-dds-probe"};
+    CLI::App app{"Ariadne DDS probe: sends, receives and echoes checked samples",
+                 "ariadne-dds-probe"};
     app.require_subcommand(1);
     app.fallthrough();  // --domain etc. may follow the subcommand
     dds::ParticipantConfig dds_config;

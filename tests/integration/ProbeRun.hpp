@@ -13,7 +13,8 @@ inline ProcessSpec ProbeSpec(const std::string& name, std::vector<std::string> a
                              const DomainLease& domain, const std::filesystem::path& log_dir) {
     args.push_back("--domain");
     args.push_back(std::to_string(domain.id()));
-    return ProcessSpec{name, BinaryDir() / "bin" / "ariadne-dds-probe", std::move(args), {}, log_dir};
+    return ProcessSpec{
+        name, BinaryDir() / "bin" / "ariadne-dds-probe", std::move(args), {}, log_dir};
 }
 
 }  // namespace ariadne::test

@@ -1,9 +1,9 @@
 // Bad input to a DDS executable: a clear message on stderr and a non-zero exit, never a crash
 // or a silent default.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "ProbeRun.hpp"
 
@@ -59,7 +59,8 @@ TEST(DdsBadInput, MissingProfilesFileAndUnknownProfile) {
 
     o = RunProbe({"sub", "--domain", "121", "--dds-profile", "no_such_profile"});
     EXPECT_EQ(o.status, 2);
-    EXPECT_NE(o.err.find("no DDS participant profile 'no_such_profile'"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("no DDS participant profile 'no_such_profile'"), std::string::npos)
+        << o.err;
     EXPECT_NE(o.err.find("default, udp"), std::string::npos) << "lists what exists: " << o.err;
 }
 

@@ -1,11 +1,10 @@
 // Two real processes exchange checked samples over the real topics and QoS profiles:
 // every value is compared against what the sender generated, every sample is counted.
+#include <gtest/gtest.h>
 #include <signal.h>
 
 #include <chrono>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "ProbeRun.hpp"
 
@@ -17,7 +16,9 @@ using namespace std::chrono_literals;
 struct Pair {
     std::unique_ptr<Process> sub;
     std::unique_ptr<Process> pub;
-    std::string Describe() const { return (sub ? sub->Describe() : "") + (pub ? pub->Describe() : ""); }
+    std::string Describe() const {
+        return (sub ? sub->Describe() : "") + (pub ? pub->Describe() : "");
+    }
 };
 
 // Starts the subscriber, then the publisher held back by --go-signal; lets it go only when
@@ -51,15 +52,17 @@ void ExpectAllArrived(Pair& p, const std::string& topic, const std::string& expe
 
 void ScansOdometryAndGoalsCrossIntact(const std::string& profile) {
     DomainLease domain(CurrentTestName());
-    const std::vector<std::string> common{"--topic", "scan,odometry,goal", "--points", "721",
-                                          "--slices", "256", "--dds-profile", profile};
+    const std::vector<std::string> common{
+        "--topic", "scan,odometry,goal", "--points", "721", "--slices",
+        "256",     "--dds-profile",      profile};
     // Odometry at twice the motor's 50 Hz, goals far faster than a mission sends them (one per
     // planning round); both stay within what their KEEP_LAST depth absorbs (docs/interfaces.md).
     const std::string counts = "scan=4,odometry=200,goal=20";
     auto sub_args = common;
     sub_args.insert(sub_args.end(), {"--expect", counts});
     auto pub_args = common;
-    pub_args.insert(pub_args.end(), {"--count", counts, "--rate-hz", "scan=5,odometry=100,goal=10"});
+    pub_args.insert(pub_args.end(),
+                    {"--count", counts, "--rate-hz", "scan=5,odometry=100,goal=10"});
     Pair p = StartMatched(domain, sub_args, pub_args);
     ExpectAllArrived(p, "ariadne/scan", "4");
     ExpectAllArrived(p, "ariadne/odometry", "200");
@@ -83,8 +86,8 @@ TEST(DdsLoopback, MalformedSamplesAreRejectedCountedAndTheReaderKeepsRunning) {
     DomainLease domain(CurrentTestName());
     // The probe sends a malformed sample after each of the first good ones (grid sizes that
     // disagree, NaN in a valid cell; NaN poses for odometry and goals) and more good ones after.
-    const std::vector<std::string> common{"--topic", "scan,odometry,goal", "--points", "181",
-                                          "--slices", "128"};
+    const std::vector<std::string> common{"--topic", "scan,odometry,goal", "--points",
+                                          "181",     "--slices",           "128"};
     auto sub_args = common;
     sub_args.insert(sub_args.end(), {"--expect", "5", "--expect-rejected", "2"});
     auto pub_args = common;
@@ -99,7 +102,8 @@ TEST(DdsLoopback, MalformedSamplesAreRejectedCountedAndTheReaderKeepsRunning) {
         EXPECT_EQ(f["unexpected"], "0") << *line << " (a malformed sample was accepted)";
     }
     auto scan = ParseFields(*p.sub->WaitForLine("RESULT topic=ariadne/scan", 1s));
-    EXPECT_NE(scan["last_rejection"].find("non-finite"), std::string::npos) << scan["last_rejection"];
+    EXPECT_NE(scan["last_rejection"].find("non-finite"), std::string::npos)
+        << scan["last_rejection"];
     // The rejection is logged once, the second one only counted.
     const std::string out = p.sub->Stderr();  // the probe logs to stderr
     EXPECT_NE(out.find("values for a 128 x 181 grid"), std::string::npos) << p.Describe();
@@ -109,14 +113,15 @@ TEST(DdsLoopback, MalformedSamplesAreRejectedCountedAndTheReaderKeepsRunning) {
 TEST(DdsLoopback, LateReaderGetsTheLatestScansFromTransientLocalHistory) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    Process pub(ProbeSpec("pub", {"pub", "--topic", "scan", "--points", "181", "--slices", "128",
-                                  "--count", "3", "--rate-hz", "0", "--readers", "0",
-                                  "--linger-ms", "20000"},
-                          domain, logs));
+    Process pub(
+        ProbeSpec("pub",
+                  {"pub", "--topic", "scan", "--points", "181", "--slices", "128", "--count", "3",
+                   "--rate-hz", "0", "--readers", "0", "--linger-ms", "20000"},
+                  domain, logs));
     ASSERT_TRUE(pub.WaitForLine("LINGER", 15s)) << pub.Describe();
-    Process sub(ProbeSpec("sub", {"sub", "--topic", "scan", "--points", "181", "--slices", "128",
-                                  "--expect", "3"},
-                          domain, logs));
+    Process sub(ProbeSpec(
+        "sub", {"sub", "--topic", "scan", "--points", "181", "--slices", "128", "--expect", "3"},
+        domain, logs));
     const auto line = sub.WaitForLine("RESULT", 20s);
     ASSERT_TRUE(line) << sub.Describe() << pub.Describe();
     EXPECT_EQ(ParseFields(*line)["received"], "3") << *line;
@@ -126,16 +131,16 @@ TEST(DdsLoopback, LateReaderGetsTheLatestScansFromTransientLocalHistory) {
 TEST(DdsLoopback, ReaderSeesGoalWriterLivelinessLostWhenItsProcessIsKilled) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    Process sub(ProbeSpec("sub", {"sub", "--topic", "goal", "--expect", "1000000",
-                                  "--timeout-ms", "20000"},
-                          domain, logs));
+    Process sub(
+        ProbeSpec("sub", {"sub", "--topic", "goal", "--expect", "1000000", "--timeout-ms", "20000"},
+                  domain, logs));
     Process pub(ProbeSpec("pub", {"pub", "--topic", "goal", "--count", "1000000", "--rate-hz", "5"},
                           domain, logs));
     ASSERT_TRUE(sub.WaitForLine("LIVELINESS topic=ariadne/motion_goal alive=1", 15s))
         << sub.Describe() << pub.Describe();
     pub.Kill();
-    const auto killed_at = std::chrono::duration<double>(
-                               std::chrono::system_clock::now().time_since_epoch()).count();
+    const auto killed_at =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     const auto line = sub.WaitForLine("LIVELINESS topic=ariadne/motion_goal alive=0", 5s);
     ASSERT_TRUE(line) << sub.Describe();
     const double detected_at = std::stod(ParseFields(*line)["wall"]);

@@ -18,7 +18,8 @@ std::string CheckRing(const idl::LabeledRing& ring, const std::string& where) {
                std::to_string(ring.vertices().size()) + " edges";
     }
     for (const auto& v : ring.vertices()) {
-        if (!std::isfinite(v.x_m()) || !std::isfinite(v.y_m())) return where + " has a non-finite vertex";
+        if (!std::isfinite(v.x_m()) || !std::isfinite(v.y_m()))
+            return where + " has a non-finite vertex";
     }
     for (const auto label : ring.labels()) {
         if (label != idl::EDGE_SEEN && label != idl::EDGE_UNSEEN) {
@@ -41,8 +42,13 @@ std::vector<std::string> CheckPolygon(const idl::LabeledPolygon& p, const std::s
 }
 
 std::string CheckBox(const idl::ObjectBox& b, const std::string& where) {
-    const double values[] = {b.center_xy_m().x_m(), b.center_xy_m().y_m(), b.half_extent_m().x_m(),
-                             b.half_extent_m().y_m(), b.yaw_rad(), b.z_min_m(), b.z_max_m()};
+    const double values[] = {b.center_xy_m().x_m(),
+                             b.center_xy_m().y_m(),
+                             b.half_extent_m().x_m(),
+                             b.half_extent_m().y_m(),
+                             b.yaw_rad(),
+                             b.z_min_m(),
+                             b.z_max_m()};
     for (double v : values) {
         if (!std::isfinite(v)) return where + " holds a non-finite value";
     }
@@ -159,8 +165,8 @@ dds::Decoded<idl::ObjectsUpdate> Validated(const idl::ObjectsUpdate& objects) {
     }
     for (std::size_t i = 0; i < objects.surfaces().size(); ++i) {
         const auto& s = objects.surfaces()[i];
-        const double v[] = {s.centroid_m().x(), s.centroid_m().y(), s.centroid_m().z(),
-                            s.normal().x(), s.normal().y(), s.normal().z(),
+        const double v[] = {s.centroid_m().x(),      s.centroid_m().y(),     s.centroid_m().z(),
+                            s.normal().x(),          s.normal().y(),         s.normal().z(),
                             s.half_extent_major_m(), s.half_extent_minor_m()};
         bool finite = true;
         for (double x : v) finite = finite && std::isfinite(x);

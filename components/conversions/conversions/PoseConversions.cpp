@@ -20,7 +20,9 @@ idl::Pose2D ToIdl(const geometry::Pose2& pose) {
     return p;
 }
 
-geometry::Pose2 FromIdl(const idl::Pose2D& pose) { return {pose.x_m(), pose.y_m(), pose.yaw_rad()}; }
+geometry::Pose2 FromIdl(const idl::Pose2D& pose) {
+    return {pose.x_m(), pose.y_m(), pose.yaw_rad()};
+}
 
 std::string CheckFinite(const idl::Pose2D& pose, const std::string& field) {
     if (std::isfinite(pose.x_m()) && std::isfinite(pose.y_m()) && std::isfinite(pose.yaw_rad())) {

@@ -22,8 +22,8 @@ std::vector<std::string> CheckWireSizes(const idl::Scan3D& s) {
     }
     const std::size_t n = static_cast<std::size_t>(cells);
     const bool any_xyz = !s.cell_x_m().empty() || !s.cell_y_m().empty() || !s.cell_z_m().empty();
-    if (any_xyz && (s.cell_x_m().size() != n || s.cell_y_m().size() != n ||
-                    s.cell_z_m().size() != n)) {
+    if (any_xyz &&
+        (s.cell_x_m().size() != n || s.cell_y_m().size() != n || s.cell_z_m().size() != n)) {
         errors.push_back("cell_x/y/z_m have " + std::to_string(s.cell_x_m().size()) + "/" +
                          std::to_string(s.cell_y_m().size()) + "/" +
                          std::to_string(s.cell_z_m().size()) + " values: all empty or " +
@@ -35,8 +35,8 @@ std::vector<std::string> CheckWireSizes(const idl::Scan3D& s) {
             break;
         }
     }
-    for (const auto& [stamp, field] : {std::pair{&s.stamp_start(), "stamp_start"},
-                                       std::pair{&s.stamp_end(), "stamp_end"}}) {
+    for (const auto& [stamp, field] :
+         {std::pair{&s.stamp_start(), "stamp_start"}, std::pair{&s.stamp_end(), "stamp_end"}}) {
         if (auto e = CheckStamp(*stamp, field); !e.empty()) errors.push_back(e);
     }
     if (errors.empty() && s.stamp_end().sec() < s.stamp_start().sec()) {

@@ -1,8 +1,8 @@
 // Non-template parts of Writer and Reader: creation from profiles, deletion, metadata, logging.
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <stdexcept>
-
-#include <spdlog/spdlog.h>
 
 #include "dds/FastDdsLog.hpp"
 #include "dds/Reader.hpp"
@@ -21,22 +21,23 @@ void RequireProfile(const ProfilesSummary& profiles, const std::vector<std::stri
 }
 
 std::chrono::system_clock::time_point ToTimePoint(const eprosima::fastrtps::rtps::Time_t& t) {
-    return std::chrono::system_clock::time_point(std::chrono::duration_cast<
-                                                 std::chrono::system_clock::duration>(
-        std::chrono::seconds(t.seconds()) + std::chrono::nanoseconds(t.nanosec())));
+    return std::chrono::system_clock::time_point(
+        std::chrono::duration_cast<std::chrono::system_clock::duration>(
+            std::chrono::seconds(t.seconds()) + std::chrono::nanoseconds(t.nanosec())));
 }
 
 }  // namespace
 
-fdds::DataWriter* CreateWriter(ParticipantCore& core, fdds::Topic& topic, std::string_view profile) {
+fdds::DataWriter* CreateWriter(ParticipantCore& core, fdds::Topic& topic,
+                               std::string_view profile) {
     RequireProfile(core.profiles(), core.profiles().data_writers, "data_writer", profile);
     fdds::DataWriter* writer =
         core.publisher().create_datawriter_with_profile(&topic, std::string(profile));
     if (writer == nullptr) {
         const auto errors = TakeFastDdsErrors();
         throw std::runtime_error("Fast DDS could not create a writer on '" + topic.get_name() +
-                                 "' with data_writer profile '" + std::string(profile) + "': " +
-                                 (errors.empty() ? "inconsistent QoS?" : errors.front()));
+                                 "' with data_writer profile '" + std::string(profile) +
+                                 "': " + (errors.empty() ? "inconsistent QoS?" : errors.front()));
     }
     return writer;
 }
@@ -55,18 +56,17 @@ fdds::DataReader* CreateReader(ParticipantCore& core, fdds::Topic& topic, std::s
     fdds::DataReaderQos qos;
     ThrowUnlessOk(core.subscriber().get_datareader_qos_from_profile(std::string(profile), qos),
                   "reading data_reader profile '" + std::string(profile) + "'");
-    fdds::StatusMask mask = fdds::StatusMask::liveliness_changed()
-                            << fdds::StatusMask::requested_deadline_missed()
-                            << fdds::StatusMask::sample_lost()
-                            << fdds::StatusMask::sample_rejected()
-                            << fdds::StatusMask::requested_incompatible_qos();
+    fdds::StatusMask mask =
+        fdds::StatusMask::liveliness_changed()
+        << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::sample_lost()
+        << fdds::StatusMask::sample_rejected() << fdds::StatusMask::requested_incompatible_qos();
     if (data_in_listener) mask << fdds::StatusMask::data_available();
     fdds::DataReader* reader = core.subscriber().create_datareader(&topic, qos, listener, mask);
     if (reader == nullptr) {
         const auto errors = TakeFastDdsErrors();
         throw std::runtime_error("Fast DDS could not create a reader on '" + topic.get_name() +
-                                 "' with data_reader profile '" + std::string(profile) + "': " +
-                                 (errors.empty() ? "inconsistent QoS?" : errors.front()));
+                                 "' with data_reader profile '" + std::string(profile) +
+                                 "': " + (errors.empty() ? "inconsistent QoS?" : errors.front()));
     }
     return reader;
 }

@@ -1,11 +1,11 @@
 #include "dds/FastDdsLog.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <deque>
+#include <fastdds/dds/log/Log.hpp>
 #include <memory>
 #include <mutex>
-
-#include <fastdds/dds/log/Log.hpp>
-#include <spdlog/spdlog.h>
 
 namespace ariadne::dds {
 namespace {
@@ -16,7 +16,7 @@ std::mutex g_mutex;
 std::deque<std::string> g_errors;  // the latest ones, bounded
 
 class SpdlogConsumer : public fdds::LogConsumer {
-public:
+  public:
     void Consume(const fdds::Log::Entry& entry) override {
         const char* category = entry.context.category ? entry.context.category : "fastdds";
         if (entry.kind == fdds::Log::Kind::Error) {

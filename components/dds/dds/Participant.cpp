@@ -1,12 +1,11 @@
 #include "dds/Participant.hpp"
 
 #include <malloc.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <spdlog/spdlog.h>
+#include <stdexcept>
 
 #include "dds/FastDdsLog.hpp"
 #include "dds/ReturnCode.hpp"
@@ -39,7 +38,8 @@ bool ConfigureAllocatorForLargeSamples() {
     static const bool ok = [] {
         const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, 64 << 20) == 1;
         const bool trim_ok = mallopt(M_TRIM_THRESHOLD, 256 << 20) == 1;
-        if (!mmap_ok || !trim_ok) spdlog::warn("glibc refused the allocator thresholds for large samples");
+        if (!mmap_ok || !trim_ok)
+            spdlog::warn("glibc refused the allocator thresholds for large samples");
         return mmap_ok && trim_ok;
     }();
     return ok;
@@ -91,8 +91,7 @@ fdds::Topic& ParticipantCore::GetTopic(std::string_view name, fdds::TypeSupport 
     if (const auto it = topics_.find(name); it != topics_.end()) {
         if (it->second->get_type_name() != type.get_type_name()) {
             throw std::runtime_error("topic '" + std::string(name) + "' is used with type " +
-                                     it->second->get_type_name() + ", not " +
-                                     type.get_type_name());
+                                     it->second->get_type_name() + ", not " + type.get_type_name());
         }
         return *it->second;
     }
@@ -129,14 +128,14 @@ std::shared_ptr<detail::ParticipantCore> MakeCore(const ParticipantConfig& confi
     if (const auto errors = Validate(config); !errors.empty()) {
         throw std::runtime_error(errors.front());
     }
-    const std::filesystem::path file =
-        config.profiles_file.empty() ? DefaultProfilesFile()
-                                     : std::filesystem::path(config.profiles_file);
+    const std::filesystem::path file = config.profiles_file.empty()
+                                           ? DefaultProfilesFile()
+                                           : std::filesystem::path(config.profiles_file);
     ProfilesSummary profiles = LoadProfiles(file);
     if (!Contains(profiles.participants, config.profile)) {
         throw std::runtime_error("no DDS participant profile '" + config.profile + "' in " +
-                                 file.string() + " (it has: " +
-                                 JoinNames(profiles.participants) + ")");
+                                 file.string() + " (it has: " + JoinNames(profiles.participants) +
+                                 ")");
     }
     RegisterTypeObjects();
     if (config.tune_allocator) ConfigureAllocatorForLargeSamples();

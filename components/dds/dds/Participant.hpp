@@ -1,17 +1,16 @@
 #pragma once
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/Profiles.hpp"
 
@@ -25,10 +24,10 @@ inline constexpr int kMaxDomainId = 232;
 
 /// How to create a participant. Filled from flags/environment by AddDdsOptions (DdsOptions.hpp).
 struct ParticipantConfig {
-    int domain_id = 0;                 ///< DDS domain, 0..kMaxDomainId
-    std::string profile = "default";   ///< participant profile name in profiles_file
-    std::string profiles_file;         ///< XML profiles; empty = DefaultProfilesFile()
-    std::string name = "ariadne";      ///< participant name shown by DDS tools
+    int domain_id = 0;                ///< DDS domain, 0..kMaxDomainId
+    std::string profile = "default";  ///< participant profile name in profiles_file
+    std::string profiles_file;        ///< XML profiles; empty = DefaultProfilesFile()
+    std::string name = "ariadne";     ///< participant name shown by DDS tools
     /// Raise glibc's mmap and trim thresholds once per process (ConfigureAllocatorForLargeSamples).
     bool tune_allocator = true;
 };
@@ -49,7 +48,7 @@ namespace detail {
 /// shared_ptr to it, so it is torn down (delete_contained_entities, then delete_participant)
 /// only after the last of them is gone, whatever order the owner destroys things in.
 class ParticipantCore {
-public:
+  public:
     ParticipantCore(const ParticipantConfig& config, ProfilesSummary profiles);
     ~ParticipantCore();
     ParticipantCore(const ParticipantCore&) = delete;
@@ -65,7 +64,7 @@ public:
     /// Throws std::runtime_error when the name is already used with another type.
     fdds::Topic& GetTopic(std::string_view name, fdds::TypeSupport type);
 
-private:
+  private:
     ParticipantConfig config_;
     ProfilesSummary profiles_;
     fdds::DomainParticipant* participant_ = nullptr;
@@ -81,7 +80,7 @@ private:
 /// Construction fails with std::runtime_error and a clear message (bad domain id, missing or
 /// malformed profiles file, unknown profile, Fast DDS refusing the participant).
 class Participant {
-public:
+  public:
     explicit Participant(const ParticipantConfig& config);
 
     fdds::DomainParticipant& get() { return core_->participant(); }
@@ -89,7 +88,7 @@ public:
     const ProfilesSummary& profiles() const { return core_->profiles(); }
     const std::shared_ptr<detail::ParticipantCore>& core() const { return core_; }
 
-private:
+  private:
     std::shared_ptr<detail::ParticipantCore> core_;
 };
 

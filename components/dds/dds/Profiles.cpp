@@ -1,14 +1,14 @@
 #include "dds/Profiles.hpp"
 
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <map>
 #include <mutex>
 #include <stdexcept>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/log/Log.hpp>
-#include <tinyxml2.h>
 
 #include "dds/FastDdsLog.hpp"
 #include "dds/ReturnCode.hpp"
@@ -78,7 +78,8 @@ ProfilesSummary ReadProfilesSummary(const std::filesystem::path& file) {
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
         // tinyxml2's text reads "Error=<name> ErrorID=.. Line number=N: <detail>": keep the detail.
         std::string detail = doc.ErrorStr();
-        if (const auto at = detail.find(": "); at != std::string::npos) detail = detail.substr(at + 2);
+        if (const auto at = detail.find(": "); at != std::string::npos)
+            detail = detail.substr(at + 2);
         throw std::runtime_error("DDS profiles file " + file.string() + ":" +
                                  std::to_string(doc.ErrorLineNum()) + ": malformed XML (" +
                                  doc.ErrorName() + ": " + detail + ")");

@@ -2,6 +2,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -10,12 +15,6 @@
 #include <thread>
 #include <type_traits>
 #include <vector>
-
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
-#include <fastdds/dds/core/condition/WaitSet.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/Decoded.hpp"
 #include "dds/Participant.hpp"
@@ -40,12 +39,12 @@ struct Received {
 
 /// Counters of one reader (monotonic over its life).
 struct ReaderCounters {
-    std::size_t accepted = 0;   ///< samples decoded and delivered
-    std::size_t rejected = 0;   ///< samples the decoder refused (malformed content)
-    std::size_t lost = 0;       ///< samples DDS reports lost (never received)
-    std::size_t refused = 0;    ///< samples DDS refused for lack of history room (resent later)
+    std::size_t accepted = 0;  ///< samples decoded and delivered
+    std::size_t rejected = 0;  ///< samples the decoder refused (malformed content)
+    std::size_t lost = 0;      ///< samples DDS reports lost (never received)
+    std::size_t refused = 0;   ///< samples DDS refused for lack of history room (resent later)
     std::size_t deadline_missed = 0;
-    int alive_writers = 0;      ///< writers whose liveliness currently holds
+    int alive_writers = 0;  ///< writers whose liveliness currently holds
 };
 
 /// Options of a Reader. `Value` is what the reader delivers: the IDL sample itself, or the
@@ -83,12 +82,14 @@ void LogReaderEvent(const std::string& topic, std::size_t occurrence, std::strin
 /// the decoder, counted and logged once; the reader keeps running.
 template <class PubSubType, class Value = typename PubSubType::type>
 class Reader {
-public:
+  public:
     using Sample = typename PubSubType::type;
     using Options = ReaderOptions<Sample, Value>;
 
     Reader(Participant& participant, TopicDef<PubSubType> topic, Options options = {})
-        : core_(participant.core()), topic_name_(topic.name), options_(std::move(options)),
+        : core_(participant.core()),
+          topic_name_(topic.name),
+          options_(std::move(options)),
           listener_(*this) {
         if constexpr (!std::is_same_v<Sample, Value>) {
             if (!options_.decode) {
@@ -135,7 +136,8 @@ public:
         const eprosima::fastrtps::Duration_t t(static_cast<long double>(timeout.count()) / 1000.0L);
         const ReturnCode rc = waitset_.wait(active, t);
         if (rc != ReturnCode::RETCODE_OK && rc != ReturnCode::RETCODE_TIMEOUT) {
-            detail::LogReaderEvent(topic_name_, wait_errors_++, "wait failed: " + ReturnCodeName(rc));
+            detail::LogReaderEvent(topic_name_, wait_errors_++,
+                                   "wait failed: " + ReturnCodeName(rc));
         }
         if (wake_.get_trigger_value()) (void)wake_.set_trigger_value(false);
         return Take();
@@ -180,13 +182,14 @@ public:
     const std::string& topic_name() const { return topic_name_; }
     fdds::DataReader& get() { return *reader_; }
 
-private:
+  private:
     class Listener : public fdds::DataReaderListener {
-    public:
+      public:
         explicit Listener(Reader& owner) : owner_(owner) {}
         void on_data_available(fdds::DataReader*) override {
             if (!owner_.options_.on_value) return;
-            owner_.TakeEach([&](Value&& v, const SampleMeta& m) { owner_.options_.on_value(v, m); });
+            owner_.TakeEach(
+                [&](Value&& v, const SampleMeta& m) { owner_.options_.on_value(v, m); });
         }
         void on_liveliness_changed(fdds::DataReader*,
                                    const fdds::LivelinessChangedStatus& status) override {
@@ -214,7 +217,7 @@ private:
                                        std::to_string(status.last_policy_id) + ")");
         }
 
-    private:
+      private:
         Reader& owner_;
     };
 
@@ -286,8 +289,8 @@ struct DecodedValue<Decoded<T>> {
     using type = T;
 };
 template <class PubSubType, class Decode>
-using DecodedValueOf = typename DecodedValue<
-    std::invoke_result_t<Decode, const typename PubSubType::type&>>::type;
+using DecodedValueOf =
+    typename DecodedValue<std::invoke_result_t<Decode, const typename PubSubType::type&>>::type;
 }  // namespace detail
 
 /// A reader that delivers what `decode` makes of each sample (its Decoded<Value>), e.g.

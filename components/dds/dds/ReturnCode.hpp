@@ -1,9 +1,9 @@
 #pragma once
 
+#include <fastrtps/types/TypesBase.h>
+
 #include <string>
 #include <string_view>
-
-#include <fastrtps/types/TypesBase.h>
 
 namespace ariadne::dds {
 

@@ -44,7 +44,8 @@ std::size_t RemoveZombieSharedMemory(std::chrono::seconds min_age,
     std::size_t removed = 0;
     for (const auto& lock : locks) {
         if (!OldEnough(lock, min_age) || IsLocked(lock)) continue;
-        const std::string base = lock.filename().string().substr(0, lock.filename().string().size() - 3);
+        const std::string base =
+            lock.filename().string().substr(0, lock.filename().string().size() - 3);
         for (const auto& file : {lock, shm_dir / base, shm_dir / ("sem." + base + "_mutex")}) {
             if (std::filesystem::remove(file, ec)) ++removed;
         }

@@ -27,17 +27,16 @@ inline constexpr TopicDef<idl::MotionStatusPubSubType> kMotionStatus{"ariadne/mo
 inline constexpr TopicDef<idl::StopPubSubType> kStop{"ariadne/stop"};
 inline constexpr TopicDef<idl::GroundTruthPosePubSubType> kGroundTruthPose{
     "ariadne/ground_truth_pose"};
-inline constexpr TopicDef<idl::PoseCorrectionPubSubType> kPoseCorrection{
-    "ariadne/pose_correction"};
+inline constexpr TopicDef<idl::PoseCorrectionPubSubType> kPoseCorrection{"ariadne/pose_correction"};
 inline constexpr TopicDef<idl::MapUpdatePubSubType> kMap{"ariadne/map"};
 inline constexpr TopicDef<idl::PlanUpdatePubSubType> kPlan{"ariadne/plan"};
 inline constexpr TopicDef<idl::ObjectsUpdatePubSubType> kObjects{"ariadne/objects"};
 
 /// All topic names, e.g. to check that the profiles file covers each of them.
 inline constexpr std::array<std::string_view, 12> kAllNames = {
-    kScanRequest.name, kScanStatus.name, kScan.name,          kOdometry.name,
-    kMotionGoal.name,  kMotionStatus.name, kStop.name,        kGroundTruthPose.name,
-    kPoseCorrection.name, kMap.name,     kPlan.name,          kObjects.name};
+    kScanRequest.name,    kScanStatus.name,   kScan.name, kOdometry.name,
+    kMotionGoal.name,     kMotionStatus.name, kStop.name, kGroundTruthPose.name,
+    kPoseCorrection.name, kMap.name,          kPlan.name, kObjects.name};
 }  // namespace topics
 
 }  // namespace ariadne::dds

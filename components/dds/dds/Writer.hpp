@@ -1,15 +1,15 @@
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <chrono>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <thread>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <spdlog/spdlog.h>
 
 #include "dds/Participant.hpp"
 #include "dds/ReturnCode.hpp"
@@ -39,7 +39,7 @@ void DeleteWriter(ParticipantCore& core, fdds::DataWriter* writer);
 /// unless `qos_profile` names another. The participant stays alive as long as the writer.
 template <class PubSubType>
 class Writer {
-public:
+  public:
     using Sample = typename PubSubType::type;
 
     Writer(Participant& participant, TopicDef<PubSubType> topic, std::string_view qos_profile = {})
@@ -93,7 +93,7 @@ public:
     const std::string& topic_name() const { return topic_name_; }
     fdds::DataWriter& get() { return *writer_; }
 
-private:
+  private:
     std::shared_ptr<detail::ParticipantCore> core_;
     std::string topic_name_;
     fdds::DataWriter* writer_ = nullptr;

@@ -1,7 +1,7 @@
 // The `ariadne` command line as a user meets it: help, version, clear errors, exit codes.
-#include <chrono>
-
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
@@ -16,7 +16,8 @@ struct Outcome {
 };
 
 Outcome Ariadne(std::vector<std::string> args) {
-    Process p(ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
+    Process p(
+        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
     const auto status = p.WaitForExit(std::chrono::seconds(20));
     EXPECT_TRUE(status) << p.Describe();
     return {status.value_or(-1), p.Stdout(), p.Stderr()};
@@ -52,7 +53,8 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     EXPECT_NE(o.err.find("subcommand is required"), std::string::npos) << o.err;
     o = Ariadne({"fly"});
     EXPECT_EQ(o.status, 2);
-    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore)"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore)"), std::string::npos)
+        << o.err;
     o = Ariadne({"--bogus", "explore"});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("--bogus"), std::string::npos) << o.err;

@@ -1,10 +1,9 @@
-#include "conversions/MapConversions.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
-
+#include "conversions/MapConversions.hpp"
 #include "conversions/PoseConversions.hpp"
 
 namespace ariadne::conversions {
@@ -17,7 +16,8 @@ geometry::LabeledRing RandomRing(std::mt19937& rng, int n, bool clockwise) {
         const double a = (clockwise ? -1.0 : 1.0) * 2.0 * M_PI * i / n;
         const double r = radius(rng);
         ring.vertices.emplace_back(r * std::cos(a), r * std::sin(a));
-        ring.labels.push_back(rng() % 2 ? geometry::EdgeLabel::kUnseen : geometry::EdgeLabel::kSeen);
+        ring.labels.push_back(rng() % 2 ? geometry::EdgeLabel::kUnseen
+                                        : geometry::EdgeLabel::kSeen);
     }
     return ring;
 }

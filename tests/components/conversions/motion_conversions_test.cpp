@@ -1,9 +1,8 @@
-#include "conversions/MotionConversions.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
+#include "conversions/MotionConversions.hpp"
 #include "conversions/PoseConversions.hpp"
 
 namespace ariadne::conversions {

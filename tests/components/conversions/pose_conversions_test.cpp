@@ -1,10 +1,10 @@
-#include "conversions/PoseConversions.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 
-#include <gtest/gtest.h>
+#include "conversions/PoseConversions.hpp"
 
 namespace ariadne::conversions {
 namespace {

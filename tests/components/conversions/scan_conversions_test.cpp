@@ -1,10 +1,10 @@
-#include "conversions/ScanConversions.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <random>
 
-#include <gtest/gtest.h>
+#include "conversions/ScanConversions.hpp"
 
 namespace ariadne::conversions {
 namespace {
@@ -61,9 +61,9 @@ void ExpectSame(const geometry::Scan3D& a, const geometry::Scan3D& b) {
 TEST(ScanConversions, RoundTripIsExactForEveryResolution) {
     for (int points : {181, 361, 721}) {
         for (int slices : {128, 256}) {
-            ScanMessage m{RandomScan(points, slices, static_cast<std::uint32_t>(points + slices),
-                                     false),
-                          42, "ariadne/scanner"};
+            ScanMessage m{
+                RandomScan(points, slices, static_cast<std::uint32_t>(points + slices), false), 42,
+                "ariadne/scanner"};
             const auto back = FromIdl(ToIdl(m));
             ASSERT_TRUE(back.ok()) << back.error;
             EXPECT_EQ(back.value->request_id, 42u);

@@ -2,11 +2,11 @@
 // of docs/interfaces.md (this table): a change to one must be a change to the other.
 #include "dds/Profiles.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "dds/Participant.hpp"
 #include "dds/ReturnCode.hpp"
@@ -41,22 +41,29 @@ struct ExpectedQos {
     std::string_view topic;
     fdds::DurabilityQosPolicyKind durability;
     fdds::HistoryQosPolicyKind history;
-    int depth_or_max_samples;  ///< KEEP_LAST depth, or KEEP_ALL writer max_samples
-    double deadline_s;         ///< 0 = none
-    double liveliness_lease_s; ///< 0 = none (infinite)
+    int depth_or_max_samples;   ///< KEEP_LAST depth, or KEEP_ALL writer max_samples
+    double deadline_s;          ///< 0 = none
+    double liveliness_lease_s;  ///< 0 = none (infinite)
 };
 
 // docs/interfaces.md, "Topics and QoS". Every topic is RELIABLE.
 const ExpectedQos kTable[] = {
-    {"ariadne/scan_request", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1, 0, 0},
-    {"ariadne/scan_status", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 20, 0, 0},
+    {"ariadne/scan_request", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1,
+     0, 0},
+    {"ariadne/scan_status", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 20,
+     0, 0},
     {"ariadne/scan", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_ALL_HISTORY_QOS, 4, 0, 0},
-    {"ariadne/odometry", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 100, 0.2, 0},
-    {"ariadne/motion_goal", fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 10, 0, 0.15},
-    {"ariadne/motion_status", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 20, 0, 0.5},
+    {"ariadne/odometry", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 100,
+     0.2, 0},
+    {"ariadne/motion_goal", fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 10, 0,
+     0.15},
+    {"ariadne/motion_status", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 20,
+     0, 0.5},
     {"ariadne/stop", fdds::VOLATILE_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 10, 0, 0},
-    {"ariadne/ground_truth_pose", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 100, 0, 0},
-    {"ariadne/pose_correction", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 10, 0, 0},
+    {"ariadne/ground_truth_pose", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+     100, 0, 0},
+    {"ariadne/pose_correction", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS,
+     10, 0, 0},
     {"ariadne/map", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1, 0, 0},
     {"ariadne/plan", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 10, 0, 0},
     {"ariadne/objects", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1, 0, 0},
@@ -79,7 +86,8 @@ TEST(Profiles, QosOfEveryTopicIsAsDocumented) {
                   ReturnCode::RETCODE_OK);
         ASSERT_EQ(core.subscriber().get_datareader_qos_from_profile(std::string(e.topic), r),
                   ReturnCode::RETCODE_OK);
-        EXPECT_EQ(w.data_sharing().kind(), fdds::OFF) << "transports come from the participant profile";
+        EXPECT_EQ(w.data_sharing().kind(), fdds::OFF)
+            << "transports come from the participant profile";
         EXPECT_EQ(r.data_sharing().kind(), fdds::OFF);
         EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
         EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
@@ -117,13 +125,15 @@ TEST(Profiles, QosOfEveryTopicIsAsDocumented) {
 TEST(Profiles, MalformedFilesAreReportedWithFileAndLine) {
     const auto dir = test::TestLogDir();
     const auto file = dir / "bad.xml";
-    std::ofstream(file) << "<dds>\n<profiles>\n<participant>\n</participant>\n</profiles>\n</dds>\n";
+    std::ofstream(file)
+        << "<dds>\n<profiles>\n<participant>\n</participant>\n</profiles>\n</dds>\n";
     try {
         ReadProfilesSummary(file);
         FAIL() << "accepted a participant without profile_name";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find(file.string() + ":3: <participant> has no profile_name"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find(file.string() + ":3: <participant> has no profile_name"),
+            std::string::npos)
             << e.what();
     }
     std::ofstream(file) << "<dds>\n<profiles>\n<data_writer profile_name=\"a\"/>\n"

@@ -1,9 +1,9 @@
 // Writer and Reader in one process (Fast DDS delivers intra-process): both reader modes,
 // decoding, rejection counting, matching.
+#include <gtest/gtest.h>
+
 #include <condition_variable>
 #include <mutex>
-
-#include <gtest/gtest.h>
 
 #include "conversions/MotionConversions.hpp"
 #include "conversions/PoseConversions.hpp"
@@ -38,7 +38,8 @@ TEST(ReaderWriter, WaitsetReaderGetsEverySampleInOrder) {
     Reader reader(participant, topics::kOdometry);
     ASSERT_TRUE(writer.WaitForMatch(1, 5s));
     ASSERT_TRUE(reader.WaitForMatch(1, 5s));
-    for (std::uint64_t i = 0; i < 50; ++i) ASSERT_TRUE(writer.Write(Odom(i, static_cast<double>(i))));
+    for (std::uint64_t i = 0; i < 50; ++i)
+        ASSERT_TRUE(writer.Write(Odom(i, static_cast<double>(i))));
     std::vector<std::uint64_t> got;
     const auto deadline = std::chrono::steady_clock::now() + 10s;
     while (got.size() < 50 && std::chrono::steady_clock::now() < deadline) {
@@ -90,10 +91,12 @@ TEST(ReaderWriter, CallbackReaderAndWake) {
         xs.push_back(pose.x_m);
         cv.notify_all();
     };
-    Reader<idl::OdometryPubSubType, geometry::Pose2> reader(participant, topics::kOdometry, options);
+    Reader<idl::OdometryPubSubType, geometry::Pose2> reader(participant, topics::kOdometry,
+                                                            options);
     Writer writer(participant, topics::kOdometry);
     ASSERT_TRUE(writer.WaitForMatch(1, 5s));
-    for (int i = 0; i < 10; ++i) ASSERT_TRUE(writer.Write(Odom(static_cast<std::uint64_t>(i), 0.5 * i)));
+    for (int i = 0; i < 10; ++i)
+        ASSERT_TRUE(writer.Write(Odom(static_cast<std::uint64_t>(i), 0.5 * i)));
     std::unique_lock lock(mutex);
     ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return xs.size() == 10; }));
     EXPECT_DOUBLE_EQ(xs[9], 4.5);

@@ -1,13 +1,11 @@
-#include "dds/SharedMemory.hpp"
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <fstream>
 
-#include <gtest/gtest.h>
-
+#include "dds/SharedMemory.hpp"
 #include "support/Process.hpp"
 
 namespace ariadne::dds {
@@ -18,9 +16,10 @@ void Touch(const std::filesystem::path& p) { std::ofstream(p) << "x"; }
 TEST(SharedMemory, RemovesOnlyUnlockedFastDdsFiles) {
     const auto dir = test::TestLogDir();
     const std::string dead = "fastrtps_0123456789abcdef", live = "fastrtps_fedcba9876543210";
-    for (const auto& f : {dead, dead + "_el", live, live + "_el", std::string("fastrtps_port7411"),
-                          std::string("fastrtps_port7411_el"), std::string("sem.fastrtps_port7411_mutex"),
-                          std::string("unrelated_el")}) {
+    for (const auto& f :
+         {dead, dead + "_el", live, live + "_el", std::string("fastrtps_port7411"),
+          std::string("fastrtps_port7411_el"), std::string("sem.fastrtps_port7411_mutex"),
+          std::string("unrelated_el")}) {
         Touch(dir / f);
     }
     // A live process holds its lock (as Fast DDS does while the segment is in use).

@@ -1,6 +1,7 @@
 #include "support/Process.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
@@ -13,8 +14,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "dds/SharedMemory.hpp"
 #include "support/TestPaths.hpp"
@@ -74,7 +73,8 @@ Process::Process(ProcessSpec spec) : spec_(std::move(spec)) {
     const int out = ::open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     const int err = ::open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-    if (out < 0 || err < 0 || null < 0) throw std::runtime_error("cannot open logs in " + spec_.log_dir.string());
+    if (out < 0 || err < 0 || null < 0)
+        throw std::runtime_error("cannot open logs in " + spec_.log_dir.string());
     const pid_t parent = ::getpid();
     started_ = Clock::now();
     pid_ = ::fork();
@@ -93,7 +93,8 @@ Process::Process(ProcessSpec spec) : spec_(std::move(spec)) {
     ::close(out);
     ::close(err);
     ::close(null);
-    if (pid_ < 0) throw std::runtime_error("fork failed for " + spec_.name + ": " + std::strerror(errno));
+    if (pid_ < 0)
+        throw std::runtime_error("fork failed for " + spec_.name + ": " + std::strerror(errno));
     ::setpgid(pid_, pid_);  // also here: no race with the first Signal()
 }
 
@@ -163,8 +164,9 @@ std::optional<std::string> Process::WaitForLine(const std::string& text,
             const auto begin = out.rfind('\n', at);
             const auto end = out.find('\n', at);
             return out.substr(begin == std::string::npos ? 0 : begin + 1,
-                              end == std::string::npos ? std::string::npos
-                                                       : end - (begin == std::string::npos ? 0 : begin + 1));
+                              end == std::string::npos
+                                  ? std::string::npos
+                                  : end - (begin == std::string::npos ? 0 : begin + 1));
         }
         if (!running || Clock::now() >= deadline) return std::nullopt;
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -217,7 +219,8 @@ std::map<std::string, std::string> ParseFields(const std::string& line) {
 DomainLease::DomainLease(const std::string& test_name) {
     constexpr int kFirst = 100, kLast = 232;
     const int span = kLast - kFirst + 1;
-    const int start = static_cast<int>(std::hash<std::string>{}(test_name) % static_cast<std::size_t>(span));
+    const int start =
+        static_cast<int>(std::hash<std::string>{}(test_name) % static_cast<std::size_t>(span));
     for (int k = 0; k < span; ++k) {
         const int id = kFirst + (start + k) % span;
         const std::string path = "/tmp/ariadne-dds-domain-" + std::to_string(id) + ".lock";

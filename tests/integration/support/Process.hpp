@@ -14,11 +14,11 @@ namespace ariadne::test {
 
 /// How to start one process.
 struct ProcessSpec {
-    std::string name;                    ///< label for messages and log file names
+    std::string name;  ///< label for messages and log file names
     std::filesystem::path executable;
-    std::vector<std::string> args;       ///< without argv[0]
+    std::vector<std::string> args;                         ///< without argv[0]
     std::vector<std::pair<std::string, std::string>> env;  ///< added to (or replacing) ours
-    std::filesystem::path log_dir;       ///< <name>.out / <name>.err go here
+    std::filesystem::path log_dir;                         ///< <name>.out / <name>.err go here
 };
 
 /// A real executable started as a separate process (fork/exec) in its own process group, with
@@ -27,7 +27,7 @@ struct ProcessSpec {
 /// shared-memory files a killed process leaves behind. If the test process itself dies, the
 /// kernel kills the child (PR_SET_PDEATHSIG).
 class Process {
-public:
+  public:
     explicit Process(ProcessSpec spec);  ///< throws std::runtime_error when it cannot start
     ~Process();
     Process(const Process&) = delete;
@@ -52,7 +52,7 @@ public:
     /// Name, command line, state and the tails of stdout/stderr: for failure messages.
     std::string Describe() const;
 
-private:
+  private:
     void Reap(bool block);
     void Stop();
 
@@ -70,14 +70,14 @@ std::map<std::string, std::string> ParseFields(const std::string& line);
 /// A DDS domain id no other running test holds (a lock file per id), so tests run in parallel
 /// under ctest -j. Ids come from 100..232, starting at a hash of the test's name.
 class DomainLease {
-public:
+  public:
     explicit DomainLease(const std::string& test_name);
     ~DomainLease();
     DomainLease(const DomainLease&) = delete;
     DomainLease& operator=(const DomainLease&) = delete;
     int id() const { return id_; }
 
-private:
+  private:
     int fd_ = -1;
     int id_ = -1;
 };
