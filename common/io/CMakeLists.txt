@@ -1,0 +1,17 @@
+ariadne_add_library(io
+  SOURCES
+    ReaderConfig.cpp
+    UosFrame.cpp
+    PlyReader.cpp
+    PcdReader.cpp
+    VtkReader.cpp
+    DelimitedTextReader.cpp
+    UosReader.cpp
+    ReadPointCloud.cpp
+    detail/TextParsing.cpp
+    detail/BinaryFields.cpp
+    detail/Lzf.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+)
