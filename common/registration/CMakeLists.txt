@@ -1,0 +1,20 @@
+ariadne_add_library(registration
+  SOURCES
+    VoxelDownsample.cpp
+    KdTree.cpp
+    Normals.cpp
+    PointCloudTarget.cpp
+    RobustLoss.cpp
+    IcpConfig.cpp
+    ConstraintAnalysis.cpp
+    IcpSteps.cpp
+    CeresRefinement.cpp
+    Icp.cpp
+    RegisterPair.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+    Ceres::ceres
+  PRIVATE_DEPS
+    nanoflann::nanoflann
+)

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ariadne::registration {
+
+/// A static 3D k-d tree (nanoflann, single precision, leaf size 10) over a copy of the points,
+/// which it owns. Built once in O(n log n); queries return indices into the original vector.
+/// Coordinates are stored as float: fine to ~10 um within +-100 m of the origin.
+class KdTree {
+public:
+    explicit KdTree(const std::vector<Eigen::Vector3d>& points);
+    ~KdTree();
+    KdTree(const KdTree&) = delete;
+    KdTree& operator=(const KdTree&) = delete;
+    KdTree(KdTree&&) noexcept;
+    KdTree& operator=(KdTree&&) noexcept;
+
+    /// Nearest point to q: its index and squared distance (m^2); index -1 when the tree is empty.
+    struct Nearest {
+        std::int32_t index = -1;
+        double distance2 = 0.0;
+    };
+    Nearest FindNearest(const Eigen::Vector3d& q) const;
+
+    /// Nearest point to q within sqrt(max_distance2) (m); index -1 when there is none. Faster than
+    /// FindNearest because the bound prunes the search from the start.
+    Nearest FindNearestWithin(const Eigen::Vector3d& q, double max_distance2) const;
+
+    /// The k nearest points to q, closest first (fewer when the tree is smaller).
+    void FindKnn(const Eigen::Vector3d& q, std::size_t k, std::vector<std::uint32_t>& indices,
+                 std::vector<float>& distances2) const;
+
+    std::size_t size() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ariadne::registration

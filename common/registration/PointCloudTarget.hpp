@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "registration/Correspondence.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
+
+namespace ariadne::registration {
+
+/// A registration target made of one cloud: it owns the points (target frame, m), their k-d tree
+/// and their normals, all built once in the constructor and reused by every ICP iteration and
+/// every registration against it.
+class PointCloudTarget final : public CorrespondenceFinder {
+public:
+    /// Builds the tree; estimates normals (oriented towards `viewpoint`, the sensor origin in the
+    /// target frame) unless `normals` is nullopt.
+    explicit PointCloudTarget(std::vector<Eigen::Vector3d> points,
+                              const std::optional<NormalConfig>& normals = NormalConfig{},
+                              const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
+
+    /// Takes points with known normals (same size; zero vectors mean "no normal").
+    PointCloudTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals);
+
+    void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target, double max_distance_m,
+                             std::vector<Correspondence>& out) const override;
+    bool HasNormals() const override { return !normals_.empty(); }
+    std::size_t size() const override { return points_.size(); }
+
+    const std::vector<Eigen::Vector3d>& points() const { return points_; }
+    const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
+    const KdTree& tree() const { return tree_; }
+
+private:
+    std::vector<Eigen::Vector3d> points_;
+    std::vector<Eigen::Vector3d> normals_;
+    KdTree tree_;
+};
+
+}  // namespace ariadne::registration

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "geometry/PointCloud.hpp"
+#include "registration/IcpConfig.hpp"
+#include "registration/IcpResult.hpp"
+#include "registration/Normals.hpp"
+
+namespace ariadne::registration {
+
+/// Pairwise registration of two clouds: voxel downsampling of both, target normals and k-d tree,
+/// then AlignIcp.
+struct PairRegistrationConfig {
+    double voxel_m = 0.1;        ///< voxel of the centroid filter for source and target, m (0 = none)
+    NormalConfig normals;        ///< target normals (oriented towards the target frame's origin)
+    IcpConfig icp;
+};
+
+/// Checks the configuration (including its parts); one message per problem.
+std::vector<std::string> Validate(const PairRegistrationConfig& config);
+
+/// What RegisterPair did, with the ICP result.
+struct PairRegistrationResult {
+    IcpResult icp;
+    std::size_t source_points = 0;  ///< after downsampling
+    std::size_t target_points = 0;
+};
+
+/// Registers `source` (source frame, m) onto `target` (target frame, m) from the guess
+/// T_target_source_guess. Failures are in result.icp.status/message.
+PairRegistrationResult RegisterPair(const geometry::PointCloud& source, const geometry::PointCloud& target,
+                                    const Eigen::Isometry3d& T_target_source_guess,
+                                    const PairRegistrationConfig& config);
+
+}  // namespace ariadne::registration

@@ -1,0 +1,124 @@
+#include "registration/IcpSteps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "geometry/Transform3.hpp"
+#include "registration/ConstraintAnalysis.hpp"
+#include "support/PoseAssertions.hpp"
+
+namespace ariadne::registration {
+namespace {
+
+/// Points on the six faces of an axis-aligned box (inside view) with their normals.
+void BoxSurface(double sx, double sy, double sz, int n, std::mt19937& rng, std::vector<Eigen::Vector3d>& points,
+                std::vector<Eigen::Vector3d>& normals, bool with_x_walls = true) {
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    const Eigen::Vector3d half(sx / 2, sy / 2, sz / 2);
+    for (int face = 0; face < 6; ++face) {
+        const int axis = face / 2;
+        if (axis == 0 && !with_x_walls) continue;
+        const double sign = face % 2 == 0 ? -1.0 : 1.0;
+        for (int i = 0; i < n; ++i) {
+            Eigen::Vector3d p(u(rng) * sx, u(rng) * sy, u(rng) * sz);
+            p(axis) = sign * half(axis);
+            Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+            normal(axis) = -sign;  // towards the inside
+            points.push_back(p);
+            normals.push_back(normal);
+        }
+    }
+}
+
+std::vector<Correspondence> ExactMatches(const std::vector<Eigen::Vector3d>& target,
+                                         const std::vector<Eigen::Vector3d>& normals) {
+    std::vector<Correspondence> matches(target.size());
+    for (std::size_t i = 0; i < target.size(); ++i) {
+        matches[i].source_index = static_cast<std::uint32_t>(i);
+        matches[i].target_point = target[i];
+        matches[i].target_normal = normals[i];
+    }
+    return matches;
+}
+
+TEST(IcpSteps, IncrementRoundTrip) {
+    const Eigen::Isometry3d T = geometry::FromXyzRpy(1, 2, 0.3, 0.1, -0.2, 0.7);
+    const Eigen::Isometry3d delta_T = geometry::FromXyzRpy(0.05, -0.02, 0.01, 0.02, 0.01, -0.03);
+    const Vector6d delta = IncrementOf(delta_T, T.translation());
+    test::ExpectPoseNear(delta_T * T, ApplyIncrement(T, delta), 1e-12, 1e-12);
+}
+
+TEST(IcpSteps, PointToPointRecoversExactRigidMotion) {
+    std::mt19937 rng(1);
+    std::vector<Eigen::Vector3d> target, normals;
+    BoxSurface(6, 4, 3, 100, rng, target, normals);
+    const Eigen::Isometry3d motion = geometry::FromXyzRpy(0.3, -0.2, 0.1, 0.1, 0.05, -0.3);
+    std::vector<Eigen::Vector3d> moved;
+    for (const auto& p : target) moved.push_back(motion.inverse() * p);
+    std::vector<Correspondence> matches = ExactMatches(target, normals);
+    for (auto& m : matches) m.distance2 = (moved[m.source_index] - m.target_point).squaredNorm();
+    const Eigen::Isometry3d fit = SolvePointToPoint(moved, matches, RobustLoss::kNone, 1.0);
+    test::ExpectPoseNear(motion, fit, 1e-7, 1e-9);  // acos resolves ~1e-8 rad
+}
+
+TEST(IcpSteps, PointToPlaneGaussNewtonConvergesQuadratically) {
+    std::mt19937 rng(2);
+    std::vector<Eigen::Vector3d> target, normals;
+    BoxSurface(6, 4, 3, 200, rng, target, normals);
+    const Eigen::Isometry3d truth = geometry::FromXyzRpy(0.1, -0.05, 0.02, 0.02, -0.01, 0.05);
+    std::vector<Eigen::Vector3d> source;
+    for (const auto& p : target) source.push_back(truth.inverse() * p);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    std::vector<double> errors{geometry::ComparePoses(truth, T).translation_m};
+    for (int k = 0; k < 3; ++k) {
+        std::vector<Eigen::Vector3d> moved;
+        for (const auto& p : source) moved.push_back(T * p);
+        // Exact planes: the same point index on the same face.
+        const LinearSystem s = BuildPointToPlaneSystem(moved, ExactMatches(target, normals), T.translation(),
+                                                       RobustLoss::kNone, 1.0);
+        T = ApplyIncrement(T, SolveConstrained(s.H, s.g, ConstraintAnalysis{}));
+        errors.push_back(geometry::ComparePoses(truth, T).translation_m);
+    }
+    // Newton on exact planes: the error roughly squares each step (0.1 m -> ~1e-3 -> ~1e-7).
+    EXPECT_LT(errors[1], 0.05 * errors[0]);
+    EXPECT_LT(errors[2], 10.0 * errors[1] * errors[1] + 1e-12);
+    test::ExpectPoseNear(truth, T, 1e-7, 1e-9);
+}
+
+TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
+    std::mt19937 rng(3);
+    for (bool x_walls : {true, false}) {
+        std::vector<Eigen::Vector3d> points, normals;
+        // A corridor section as a scanner samples it (points within +-8 m), without end walls.
+        BoxSurface(x_walls ? 6 : 16, 2.4, 2.8, 300, rng, points, normals, x_walls);
+        const LinearSystem s = BuildPointToPlaneSystem(points, ExactMatches(points, normals), Eigen::Vector3d(0.5, 0.1, 0.8),
+                                                       RobustLoss::kNone, 1.0);
+        const ConstraintAnalysis a = AnalyzeConstraint(s.H.topLeftCorner<3, 3>(), s.rotation_structure, s.weight_sum, 0.02);
+        ASSERT_TRUE(a.available);
+        EXPECT_NEAR(a.translation_eigenvalues.sum(), 1.0, 1e-9);  // shares of unit normals
+        if (x_walls) {
+            EXPECT_EQ(a.num_degenerate, 0) << a.DescribeDegenerate();
+            EXPECT_GT(a.axis_constraint(0), 0.2);
+            continue;
+        }
+        EXPECT_EQ(a.num_degenerate, 1) << a.DescribeDegenerate() << " | " << a.rotation_eigenvalues.transpose();
+        EXPECT_TRUE(a.translation_degenerate[0]);
+        EXPECT_NEAR(std::abs(a.translation_eigenvectors(0, 0)), 1.0, 1e-9);  // along x
+        EXPECT_LT(a.axis_constraint(0), 1e-9);
+        EXPECT_FALSE(a.DescribeDegenerate().empty());
+        // Solution remapping: a step never moves along x, and still corrects y.
+        Vector6d g = Vector6d::Zero();
+        g(0) = -5.0;
+        g(1) = -3.0;
+        const Vector6d delta = SolveConstrained(s.H, g, a);
+        EXPECT_NEAR(delta(0), 0.0, 1e-12);
+        EXPECT_GT(std::abs(delta(1)), 1e-6);
+        EXPECT_NEAR(ProjectToConstrained(Vector6d::Constant(1.0), a)(0), 0.0, 1e-12);
+        const Matrix6d B = a.Basis();
+        EXPECT_TRUE((B.transpose() * B).isIdentity(1e-12));
+    }
+}
+
+}  // namespace
+}  // namespace ariadne::registration
