@@ -11,6 +11,10 @@ ariadne_add_library(registration
     CeresRefinement.cpp
     Icp.cpp
     RegisterPair.cpp
+    VoxelHashMap.cpp
+    PoseGraph.cpp
+    ScanRegistrarConfig.cpp
+    ScanRegistrar.cpp
   DEPS
     ariadne::geometry
     Eigen3::Eigen

@@ -1,11 +1,11 @@
 #include "registration/CeresRefinement.hpp"
 
-#include <memory>
-
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
+
+#include <memory>
 
 #include "registration/IcpSteps.hpp"
 #include "registration/PointToPlaneCost.hpp"
@@ -20,14 +20,16 @@ Matrix6d Basis(const ConstraintAnalysis& analysis) {
     return analysis.available ? analysis.Basis() : Matrix6d::Identity();
 }
 
-void AddResiduals(ceres::Problem& problem, double* z, const std::vector<Eigen::Vector3d>& source_target,
-                  const std::vector<Correspondence>& matches, const Eigen::Vector3d& c, const Matrix6d* B,
-                  const IcpConfig& config, ceres::LossFunction* loss) {
+void AddResiduals(ceres::Problem& problem, double* z,
+                  const std::vector<Eigen::Vector3d>& source_target,
+                  const std::vector<Correspondence>& matches, const Eigen::Vector3d& c,
+                  const Matrix6d* B, const IcpConfig& config, ceres::LossFunction* loss) {
     for (const Correspondence& m : matches) {
         const Eigen::Vector3d& q = source_target[m.source_index];
         if (config.method == IcpMethod::kPointToPlane) {
             if (m.target_normal.squaredNorm() < 0.5) continue;
-            problem.AddResidualBlock(PointToPlaneCost::Create(q, c, m.target_point, m.target_normal, B), loss, z);
+            problem.AddResidualBlock(
+                PointToPlaneCost::Create(q, c, m.target_point, m.target_normal, B), loss, z);
         } else {
             problem.AddResidualBlock(PointToPointCost::Create(q, c, m.target_point, B), loss, z);
         }
@@ -38,8 +40,9 @@ void AddResiduals(ceres::Problem& problem, double* z, const std::vector<Eigen::V
 
 CeresRefinementResult RefineWithCeres(const std::vector<Eigen::Vector3d>& source_target,
                                       const std::vector<Correspondence>& matches,
-                                      const Eigen::Isometry3d& T_target_source, const ConstraintAnalysis& analysis,
-                                      const IcpConfig& config, double loss_scale_m) {
+                                      const Eigen::Isometry3d& T_target_source,
+                                      const ConstraintAnalysis& analysis, const IcpConfig& config,
+                                      double loss_scale_m) {
     CeresRefinementResult result;
     result.T_target_source = T_target_source;
     const bool hold = config.handle_degeneracy && analysis.available && analysis.num_degenerate > 0;

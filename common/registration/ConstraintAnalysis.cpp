@@ -1,15 +1,16 @@
 #include "registration/ConstraintAnalysis.hpp"
 
-#include <cstdio>
-
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 
 namespace ariadne::registration {
 
-ConstraintAnalysis AnalyzeConstraint(const Eigen::Matrix3d& translation_block, const Eigen::Matrix3d& rotation_block,
-                                     double weight_sum, double degeneracy_threshold) {
+ConstraintAnalysis AnalyzeConstraint(const Eigen::Matrix3d& translation_block,
+                                     const Eigen::Matrix3d& rotation_block, double weight_sum,
+                                     double degeneracy_threshold) {
     ConstraintAnalysis a;
-    if (!(weight_sum > 0.0) || !translation_block.allFinite() || !rotation_block.allFinite()) return a;
+    if (!(weight_sum > 0.0) || !translation_block.allFinite() || !rotation_block.allFinite())
+        return a;
     a.available = true;
     a.weight_sum = weight_sum;
     const Eigen::Matrix3d T = translation_block / weight_sum;
@@ -21,9 +22,12 @@ ConstraintAnalysis AnalyzeConstraint(const Eigen::Matrix3d& translation_block, c
     a.rotation_eigenvectors = eig_r.eigenvectors();
     a.axis_constraint << T.diagonal(), R.diagonal();
     for (std::size_t i = 0; i < 3; ++i) {
-        a.translation_degenerate[i] = a.translation_eigenvalues(static_cast<Eigen::Index>(i)) < degeneracy_threshold;
-        a.rotation_degenerate[i] = a.rotation_eigenvalues(static_cast<Eigen::Index>(i)) < degeneracy_threshold;
-        a.num_degenerate += (a.translation_degenerate[i] ? 1 : 0) + (a.rotation_degenerate[i] ? 1 : 0);
+        a.translation_degenerate[i] =
+            a.translation_eigenvalues(static_cast<Eigen::Index>(i)) < degeneracy_threshold;
+        a.rotation_degenerate[i] =
+            a.rotation_eigenvalues(static_cast<Eigen::Index>(i)) < degeneracy_threshold;
+        a.num_degenerate +=
+            (a.translation_degenerate[i] ? 1 : 0) + (a.rotation_degenerate[i] ? 1 : 0);
     }
     return a;
 }
@@ -46,8 +50,8 @@ std::string ConstraintAnalysis::DescribeDegenerate() const {
     std::string out;
     const auto add = [&out](const char* what, const Eigen::Vector3d& v, double eigenvalue) {
         char buffer[128];
-        std::snprintf(buffer, sizeof(buffer), "%s%s (%.2f, %.2f, %.2f) [share %.4f]", out.empty() ? "" : "; ", what,
-                      v.x(), v.y(), v.z(), eigenvalue);
+        std::snprintf(buffer, sizeof(buffer), "%s%s (%.2f, %.2f, %.2f) [share %.4f]",
+                      out.empty() ? "" : "; ", what, v.x(), v.y(), v.z(), eigenvalue);
         out += buffer;
     };
     for (int i = 0; i < 3; ++i) {

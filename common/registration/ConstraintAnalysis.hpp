@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace ariadne::registration {
 
@@ -28,12 +27,14 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// equations only in the subspace orthogonal to the degenerate directions, which keeps the prior
 /// (the initial guess) along them.
 struct ConstraintAnalysis {
-    bool available = false;            ///< false without normals or correspondences
-    double weight_sum = 0.0;           ///< sum of the weights the blocks were built with
-    Eigen::Vector3d translation_eigenvalues = Eigen::Vector3d::Zero();   ///< ascending, 0..1
-    Eigen::Matrix3d translation_eigenvectors = Eigen::Matrix3d::Identity();  ///< columns, target frame
-    Eigen::Vector3d rotation_eigenvalues = Eigen::Vector3d::Zero();      ///< ascending, 0..1
-    Eigen::Matrix3d rotation_eigenvectors = Eigen::Matrix3d::Identity();     ///< columns (axes), target frame
+    bool available = false;   ///< false without normals or correspondences
+    double weight_sum = 0.0;  ///< sum of the weights the blocks were built with
+    Eigen::Vector3d translation_eigenvalues = Eigen::Vector3d::Zero();  ///< ascending, 0..1
+    Eigen::Matrix3d translation_eigenvectors =
+        Eigen::Matrix3d::Identity();                                 ///< columns, target frame
+    Eigen::Vector3d rotation_eigenvalues = Eigen::Vector3d::Zero();  ///< ascending, 0..1
+    Eigen::Matrix3d rotation_eigenvectors =
+        Eigen::Matrix3d::Identity();  ///< columns (axes), target frame
     /// Per increment coordinate (tx, ty, tz, rx, ry, rz): the diagonal of the normalised blocks,
     /// i.e. the share of correspondences constraining that axis alone.
     Vector6d axis_constraint = Vector6d::Zero();

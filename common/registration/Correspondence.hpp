@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ariadne::registration {
 
@@ -13,20 +12,21 @@ struct Correspondence {
     std::uint32_t source_index = 0;
     Eigen::Vector3d target_point = Eigen::Vector3d::Zero();
     Eigen::Vector3d target_normal = Eigen::Vector3d::Zero();  ///< unit, or zero when unknown
-    double distance2 = 0.0;                                    ///< squared point distance, m^2
+    double distance2 = 0.0;                                   ///< squared point distance, m^2
 };
 
 /// What ICP registers against: anything that finds, for query points in its own (target)
 /// frame, the nearest stored point within a distance. Implemented by PointCloudTarget (k-d tree
 /// over one cloud) and VoxelHashMap (the incrementally grown scan-to-map map).
 class CorrespondenceFinder {
-public:
+  public:
     virtual ~CorrespondenceFinder() = default;
 
     /// Clears `out`, then appends for each query (target frame, m) with a stored point within
     /// max_distance_m its nearest one, in query order.
     virtual void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
-                                     double max_distance_m, std::vector<Correspondence>& out) const = 0;
+                                     double max_distance_m,
+                                     std::vector<Correspondence>& out) const = 0;
 
     /// True when correspondences carry normals (needed for point-to-plane and the constraint
     /// analysis).

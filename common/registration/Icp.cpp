@@ -22,33 +22,42 @@ double KernelScale(const IcpConfig& config, double distance_m) {
     return config.loss_scale_m > 0.0 ? config.loss_scale_m : distance_m / 3.0;
 }
 
-void DataAssociation(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target, IcpState& s) {
+void DataAssociation(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+                     IcpState& s) {
     s.source_target.resize(source.size());
     for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source[i];
     target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
 }
 
 ConstraintAnalysis Analyze(const LinearSystem& system, const IcpConfig& config) {
-    return AnalyzeConstraint(system.H.topLeftCorner<3, 3>(), system.rotation_structure, system.weight_sum,
-                             config.degeneracy_threshold);
+    return AnalyzeConstraint(system.H.topLeftCorner<3, 3>(), system.rotation_structure,
+                             system.weight_sum, config.degeneracy_threshold);
 }
 
 /// One ICP step at the current association; returns the increment (IcpSteps.hpp coordinates).
-Vector6d ComputeStep(const IcpState& s, bool has_normals, const IcpConfig& config, ConstraintAnalysis& analysis) {
+/// The degenerate directions come from this association's analysis, or from `locked` when set.
+Vector6d ComputeStep(const IcpState& s, bool has_normals, const IcpConfig& config,
+                     const ConstraintAnalysis* locked) {
     const Eigen::Vector3d c = s.T.translation();
     const double scale = KernelScale(config, s.distance_m);
     LinearSystem system;
-    if (has_normals) system = BuildPointToPlaneSystem(s.source_target, s.matches, c, config.loss, scale);
-    analysis = config.handle_degeneracy && system.used >= 6 ? Analyze(system, config) : ConstraintAnalysis{};
-    if (config.method == IcpMethod::kPointToPlane) return SolveConstrained(system.H, system.g, analysis);
-    const Eigen::Isometry3d delta_T = SolvePointToPoint(s.source_target, s.matches, config.loss, scale);
+    if (has_normals)
+        system = BuildPointToPlaneSystem(s.source_target, s.matches, c, config.loss, scale);
+    ConstraintAnalysis fresh;
+    if (!locked && config.handle_degeneracy && system.used >= 6) fresh = Analyze(system, config);
+    const ConstraintAnalysis& analysis = locked ? *locked : fresh;
+    if (config.method == IcpMethod::kPointToPlane)
+        return SolveConstrained(system.H, system.g, analysis);
+    const Eigen::Isometry3d delta_T =
+        SolvePointToPoint(s.source_target, s.matches, config.loss, scale);
     return ProjectToConstrained(IncrementOf(delta_T, c), analysis);
 }
 
 bool Diverged(const Eigen::Isometry3d& guess, const Eigen::Isometry3d& T, const IcpConfig& config) {
     if (!T.matrix().allFinite()) return true;
     const geometry::PoseError e = geometry::ComparePoses(guess, T);
-    return e.translation_m > config.max_correction_translation_m || e.rotation_rad > config.max_correction_rotation_rad;
+    return e.translation_m > config.max_correction_translation_m ||
+           e.rotation_rad > config.max_correction_rotation_rad;
 }
 
 std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
@@ -63,17 +72,24 @@ void FinalStatistics(const std::vector<Eigen::Vector3d>& source, const Correspon
     s.distance_m = config.final_max_distance_m;
     DataAssociation(source, target, s);
     result.num_inliers = s.matches.size();
-    result.inlier_fraction = source.empty() ? 0.0 : static_cast<double>(s.matches.size()) / static_cast<double>(source.size());
+    result.inlier_fraction =
+        source.empty() ? 0.0
+                       : static_cast<double>(s.matches.size()) / static_cast<double>(source.size());
     double sum2 = 0.0;
     for (const Correspondence& m : s.matches) {
-        const bool plane = config.method == IcpMethod::kPointToPlane && m.target_normal.squaredNorm() > 0.5;
-        const double r = plane ? m.target_normal.dot(s.source_target[m.source_index] - m.target_point) : std::sqrt(m.distance2);
+        const bool plane =
+            config.method == IcpMethod::kPointToPlane && m.target_normal.squaredNorm() > 0.5;
+        const double r = plane
+                             ? m.target_normal.dot(s.source_target[m.source_index] - m.target_point)
+                             : std::sqrt(m.distance2);
         sum2 += r * r;
     }
-    result.rmse_m = s.matches.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(s.matches.size()));
+    result.rmse_m =
+        s.matches.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(s.matches.size()));
     if (!target.HasNormals()) return;
-    const LinearSystem system = BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                                        KernelScale(config, s.distance_m));
+    const LinearSystem system =
+        BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
+                                KernelScale(config, s.distance_m));
     if (system.used < 6) return;
     result.constraint = Analyze(system, config);
     // Information for a right perturbation T Exp([e_t; e_r]): the increment of IcpSteps.hpp is
@@ -95,36 +111,41 @@ bool Fail(IcpResult& result, IcpStatus status, std::string message) {
 bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
                  const IcpConfig& config, IcpResult& result) {
     const std::vector<std::string> errors = Validate(config);
-    if (!errors.empty()) return Fail(result, IcpStatus::kInvalidConfig, "invalid ICP configuration: " + errors.front());
+    if (!errors.empty())
+        return Fail(result, IcpStatus::kInvalidConfig,
+                    "invalid ICP configuration: " + errors.front());
     if (config.method == IcpMethod::kPointToPlane && !target.HasNormals()) {
         return Fail(result, IcpStatus::kInvalidConfig, "point-to-plane ICP needs target normals");
     }
     if (source.size() < config.min_source_points || target.size() < config.min_source_points) {
         return Fail(result, IcpStatus::kTooFewPoints,
-                    Format("too few points: source %.0f, target %.0f, need %.0f", static_cast<double>(source.size()),
-                           static_cast<double>(target.size()), static_cast<double>(config.min_source_points)));
+                    Format("too few points: source %.0f, target %.0f, need %.0f",
+                           static_cast<double>(source.size()), static_cast<double>(target.size()),
+                           static_cast<double>(config.min_source_points)));
     }
     return true;
 }
 
 /// Steps 1-3; returns false (result filled) on failure.
 bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
-             const Eigen::Isometry3d& guess, const IcpConfig& config, IcpState& s, IcpResult& result) {
+             const Eigen::Isometry3d& guess, const IcpConfig& config,
+             const ConstraintAnalysis* locked, IcpState& s, IcpResult& result) {
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, s);
         if (s.matches.size() < config.min_correspondences) {
             return Fail(result, IcpStatus::kTooFewCorrespondences,
-                        Format("only %.0f correspondences within %.3f m at iteration %.0f", static_cast<double>(s.matches.size()),
-                               s.distance_m, k));
+                        Format("only %.0f correspondences within %.3f m at iteration %.0f",
+                               static_cast<double>(s.matches.size()), s.distance_m, k));
         }
-        ConstraintAnalysis analysis;
-        const Vector6d delta = ComputeStep(s, target.HasNormals(), config, analysis);  // eq. (step 2)
+        const Vector6d delta = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
         s.T = ApplyIncrement(s.T, delta);
-        result.iterations = k + 1;
+        ++result.iterations;
         if (Diverged(guess, s.T, config)) {
-            return Fail(result, IcpStatus::kDiverged, Format("diverged at iteration %.0f: the correction exceeds %.2f m / %.1f deg",
-                                                             k, config.max_correction_translation_m,
-                                                             config.max_correction_rotation_rad * 180.0 / std::numbers::pi));
+            return Fail(
+                result, IcpStatus::kDiverged,
+                Format("diverged at iteration %.0f: the correction exceeds %.2f m / %.1f deg", k,
+                       config.max_correction_translation_m,
+                       config.max_correction_rotation_rad * 180.0 / std::numbers::pi));
         }
         const bool at_final = s.distance_m <= config.final_max_distance_m;
         if (at_final && delta.head<3>().norm() < config.convergence_translation_m &&
@@ -132,26 +153,52 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
             result.status = IcpStatus::kConverged;
             return true;
         }
-        s.distance_m = std::max(config.final_max_distance_m, s.distance_m * config.distance_shrink_factor);
+        s.distance_m =
+            std::max(config.final_max_distance_m, s.distance_m * config.distance_shrink_factor);
     }
     result.status = IcpStatus::kMaxIterations;
     return true;
 }
 
-void Refine(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target, const IcpConfig& config,
-            IcpState& s, IcpResult& result) {
+/// The constraint analysis of the current estimate at the final distance (unavailable without
+/// normals or with degeneracy handling off).
+ConstraintAnalysis FinalAnalysis(const std::vector<Eigen::Vector3d>& source,
+                                 const CorrespondenceFinder& target, const IcpConfig& config,
+                                 IcpState& s) {
+    if (!target.HasNormals() || !config.handle_degeneracy) return {};
+    s.distance_m = config.final_max_distance_m;
+    DataAssociation(source, target, s);
+    const LinearSystem system =
+        BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
+                                KernelScale(config, s.distance_m));
+    return system.used >= 6 ? Analyze(system, config) : ConstraintAnalysis{};
+}
+
+/// Solution remapping of the total correction: directions found degenerate at the end may have
+/// drifted during the coarse iterations (wrong matches, poor normals), so the correction
+/// T * guess^-1 loses its components along them and the fine iterations re-converge with them
+/// locked. The estimate then keeps the guess along the unconstrained directions.
+bool RemapTotalCorrection(const std::vector<Eigen::Vector3d>& source,
+                          const CorrespondenceFinder& target, const Eigen::Isometry3d& guess,
+                          const IcpConfig& config, ConstraintAnalysis& locked, IcpState& s,
+                          IcpResult& result) {
+    locked = FinalAnalysis(source, target, config, s);
+    if (!locked.available || locked.num_degenerate == 0) return true;
+    const Vector6d correction = IncrementOf(s.T * guess.inverse(), guess.translation());
+    s.T = ApplyIncrement(guess, ProjectToConstrained(correction, locked));
+    s.distance_m = config.final_max_distance_m;
+    return Iterate(source, target, guess, config, &locked, s, result);
+}
+
+void Refine(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+            const IcpConfig& config, const ConstraintAnalysis& locked, IcpState& s,
+            IcpResult& result) {
     s.distance_m = config.final_max_distance_m;
     for (int round = 0; round < config.ceres_rounds; ++round) {
         DataAssociation(source, target, s);
         if (s.matches.size() < config.min_correspondences) return;
-        ConstraintAnalysis analysis;
-        if (target.HasNormals() && config.handle_degeneracy) {
-            analysis = Analyze(BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                                       KernelScale(config, s.distance_m)),
-                               config);
-        }
-        const CeresRefinementResult refined =
-            RefineWithCeres(s.source_target, s.matches, s.T, analysis, config, KernelScale(config, s.distance_m));
+        const CeresRefinementResult refined = RefineWithCeres(
+            s.source_target, s.matches, s.T, locked, config, KernelScale(config, s.distance_m));
         if (!refined.solved) return;
         s.T = refined.T_target_source;
         ++result.ceres_rounds;
@@ -159,10 +206,13 @@ void Refine(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFind
 }
 
 std::string Describe(const IcpResult& r) {
-    std::string msg = ToString(r.status) + Format(" after %.0f iterations (+%.0f Ceres rounds)", r.iterations, r.ceres_rounds);
-    msg += Format(": %.0f inliers (%.0f%%), rmse %.4f m", static_cast<double>(r.num_inliers), 100.0 * r.inlier_fraction, r.rmse_m);
+    std::string msg = ToString(r.status) + Format(" after %.0f iterations (+%.0f Ceres rounds)",
+                                                  r.iterations, r.ceres_rounds);
+    msg += Format(": %.0f inliers (%.0f%%), rmse %.4f m", static_cast<double>(r.num_inliers),
+                  100.0 * r.inlier_fraction, r.rmse_m);
     if (r.kept_guess_in_degenerate_directions) {
-        msg += "; degenerate geometry: kept the initial guess along " + r.constraint.DescribeDegenerate();
+        msg += "; degenerate geometry: kept the initial guess along " +
+               r.constraint.DescribeDegenerate();
     }
     return msg;
 }
@@ -171,12 +221,18 @@ std::string Describe(const IcpResult& r) {
 
 std::string ToString(IcpStatus status) {
     switch (status) {
-        case IcpStatus::kConverged: return "converged";
-        case IcpStatus::kMaxIterations: return "max_iterations";
-        case IcpStatus::kTooFewPoints: return "too_few_points";
-        case IcpStatus::kTooFewCorrespondences: return "too_few_correspondences";
-        case IcpStatus::kDiverged: return "diverged";
-        case IcpStatus::kInvalidConfig: return "invalid_config";
+        case IcpStatus::kConverged:
+            return "converged";
+        case IcpStatus::kMaxIterations:
+            return "max_iterations";
+        case IcpStatus::kTooFewPoints:
+            return "too_few_points";
+        case IcpStatus::kTooFewCorrespondences:
+            return "too_few_correspondences";
+        case IcpStatus::kDiverged:
+            return "diverged";
+        case IcpStatus::kInvalidConfig:
+            return "invalid_config";
     }
     return "unknown";
 }
@@ -190,17 +246,23 @@ IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source, const Corresponde
     IcpState s;
     s.T = guess;
     s.distance_m = config.initial_max_distance_m;
-    if (!Iterate(source, target, guess, config, s, result)) return result;  // T stays the guess
-    if (config.ceres_refinement) Refine(source, target, config, s, result);
+    ConstraintAnalysis locked;
+    if (!Iterate(source, target, guess, config, nullptr, s, result) ||
+        !RemapTotalCorrection(source, target, guess, config, locked, s, result)) {
+        return result;  // failed: T stays the guess
+    }
+    if (config.ceres_refinement) Refine(source, target, config, locked, s, result);
     result.T_target_source = s.T;
     FinalStatistics(source, target, config, s, result);
     result.converged = result.status == IcpStatus::kConverged;
-    result.kept_guess_in_degenerate_directions =
-        config.handle_degeneracy && result.constraint.available && result.constraint.num_degenerate > 0;
+    result.kept_guess_in_degenerate_directions = config.handle_degeneracy &&
+                                                 result.constraint.available &&
+                                                 result.constraint.num_degenerate > 0;
     if (result.inlier_fraction < config.min_inlier_fraction) {
         result.T_target_source = guess;
         Fail(result, IcpStatus::kTooFewCorrespondences,
-             Format("final inlier fraction %.3f below %.3f (poor overlap)", result.inlier_fraction, config.min_inlier_fraction));
+             Format("final inlier fraction %.3f below %.3f (poor overlap)", result.inlier_fraction,
+                    config.min_inlier_fraction));
     }
     if (result.message.empty()) result.message = Describe(result);
     return result;

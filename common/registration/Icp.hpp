@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "registration/Correspondence.hpp"
 #include "registration/IcpConfig.hpp"
@@ -23,7 +22,8 @@ namespace ariadne::registration {
 ///  5. report inliers, RMSE, the constraint analysis and the information matrix.
 /// Failures (too few points or correspondences, divergence, invalid configuration) are reported
 /// in the result's status and message, never thrown. The target is not modified.
-IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points, const CorrespondenceFinder& target,
+IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points,
+                   const CorrespondenceFinder& target,
                    const Eigen::Isometry3d& T_target_source_guess, const IcpConfig& config);
 
 }  // namespace ariadne::registration

@@ -12,7 +12,8 @@ namespace ariadne::registration {
 /// The ICP error metric.
 enum class IcpMethod : std::uint8_t {
     kPointToPoint,  ///< Besl-McKay: closed-form rigid fit per iteration (SVD, Arun/Horn)
-    kPointToPlane,  ///< Chen-Medioni: linearised point-to-plane Gauss-Newton step (needs target normals)
+    kPointToPlane,  ///< Chen-Medioni: linearised point-to-plane Gauss-Newton step (needs target
+                    ///< normals)
 };
 
 /// "point_to_point", "point_to_plane".
@@ -24,20 +25,20 @@ bool ParseIcpMethod(const std::string& name, IcpMethod& method);
 /// Settings of one ICP registration (AlignIcp). Distances in metres, angles in radians.
 struct IcpConfig {
     IcpMethod method = IcpMethod::kPointToPlane;
-    int max_iterations = 50;                    ///< closed-form/Gauss-Newton iterations
-    double initial_max_distance_m = 1.0;        ///< correspondence distance of the first iteration, m
-    double final_max_distance_m = 0.1;          ///< ... which shrinks to this, m
-    double distance_shrink_factor = 0.7;        ///< per-iteration factor of the shrinking (0, 1]
-    double convergence_translation_m = 5e-5;    ///< converged when a step moves less than this, m
-    double convergence_rotation_rad = 5e-5;     ///< ... and turns less than this, rad
-    RobustLoss loss = RobustLoss::kHuber;       ///< kernel in the IRLS steps and the Ceres refinement
-    double loss_scale_m = 0.0;                  ///< kernel scale, m; 0 = a third of the current distance
-    bool ceres_refinement = true;               ///< refine the pose with Ceres after the iterations
-    int ceres_rounds = 2;                       ///< re-associate + Ceres solve, this many times
-    int ceres_max_iterations = 10;              ///< Levenberg-Marquardt iterations per round
-    std::size_t min_source_points = 30;         ///< fewer source points: kTooFewPoints
-    std::size_t min_correspondences = 30;       ///< fewer correspondences: kTooFewCorrespondences
-    double min_inlier_fraction = 0.05;          ///< final inliers / source points below this: failure
+    int max_iterations = 50;                  ///< closed-form/Gauss-Newton iterations
+    double initial_max_distance_m = 1.0;      ///< correspondence distance of the first iteration, m
+    double final_max_distance_m = 0.1;        ///< ... which shrinks to this, m
+    double distance_shrink_factor = 0.7;      ///< per-iteration factor of the shrinking (0, 1]
+    double convergence_translation_m = 5e-5;  ///< converged when a step moves less than this, m
+    double convergence_rotation_rad = 5e-5;   ///< ... and turns less than this, rad
+    RobustLoss loss = RobustLoss::kHuber;     ///< kernel in the IRLS steps and the Ceres refinement
+    double loss_scale_m = 0.0;             ///< kernel scale, m; 0 = a third of the current distance
+    bool ceres_refinement = true;          ///< refine the pose with Ceres after the iterations
+    int ceres_rounds = 2;                  ///< re-associate + Ceres solve, this many times
+    int ceres_max_iterations = 10;         ///< Levenberg-Marquardt iterations per round
+    std::size_t min_source_points = 30;    ///< fewer source points: kTooFewPoints
+    std::size_t min_correspondences = 30;  ///< fewer correspondences: kTooFewCorrespondences
+    double min_inlier_fraction = 0.05;     ///< final inliers / source points below this: failure
     double max_correction_translation_m = 2.0;  ///< moving farther from the guess: kDiverged, m
     double max_correction_rotation_rad = 0.6;   ///< turning farther from the guess: kDiverged, rad
     bool handle_degeneracy = true;              ///< keep the guess along unconstrained directions

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "registration/ConstraintAnalysis.hpp"
 
@@ -12,12 +11,12 @@ namespace ariadne::registration {
 
 /// Outcome of one registration.
 enum class IcpStatus : std::uint8_t {
-    kConverged,              ///< steps fell below the convergence thresholds at the final distance
-    kMaxIterations,          ///< iteration limit reached first: the estimate may be usable, check rmse
-    kTooFewPoints,           ///< source or target below IcpConfig::min_source_points
+    kConverged,      ///< steps fell below the convergence thresholds at the final distance
+    kMaxIterations,  ///< iteration limit reached first: the estimate may be usable, check rmse
+    kTooFewPoints,   ///< source or target below IcpConfig::min_source_points
     kTooFewCorrespondences,  ///< too few correspondences (or final inlier fraction too low)
     kDiverged,               ///< non-finite pose or a correction beyond the configured limits
-    kInvalidConfig,          ///< Validate(IcpConfig) failed, or point-to-plane without target normals
+    kInvalidConfig,  ///< Validate(IcpConfig) failed, or point-to-plane without target normals
 };
 
 /// "converged", "max_iterations", ...
@@ -29,13 +28,13 @@ struct IcpResult {
     /// failed (any status but kConverged and kMaxIterations) this is the initial guess.
     Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
     IcpStatus status = IcpStatus::kTooFewPoints;
-    bool converged = false;            ///< status == kConverged
-    int iterations = 0;                ///< closed-form/Gauss-Newton iterations done
-    int ceres_rounds = 0;              ///< Ceres refinement rounds done
+    bool converged = false;  ///< status == kConverged
+    int iterations = 0;      ///< closed-form/Gauss-Newton iterations done
+    int ceres_rounds = 0;    ///< Ceres refinement rounds done
     std::size_t num_source_points = 0;
-    std::size_t num_inliers = 0;       ///< correspondences within final_max_distance_m at the estimate
-    double inlier_fraction = 0.0;      ///< num_inliers / num_source_points
-    double rmse_m = 0.0;               ///< RMS of the metric's residuals over the inliers, m
+    std::size_t num_inliers = 0;   ///< correspondences within final_max_distance_m at the estimate
+    double inlier_fraction = 0.0;  ///< num_inliers / num_source_points
+    double rmse_m = 0.0;           ///< RMS of the metric's residuals over the inliers, m
     /// Per-direction constraint of the final point-to-plane normal equations.
     ConstraintAnalysis constraint;
     /// True when the final analysis found degenerate directions (and handle_degeneracy is on):
@@ -45,7 +44,7 @@ struct IcpResult {
     /// T_target_source * Exp([dt; dtheta]) (dt in m in the source frame, dtheta in rad):
     /// the weighted Gauss-Newton Hessian over sigma^2, sigma = max(rmse, min_residual_sigma_m).
     Matrix6d information = Matrix6d::Zero();
-    std::string message;               ///< one line for people: what happened and why
+    std::string message;  ///< one line for people: what happened and why
 };
 
 }  // namespace ariadne::registration

@@ -1,16 +1,16 @@
 #include "registration/IcpSteps.hpp"
 
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 namespace ariadne::registration {
 
 Eigen::Isometry3d ApplyIncrement(const Eigen::Isometry3d& T, const Vector6d& delta) {
     const Eigen::Vector3d omega = delta.tail<3>();
     const double angle = omega.norm();
-    const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix()
-                                          : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d R = angle > 0.0
+                                  ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix()
+                                  : Eigen::Matrix3d::Identity();
     Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
     out.linear() = R * T.linear();
     out.translation() = T.translation() + delta.head<3>();
@@ -26,8 +26,9 @@ Vector6d IncrementOf(const Eigen::Isometry3d& delta_T, const Eigen::Vector3d& c)
 }
 
 LinearSystem BuildPointToPlaneSystem(const std::vector<Eigen::Vector3d>& source_target,
-                                     const std::vector<Correspondence>& matches, const Eigen::Vector3d& c,
-                                     RobustLoss loss, double loss_scale_m) {
+                                     const std::vector<Correspondence>& matches,
+                                     const Eigen::Vector3d& c, RobustLoss loss,
+                                     double loss_scale_m) {
     LinearSystem s;
     for (const Correspondence& m : matches) {
         const Eigen::Vector3d& n = m.target_normal;
@@ -71,7 +72,8 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
     mean_p /= wsum;
     Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();  // sum w (p - mean_p)(q - mean_q)^T
     for (std::size_t i = 0; i < matches.size(); ++i) {
-        cross += w[i] * (matches[i].target_point - mean_p) * (source_target[matches[i].source_index] - mean_q).transpose();
+        cross += w[i] * (matches[i].target_point - mean_p) *
+                 (source_target[matches[i].source_index] - mean_q).transpose();
     }
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::Matrix3d D = Eigen::Matrix3d::Identity();

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "registration/ConstraintAnalysis.hpp"
 #include "registration/Correspondence.hpp"
@@ -23,21 +22,22 @@ Vector6d IncrementOf(const Eigen::Isometry3d& delta_T, const Eigen::Vector3d& c)
 /// Point-to-plane normal equations (Chen-Medioni, linearised: r_i = n_i . (q_i - p_i),
 /// J_i = [n_i^T, ((q_i - c) x n_i)^T]) with IRLS weights w_i = RobustWeight(r_i).
 struct LinearSystem {
-    Matrix6d H = Matrix6d::Zero();   ///< sum w J^T J
-    Vector6d g = Vector6d::Zero();   ///< sum w J^T r
+    Matrix6d H = Matrix6d::Zero();  ///< sum w J^T J
+    Vector6d g = Vector6d::Zero();  ///< sum w J^T r
     double weight_sum = 0.0;
     double weighted_squared_residuals = 0.0;  ///< sum w r^2, m^2
     /// sum w m m^T with m = ((q - c) x n) / |q - c|: the rotational structure of
     /// ConstraintAnalysis (each lever normalised by its point's distance).
     Eigen::Matrix3d rotation_structure = Eigen::Matrix3d::Zero();
-    std::size_t used = 0;            ///< correspondences with a normal
+    std::size_t used = 0;  ///< correspondences with a normal
 };
 
 /// Builds the system from correspondences whose source points, transformed into the target
 /// frame, are `source_target`; those without a normal are skipped.
 LinearSystem BuildPointToPlaneSystem(const std::vector<Eigen::Vector3d>& source_target,
-                                     const std::vector<Correspondence>& matches, const Eigen::Vector3d& c,
-                                     RobustLoss loss, double loss_scale_m);
+                                     const std::vector<Correspondence>& matches,
+                                     const Eigen::Vector3d& c, RobustLoss loss,
+                                     double loss_scale_m);
 
 /// Weighted closed-form rigid fit (Besl-McKay's step; Arun/Horn SVD solution with Umeyama's
 /// reflection fix): the delta_T minimising sum w |delta_T q_i - p_i|^2, IRLS weights from the

@@ -8,19 +8,22 @@ namespace ariadne::registration {
 struct FloatCloudAdaptor {
     std::vector<Eigen::Vector3f> points;
     std::size_t kdtree_get_point_count() const { return points.size(); }
-    float kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][static_cast<Eigen::Index>(dim)]; }
+    float kdtree_get_pt(std::size_t i, std::size_t dim) const {
+        return points[i][static_cast<Eigen::Index>(dim)];
+    }
     template <class BBox>
     bool kdtree_get_bbox(BBox& /*bb*/) const {
         return false;
     }
 };
 
-using NanoflannTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, FloatCloudAdaptor>,
-                                                          FloatCloudAdaptor, 3, std::uint32_t>;
+using NanoflannTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, FloatCloudAdaptor>,
+                                        FloatCloudAdaptor, 3, std::uint32_t>;
 
 /// nanoflann result set keeping the single nearest point inside an initial radius.
 class NearestWithinResultSet {
-public:
+  public:
     using DistanceType = float;
     explicit NearestWithinResultSet(float max_distance2) : best_(max_distance2) {}
     std::size_t size() const { return found_ ? 1 : 0; }
@@ -36,7 +39,7 @@ public:
     float worstDist() const { return best_; }
     std::uint32_t index() const { return index_; }
 
-private:
+  private:
     float best_;
     std::uint32_t index_ = 0;
     bool found_ = false;
@@ -50,7 +53,8 @@ struct KdTree::Impl {
 KdTree::KdTree(const std::vector<Eigen::Vector3d>& points) : impl_(std::make_unique<Impl>()) {
     impl_->cloud.points.reserve(points.size());
     for (const auto& p : points) impl_->cloud.points.push_back(p.cast<float>());
-    impl_->tree = std::make_unique<NanoflannTree>(3, impl_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    impl_->tree = std::make_unique<NanoflannTree>(3, impl_->cloud,
+                                                  nanoflann::KDTreeSingleIndexAdaptorParams(10));
     if (!points.empty()) impl_->tree->buildIndex();
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ariadne::registration {
 
@@ -12,7 +11,7 @@ namespace ariadne::registration {
 /// which it owns. Built once in O(n log n); queries return indices into the original vector.
 /// Coordinates are stored as float: fine to ~10 um within +-100 m of the origin.
 class KdTree {
-public:
+  public:
     explicit KdTree(const std::vector<Eigen::Vector3d>& points);
     ~KdTree();
     KdTree(const KdTree&) = delete;
@@ -37,7 +36,7 @@ public:
 
     std::size_t size() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

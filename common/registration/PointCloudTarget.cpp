@@ -2,19 +2,22 @@
 
 namespace ariadne::registration {
 
-PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points, const std::optional<NormalConfig>& normals,
+PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
+                                   const std::optional<NormalConfig>& normals,
                                    const Eigen::Vector3d& viewpoint)
     : points_(std::move(points)), tree_(points_) {
     if (normals) normals_ = EstimateNormals(points_, tree_, *normals, viewpoint);
 }
 
-PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals)
+PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
+                                   std::vector<Eigen::Vector3d> normals)
     : points_(std::move(points)), normals_(std::move(normals)), tree_(points_) {
     if (normals_.size() != points_.size()) normals_.clear();
 }
 
 void PointCloudTarget::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
-                                           double max_distance_m, std::vector<Correspondence>& out) const {
+                                           double max_distance_m,
+                                           std::vector<Correspondence>& out) const {
     out.clear();
     const double max_d2 = max_distance_m * max_distance_m;
     for (std::size_t i = 0; i < queries_target.size(); ++i) {

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "registration/Correspondence.hpp"
 #include "registration/KdTree.hpp"
@@ -15,7 +14,7 @@ namespace ariadne::registration {
 /// and their normals, all built once in the constructor and reused by every ICP iteration and
 /// every registration against it.
 class PointCloudTarget final : public CorrespondenceFinder {
-public:
+  public:
     /// Builds the tree; estimates normals (oriented towards `viewpoint`, the sensor origin in the
     /// target frame) unless `normals` is nullopt.
     explicit PointCloudTarget(std::vector<Eigen::Vector3d> points,
@@ -25,7 +24,8 @@ public:
     /// Takes points with known normals (same size; zero vectors mean "no normal").
     PointCloudTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals);
 
-    void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target, double max_distance_m,
+    void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
+                             double max_distance_m,
                              std::vector<Correspondence>& out) const override;
     bool HasNormals() const override { return !normals_.empty(); }
     std::size_t size() const override { return points_.size(); }
@@ -34,7 +34,7 @@ public:
     const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
     const KdTree& tree() const { return tree_; }
 
-private:
+  private:
     std::vector<Eigen::Vector3d> points_;
     std::vector<Eigen::Vector3d> normals_;
     KdTree tree_;

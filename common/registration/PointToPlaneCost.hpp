@@ -14,10 +14,10 @@ namespace ariadne::registration {
 /// eigenbasis to the increment coordinates, see IcpSteps.hpp). B is shared, not owned, and must
 /// outlive the solve.
 class PointToPlaneCost {
-public:
+  public:
     static ceres::CostFunction* Create(const Eigen::Vector3d& q_target, const Eigen::Vector3d& c,
-                                       const Eigen::Vector3d& p_target, const Eigen::Vector3d& n_target,
-                                       const Matrix6d* B) {
+                                       const Eigen::Vector3d& p_target,
+                                       const Eigen::Vector3d& n_target, const Matrix6d* B) {
         return new ceres::AutoDiffCostFunction<PointToPlaneCost, 1 /* residual */, 6 /* z */>(
             new PointToPlaneCost(q_target - c, c - p_target, n_target, B));
     }
@@ -30,12 +30,13 @@ public:
         const T v[3] = {T(v_.x()), T(v_.y()), T(v_.z())};
         T rv[3];
         ceres::AngleAxisRotatePoint(omega, v, rv);
-        residual[0] = T(n_.x()) * (rv[0] + x(0) + T(cp_.x())) + T(n_.y()) * (rv[1] + x(1) + T(cp_.y())) +
+        residual[0] = T(n_.x()) * (rv[0] + x(0) + T(cp_.x())) +
+                      T(n_.y()) * (rv[1] + x(1) + T(cp_.y())) +
                       T(n_.z()) * (rv[2] + x(2) + T(cp_.z()));
         return true;
     }
 
-private:
+  private:
     PointToPlaneCost(const Eigen::Vector3d& v, const Eigen::Vector3d& cp, const Eigen::Vector3d& n,
                      const Matrix6d* B)
         : v_(v), cp_(cp), n_(n), B_(B) {}

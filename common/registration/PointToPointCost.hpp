@@ -12,7 +12,7 @@ namespace ariadne::registration {
 /// Ceres residual R(omega) (q - c) + c + t - p of one correspondence (3 components, m), with the
 /// increment [t; omega] = B z as in PointToPlaneCost. B is shared, not owned.
 class PointToPointCost {
-public:
+  public:
     static ceres::CostFunction* Create(const Eigen::Vector3d& q_target, const Eigen::Vector3d& c,
                                        const Eigen::Vector3d& p_target, const Matrix6d* B) {
         return new ceres::AutoDiffCostFunction<PointToPointCost, 3 /* residuals */, 6 /* z */>(
@@ -31,7 +31,7 @@ public:
         return true;
     }
 
-private:
+  private:
     PointToPointCost(const Eigen::Vector3d& v, const Eigen::Vector3d& cp, const Matrix6d* B)
         : v_(v), cp_(cp), B_(B) {}
 

@@ -9,19 +9,22 @@ namespace ariadne::registration {
 std::vector<std::string> Validate(const PairRegistrationConfig& config) {
     std::vector<std::string> errors;
     if (!(config.voxel_m >= 0.0)) errors.push_back("voxel_m must be >= 0 (0 = no downsampling)");
+    if (!config.target_viewpoint.allFinite()) errors.push_back("target_viewpoint must be finite");
     for (auto& e : Validate(config.normals)) errors.push_back(std::move(e));
     for (auto& e : Validate(config.icp)) errors.push_back(std::move(e));
     return errors;
 }
 
-PairRegistrationResult RegisterPair(const geometry::PointCloud& source, const geometry::PointCloud& target,
+PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
+                                    const geometry::PointCloud& target,
                                     const Eigen::Isometry3d& T_target_source_guess,
                                     const PairRegistrationConfig& config) {
     PairRegistrationResult result;
     std::vector<Eigen::Vector3d> source_points = VoxelDownsample(source.points, config.voxel_m);
     // Normals always: point-to-plane steps and the constraint analysis (also of point-to-point
     // ICP, whose own normal equations cannot see degeneracy) need them.
-    const PointCloudTarget prepared(VoxelDownsample(target.points, config.voxel_m), config.normals);
+    const PointCloudTarget prepared(VoxelDownsample(target.points, config.voxel_m), config.normals,
+                                    config.target_viewpoint);
     result.source_points = source_points.size();
     result.target_points = prepared.size();
     result.icp = AlignIcp(source_points, prepared, T_target_source_guess, config.icp);

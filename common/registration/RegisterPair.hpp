@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "geometry/PointCloud.hpp"
 #include "registration/IcpConfig.hpp"
@@ -15,8 +14,12 @@ namespace ariadne::registration {
 /// Pairwise registration of two clouds: voxel downsampling of both, target normals and k-d tree,
 /// then AlignIcp.
 struct PairRegistrationConfig {
-    double voxel_m = 0.1;        ///< voxel of the centroid filter for source and target, m (0 = none)
-    NormalConfig normals;        ///< target normals (oriented towards the target frame's origin)
+    double voxel_m = 0.1;  ///< voxel of the centroid filter for source and target, m (0 = none)
+    NormalConfig normals;  ///< target normals
+    /// The sensor's origin in the target frame, m: normals are oriented towards it and rejected
+    /// when seen edge-on from it (NormalConfig::max_incidence_deg). Zero for clouds in sensor
+    /// frame.
+    Eigen::Vector3d target_viewpoint = Eigen::Vector3d::Zero();
     IcpConfig icp;
 };
 
@@ -32,7 +35,8 @@ struct PairRegistrationResult {
 
 /// Registers `source` (source frame, m) onto `target` (target frame, m) from the guess
 /// T_target_source_guess. Failures are in result.icp.status/message.
-PairRegistrationResult RegisterPair(const geometry::PointCloud& source, const geometry::PointCloud& target,
+PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
+                                    const geometry::PointCloud& target,
                                     const Eigen::Isometry3d& T_target_source_guess,
                                     const PairRegistrationConfig& config);
 

@@ -12,8 +12,8 @@ struct VoxelSums {
     std::vector<std::uint32_t> count;
 };
 
-VoxelSums Accumulate(const std::vector<Eigen::Vector3d>& points, const std::vector<float>* reflectance,
-                     double voxel_m) {
+VoxelSums Accumulate(const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<float>* reflectance, double voxel_m) {
     const double inv = 1.0 / voxel_m;
     VoxelHashTable table(points.size() / 4 + 16);
     VoxelSums sums;
@@ -35,22 +35,26 @@ VoxelSums Accumulate(const std::vector<Eigen::Vector3d>& points, const std::vect
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> VoxelDownsample(const std::vector<Eigen::Vector3d>& points, double voxel_m) {
+std::vector<Eigen::Vector3d> VoxelDownsample(const std::vector<Eigen::Vector3d>& points,
+                                             double voxel_m) {
     if (!(voxel_m > 0.0)) return points;
     VoxelSums sums = Accumulate(points, nullptr, voxel_m);
-    for (std::size_t i = 0; i < sums.sum.size(); ++i) sums.sum[i] /= static_cast<double>(sums.count[i]);
+    for (std::size_t i = 0; i < sums.sum.size(); ++i)
+        sums.sum[i] /= static_cast<double>(sums.count[i]);
     return std::move(sums.sum);
 }
 
 geometry::PointCloud VoxelDownsample(const geometry::PointCloud& cloud, double voxel_m) {
     if (!(voxel_m > 0.0)) return cloud;
-    const VoxelSums sums = Accumulate(cloud.points, cloud.HasReflectance() ? &cloud.reflectance : nullptr, voxel_m);
+    const VoxelSums sums =
+        Accumulate(cloud.points, cloud.HasReflectance() ? &cloud.reflectance : nullptr, voxel_m);
     geometry::PointCloud out;
     out.points.resize(sums.sum.size());
     for (std::size_t i = 0; i < sums.sum.size(); ++i) {
         const double n = static_cast<double>(sums.count[i]);
         out.points[i] = sums.sum[i] / n;
-        if (cloud.HasReflectance()) out.reflectance.push_back(static_cast<float>(sums.reflectance[i] / n));
+        if (cloud.HasReflectance())
+            out.reflectance.push_back(static_cast<float>(sums.reflectance[i] / n));
     }
     return out;
 }

@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ariadne::registration {
 
@@ -39,7 +38,7 @@ inline VoxelKey VoxelOf(const Eigen::Vector3d& p, double inv_size) {
 /// arrays): linear probing, power-of-two capacity kept at most half full, Fibonacci hashing.
 /// Insert and lookup are O(1) expected; growing rehashes once per doubling (amortised O(1)).
 class VoxelHashTable {
-public:
+  public:
     /// Value returned by Find for absent keys.
     static constexpr std::uint32_t kAbsent = std::numeric_limits<std::uint32_t>::max();
 
@@ -74,7 +73,7 @@ public:
         size_ = 0;
     }
 
-private:
+  private:
     static std::size_t CapacityFor(std::size_t n) {
         std::size_t c = 16;
         while (c < 2 * n) c *= 2;

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/PointCloud.hpp"
@@ -18,8 +17,8 @@ namespace ariadne::test {
 
 struct Scene {
     std::string name;
-    geometry::OrientedBox room;                 ///< rays hit its inside
-    std::vector<geometry::OrientedBox> solids;  ///< rays hit their outside
+    geometry::OrientedBox room;                          ///< rays hit its inside
+    std::vector<geometry::OrientedBox> solids;           ///< rays hit their outside
     std::vector<Eigen::Isometry3d> T_world_robot_poses;  ///< sensible scan poses inside
 };
 
@@ -34,16 +33,19 @@ Scene HallScene();
 Scene CorridorScene();
 
 /// Distance along the unit ray (origin, direction) to the first surface, or +inf.
-double CastRay(const Scene& scene, const Eigen::Vector3d& origin_world, const Eigen::Vector3d& direction_world);
+double CastRay(const Scene& scene, const Eigen::Vector3d& origin_world,
+               const Eigen::Vector3d& direction_world);
 
 /// A full organised scan from T_world_robot, ranges with N(0, sigma) noise, invalid beyond
 /// the geometry's range limits.
 geometry::Scan3D SimulateScan(const Scene& scene, const geometry::ScannerGeometry& geometry,
-                              const Eigen::Isometry3d& T_world_robot, double range_sigma_m, std::mt19937& rng);
+                              const Eigen::Isometry3d& T_world_robot, double range_sigma_m,
+                              std::mt19937& rng);
 
 /// SimulateScan + ToRobotCloud: the valid points in the robot frame.
 geometry::PointCloud SimulateCloud(const Scene& scene, const geometry::ScannerGeometry& geometry,
-                                   const Eigen::Isometry3d& T_world_robot, double range_sigma_m, std::mt19937& rng);
+                                   const Eigen::Isometry3d& T_world_robot, double range_sigma_m,
+                                   std::mt19937& rng);
 
 /// True when a robot at (x, y) stays `margin_m` inside the room and away from every solid.
 bool IsFree(const Scene& scene, double x_m, double y_m, double margin_m);
@@ -57,13 +59,17 @@ struct ScanPair {
 };
 std::vector<ScanPair> RandomScanPairs(const Scene& scene, int count, std::mt19937& rng);
 
+/// The scanner's optical centre in the robot frame at zero pitch, m (the viewpoint of its clouds).
+Eigen::Vector3d SensorInRobot(const geometry::ScannerGeometry& geometry);
+
 /// A planar robot pose (x, y, yaw) as an isometry.
 Eigen::Isometry3d PlanarPose(double x_m, double y_m, double yaw_rad);
 
 /// A random rigid perturbation: translation uniform in direction with norm uniform in
 /// [0, max_translation_m], rotation about a uniform random axis by an angle uniform in
 /// [0, max_rotation_rad].
-Eigen::Isometry3d RandomPerturbation(double max_translation_m, double max_rotation_rad, std::mt19937& rng);
+Eigen::Isometry3d RandomPerturbation(double max_translation_m, double max_rotation_rad,
+                                     std::mt19937& rng);
 
 /// Percentile (0..100) of values by linear interpolation between order statistics.
 double Percentile(std::vector<double> values, double percent);

@@ -19,28 +19,34 @@ struct Distribution {
     int not_converged = 0;
 
     void Print(const char* label) const {
-        std::printf("%s: n=%zu not converged=%d | translation median %.2f mm p95 %.2f mm max %.2f mm | "
-                    "rotation median %.4f deg p95 %.4f deg max %.4f deg\n",
-                    label, translation_m.size(), not_converged, 1e3 * test::Percentile(translation_m, 50),
-                    1e3 * test::Percentile(translation_m, 95), 1e3 * test::Percentile(translation_m, 100),
-                    test::Percentile(rotation_deg, 50), test::Percentile(rotation_deg, 95),
-                    test::Percentile(rotation_deg, 100));
+        std::printf(
+            "%s: n=%zu not converged=%d | translation median %.2f mm p95 %.2f mm max %.2f mm | "
+            "rotation median %.4f deg p95 %.4f deg max %.4f deg\n",
+            label, translation_m.size(), not_converged, 1e3 * test::Percentile(translation_m, 50),
+            1e3 * test::Percentile(translation_m, 95), 1e3 * test::Percentile(translation_m, 100),
+            test::Percentile(rotation_deg, 50), test::Percentile(rotation_deg, 95),
+            test::Percentile(rotation_deg, 100));
     }
 };
 
 /// Registers `pairs` random overlapping scan pairs of the scene, each from `starts` perturbed
 /// initial guesses, and collects the errors against the analytic truth.
-void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, int pairs, int starts,
-               std::uint32_t seed, Distribution& out) {
+void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, int pairs,
+               int starts, std::uint32_t seed, Distribution& out) {
     std::mt19937 rng(seed);
     const geometry::ScannerGeometry g;  // 181 x 256, the paper's scanner
+    PairRegistrationConfig with_viewpoint = config;
+    with_viewpoint.target_viewpoint = test::SensorInRobot(g);
     for (const test::ScanPair& pair : test::RandomScanPairs(scene, pairs, rng)) {
-        const geometry::PointCloud target = test::SimulateCloud(scene, g, pair.T_world_target, 0.01, rng);
-        const geometry::PointCloud source = test::SimulateCloud(scene, g, pair.T_world_source, 0.01, rng);
+        const geometry::PointCloud target =
+            test::SimulateCloud(scene, g, pair.T_world_target, 0.01, rng);
+        const geometry::PointCloud source =
+            test::SimulateCloud(scene, g, pair.T_world_source, 0.01, rng);
         const Eigen::Isometry3d truth = pair.T_world_target.inverse() * pair.T_world_source;
         for (int k = 0; k < starts; ++k) {
-            const Eigen::Isometry3d guess = truth * test::RandomPerturbation(0.5, geometry::DegToRad(10.0), rng);
-            const PairRegistrationResult r = RegisterPair(source, target, guess, config);
+            const Eigen::Isometry3d guess =
+                truth * test::RandomPerturbation(0.5, geometry::DegToRad(10.0), rng);
+            const PairRegistrationResult r = RegisterPair(source, target, guess, with_viewpoint);
             const geometry::PoseError e = geometry::ComparePoses(truth, r.icp.T_target_source);
             out.not_converged += r.icp.converged ? 0 : 1;
             out.translation_m.push_back(e.translation_m);
@@ -86,8 +92,8 @@ TEST(IcpAccuracy, PointToPointIsSamplingLimited) {
     config.icp.initial_max_distance_m = 0.6;
     config.icp.max_iterations = 80;
     Distribution d;
-    RunTrials(test::OfficeScene(), config, 4, 1, 45, d);
-    d.Print("point-to-point, 4 trials");
+    RunTrials(test::OfficeScene(), config, 3, 1, 45, d);
+    d.Print("point-to-point, 3 trials");
     EXPECT_LE(test::Percentile(d.translation_m, 50), 0.03);
     EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.3);
 }

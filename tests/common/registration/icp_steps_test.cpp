@@ -1,19 +1,19 @@
-#include "registration/IcpSteps.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "geometry/Transform3.hpp"
 #include "registration/ConstraintAnalysis.hpp"
+#include "registration/IcpSteps.hpp"
 #include "support/PoseAssertions.hpp"
 
 namespace ariadne::registration {
 namespace {
 
 /// Points on the six faces of an axis-aligned box (inside view) with their normals.
-void BoxSurface(double sx, double sy, double sz, int n, std::mt19937& rng, std::vector<Eigen::Vector3d>& points,
-                std::vector<Eigen::Vector3d>& normals, bool with_x_walls = true) {
+void BoxSurface(double sx, double sy, double sz, int n, std::mt19937& rng,
+                std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals,
+                bool with_x_walls = true) {
     std::uniform_real_distribution<double> u(-0.5, 0.5);
     const Eigen::Vector3d half(sx / 2, sy / 2, sz / 2);
     for (int face = 0; face < 6; ++face) {
@@ -75,8 +75,8 @@ TEST(IcpSteps, PointToPlaneGaussNewtonConvergesQuadratically) {
         std::vector<Eigen::Vector3d> moved;
         for (const auto& p : source) moved.push_back(T * p);
         // Exact planes: the same point index on the same face.
-        const LinearSystem s = BuildPointToPlaneSystem(moved, ExactMatches(target, normals), T.translation(),
-                                                       RobustLoss::kNone, 1.0);
+        const LinearSystem s = BuildPointToPlaneSystem(moved, ExactMatches(target, normals),
+                                                       T.translation(), RobustLoss::kNone, 1.0);
         T = ApplyIncrement(T, SolveConstrained(s.H, s.g, ConstraintAnalysis{}));
         errors.push_back(geometry::ComparePoses(truth, T).translation_m);
     }
@@ -92,9 +92,11 @@ TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
         std::vector<Eigen::Vector3d> points, normals;
         // A corridor section as a scanner samples it (points within +-8 m), without end walls.
         BoxSurface(x_walls ? 6 : 16, 2.4, 2.8, 300, rng, points, normals, x_walls);
-        const LinearSystem s = BuildPointToPlaneSystem(points, ExactMatches(points, normals), Eigen::Vector3d(0.5, 0.1, 0.8),
-                                                       RobustLoss::kNone, 1.0);
-        const ConstraintAnalysis a = AnalyzeConstraint(s.H.topLeftCorner<3, 3>(), s.rotation_structure, s.weight_sum, 0.02);
+        const LinearSystem s =
+            BuildPointToPlaneSystem(points, ExactMatches(points, normals),
+                                    Eigen::Vector3d(0.5, 0.1, 0.8), RobustLoss::kNone, 1.0);
+        const ConstraintAnalysis a =
+            AnalyzeConstraint(s.H.topLeftCorner<3, 3>(), s.rotation_structure, s.weight_sum, 0.02);
         ASSERT_TRUE(a.available);
         EXPECT_NEAR(a.translation_eigenvalues.sum(), 1.0, 1e-9);  // shares of unit normals
         if (x_walls) {
@@ -102,7 +104,8 @@ TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
             EXPECT_GT(a.axis_constraint(0), 0.2);
             continue;
         }
-        EXPECT_EQ(a.num_degenerate, 1) << a.DescribeDegenerate() << " | " << a.rotation_eigenvalues.transpose();
+        EXPECT_EQ(a.num_degenerate, 1)
+            << a.DescribeDegenerate() << " | " << a.rotation_eigenvalues.transpose();
         EXPECT_TRUE(a.translation_degenerate[0]);
         EXPECT_NEAR(std::abs(a.translation_eigenvectors(0, 0)), 1.0, 1e-9);  // along x
         EXPECT_LT(a.axis_constraint(0), 1e-9);

@@ -20,13 +20,16 @@ namespace {
 using ::testing::HasSubstr;
 
 class IcpTest : public ::testing::Test {
-protected:
-    void Scan(const test::Scene& scene, const Eigen::Isometry3d& T_world_target, const Eigen::Isometry3d& T_world_source) {
+  protected:
+    void Scan(const test::Scene& scene, const Eigen::Isometry3d& T_world_target,
+              const Eigen::Isometry3d& T_world_source) {
         std::mt19937 rng(11);
         const geometry::ScannerGeometry g;
         target_ = std::make_unique<PointCloudTarget>(
-            VoxelDownsample(test::SimulateCloud(scene, g, T_world_target, 0.01, rng).points, 0.1));
-        source_ = VoxelDownsample(test::SimulateCloud(scene, g, T_world_source, 0.01, rng).points, 0.1);
+            VoxelDownsample(test::SimulateCloud(scene, g, T_world_target, 0.01, rng).points, 0.1),
+            NormalConfig{}, test::SensorInRobot(g));
+        source_ =
+            VoxelDownsample(test::SimulateCloud(scene, g, T_world_source, 0.01, rng).points, 0.1);
         truth_ = T_world_target.inverse() * T_world_source;
     }
     std::unique_ptr<PointCloudTarget> target_;
@@ -36,7 +39,8 @@ protected:
 
 TEST_F(IcpTest, BothMethodsConvergeInARoom) {
     Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
-    const Eigen::Isometry3d guess = truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
+    const Eigen::Isometry3d guess =
+        truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
     for (IcpMethod method : {IcpMethod::kPointToPlane, IcpMethod::kPointToPoint}) {
         IcpConfig config;
         config.method = method;
@@ -49,7 +53,9 @@ TEST_F(IcpTest, BothMethodsConvergeInARoom) {
         EXPECT_LT(r.rmse_m, method == IcpMethod::kPointToPlane ? 0.015 : 0.06);
         EXPECT_EQ(r.ceres_rounds, 2);
         const double tol_m = method == IcpMethod::kPointToPlane ? 0.005 : 0.03;
-        test::ExpectPoseNear(truth_, r.T_target_source, geometry::DegToRad(method == IcpMethod::kPointToPlane ? 0.1 : 0.5), tol_m);
+        test::ExpectPoseNear(truth_, r.T_target_source,
+                             geometry::DegToRad(method == IcpMethod::kPointToPlane ? 0.1 : 0.5),
+                             tol_m);
         EXPECT_TRUE(r.information.isApprox(r.information.transpose()));
         EXPECT_GT(r.information.diagonal().minCoeff(), 0.0);
     }
@@ -59,33 +65,40 @@ TEST_F(IcpTest, RobustLossCopesWithOutliers) {
     Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-0.15, 0.15);
-    for (std::size_t i = 0; i < source_.size(); i += 4) source_[i] += Eigen::Vector3d(u(rng), u(rng), u(rng));  // 25 %
+    for (std::size_t i = 0; i < source_.size(); i += 4)
+        source_[i] += Eigen::Vector3d(u(rng), u(rng), u(rng));  // 25 %
     IcpConfig config;
     config.loss = RobustLoss::kCauchy;
     config.loss_scale_m = 0.02;
-    const IcpResult r = AlignIcp(source_, *target_, truth_ * geometry::FromXyzRpy(0.1, 0.1, 0, 0, 0, 0.05), config);
+    const IcpResult r =
+        AlignIcp(source_, *target_, truth_ * geometry::FromXyzRpy(0.1, 0.1, 0, 0, 0, 0.05), config);
     ASSERT_TRUE(r.converged) << r.message;
     test::ExpectPoseNear(truth_, r.T_target_source, geometry::DegToRad(0.1), 0.005);
 }
 
 TEST_F(IcpTest, CorridorKeepsTheGuessAlongTheAxisAndSaysSo) {
     // From the middle of a 120 m corridor no end wall is within 32 m: x is unconstrained.
-    Scan(test::CorridorScene(), test::PlanarPose(-0.5, 0.1, 0.0), test::PlanarPose(0.5, -0.1, 0.05));
-    const Eigen::Isometry3d guess = truth_ * geometry::FromXyzRpy(0.3, 0.1, 0.02, 0.01, -0.01, 0.04);
+    Scan(test::CorridorScene(), test::PlanarPose(-0.5, 0.1, 0.0),
+         test::PlanarPose(0.5, -0.1, 0.05));
+    const Eigen::Isometry3d guess =
+        truth_ * geometry::FromXyzRpy(0.3, 0.1, 0.02, 0.01, -0.01, 0.04);
     const IcpResult r = AlignIcp(source_, *target_, guess, IcpConfig{});
     ASSERT_TRUE(r.converged) << r.message;
     EXPECT_TRUE(r.kept_guess_in_degenerate_directions);
-    EXPECT_THAT(r.message, HasSubstr("degenerate geometry: kept the initial guess along translation along"));
+    EXPECT_THAT(r.message,
+                HasSubstr("degenerate geometry: kept the initial guess along translation along"));
     ASSERT_TRUE(r.constraint.available);
     EXPECT_EQ(r.constraint.num_degenerate, 1) << r.constraint.DescribeDegenerate();
     EXPECT_TRUE(r.constraint.translation_degenerate[0]);
-    EXPECT_GT(std::abs(r.constraint.translation_eigenvectors(0, 0)), 0.99);  // the corridor's axis (target x)
+    EXPECT_GT(std::abs(r.constraint.translation_eigenvectors(0, 0)),
+              0.99);  // the corridor's axis (target x)
     EXPECT_LT(r.constraint.axis_constraint(0), 0.02);
     // x keeps the guess (its 0.3 m error stays), the constrained directions are corrected.
     EXPECT_NEAR(r.T_target_source.translation().x(), guess.translation().x(), 0.02);
     EXPECT_NEAR(r.T_target_source.translation().y(), truth_.translation().y(), 0.005);
     EXPECT_NEAR(r.T_target_source.translation().z(), truth_.translation().z(), 0.005);
-    EXPECT_LT(geometry::RotationAngle(truth_.inverse() * r.T_target_source), geometry::DegToRad(0.1));
+    EXPECT_LT(geometry::RotationAngle(truth_.inverse() * r.T_target_source),
+              geometry::DegToRad(0.1));
     // Without the handling the x estimate is free to wander: it still "converges", but the
     // analysis reports the weak direction all the same.
     IcpConfig unhandled;
@@ -126,7 +139,8 @@ TEST_F(IcpTest, FailuresAreReportedAndKeepTheGuess) {
 
     IcpConfig few_iterations;
     few_iterations.max_iterations = 2;
-    r = AlignIcp(source_, *target_, guess * geometry::FromXyzRpy(0.3, 0, 0, 0, 0, 0.1), few_iterations);
+    r = AlignIcp(source_, *target_, guess * geometry::FromXyzRpy(0.3, 0, 0, 0, 0, 0.1),
+                 few_iterations);
     EXPECT_EQ(r.status, IcpStatus::kMaxIterations);
     EXPECT_FALSE(r.converged);
 }

@@ -23,7 +23,9 @@ TEST(VoxelDownsample, CentroidPerVoxelAndReflectanceAveraged) {
 
 TEST(VoxelHashTable, InsertFindAndGrow) {
     VoxelHashTable table(2);
-    for (int i = -500; i < 500; ++i) EXPECT_TRUE(table.Insert(PackVoxel(i, -i, i / 3), static_cast<std::uint32_t>(i + 500)).second);
+    for (int i = -500; i < 500; ++i)
+        EXPECT_TRUE(
+            table.Insert(PackVoxel(i, -i, i / 3), static_cast<std::uint32_t>(i + 500)).second);
     EXPECT_EQ(table.size(), 1000u);
     EXPECT_EQ(table.Find(PackVoxel(-7, 7, -7 / 3)), 493u);
     EXPECT_EQ(table.Find(PackVoxel(1000, 0, 0)), VoxelHashTable::kAbsent);
@@ -60,17 +62,20 @@ TEST(Normals, PlanesGetTheirNormalOrientedToTheViewpoint) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-2, 2);
     std::vector<Eigen::Vector3d> points;
-    for (int i = 0; i < 500; ++i) points.push_back({u(rng), u(rng), 0.0});              // floor z = 0
-    for (int i = 0; i < 500; ++i) points.push_back({3.0, u(rng), 1.0 + 0.5 * u(rng)});  // wall x = 3
-    points.push_back({10, 10, 10});                                                      // isolated
+    for (int i = 0; i < 500; ++i) points.push_back({u(rng), u(rng), 0.0});  // floor z = 0
+    for (int i = 0; i < 500; ++i)
+        points.push_back({3.0, u(rng), 1.0 + 0.5 * u(rng)});  // wall x = 3
+    points.push_back({10, 10, 10});                           // isolated
     const KdTree tree(points);
     NormalConfig config;
     config.max_radius_m = 1.0;
     const auto normals = EstimateNormals(points, tree, config, Eigen::Vector3d(0, 0, 1));
     int good = 0;
-    for (int i = 0; i < 500; ++i) good += normals[i].isApprox(Eigen::Vector3d(0, 0, 1), 1e-6) ? 1 : 0;
-    for (int i = 500; i < 1000; ++i) good += normals[i].isApprox(Eigen::Vector3d(-1, 0, 0), 1e-6) ? 1 : 0;
-    EXPECT_GT(good, 950);  // all but a few near the edge where the planes meet
+    for (int i = 0; i < 500; ++i)
+        good += normals[i].isApprox(Eigen::Vector3d(0, 0, 1), 1e-6) ? 1 : 0;
+    for (int i = 500; i < 1000; ++i)
+        good += normals[i].isApprox(Eigen::Vector3d(-1, 0, 0), 1e-6) ? 1 : 0;
+    EXPECT_GT(good, 950);                  // all but a few near the edge where the planes meet
     EXPECT_TRUE(normals.back().isZero());  // no neighbours within the radius
     EXPECT_TRUE(Validate(config).empty());
     config.neighbours = 2;

@@ -1,0 +1,205 @@
+#include "registration/ScanRegistrar.hpp"
+
+#include <algorithm>
+
+#include "geometry/Transform3.hpp"
+#include "registration/Icp.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
+#include "registration/PointCloudTarget.hpp"
+#include "registration/VoxelDownsample.hpp"
+
+namespace ariadne::registration {
+namespace {
+
+/// A scan kept for the pose graph and map rebuilds (robot frame, m).
+struct KeptScan {
+    std::vector<Eigen::Vector3d> points_robot;   // reduced to insert_voxel_m
+    std::vector<Eigen::Vector3d> normals_robot;  // one per point (zero = none)
+    std::vector<Eigen::Vector3d> source_robot;   // reduced to source_voxel_m
+    std::unique_ptr<PointCloudTarget> target;    // built on first use as a graph pair target
+    bool in_map = false;
+    bool registered = false;
+};
+
+}  // namespace
+
+struct ScanRegistrar::Impl {
+    ScanRegistrarConfig config;
+    std::vector<std::string> config_errors;
+    VoxelHashMap map;
+    std::vector<Eigen::Isometry3d> poses;
+    std::vector<KeptScan> scans;  // only when the graph is on
+    std::vector<PoseGraphEdge> edges;
+
+    explicit Impl(ScanRegistrarConfig c)
+        : config(std::move(c)), config_errors(Validate(config)), map(config.map) {}
+
+    bool KeepScans() const { return config.graph_mode != PoseGraphMode::kOff; }
+
+    /// Adds the points the map accepts; normals only for those, unless given for all.
+    std::size_t Insert(const std::vector<Eigen::Vector3d>& points_robot,
+                       const std::vector<Eigen::Vector3d>* normals_robot,
+                       const Eigen::Isometry3d& T_map_robot) {
+        std::unique_ptr<KdTree> tree;
+        std::unique_ptr<NormalEstimator> estimate;
+        if (normals_robot == nullptr) {
+            tree = std::make_unique<KdTree>(points_robot);
+            estimate = std::make_unique<NormalEstimator>(points_robot, *tree, config.normals,
+                                                         config.viewpoint_robot);
+        }
+        std::vector<Eigen::Vector3d> points_map, normals_map;
+        for (std::size_t i = 0; i < points_robot.size(); ++i) {
+            const Eigen::Vector3d p_map = T_map_robot * points_robot[i];
+            if (!map.WouldAccept(p_map)) continue;
+            const Eigen::Vector3d n_robot = normals_robot ? (*normals_robot)[i] : (*estimate)(i);
+            points_map.push_back(p_map);
+            normals_map.push_back(T_map_robot.linear() * n_robot);
+        }
+        return map.AddPoints(points_map, normals_map);
+    }
+
+    void RebuildMap() {
+        map.Clear();
+        for (std::size_t i = 0; i < scans.size(); ++i) {
+            if (scans[i].in_map) Insert(scans[i].points_robot, &scans[i].normals_robot, poses[i]);
+        }
+    }
+
+    PointCloudTarget& TargetOf(KeptScan& scan) {
+        if (!scan.target)
+            scan.target = std::make_unique<PointCloudTarget>(scan.points_robot, scan.normals_robot);
+        return *scan.target;
+    }
+
+    /// Pairwise ICP edges from scan j to its nearest earlier registered scans; falls back to one
+    /// edge from the scan-to-map result when none succeeds. Returns the edges added.
+    std::size_t AddEdges(std::size_t j, const IcpResult& to_map) {
+        std::vector<std::pair<double, std::size_t>> candidates;
+        for (std::size_t i = 0; i < j; ++i) {
+            const double d = (poses[i].translation() - poses[j].translation()).norm();
+            if (scans[i].in_map && scans[i].registered && d < config.graph_max_pair_distance_m)
+                candidates.push_back({d, i});
+        }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.resize(
+            std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
+        std::size_t added = 0;
+        for (const auto& [distance, i] : candidates) {
+            const IcpResult r = AlignIcp(scans[j].source_robot, TargetOf(scans[i]),
+                                         poses[i].inverse() * poses[j], config.pair_icp);
+            if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
+            edges.push_back({i, j, r.T_target_source, r.information});
+            ++added;
+        }
+        if (added == 0 && !candidates.empty() && to_map.converged) {
+            const std::size_t k = candidates.front().second;
+            edges.push_back({k, j, poses[k].inverse() * poses[j], to_map.information});
+            ++added;
+        }
+        return added;
+    }
+
+    /// Optimises, adopts the poses and rebuilds the map when they moved enough.
+    PoseGraphResult Optimize(bool& rebuilt) {
+        PoseGraphResult result = OptimizePoseGraph(poses, edges, config.graph);
+        rebuilt = false;
+        if (!result.ok) return result;
+        bool moved = false;
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const geometry::PoseError e = geometry::ComparePoses(poses[i], result.T_map_node[i]);
+            moved |= e.translation_m > config.rebuild_translation_m ||
+                     e.rotation_rad > config.rebuild_rotation_rad;
+        }
+        poses = result.T_map_node;
+        if (moved) {
+            RebuildMap();
+            rebuilt = true;
+        }
+        return result;
+    }
+
+    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source) {
+        out.icp = AlignIcp(source, map, out.T_map_robot_guess, config.icp);
+        out.registered = out.icp.converged;
+        out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
+        out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
+    }
+};
+
+ScanRegistrar::ScanRegistrar(ScanRegistrarConfig config)
+    : impl_(std::make_unique<Impl>(std::move(config))) {}
+ScanRegistrar::~ScanRegistrar() = default;
+
+ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
+                                        const Eigen::Isometry3d& guess) {
+    Impl& m = *impl_;
+    ScanRegistration out;
+    out.scan_index = m.poses.size();
+    out.T_map_robot_guess = guess;
+    out.T_map_robot = guess;
+    if (!m.config_errors.empty()) {
+        out.message = "invalid configuration: " + m.config_errors.front();
+        return out;
+    }
+    std::vector<Eigen::Vector3d> points =
+        VoxelDownsample(cloud_robot.points, m.config.insert_voxel_m);
+    std::vector<Eigen::Vector3d> source = VoxelDownsample(points, m.config.source_voxel_m);
+    out.source_points = source.size();
+    out.first_scan = m.map.size() == 0;
+    if (out.first_scan) {
+        out.registered = !points.empty();
+        out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
+    } else {
+        m.Register(out, source);
+    }
+    const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);
+    m.poses.push_back(out.T_map_robot);
+    if (m.KeepScans()) {
+        KeptScan kept;
+        const KdTree tree(points);
+        kept.normals_robot =
+            EstimateNormals(points, tree, m.config.normals, m.config.viewpoint_robot);
+        kept.points_robot = std::move(points);
+        kept.source_robot = std::move(source);
+        kept.in_map = insert;
+        kept.registered = out.registered;
+        m.scans.push_back(std::move(kept));
+        if (insert)
+            out.map_points_added = m.Insert(m.scans.back().points_robot,
+                                            &m.scans.back().normals_robot, out.T_map_robot);
+        if (out.registered && !out.first_scan)
+            out.graph_edges_added = m.AddEdges(out.scan_index, out.icp);
+        if (m.config.graph_mode == PoseGraphMode::kAfterEachScan && out.graph_edges_added > 0) {
+            out.graph = m.Optimize(out.map_rebuilt);
+            out.graph_optimized = out.graph.ok;
+            out.T_map_robot = m.poses.back();
+        }
+    } else if (insert) {
+        out.map_points_added = m.Insert(points, nullptr, out.T_map_robot);
+    }
+    out.added_to_map = insert;
+    out.map_points = m.map.size();
+    out.T_correction =
+        out.registered ? out.T_map_robot * guess.inverse() : Eigen::Isometry3d::Identity();
+    return out;
+}
+
+PoseGraphResult ScanRegistrar::OptimizeGraph() {
+    if (!impl_->KeepScans()) {
+        PoseGraphResult r;
+        r.T_map_node = impl_->poses;
+        r.message = "pose graph is off: no scans were kept";
+        return r;
+    }
+    bool rebuilt = false;
+    return impl_->Optimize(rebuilt);
+}
+
+std::size_t ScanRegistrar::NumScans() const { return impl_->poses.size(); }
+std::vector<Eigen::Isometry3d> ScanRegistrar::Poses() const { return impl_->poses; }
+const VoxelHashMap& ScanRegistrar::Map() const { return impl_->map; }
+const std::vector<PoseGraphEdge>& ScanRegistrar::GraphEdges() const { return impl_->edges; }
+const ScanRegistrarConfig& ScanRegistrar::config() const { return impl_->config; }
+
+}  // namespace ariadne::registration
