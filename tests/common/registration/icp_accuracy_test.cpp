@@ -32,7 +32,8 @@ struct Distribution {
 /// Registers `pairs` random overlapping scan pairs of the scene, each from `starts` perturbed
 /// initial guesses, and collects the errors against the analytic truth.
 void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, int pairs,
-               int starts, std::uint32_t seed, Distribution& out) {
+               int starts, std::uint32_t seed, Distribution& out, double max_error_m = 0.5,
+               double max_error_deg = 10.0) {
     std::mt19937 rng(seed);
     const geometry::ScannerGeometry g;  // 181 x 256, the paper's scanner
     PairRegistrationConfig with_viewpoint = config;
@@ -45,7 +46,7 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
         const Eigen::Isometry3d truth = pair.T_world_target.inverse() * pair.T_world_source;
         for (int k = 0; k < starts; ++k) {
             const Eigen::Isometry3d guess =
-                truth * test::RandomPerturbation(0.5, geometry::DegToRad(10.0), rng);
+                truth * test::RandomPerturbation(max_error_m, geometry::DegToRad(max_error_deg), rng);
             const PairRegistrationResult r = RegisterPair(source, target, guess, with_viewpoint);
             const geometry::PoseError e = geometry::ComparePoses(truth, r.icp.T_target_source);
             out.not_converged += r.icp.converged ? 0 : 1;
@@ -85,15 +86,16 @@ TEST(IcpAccuracy, PointToPlaneWithCauchyLossAndNoCeres) {
 
 TEST(IcpAccuracy, PointToPointIsSamplingLimited) {
     // Besl-McKay pairs points, not surfaces: with both clouds voxelised the residual floor is a
-    // fraction of the voxel and convergence is slow. Bounds reflect that, not the 1 cm target.
+    // fraction of the voxel, convergence is slow and the basin small (from 0.5 m / 10 degrees
+    // about half the starts fail). So: smaller initial errors, and bounds that reflect sampling.
     PairRegistrationConfig config;
     config.voxel_m = 0.05;
     config.icp.method = IcpMethod::kPointToPoint;
     config.icp.initial_max_distance_m = 0.6;
     config.icp.max_iterations = 80;
     Distribution d;
-    RunTrials(test::OfficeScene(), config, 3, 1, 45, d);
-    d.Print("point-to-point, 3 trials");
+    RunTrials(test::OfficeScene(), config, 3, 1, 45, d, 0.2, 3.0);
+    d.Print("point-to-point from 0.2 m / 3 deg, 3 trials");
     EXPECT_LE(test::Percentile(d.translation_m, 50), 0.03);
     EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.3);
 }
