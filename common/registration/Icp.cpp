@@ -127,9 +127,11 @@ bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const Correspondenc
 }
 
 /// Steps 1-3; returns false (result filled) on failure.
+/// `looseness` multiplies the convergence thresholds (the coarse phase stops early).
 bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
              const Eigen::Isometry3d& guess, const IcpConfig& config,
-             const ConstraintAnalysis* locked, IcpState& s, IcpResult& result) {
+             const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
+             double looseness = 1.0) {
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, s);
         if (s.matches.size() < config.min_correspondences) {
@@ -148,8 +150,8 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
                        config.max_correction_rotation_rad * 180.0 / std::numbers::pi));
         }
         const bool at_final = s.distance_m <= config.final_max_distance_m;
-        if (at_final && delta.head<3>().norm() < config.convergence_translation_m &&
-            delta.tail<3>().norm() < config.convergence_rotation_rad) {
+        if (at_final && delta.head<3>().norm() < looseness * config.convergence_translation_m &&
+            delta.tail<3>().norm() < looseness * config.convergence_rotation_rad) {
             result.status = IcpStatus::kConverged;
             return true;
         }
@@ -158,6 +160,20 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
     }
     result.status = IcpStatus::kMaxIterations;
     return true;
+}
+
+/// Coarse phase: every coarse_stride-th source point until the steps are below
+/// coarse_looseness times the thresholds at the final distance. Most iterations of a far start
+/// are spent here, at a fraction of the cost; the full cloud then takes a few steps.
+bool CoarsePhase(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+                 const Eigen::Isometry3d& guess, const IcpConfig& config, IcpState& s,
+                 IcpResult& result) {
+    const std::size_t stride = static_cast<std::size_t>(std::max(1, config.coarse_stride));
+    if (stride == 1 || source.size() / stride < config.coarse_min_points) return true;
+    std::vector<Eigen::Vector3d> coarse;
+    coarse.reserve(source.size() / stride + 1);
+    for (std::size_t i = 0; i < source.size(); i += stride) coarse.push_back(source[i]);
+    return Iterate(coarse, target, guess, config, nullptr, s, result, config.coarse_looseness);
 }
 
 /// The constraint analysis of the current estimate at the final distance (unavailable without
@@ -247,7 +263,8 @@ IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source, const Corresponde
     s.T = guess;
     s.distance_m = config.initial_max_distance_m;
     ConstraintAnalysis locked;
-    if (!Iterate(source, target, guess, config, nullptr, s, result) ||
+    if (!CoarsePhase(source, target, guess, config, s, result) ||
+        !Iterate(source, target, guess, config, nullptr, s, result) ||
         !RemapTotalCorrection(source, target, guess, config, locked, s, result)) {
         return result;  // failed: T stays the guess
     }

@@ -17,7 +17,10 @@ namespace ariadne::registration {
 ///     Gauss-Newton step, with IRLS robust weights; in directions the point-to-plane normal
 ///     equations leave unconstrained, the step is zero (solution remapping), so the estimate
 ///     keeps the guess there;
-///  3. d_{k+1} = max(d_final, shrink * d_k); stop when a step at d_final is below the thresholds;
+///  3. d_{k+1} = max(d_final, shrink * d_k); stop when a step at d_final is below the thresholds
+///     (first on every coarse_stride-th point with looser thresholds, then on all points);
+///     then remap the total correction off the directions found degenerate at d_final and
+///     re-converge with them locked;
 ///  4. optionally refine with Ceres (robust loss) over re-associated correspondences;
 ///  5. report inliers, RMSE, the constraint analysis and the information matrix.
 /// Failures (too few points or correspondences, divergence, invalid configuration) are reported
