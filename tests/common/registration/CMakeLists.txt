@@ -9,3 +9,9 @@ foreach(src preprocessing_test.cpp icp_steps_test.cpp icp_test.cpp icp_accuracy_
   ariadne_add_gtest(${src} LIBS ariadne::registration ariadne_registration_testing)
 endforeach()
 ariadne_add_gtest(real_scans_registration_test.cpp LIBS ariadne::registration ariadne::io LABELS realdata TIMEOUT 120)
+# components/cli/RegisterCommand.cpp has no target of its own yet (the CLI is wired by the lead):
+# compile it into its test so that it builds and works.
+ariadne_add_gtest(register_command_test.cpp
+  LIBS ariadne::registration ariadne::io ariadne_registration_testing CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_sources(test_registration_register_command_test PRIVATE ${PROJECT_SOURCE_DIR}/components/cli/RegisterCommand.cpp)
+target_include_directories(test_registration_register_command_test PRIVATE ${PROJECT_SOURCE_DIR}/components/cli)
