@@ -1,0 +1,27 @@
+ariadne_add_library(scan_processing
+  SOURCES
+    ScanProcessingConfig.cpp
+    PointMoments.cpp
+    SliceProfile.cpp
+    SliceLineDetector.cpp
+    SurfaceMerger.cpp
+    Surface.cpp
+    FloorLevelling.cpp
+    SurfaceClassifier.cpp
+    BoxFitting.cpp
+    ObjectSegmenter.cpp
+    ObjectExtent.cpp
+    PointReduction.cpp
+    OrganiseCloud.cpp
+    ScanProcessor.cpp
+    Export.cpp
+    ExportImage.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+    opencv_core
+  PRIVATE_DEPS
+    opencv_imgproc
+    opencv_imgcodecs
+)

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "scan_processing/ObjectSegmenter.hpp"
+
+namespace ariadne::scan_processing {
+
+/// Steps of SegmentObjects after linking (level frame, m). Exposed for tests.
+struct Cluster {
+    int label = -1;                           ///< union-find root cell
+    std::vector<std::uint32_t> cells;         ///< its cells, slice-major scan index
+    double z_min_m = 0.0, z_max_m = 0.0;      ///< of its returns
+    double max_range_m = 0.0;                 ///< farthest return
+    bool grounded = false;                    ///< z_min below extend_to_floor_below_m
+    std::vector<Eigen::Vector2d> returns_xy;  ///< its returns, xy
+    std::vector<Eigen::Vector2d> footprint;   ///< extension points bounding what was not seen, xy
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> shadows;  ///< extensions behind tops
+    double z_top_m = 0.0, z_bottom_m = 0.0;  ///< z range including the neighbouring rays
+};
+
+/// Gathers the union-find components into clusters; components smaller than min_object_points
+/// are counted as clutter. `parent` is the union-find array over cells (-1: not residual).
+std::vector<Cluster> CollectClusters(std::vector<int>& parent,
+                                     const std::vector<Eigen::Vector3d>& level_points,
+                                     const SegmentationInput& input,
+                                     const SegmentationConfig& config, SegmentationStats& stats);
+
+/// Extends every cluster to what the scan cannot rule out: at each boundary cell the true edge
+/// lies somewhere before the neighbouring ray, so the point where that ray passes at the cell's
+/// range joins the footprint and the z range; behind a top seen from above, the neighbouring
+/// ray passes over the object and comes down to the top's height only further away, so the
+/// top may extend up to there (capped at max_shadow_extension_m) unobserved.
+void ExtendIntoUnobserved(std::vector<Cluster>& clusters, std::vector<int>& parent,
+                          const std::vector<Eigen::Vector3d>& level_points,
+                          const SegmentationInput& input, const SegmentationConfig& config);
+
+/// Merges grounded clusters whose footprints (returns and shadow extensions, rasterised at
+/// footprint_cell_m) share a cell, and fits one box to each merged object.
+std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& clusters,
+                                              const SegmentationInput& input,
+                                              const SegmentationConfig& config);
+
+}  // namespace ariadne::scan_processing

@@ -1,0 +1,127 @@
+#include "scan_processing/Surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/Angles.hpp"
+
+namespace ariadne::scan_processing {
+namespace {
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain; counter-clockwise, without repeated first vertex.
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    if (pts.size() < 3) return pts;
+    std::vector<Eigen::Vector2d> hull(2 * pts.size());
+    std::size_t k = 0;
+    for (const auto& p : pts) {
+        while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+        hull[k++] = p;
+    }
+    for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+        while (k >= lower && Cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+        hull[k++] = pts[i];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
+double PolygonArea(const std::vector<Eigen::Vector2d>& ring) {
+    double twice = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const auto& a = ring[i];
+        const auto& b = ring[(i + 1) % ring.size()];
+        twice += a.x() * b.y() - b.x() * a.y();
+    }
+    return 0.5 * std::abs(twice);
+}
+
+}  // namespace
+
+std::string_view ToString(SurfaceClass surface_class) {
+    switch (surface_class) {
+        case SurfaceClass::kFloor:
+            return "floor";
+        case SurfaceClass::kCeiling:
+            return "ceiling";
+        case SurfaceClass::kWall:
+            return "wall";
+        case SurfaceClass::kOther:
+            return "other";
+    }
+    return "other";
+}
+
+bool IsHorizontal(const Surface& surface, double tolerance_deg) {
+    return std::abs(surface.normal.z()) >= std::cos(geometry::DegToRad(tolerance_deg));
+}
+
+bool IsVertical(const Surface& surface, double tolerance_deg) {
+    return std::abs(surface.normal.z()) <= std::sin(geometry::DegToRad(tolerance_deg));
+}
+
+Surface DescribeSurface(const MergedSurface& merged, const std::vector<SliceLine>& lines,
+                        const Eigen::Vector3d& viewpoint, double vertical_tolerance_deg) {
+    Surface s;
+    s.moments = merged.moments;
+    s.lines = merged.lines;
+    s.num_points = static_cast<int>(merged.moments.count);
+    const PlaneFit fit = FitPlane(merged.moments);
+    s.centroid_m = fit.centroid;
+    s.rms_m = fit.rms_m;
+    s.normal = fit.normal;
+    if (s.normal.dot(viewpoint - s.centroid_m) < 0.0) s.normal = -s.normal;
+    s.offset_m = s.normal.dot(s.centroid_m);
+    const Eigen::Vector3d horizontal = Eigen::Vector3d::UnitZ().cross(s.normal);
+    if (IsVertical(s, vertical_tolerance_deg) && horizontal.norm() > 1e-6) {
+        s.major_axis = horizontal.normalized();
+    } else {
+        const Eigen::Vector3d in_plane = fit.major_axis - s.normal * s.normal.dot(fit.major_axis);
+        s.major_axis = in_plane.norm() > 1e-9 ? in_plane.normalized() : s.normal.unitOrthogonal();
+    }
+    s.minor_axis = s.normal.cross(s.major_axis).normalized();
+    // Extent and outline from the line endpoints, in plane coordinates about the centroid.
+    std::vector<Eigen::Vector2d> uv;
+    uv.reserve(2 * s.lines.size());
+    s.z_min_m = std::numeric_limits<double>::infinity();
+    s.z_max_m = -std::numeric_limits<double>::infinity();
+    s.first_slice = std::numeric_limits<int>::max();
+    s.last_slice = std::numeric_limits<int>::min();
+    for (int id : s.lines) {
+        s.first_slice = std::min(s.first_slice, lines[static_cast<std::size_t>(id)].slice);
+        s.last_slice = std::max(s.last_slice, lines[static_cast<std::size_t>(id)].slice);
+        for (const Eigen::Vector3d& p :
+             {lines[static_cast<std::size_t>(id)].start, lines[static_cast<std::size_t>(id)].end}) {
+            const Eigen::Vector3d d = p - s.centroid_m;
+            uv.emplace_back(d.dot(s.major_axis), d.dot(s.minor_axis));
+            s.z_min_m = std::min(s.z_min_m, p.z());
+            s.z_max_m = std::max(s.z_max_m, p.z());
+        }
+    }
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const auto& q : uv) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+    }
+    if (uv.empty()) lo = hi = Eigen::Vector2d::Zero();
+    s.half_extent_major_m = 0.5 * (hi.x() - lo.x());
+    s.half_extent_minor_m = 0.5 * (hi.y() - lo.y());
+    const Eigen::Vector2d mid = 0.5 * (lo + hi);
+    s.center_m = s.centroid_m + mid.x() * s.major_axis + mid.y() * s.minor_axis;
+    const auto hull = ConvexHull(uv);
+    s.area_m2 = PolygonArea(hull);
+    s.outline.reserve(hull.size());
+    for (const auto& q : hull)
+        s.outline.push_back(s.centroid_m + q.x() * s.major_axis + q.y() * s.minor_axis);
+    return s;
+}
+
+}  // namespace ariadne::scan_processing

@@ -1,0 +1,147 @@
+#include "scan_processing/SurfaceClassifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "geometry/Angles.hpp"
+
+namespace ariadne::scan_processing {
+namespace {
+
+int Find(std::vector<int>& parent, int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) {
+        parent[static_cast<std::size_t>(i)] =
+            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+        i = parent[static_cast<std::size_t>(i)];
+    }
+    return i;
+}
+
+bool Coplanar(const Surface& a, const Surface& b, const ClassificationConfig& c) {
+    return a.normal.dot(b.normal) >= std::cos(geometry::DegToRad(c.coplanar_angle_deg)) &&
+           std::abs(a.normal.dot(b.centroid_m) - a.offset_m) <= c.coplanar_distance_m &&
+           std::abs(b.normal.dot(a.centroid_m) - b.offset_m) <= c.coplanar_distance_m;
+}
+
+// Plane and extent of a group of coplanar vertical surfaces.
+WallGroup DescribeGroup(const std::vector<Surface>& surfaces, std::vector<int> members) {
+    WallGroup g;
+    g.surfaces = std::move(members);
+    PointMoments joined;
+    for (int i : g.surfaces) joined.Add(surfaces[static_cast<std::size_t>(i)].moments);
+    const PlaneFit fit = FitPlane(joined);
+    const Eigen::Vector3d reference = surfaces[static_cast<std::size_t>(g.surfaces.front())].normal;
+    Eigen::Vector3d n = fit.normal.dot(reference) < 0.0 ? Eigen::Vector3d(-fit.normal) : fit.normal;
+    n.z() = 0.0;  // a wall candidate is vertical: keep its plane exactly so in the level frame
+    g.normal = n.norm() > 1e-9 ? n.normalized()
+                               : Eigen::Vector3d(reference.x(), reference.y(), 0.0).normalized();
+    g.origin_m = fit.centroid;
+    g.offset_m = g.normal.dot(g.origin_m);
+    g.axis = Eigen::Vector3d::UnitZ().cross(g.normal).normalized();
+    g.u_min_m = g.z_min_m = std::numeric_limits<double>::infinity();
+    g.u_max_m = g.z_max_m = -std::numeric_limits<double>::infinity();
+    for (int i : g.surfaces) {
+        g.last_slice = std::max(g.last_slice, surfaces[static_cast<std::size_t>(i)].last_slice);
+        for (const Eigen::Vector3d& v : surfaces[static_cast<std::size_t>(i)].outline) {
+            const double u = (v - g.origin_m).dot(g.axis);
+            g.u_min_m = std::min(g.u_min_m, u);
+            g.u_max_m = std::max(g.u_max_m, u);
+            g.z_min_m = std::min(g.z_min_m, v.z());
+            g.z_max_m = std::max(g.z_max_m, v.z());
+        }
+    }
+    return g;
+}
+
+void DecideWall(WallGroup& g, const ClassificationResult& r, int slices,
+                const ClassificationConfig& c) {
+    if (r.ceiling_found && g.z_max_m >= r.ceiling_z_m - c.wall_ceiling_gap_m &&
+        g.Height() >= c.wall_min_height_m) {
+        g.is_wall = true;
+        g.reason = "reaches the ceiling";
+    } else if (g.z_max_m >= c.wall_min_top_m && g.Height() >= c.wall_min_height_tall_m) {
+        g.is_wall = true;
+        g.reason = "taller than furniture";
+    } else if (g.Length() >= c.wall_min_length_m && g.z_max_m >= c.wall_long_min_top_m) {
+        g.is_wall = true;
+        g.reason = "long and high";
+    } else if (g.last_slice >= slices - c.fov_top_slices && g.z_max_m >= c.wall_fov_min_top_m &&
+               g.Height() >= c.wall_min_height_tall_m) {
+        g.is_wall = true;
+        g.reason = "continues above the field of view";
+    } else {
+        g.reason = "too small for a wall";
+    }
+}
+
+void ClassifyHorizontal(std::vector<Surface>& surfaces, const ClassificationConfig& c,
+                        ClassificationResult& result) {
+    int best_ceiling_points = 0;
+    for (Surface& s : surfaces) {
+        s.surface_class = SurfaceClass::kOther;
+        s.wall_group = -1;
+        if (!IsHorizontal(s, c.horizontal_tolerance_deg)) continue;
+        if (s.normal.z() > 0.0 && std::abs(s.centroid_m.z()) <= c.floor_max_abs_z_m) {
+            s.surface_class = SurfaceClass::kFloor;
+        } else if (s.normal.z() < 0.0 && s.centroid_m.z() >= c.ceiling_min_z_m) {
+            s.surface_class = SurfaceClass::kCeiling;
+            if (s.num_points > best_ceiling_points) {
+                best_ceiling_points = s.num_points;
+                result.ceiling_found = true;
+                result.ceiling_z_m = s.centroid_m.z();
+            }
+        }
+    }
+}
+
+}  // namespace
+
+ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
+                                      const ClassificationConfig& config) {
+    ClassificationResult result;
+    ClassifyHorizontal(surfaces, config, result);
+    // Group coplanar vertical surfaces: a wall seen in pieces is judged as one.
+    std::vector<int> vertical;
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+        if (IsVertical(surfaces[i], config.vertical_tolerance_deg))
+            vertical.push_back(static_cast<int>(i));
+    }
+    std::vector<int> parent(surfaces.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t a = 0; a < vertical.size(); ++a) {
+        for (std::size_t b = a + 1; b < vertical.size(); ++b) {
+            const int i = vertical[a], j = vertical[b];
+            if (Coplanar(surfaces[static_cast<std::size_t>(i)],
+                         surfaces[static_cast<std::size_t>(j)], config)) {
+                parent[static_cast<std::size_t>(Find(parent, i))] = Find(parent, j);
+            }
+        }
+    }
+    std::vector<int> group_of_root(surfaces.size(), -1);
+    std::vector<std::vector<int>> members;
+    for (int i : vertical) {
+        const int root = Find(parent, i);
+        if (group_of_root[static_cast<std::size_t>(root)] < 0) {
+            group_of_root[static_cast<std::size_t>(root)] = static_cast<int>(members.size());
+            members.emplace_back();
+        }
+        members[static_cast<std::size_t>(group_of_root[static_cast<std::size_t>(root)])].push_back(
+            i);
+    }
+    for (auto& group_members : members) {
+        WallGroup group = DescribeGroup(surfaces, std::move(group_members));
+        DecideWall(group, result, slices, config);
+        const int id = static_cast<int>(result.groups.size());
+        for (int i : group.surfaces) {
+            surfaces[static_cast<std::size_t>(i)].wall_group = id;
+            if (group.is_wall)
+                surfaces[static_cast<std::size_t>(i)].surface_class = SurfaceClass::kWall;
+        }
+        result.groups.push_back(std::move(group));
+    }
+    return result;
+}
+
+}  // namespace ariadne::scan_processing

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "scan_processing/PointMoments.hpp"
+#include "scan_processing/ScanProcessingConfig.hpp"
+#include "scan_processing/SliceLineDetector.hpp"
+
+namespace ariadne::scan_processing {
+
+/// A planar patch before classification: the lines merged into it and their joint moments.
+struct MergedSurface {
+    PointMoments moments;    ///< of every point of its lines
+    std::vector<int> lines;  ///< indices into SurfaceMergeResult::lines, in slice order
+};
+
+/// What the merger hands on once a scan is complete.
+struct SurfaceMergeResult {
+    std::vector<SliceLine> lines;         ///< every line it was given; line.surface set or -1
+    std::vector<MergedSurface> surfaces;  ///< surfaces of at least min_lines lines
+};
+
+/// Merges the lines of neighbouring slices into planar surfaces while the slices arrive in
+/// order (Surmann/Nuechter: a line joins a surface when it overlaps the surface's lines of the
+/// previous slices in ray index, lies close to them and keeps the merged plane fit tight).
+/// Lines bridging two surfaces join them. Owns copies of the lines.
+class SurfaceMerger {
+  public:
+    /// pitch_step_rad: angle between neighbouring slices (RayModel::PitchStepRad()).
+    SurfaceMerger(const SurfaceMergeConfig& config, double pitch_step_rad);
+
+    /// Consumes the lines of the next slice; slices must come in increasing order.
+    /// origin: the slice's ray origin, in the frame of the lines.
+    void AddSlice(int slice, const std::vector<SliceLine>& lines, const Eigen::Vector3d& origin);
+
+    /// Ends the scan and returns the lines and surfaces; the merger is empty afterwards.
+    SurfaceMergeResult Finish();
+
+  private:
+    struct Track {
+        PointMoments moments;
+        std::vector<int> lines;
+        std::vector<int> ref_lines;  // lines of the latest slice before the current one
+        std::vector<int> new_lines;  // lines of the current slice
+        int ref_slice = -1;
+        int parent = -1;  // union-find; -1 at a root
+    };
+
+    int Root(int track);
+    bool Matches(const SliceLine& line, const Track& track, int slice,
+                 const Eigen::Vector3d& origin, double& rms) const;
+    bool CanJoin(const Track& a, const Track& b, double range_m) const;
+    void Join(int from, int into);
+    double RmsBound(double range_m) const;
+
+    SurfaceMergeConfig config_;
+    double pitch_step_rad_;
+    std::vector<SliceLine> lines_;
+    std::vector<Track> tracks_;
+    std::vector<int> open_;  // root tracks that may still grow
+};
+
+}  // namespace ariadne::scan_processing

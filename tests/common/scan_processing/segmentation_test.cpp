@@ -1,0 +1,152 @@
+// Object segmentation on synthetic scans of worlds with known objects (analytic ray caster,
+// 1 cm seeded range noise): every object the robot could touch is covered by boxes, no wall,
+// floor or ceiling becomes an object, tables get one box over their whole top, boxes stay close
+// to the objects. These should later also run on laser_sim worlds (deploy/worlds).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/scan_processing/SceneEvaluation.hpp"
+#include "common/scan_processing/SyntheticScene.hpp"
+#include "geometry/Angles.hpp"
+#include "scan_processing/ScanProcessor.hpp"
+
+namespace ariadne::scan_processing::test {
+namespace {
+
+constexpr double kRobotHeightM = 0.9;
+constexpr double kCoverageRangeM = 8.0;  // objects this close must be covered
+constexpr double kTableTopRangeM = 4.5;  // tables this close get one box over their whole top
+constexpr double kSampleStepDeg = 0.2;   // visible-surface sampling, 5x finer than 181 rays
+constexpr double kNoiseM = 0.01;
+// Bounds on box size. A box reaches at most max_shadow_extension_m (1 m) behind a top seen at
+// grazing incidence and max_edge_extension_m (0.5 m) beside an edge into unobserved space, plus
+// one ray spacing and the margin; its corners may lie a little farther out than any point.
+constexpr double kMaxExcessM = 1.2;
+constexpr double kMaxAreaRatio = 6.0;
+
+struct Case {
+    std::string name;
+    SyntheticScene (*make_scene)();
+    geometry::Pose2 pose;
+    int points_per_slice = 181;
+};
+
+std::string Describe(const Case& c) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s from (%.1f, %.1f, %.0f deg), %d x 256", c.name.c_str(),
+                  c.pose.x_m, c.pose.y_m, geometry::RadToDeg(c.pose.yaw_rad), c.points_per_slice);
+    return buf;
+}
+
+// Measured numbers over every case, printed once at the end for the report.
+struct Totals {
+    double min_measurable = 1.0, min_all = 1.0;
+    std::vector<double> ratios, excess;
+    int required = 0, boxes = 0;
+};
+Totals totals;
+
+class SegmentationOnSyntheticScenes : public ::testing::TestWithParam<Case> {
+  public:
+    static void TearDownTestSuite() {
+        if (totals.ratios.empty()) return;
+        std::sort(totals.ratios.begin(), totals.ratios.end());
+        std::sort(totals.excess.begin(), totals.excess.end());
+        std::printf(
+            "[ totals   ] %d required objects: coverage >= %.2f %% (incidence >= %.0f deg), >= "
+            "%.2f %% (all)\n",
+            totals.required, 100.0 * totals.min_measurable, kMinMeasurableIncidenceDeg,
+            100.0 * totals.min_all);
+        std::printf(
+            "[ totals   ] %d boxes: area ratio median %.2f max %.2f; excess median %.2f m max %.2f "
+            "m\n",
+            totals.boxes, totals.ratios[totals.ratios.size() / 2], totals.ratios.back(),
+            totals.excess[totals.excess.size() / 2], totals.excess.back());
+    }
+};
+
+void CheckObjects(const SceneEvaluation& eval, const Case& c) {
+    for (const ObjectCoverage& o : eval.objects) {
+        std::printf(
+            "[ object   ] %-10s visible %5d covered %6.2f %% (%6.2f %% of %5d measurable)  nearest "
+            "%.2f m%s\n",
+            o.name.c_str(), o.visible_samples, 100.0 * o.Fraction(), 100.0 * o.MeasurableFraction(),
+            o.measurable_samples, o.nearest_m,
+            o.table ? (o.top_corners_in_one_box ? "  top in one box" : "  top NOT in one box")
+                    : "");
+        if (o.visible_samples == 0 || o.nearest_m > kCoverageRangeM || o.z_min_m >= kRobotHeightM)
+            continue;
+        ++totals.required;
+        totals.min_measurable = std::min(totals.min_measurable, o.MeasurableFraction());
+        totals.min_all = std::min(totals.min_all, o.Fraction());
+        EXPECT_GE(o.MeasurableFraction(), 0.98) << o.name << " in " << Describe(c);
+        if (o.table && o.nearest_m <= kTableTopRangeM) {
+            EXPECT_TRUE(o.top_corners_in_one_box)
+                << o.name << " top not in one box in " << Describe(c);
+        }
+    }
+}
+
+void CheckBoxes(const SceneEvaluation& eval, const ScanProcessingResult& result, const Case& c) {
+    for (std::size_t b = 0; b < eval.boxes.size(); ++b) {
+        const BoxVerdict& v = eval.boxes[b];
+        const auto& box = result.objects[b].box;
+        std::printf(
+            "[ box      ] %2zu label %2d structure %5.1f %%  area ratio %.2f  excess %.2f m  %.2f "
+            "x %.2f m, z %.2f..%.2f\n",
+            b, v.majority_label, 100.0 * v.structure_fraction, v.area_ratio, v.excess_m,
+            2 * box.half_extent.x(), 2 * box.half_extent.y(), box.z_min_m, box.z_max_m);
+        EXPECT_GE(v.majority_label, 0)
+            << "box " << b << " is mostly floor, wall or ceiling in " << Describe(c);
+        EXPECT_LE(v.structure_fraction, 0.2) << "box " << b << " in " << Describe(c);
+        if (v.majority_label < 0) continue;
+        ++totals.boxes;
+        totals.ratios.push_back(v.area_ratio);
+        totals.excess.push_back(v.excess_m);
+        EXPECT_LE(v.excess_m, kMaxExcessM) << "box " << b << " in " << Describe(c);
+        EXPECT_LE(v.area_ratio, kMaxAreaRatio) << "box " << b << " in " << Describe(c);
+    }
+}
+
+TEST_P(SegmentationOnSyntheticScenes, CoversObjectsWithoutWallsAndTightBoxes) {
+    const Case& c = GetParam();
+    const SyntheticScene scene = c.make_scene();
+    geometry::ScannerGeometry geometry;
+    geometry.points_per_slice = c.points_per_slice;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, c.pose, kNoiseM, 42u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    ASSERT_TRUE(result.floor.found) << result.floor.note;
+    EXPECT_LT(result.floor.tilt_deg, 0.2);
+    EXPECT_NEAR(result.floor.height_at_origin_m, 0.0, 0.01);
+    EXPECT_TRUE(result.classification.ceiling_found);
+    std::printf("[ scene    ] %s: %zu objects, %zu surfaces, %zu lines\n", Describe(c).c_str(),
+                result.objects.size(), result.surfaces.size(), result.lines.size());
+    const SceneEvaluation eval = Evaluate(scene, result, geometry, c.pose, labels, kSampleStepDeg);
+    CheckObjects(eval, c);
+    CheckBoxes(eval, result, c);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Worlds, SegmentationOnSyntheticScenes,
+    ::testing::Values(Case{"office", MakeOfficeScene, {0.0, 0.0, 0.0}},
+                      Case{"office", MakeOfficeScene, {-0.5, -1.5, geometry::DegToRad(25.0)}},
+                      Case{"office", MakeOfficeScene, {0.8, 1.2, geometry::DegToRad(-20.0)}},
+                      Case{"office", MakeOfficeScene, {0.0, 0.0, 0.0}, 361},
+                      Case{"office", MakeOfficeScene, {-1.0, 0.5, geometry::DegToRad(-10.0)}, 361},
+                      Case{"corridor", MakeCorridorScene, {0.0, 0.0, 0.0}},
+                      Case{"corridor", MakeCorridorScene, {2.0, 0.3, geometry::DegToRad(5.0)}},
+                      Case{
+                          "corridor", MakeCorridorScene, {2.0, 0.3, geometry::DegToRad(5.0)}, 721}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+        return info.param.name + std::to_string(info.index) + "_" +
+               std::to_string(info.param.points_per_slice);
+    });
+
+}  // namespace
+}  // namespace ariadne::scan_processing::test
