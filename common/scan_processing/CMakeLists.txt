@@ -10,6 +10,7 @@ ariadne_add_library(scan_processing
     SurfaceClassifier.cpp
     BoxFitting.cpp
     ObjectSegmenter.cpp
+    ResidualMarking.cpp
     ObjectExtent.cpp
     PointReduction.cpp
     OrganiseCloud.cpp

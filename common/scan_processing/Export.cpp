@@ -93,6 +93,7 @@ json StatsJson(const ScanProcessingResult& r) {
             {"wall_band", s.wall_band},
             {"residual", s.residual},
             {"clusters", s.clusters},
+            {"wall_clusters", s.wall_clusters},
             {"clutter_clusters", s.clutter_clusters},
             {"clutter_points", s.clutter_points},
             {"reduced_points", r.reduced_robot.size()},

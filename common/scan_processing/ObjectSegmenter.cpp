@@ -6,6 +6,7 @@
 
 #include "geometry/Angles.hpp"
 #include "scan_processing/ObjectExtent.hpp"
+#include "scan_processing/ResidualMarking.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
@@ -23,103 +24,6 @@ void Unite(std::vector<int>& parent, int a, int b) {
     a = Find(parent, a);
     b = Find(parent, b);
     if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-}
-
-bool InWallBand(const Eigen::Vector3d& p, const WallGroup& g, const SegmentationConfig& c,
-                bool bounded) {
-    const double in_front = g.normal.dot(p) - g.offset_m;
-    // No limit in z: a wall runs from floor to ceiling even where furniture hides its foot.
-    if (in_front > c.wall_band_front_m || in_front < -c.wall_band_back_m) return false;
-    const double u = (p - g.origin_m).dot(g.axis);
-    return !bounded ||
-           (u >= g.u_min_m - c.wall_band_margin_m && u <= g.u_max_m + c.wall_band_margin_m);
-}
-
-int WallBandGroup(const Eigen::Vector3d& p, const ClassificationResult& classes,
-                  const SegmentationConfig& c) {
-    for (std::size_t k = 0; k < classes.groups.size(); ++k) {
-        if (classes.groups[k].is_wall && InWallBand(p, classes.groups[k], c, true))
-            return static_cast<int>(k);
-    }
-    return -1;
-}
-
-// Step 1: the returns floor, ceiling and walls leave unexplained, in the level frame.
-// wall_of_cell receives the wall group of every cell explained by a wall (-1 otherwise).
-void MarkResidual(const SegmentationInput& in, const SegmentationConfig& c,
-                  SegmentationStats& stats, std::vector<Eigen::Vector3d>& level_points,
-                  std::vector<int>& parent, std::vector<int>& wall_of_cell) {
-    const std::size_t cells = in.cell_points_robot.size();
-    level_points.assign(cells, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
-    parent.assign(cells, -1);
-    wall_of_cell.assign(cells, -1);
-    for (std::size_t i = 0; i < cells; ++i) {
-        const Eigen::Vector3f& q = in.cell_points_robot[i];
-        if (!q.allFinite()) continue;
-        const int line = in.cell_line[i];
-        const int surface = line >= 0 ? in.lines[static_cast<std::size_t>(line)].surface : -1;
-        if (surface >= 0) {
-            const Surface& s = in.surfaces[static_cast<std::size_t>(surface)];
-            if (s.surface_class != SurfaceClass::kOther) {
-                if (s.surface_class == SurfaceClass::kWall) wall_of_cell[i] = s.wall_group;
-                ++stats.explained_by_surfaces;
-                continue;
-            }
-        }
-        const Eigen::Vector3d p = in.T_level_robot * q.cast<double>();
-        if (p.z() < -c.floor_band_m) {
-            ++stats.below_floor;
-            continue;
-        }
-        if (p.z() < c.floor_band_m) {
-            ++stats.floor_band;
-            continue;
-        }
-        if (in.classification.ceiling_found &&
-            p.z() > in.classification.ceiling_z_m - c.ceiling_band_m) {
-            ++stats.ceiling_band;
-            continue;
-        }
-        wall_of_cell[i] = WallBandGroup(p, in.classification, c);
-        if (wall_of_cell[i] >= 0) {
-            ++stats.wall_band;
-            continue;
-        }
-        level_points[i] = p;
-        parent[i] = static_cast<int>(i);
-        ++stats.residual;
-    }
-}
-
-// Step 1b: walls seen at grazing incidence yield no slice lines, but their returns stay grid
-// neighbours of the wall's lines: grow every wall over neighbouring returns in its band.
-void GrowWalls(const SegmentationInput& in, const SegmentationConfig& c, SegmentationStats& stats,
-               std::vector<int>& parent, std::vector<int>& wall_of_cell,
-               const std::vector<Eigen::Vector3d>& pts) {
-    const int slices = in.rays.Slices(), rays = in.rays.PointsPerSlice();
-    std::vector<int> queue;
-    for (std::size_t i = 0; i < wall_of_cell.size(); ++i) {
-        if (wall_of_cell[i] >= 0) queue.push_back(static_cast<int>(i));
-    }
-    constexpr int kOffsets[8][2] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0},
-                                    {0, 2}, {0, -2}, {2, 0}, {-2, 0}};
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        const int cell = queue[head];
-        const WallGroup& wall =
-            in.classification
-                .groups[static_cast<std::size_t>(wall_of_cell[static_cast<std::size_t>(cell)])];
-        for (const auto& o : kOffsets) {
-            const int ns = cell / rays + o[0], np = cell % rays + o[1];
-            if (ns < 0 || ns >= slices || np < 0 || np >= rays) continue;
-            const auto n = static_cast<std::size_t>(ns * rays + np);
-            if (parent[n] < 0 || !InWallBand(pts[n], wall, c, false)) continue;
-            parent[n] = -1;
-            wall_of_cell[n] = wall_of_cell[static_cast<std::size_t>(cell)];
-            --stats.residual;
-            ++stats.wall_band;
-            queue.push_back(static_cast<int>(n));
-        }
-    }
 }
 
 // sin of the angle beta between the segment joining two returns and the ray of the farther one
@@ -167,21 +71,45 @@ void LinkNeighbours(const SegmentationInput& in, const SegmentationConfig& c,
     }
 }
 
+// Step 3: a cluster that one vertical plane explains and that the wall rules call a wall is a
+// piece of wall that yielded no surface (seen at grazing incidence, or between occluders).
+void DropWallClusters(std::vector<Cluster>& clusters, const std::vector<Eigen::Vector3d>& pts,
+                      const SegmentationInput& in, const SegmentationConfig& c,
+                      SegmentationStats& stats) {
+    const int rays = in.rays.PointsPerSlice();
+    std::erase_if(clusters, [&](Cluster& cluster) {
+        std::vector<Eigen::Vector3d> points;
+        int last_slice = 0;
+        for (std::uint32_t cell : cluster.cells) {
+            points.push_back(pts[cell]);
+            last_slice = std::max(last_slice, static_cast<int>(cell) / rays);
+        }
+        auto group =
+            VerticalPlaneGroup(points, last_slice, c.wall_cluster_rms_m, in.classification_config);
+        if (!group) return false;
+        ApplyWallRules(*group, in.classification, in.rays.Slices(), in.classification_config);
+        if (!group->is_wall) return false;
+        ++stats.wall_clusters;
+        stats.wall_band += static_cast<int>(cluster.cells.size());
+        --stats.clusters;
+        return true;
+    });
+}
+
 }  // namespace
 
 SegmentationResult SegmentObjects(const SegmentationInput& in, const SegmentationConfig& config) {
     SegmentationResult result;
-    std::vector<Eigen::Vector3d> level_points;
-    std::vector<int> parent;
-    std::vector<int> wall_of_cell;
-    MarkResidual(in, config, result.stats, level_points, parent, wall_of_cell);
-    GrowWalls(in, config, result.stats, parent, wall_of_cell, level_points);
+    CellStates states = MarkExplained(in, config, result.stats);
+    std::vector<Eigen::Vector3d>& level_points = states.level_points;
+    std::vector<int>& parent = states.parent;
     if (result.stats.residual == 0) {
         result.note = "no returns left once floor, ceiling and walls are removed";
         return result;
     }
     LinkNeighbours(in, config, level_points, parent);
     std::vector<Cluster> clusters = CollectClusters(parent, level_points, in, config, result.stats);
+    DropWallClusters(clusters, level_points, in, config, result.stats);
     if (clusters.empty()) {
         result.note = std::to_string(result.stats.residual) +
                       " unexplained returns formed no cluster of at least " +

@@ -37,7 +37,8 @@ struct SegmentationStats {
     int ceiling_band = 0;           ///< within the ceiling band
     int wall_band = 0;              ///< within the band of a wall
     int residual = 0;               ///< left for clustering
-    int clusters = 0;               ///< clusters of at least min_object_points
+    int clusters = 0;               ///< clusters of at least min_object_points, not walls
+    int wall_clusters = 0;          ///< planar clusters the wall rules took for wall pieces
     int clutter_clusters = 0;       ///< smaller clusters, dropped
     int clutter_points = 0;         ///< their returns
 };
@@ -59,12 +60,14 @@ struct SegmentationInput {
     const std::vector<SliceLine>& lines;
     const std::vector<Surface>& surfaces;
     const ClassificationResult& classification;
+    const ClassificationConfig& classification_config;  ///< wall rules for wall-like clusters
 };
 
-/// Marks the returns floor, ceiling and walls do not explain, links neighbouring cells of the
-/// organised grid closer than a range-adaptive distance, merges grounded clusters whose
-/// footprints overlap (the legs and the top of a table), and fits a floor-plane box to each,
-/// extended up to the neighbouring rays that bound what the scan could see of the object.
+/// Marks the returns floor, ceiling and walls do not explain (growing floor and walls over the
+/// grid), links neighbouring cells of the organised grid that lie on one surface (close, or no
+/// depth jump between them), drops planar clusters the wall rules call walls, merges grounded
+/// clusters whose footprints overlap (the legs and the top of a table), and fits a floor-plane
+/// box to each, extended up to the neighbouring rays that bound what the scan saw of the object.
 SegmentationResult SegmentObjects(const SegmentationInput& input, const SegmentationConfig& config);
 
 }  // namespace ariadne::scan_processing

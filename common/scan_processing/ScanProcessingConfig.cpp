@@ -83,6 +83,9 @@ void CheckClassification(const ClassificationConfig& c, Checker& check) {
 
 void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.NonNegative(c.floor_band_m, "segmentation.floor_band_m");
+    check.Angle(c.floor_max_slope_deg, 45.0, "segmentation.floor_max_slope_deg");
+    check.NonNegative(c.floor_step_m, "segmentation.floor_step_m");
+    check.NonNegative(c.floor_max_grow_z_m, "segmentation.floor_max_grow_z_m");
     check.NonNegative(c.ceiling_band_m, "segmentation.ceiling_band_m");
     check.NonNegative(c.wall_band_front_m, "segmentation.wall_band_front_m");
     check.NonNegative(c.wall_band_back_m, "segmentation.wall_band_back_m");
@@ -92,6 +95,7 @@ void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.Angle(c.link_min_angle_deg, 90.0, "segmentation.link_min_angle_deg");
     check.Positive(c.link_max_distance_m, "segmentation.link_max_distance_m");
     check.AtLeast(c.min_object_points, 1, "segmentation.min_object_points");
+    check.Positive(c.wall_cluster_rms_m, "segmentation.wall_cluster_rms_m");
     check.NonNegative(c.extend_to_floor_below_m, "segmentation.extend_to_floor_below_m");
     check.Positive(c.footprint_cell_m, "segmentation.footprint_cell_m");
     check.NonNegative(c.max_shadow_extension_m, "segmentation.max_shadow_extension_m");

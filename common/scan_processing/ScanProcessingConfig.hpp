@@ -65,6 +65,9 @@ struct ClassificationConfig {
 /// Grouping the unexplained points into objects and fitting their boxes (level frame).
 struct SegmentationConfig {
     double floor_band_m = 0.05;        ///< points below this height are floor, m
+    double floor_max_slope_deg = 5.0;  ///< the floor grows over neighbours this flat ...
+    double floor_step_m = 0.02;        ///< ... plus this much height difference (noise), m
+    double floor_max_grow_z_m = 0.30;  ///< and never above this height, m
     double ceiling_band_m = 0.05;      ///< points this close below the ceiling are ceiling, m
     double wall_band_front_m = 0.05;   ///< points this far in front of a wall are wall, m
     double wall_band_back_m = 0.30;    ///< and this far behind it (thickness, reveals), m
@@ -74,6 +77,7 @@ struct SegmentationConfig {
     double link_min_angle_deg = 10.0;  ///< or seen on one surface steeper than this (no depth jump)
     double link_max_distance_m = 1.0;  ///< ... and closer than this, m
     int min_object_points = 5;         ///< smaller clusters are dropped as clutter
+    double wall_cluster_rms_m = 0.05;  ///< clusters this planar and vertical face the wall rules, m
     double extend_to_floor_below_m = 1.0;  ///< objects reaching below this get boxes from z = 0, m
     double footprint_cell_m = 0.10;        ///< cell of the footprint raster that merges objects, m
     double max_shadow_extension_m = 1.0;   ///< longest extension into unobserved shadow, m

@@ -132,8 +132,14 @@ ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {
     }
     result.classification =
         ClassifySurfaces(result.surfaces, scan.geometry.slices, config_.classification);
-    const SegmentationInput input{
-        *rays_, T, cell_points_, cell_line_, result.lines, result.surfaces, result.classification};
+    const SegmentationInput input{*rays_,
+                                  T,
+                                  cell_points_,
+                                  cell_line_,
+                                  result.lines,
+                                  result.surfaces,
+                                  result.classification,
+                                  config_.classification};
     SegmentationResult segmentation = SegmentObjects(input, config_.segmentation);
     result.objects = std::move(segmentation.objects);
     result.segmentation = segmentation.stats;

@@ -19,10 +19,16 @@ int Find(std::vector<int>& parent, int i) {
     return i;
 }
 
+// Two vertical surfaces on one vertical plane. Only the horizontal parts of the normals count:
+// wall candidates are vertical by definition, and on real scans the normals of a wall's pieces
+// tilt by a few degrees each way (nodding calibration), which must not keep them apart.
 bool Coplanar(const Surface& a, const Surface& b, const ClassificationConfig& c) {
-    return a.normal.dot(b.normal) >= std::cos(geometry::DegToRad(c.coplanar_angle_deg)) &&
-           std::abs(a.normal.dot(b.centroid_m) - a.offset_m) <= c.coplanar_distance_m &&
-           std::abs(b.normal.dot(a.centroid_m) - b.offset_m) <= c.coplanar_distance_m;
+    const Eigen::Vector2d na = a.normal.head<2>().normalized(),
+                          nb = b.normal.head<2>().normalized();
+    const Eigen::Vector2d d = (b.centroid_m - a.centroid_m).head<2>();
+    return na.dot(nb) >= std::cos(geometry::DegToRad(c.coplanar_angle_deg)) &&
+           std::abs(na.dot(d)) <= c.coplanar_distance_m &&
+           std::abs(nb.dot(d)) <= c.coplanar_distance_m;
 }
 
 // Plane and extent of a group of coplanar vertical surfaces.
@@ -55,8 +61,10 @@ WallGroup DescribeGroup(const std::vector<Surface>& surfaces, std::vector<int> m
     return g;
 }
 
-void DecideWall(WallGroup& g, const ClassificationResult& r, int slices,
-                const ClassificationConfig& c) {
+}  // namespace
+
+void ApplyWallRules(WallGroup& g, const ClassificationResult& r, int slices,
+                    const ClassificationConfig& c) {
     if (r.ceiling_found && g.z_max_m >= r.ceiling_z_m - c.wall_ceiling_gap_m &&
         g.Height() >= c.wall_min_height_m) {
         g.is_wall = true;
@@ -75,6 +83,36 @@ void DecideWall(WallGroup& g, const ClassificationResult& r, int slices,
         g.reason = "too small for a wall";
     }
 }
+
+std::optional<WallGroup> VerticalPlaneGroup(const std::vector<Eigen::Vector3d>& points,
+                                            int last_slice, double max_rms_m,
+                                            const ClassificationConfig& c) {
+    PointMoments moments;
+    for (const auto& p : points) moments.Add(p);
+    const PlaneFit fit = FitPlane(moments);
+    if (!fit.valid || fit.rms_m > max_rms_m ||
+        std::abs(fit.normal.z()) > std::sin(geometry::DegToRad(c.vertical_tolerance_deg))) {
+        return std::nullopt;
+    }
+    WallGroup g;
+    g.normal = Eigen::Vector3d(fit.normal.x(), fit.normal.y(), 0.0).normalized();
+    g.origin_m = fit.centroid;
+    g.offset_m = g.normal.dot(g.origin_m);
+    g.axis = Eigen::Vector3d::UnitZ().cross(g.normal).normalized();
+    g.last_slice = last_slice;
+    g.u_min_m = g.z_min_m = std::numeric_limits<double>::infinity();
+    g.u_max_m = g.z_max_m = -std::numeric_limits<double>::infinity();
+    for (const auto& p : points) {
+        const double u = (p - g.origin_m).dot(g.axis);
+        g.u_min_m = std::min(g.u_min_m, u);
+        g.u_max_m = std::max(g.u_max_m, u);
+        g.z_min_m = std::min(g.z_min_m, p.z());
+        g.z_max_m = std::max(g.z_max_m, p.z());
+    }
+    return g;
+}
+
+namespace {
 
 void ClassifyHorizontal(std::vector<Surface>& surfaces, const ClassificationConfig& c,
                         ClassificationResult& result) {
@@ -132,7 +170,7 @@ ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices
     }
     for (auto& group_members : members) {
         WallGroup group = DescribeGroup(surfaces, std::move(group_members));
-        DecideWall(group, result, slices, config);
+        ApplyWallRules(group, result, slices, config);
         const int id = static_cast<int>(result.groups.size());
         for (int i : group.surfaces) {
             surfaces[static_cast<std::size_t>(i)].wall_group = id;

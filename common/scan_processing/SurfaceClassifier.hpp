@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,17 @@ struct ClassificationResult {
 /// everything else: other.
 ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
                                       const ClassificationConfig& config);
+
+/// Applies the wall rules (1)-(4) of ClassifySurfaces to one group, given what classification
+/// found (the ceiling) and the scan's slice count; sets is_wall and reason.
+void ApplyWallRules(WallGroup& group, const ClassificationResult& found, int slices,
+                    const ClassificationConfig& config);
+
+/// The vertical group of a point set (level frame) that one vertical plane explains within
+/// max_rms_m, with its extent; nullopt when no vertical plane does. last_slice: the highest
+/// slice among the points.
+std::optional<WallGroup> VerticalPlaneGroup(const std::vector<Eigen::Vector3d>& points,
+                                            int last_slice, double max_rms_m,
+                                            const ClassificationConfig& config);
 
 }  // namespace ariadne::scan_processing

@@ -1,8 +1,9 @@
 # Synthetic scenes (analytic ray caster) shared by the scan processing tests and benchmark.
-add_library(ariadne_scan_processing_fixtures STATIC SyntheticScene.cpp SceneEvaluation.cpp)
+add_library(ariadne_scan_processing_fixtures STATIC SyntheticScene.cpp SceneEvaluation.cpp ThreeDtkScan.cpp)
 target_link_libraries(ariadne_scan_processing_fixtures PUBLIC ariadne::scan_processing ariadne_test_support)
 ariadne_set_target_options(ariadne_scan_processing_fixtures)
 
 foreach(src segmentation_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne_scan_processing_fixtures)
 endforeach()
+ariadne_add_gtest(realdata_test.cpp LIBS ariadne_scan_processing_fixtures LABELS realdata)
