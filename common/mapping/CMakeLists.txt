@@ -1,0 +1,15 @@
+ariadne_add_library(mapping
+  SOURCES
+    MappingConfig.cpp
+    Slice.cpp
+    LineFit.cpp
+    LineDetection.cpp
+    PointClusters.cpp
+    VisibilityEnvelope.cpp
+    RingCheck.cpp
+    ScanPolygon.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+    ${OpenCV_LIBS}
+)

@@ -1,0 +1,195 @@
+#include "mapping/LineDetection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <unordered_set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "geometry/Polygon2.hpp"
+#include "mapping/LineFit.hpp"
+
+namespace ariadne::mapping {
+namespace {
+
+using Indices = std::vector<std::size_t>;
+
+/// Points of the slice relative to the viewpoint (m) and which of them a line has explained.
+struct Workspace {
+    std::vector<Eigen::Vector2d> points;
+    std::vector<std::uint8_t> used;
+};
+
+/// Keeps the first point (in bearing order) of every grid cell: near walls get many more returns
+/// than far ones, and the Hough votes should weigh length, not proximity.
+std::vector<Eigen::Vector2d> DecimatedLocalPoints(const Slice2D& slice, double cell_m) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(slice.size());
+    std::unordered_set<std::uint64_t> taken;
+    taken.reserve(slice.size());
+    for (const Eigen::Vector2d& p : slice.points_m) {
+        const Eigen::Vector2d local = p - slice.viewpoint.position_m;
+        if (cell_m > 0.0) {
+            const auto ix = static_cast<std::int64_t>(std::floor(local.x() / cell_m));
+            const auto iy = static_cast<std::int64_t>(std::floor(local.y() / cell_m));
+            const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 32) ^
+                                      (static_cast<std::uint64_t>(iy) & 0xffffffffULL);
+            if (!taken.insert(key).second) continue;
+        }
+        out.push_back(local);
+    }
+    return out;
+}
+
+/// Strongest Hough peaks (votes, rho, theta) of the points not yet explained.
+std::vector<cv::Vec3d> HoughPeaks(const Workspace& ws, const LineDetectionConfig& config) {
+    std::vector<cv::Point2f> pts;
+    double max_norm = 0.0;
+    for (std::size_t i = 0; i < ws.points.size(); ++i) {
+        if (ws.used[i]) continue;
+        pts.emplace_back(static_cast<float>(ws.points[i].x()), static_cast<float>(ws.points[i].y()));
+        max_norm = std::max(max_norm, ws.points[i].norm());
+    }
+    std::vector<cv::Vec3d> peaks;
+    if (pts.size() < static_cast<std::size_t>(config.min_line_points)) return peaks;
+    // OpenCV does not bound-check rho: the range must cover every point's |rho| <= |p|.
+    const double rho_max = max_norm + 2.0 * config.rho_step_m;
+    cv::HoughLinesPointSet(pts, peaks, config.max_candidates, config.min_line_points - 1, -rho_max,
+                           rho_max, config.rho_step_m, 0.0, CV_PI, config.theta_step_rad);
+    return peaks;
+}
+
+Indices Gather(const Workspace& ws, const LineFit& line, double tolerance) {
+    Indices out;
+    for (std::size_t i = 0; i < ws.points.size(); ++i) {
+        if (!ws.used[i] && std::abs(line.Distance(ws.points[i])) <= tolerance) out.push_back(i);
+    }
+    return out;
+}
+
+/// Splits inliers into runs along the line wherever consecutive ones are more than max_gap apart.
+std::vector<Indices> SplitRuns(const Workspace& ws, const LineFit& line, Indices inliers,
+                               double max_gap) {
+    std::sort(inliers.begin(), inliers.end(), [&](std::size_t a, std::size_t b) {
+        return line.Along(ws.points[a]) < line.Along(ws.points[b]);
+    });
+    std::vector<Indices> runs;
+    for (std::size_t k = 0; k < inliers.size(); ++k) {
+        if (k == 0 || line.Along(ws.points[inliers[k]]) - line.Along(ws.points[inliers[k - 1]]) >
+                          max_gap) {
+            runs.emplace_back();
+        }
+        runs.back().push_back(inliers[k]);
+    }
+    return runs;
+}
+
+/// The run of `runs` that holds the most indices of `previous`.
+Indices BestOverlap(const std::vector<Indices>& runs, const Indices& previous) {
+    std::unordered_set<std::size_t> before(previous.begin(), previous.end());
+    std::size_t best = 0, best_count = 0;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const auto count = static_cast<std::size_t>(std::count_if(
+            runs[r].begin(), runs[r].end(), [&](std::size_t i) { return before.count(i) > 0; }));
+        if (count > best_count) best = r, best_count = count;
+    }
+    return best_count > 0 ? runs[best] : Indices{};
+}
+
+/// Grows a seed run into a line: refit by total least squares, gather the inliers of the fit,
+/// keep the gap-free run that continues the seed, until it stops changing.
+std::optional<DetectedLine> GrowLine(Workspace& ws, Indices run, const LineDetectionConfig& c) {
+    for (int iteration = 0; iteration < 4; ++iteration) {
+        const LineFit fit = FitLine(ws.points, run);
+        Indices next = BestOverlap(
+            SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c.max_gap_m), run);
+        if (next.size() < static_cast<std::size_t>(c.min_line_points)) return std::nullopt;
+        const bool stable = next.size() == run.size();
+        run = std::move(next);
+        if (stable) break;
+    }
+    const LineFit fit = FitLine(ws.points, run);
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t k = 0; k < run.size(); ++k) {
+        const double t = fit.Along(ws.points[run[k]]);
+        lo = k == 0 ? t : std::min(lo, t);
+        hi = k == 0 ? t : std::max(hi, t);
+    }
+    if (hi - lo < c.min_line_length_m) return std::nullopt;
+    for (std::size_t i : run) ws.used[i] = 1;
+    DetectedLine line;
+    line.a_m = fit.centroid + lo * fit.direction;
+    line.b_m = fit.centroid + hi * fit.direction;
+    line.num_inliers = run.size();
+    line.rms_m = fit.rms_m;
+    return line;
+}
+
+/// One Hough round: every peak, strongest first, seeds lines on the points still unexplained.
+std::size_t HoughRound(Workspace& ws, const LineDetectionConfig& c,
+                       std::vector<DetectedLine>& lines) {
+    std::size_t accepted = 0;
+    for (const cv::Vec3d& peak : HoughPeaks(ws, c)) {
+        LineFit coarse;
+        const double theta = peak[2];
+        coarse.centroid = peak[1] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+        coarse.direction = Eigen::Vector2d(-std::sin(theta), std::cos(theta));
+        for (Indices& run : SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m),
+                                      c.max_gap_m)) {
+            std::erase_if(run, [&](std::size_t i) { return ws.used[i] != 0; });
+            if (run.size() < static_cast<std::size_t>(c.min_line_points)) continue;
+            if (auto line = GrowLine(ws, std::move(run), c)) {
+                lines.push_back(*line);
+                ++accepted;
+            }
+        }
+    }
+    return accepted;
+}
+
+/// Points not on a line that still lie next to one (its ends, its noise) are explained by it.
+std::vector<Eigen::Vector2d> Leftovers(const Workspace& ws, const std::vector<DetectedLine>& lines,
+                                       double tolerance) {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < ws.points.size(); ++i) {
+        if (ws.used[i]) continue;
+        const bool near_line = std::any_of(lines.begin(), lines.end(), [&](const DetectedLine& l) {
+            return geometry::DistanceToSegment(ws.points[i], l.a_m, l.b_m) <= tolerance;
+        });
+        if (!near_line) out.push_back(ws.points[i]);
+    }
+    return out;
+}
+
+}  // namespace
+
+LineDetectionResult DetectLines(const Slice2D& slice, const LineDetectionConfig& config) {
+    LineDetectionResult result;
+    result.input_points = slice.size();
+    Workspace ws;
+    ws.points = DecimatedLocalPoints(slice, config.decimation_cell_m);
+    ws.used.assign(ws.points.size(), 0);
+    result.hough_points = ws.points.size();
+
+    std::vector<DetectedLine> lines;  // in coordinates relative to the viewpoint
+    for (int round = 0; round < config.max_rounds; ++round) {
+        ++result.hough_rounds;
+        if (HoughRound(ws, config, lines) == 0) break;
+    }
+    SnapCorners(lines, config);
+    ClusterResult clusters =
+        ClusterPoints(Leftovers(ws, lines, 1.5 * config.inlier_distance_m), config);
+    result.unexplained_points = clusters.unclustered;
+    lines.insert(lines.end(), clusters.points.begin(), clusters.points.end());
+
+    for (DetectedLine& line : lines) {
+        line.a_m += slice.viewpoint.position_m;
+        line.b_m += slice.viewpoint.position_m;
+    }
+    result.lines = std::move(lines);
+    return result;
+}
+
+}  // namespace ariadne::mapping

@@ -1,0 +1,11 @@
+add_library(ariadne_mapping_test_scene STATIC SyntheticScene.cpp)
+target_include_directories(ariadne_mapping_test_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ariadne_mapping_test_scene PUBLIC ariadne::mapping ariadne::geometry)
+ariadne_set_target_options(ariadne_mapping_test_scene)
+
+foreach(src
+    slice_test.cpp
+    line_detection_test.cpp
+    scan_polygon_test.cpp)
+  ariadne_add_gtest(${src} LIBS ariadne::mapping ariadne_mapping_test_scene)
+endforeach()

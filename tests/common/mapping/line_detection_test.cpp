@@ -1,0 +1,158 @@
+#include "mapping/LineDetection.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "SyntheticScene.hpp"
+#include "geometry/Polygon2.hpp"
+#include "mapping/LineFit.hpp"
+
+namespace ariadne::mapping {
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kPi = std::numbers::pi;
+
+std::vector<DetectedLine> Positive(const LineDetectionResult& r) {
+    std::vector<DetectedLine> out;
+    for (const auto& l : r.lines) {
+        if (!l.IsPoint()) out.push_back(l);
+    }
+    return out;
+}
+
+/// The detected line whose endpoints best match a-b (in either order), and that distance.
+double EndpointError(const std::vector<DetectedLine>& lines, const Vector2d& a, const Vector2d& b) {
+    double best = 1e9;
+    for (const auto& l : lines) {
+        best = std::min(best, std::max((l.a_m - a).norm(), (l.b_m - b).norm()));
+        best = std::min(best, std::max((l.a_m - b).norm(), (l.b_m - a).norm()));
+    }
+    return best;
+}
+
+TEST(LineFit, ExactPointsGiveTheirLine) {
+    std::vector<Vector2d> points;
+    for (int i = 0; i < 20; ++i) points.push_back(Vector2d(1, 2) + i * 0.1 * Vector2d(0.6, 0.8));
+    const LineFit fit = FitLine(points);
+    EXPECT_NEAR(std::abs(fit.direction.dot(Vector2d(0.6, 0.8))), 1.0, 1e-12);
+    EXPECT_NEAR(fit.rms_m, 0.0, 1e-12);
+    EXPECT_EQ(fit.count, 20u);
+}
+
+/// A rectangular room seen all around by a noisy 2D scanner from several places: four lines,
+/// their endpoints at the corners.
+TEST(LineDetection, RoomWallsAreFoundWithCornersFromManyViewpoints) {
+    test::Scene scene;
+    const std::vector<Vector2d> c{{-3, -2}, {3, -2}, {3, 2}, {-3, 2}};
+    test::AddLoop(scene, c);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 10; ++trial) {
+        const SliceViewpoint v{{1.5 * u(rng), 1.0 * u(rng)}, kPi * u(rng), 2 * kPi};
+        const Slice2D slice = test::SimulateSlice(scene, v, 720, 0.01, rng);
+        const auto lines = Positive(DetectLines(slice, LineDetectionConfig{}));
+        ASSERT_EQ(lines.size(), 4u) << "trial " << trial;
+        for (int k = 0; k < 4; ++k) {
+            EXPECT_LT(EndpointError(lines, c[k], c[(k + 1) % 4]), 0.05) << "trial " << trial << " wall " << k;
+        }
+        for (const auto& l : lines) EXPECT_LT(l.rms_m, 0.02);
+    }
+}
+
+TEST(LineDetection, DoorSplitsAWallIntoTwoCollinearLines) {
+    test::Scene scene;
+    scene.walls.push_back({{3, -2}, {3, -0.45}});
+    scene.walls.push_back({{3, 0.45}, {3, 2}});
+    std::mt19937 rng(2);
+    const Slice2D slice = test::SimulateSlice(scene, SliceViewpoint{}, 361, 0.005, rng);
+    const auto lines = Positive(DetectLines(slice, LineDetectionConfig{}));
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_LT(EndpointError(lines, {3, -2}, {3, -0.45}), 0.05);
+    EXPECT_LT(EndpointError(lines, {3, 0.45}, {3, 2}), 0.05);
+}
+
+TEST(LineDetection, ThinPillarBecomesALineOfLengthZero) {
+    test::Scene scene;
+    test::AddLoop(scene, {{-1, -3}, {5, -3}, {5, 3}, {-1, 3}});
+    test::AddPillar(scene, {2.0, 0.5}, {0.02, 0.02});
+    std::mt19937 rng(4);
+    const Slice2D slice = test::SimulateSlice(scene, SliceViewpoint{}, 721, 0.003, rng);
+    const auto result = DetectLines(slice, LineDetectionConfig{});
+    int points_near_pillar = 0;
+    for (const auto& l : result.lines) {
+        if (l.IsPoint() && (l.a_m - Vector2d(2.0, 0.5)).norm() < 0.05) ++points_near_pillar;
+    }
+    EXPECT_EQ(points_near_pillar, 1);
+    EXPECT_EQ(Positive(result).size(), 3u);  // the three walls in view
+}
+
+TEST(LineDetection, NoPointsGiveNoLines) {
+    const auto r = DetectLines(Slice2D{}, LineDetectionConfig{});
+    EXPECT_TRUE(r.lines.empty());
+    EXPECT_EQ(r.hough_points, 0u);
+}
+
+TEST(LineDetection, OneWallGivesOneLine) {
+    test::Scene scene;
+    scene.walls.push_back({{2, -3}, {5, 1}});
+    std::mt19937 rng(6);
+    const auto lines = Positive(DetectLines(test::SimulateSlice(scene, SliceViewpoint{}, 181, 0.01, rng),
+                                            LineDetectionConfig{}));
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_LT(EndpointError(lines, {2, -3}, {5, 1}), 0.1);
+}
+
+TEST(LineDetection, DuplicatedPointsChangeNothing) {
+    test::Scene scene;
+    test::AddLoop(scene, {{-2, -2}, {4, -2}, {4, 2}, {-2, 2}});
+    std::mt19937 rng(8);
+    const SliceViewpoint v{Vector2d::Zero(), 0.0, 2 * kPi};
+    const Slice2D once = test::SimulateSlice(scene, v, 360, 0.0, rng);
+    Slice2D thrice = once;
+    for (int copy = 0; copy < 2; ++copy) {
+        thrice.points_m.insert(thrice.points_m.end(), once.points_m.begin(), once.points_m.end());
+    }
+    const auto a = Positive(DetectLines(once, LineDetectionConfig{}));
+    const auto b = Positive(DetectLines(thrice, LineDetectionConfig{}));
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& l : a) EXPECT_LT(EndpointError(b, l.a_m, l.b_m), 1e-9);
+}
+
+TEST(LineDetection, CornersSnapOntoTheIntersection) {
+    std::vector<DetectedLine> lines(3);
+    lines[0].a_m = {0, 0.05}, lines[0].b_m = {0, 3};     // stops 5 cm short of the corner
+    lines[1].a_m = {0.04, 0}, lines[1].b_m = {3, 0};
+    lines[2].a_m = {3.1, 0.02}, lines[2].b_m = {6, 0.02};  // nearly parallel to line 1: no corner
+    SnapCorners(lines, LineDetectionConfig{});
+    EXPECT_NEAR((lines[0].a_m - Vector2d(0, 0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((lines[1].a_m - Vector2d(0, 0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(lines[1].b_m, Vector2d(3, 0));
+    EXPECT_EQ(lines[2].a_m, Vector2d(3.1, 0.02));
+}
+
+TEST(LineDetection, ClustersAreSplitAndSmallOnesDropped) {
+    LineDetectionConfig config;
+    std::vector<Vector2d> points{{5, 5}};  // alone: below min_cluster_points
+    for (int i = 0; i < 5; ++i) points.emplace_back(1.0 + 0.01 * i, 1.0);
+    for (int i = 0; i < 40; ++i) {  // an arc 1.2 m long, points 3 cm apart
+        const double a = 0.03 * i;
+        points.emplace_back(3.0 + std::cos(a), std::sin(a));
+    }
+    const ClusterResult r = ClusterPoints(points, config);
+    EXPECT_EQ(r.unclustered, 1u);
+    int small = 0, arc_parts = 0;
+    for (const auto& p : r.points) {
+        EXPECT_TRUE(p.IsPoint());
+        if ((p.a_m - Vector2d(1.02, 1.0)).norm() < 0.01) ++small;
+        else ++arc_parts;
+    }
+    EXPECT_EQ(small, 1);
+    EXPECT_GE(arc_parts, 8);  // 1.2 m of arc in parts of at most 0.15 m
+}
+
+}  // namespace
+}  // namespace ariadne::mapping
