@@ -8,8 +8,14 @@ ariadne_add_library(mapping
     VisibilityEnvelope.cpp
     RingCheck.cpp
     ScanPolygon.cpp
+    EdgeIndex.cpp
+    LabelRecovery.cpp
+    LabeledUnion.cpp
+    ScanMapping.cpp
   DEPS
     ariadne::geometry
     Eigen3::Eigen
     ${OpenCV_LIBS}
+  PRIVATE_DEPS
+    PkgConfig::POLYCLIPPING
 )

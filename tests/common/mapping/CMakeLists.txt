@@ -6,6 +6,9 @@ ariadne_set_target_options(ariadne_mapping_test_scene)
 foreach(src
     slice_test.cpp
     line_detection_test.cpp
-    scan_polygon_test.cpp)
+    scan_polygon_test.cpp
+    edge_index_test.cpp
+    labeled_union_test.cpp
+    room_mapping_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne::mapping ariadne_mapping_test_scene)
 endforeach()

@@ -124,7 +124,7 @@ InView WallsInView(const Scene& scene, const geometry::Pose2& T_map_robot,
             const Eigen::Vector2d w = wall.a + (wall.b - wall.a) * ((i + 0.5) / n);
             if (Blocked(scene, axis, w, k, spec.height_m)) continue;
             double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
-            for (double p_deg = g.pitch_min_deg; p_deg <= g.pitch_max_deg; p_deg += 0.05) {
+            for (double p_deg = g.pitch_min_deg; p_deg <= g.pitch_max_deg; p_deg += 0.25) {
                 const double pitch = geometry::DegToRad(p_deg);
                 const Eigen::Vector3d o = T * geometry::RayOriginInRobot(g, pitch);
                 const Eigen::Vector2d r = T.linear().topLeftCorner<2, 2>().transpose() * (w - o.head<2>());

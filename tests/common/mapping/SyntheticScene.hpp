@@ -61,7 +61,7 @@ struct InView {
 };
 InView WallsInView(const Scene& scene, const geometry::Pose2& T_map_robot,
                    const geometry::ScannerGeometry& geometry, const SliceSpec& spec,
-                   double max_range_m, double step_m = 0.01);
+                   double max_range_m, double step_m = 0.02);
 
 /// Area of the ideal scan polygon: the scanner position and the in-view samples joined in the
 /// order of their bearing (a fine polygon through the true walls).

@@ -1,0 +1,86 @@
+#include "mapping/EdgeIndex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ariadne::mapping {
+namespace {
+
+std::int64_t FloorDiv(double v, double cell) { return static_cast<std::int64_t>(std::floor(v / cell)); }
+
+}  // namespace
+
+template <typename Visit>
+void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            Visit&& visit) const {
+    const double tol = tolerance_m_;
+    const Eigen::Vector2d pa = a - origin_;
+    const Eigen::Vector2d pb = b - origin_;
+    const std::int64_t r_lo = std::max<std::int64_t>(0, FloorDiv(std::min(pa.y(), pb.y()) - tol, cell_m_));
+    const std::int64_t r_hi =
+        std::min<std::int64_t>(rows_ - 1, FloorDiv(std::max(pa.y(), pb.y()) + tol, cell_m_));
+    const double dy = pb.y() - pa.y();
+    for (std::int64_t r = r_lo; r <= r_hi; ++r) {
+        // The part of the segment inside this row's band widened by the tolerance.
+        double t0 = 0.0, t1 = 1.0;
+        if (std::abs(dy) > 1e-12) {
+            t0 = (static_cast<double>(r) * cell_m_ - tol - pa.y()) / dy;
+            t1 = (static_cast<double>(r + 1) * cell_m_ + tol - pa.y()) / dy;
+            if (t0 > t1) std::swap(t0, t1);
+            t0 = std::max(t0, 0.0);
+            t1 = std::min(t1, 1.0);
+            if (t0 > t1) continue;
+        }
+        const double x0 = pa.x() + t0 * (pb.x() - pa.x());
+        const double x1 = pa.x() + t1 * (pb.x() - pa.x());
+        const std::int64_t c_lo = std::max<std::int64_t>(0, FloorDiv(std::min(x0, x1) - tol, cell_m_));
+        const std::int64_t c_hi =
+            std::min<std::int64_t>(cols_ - 1, FloorDiv(std::max(x0, x1) + tol, cell_m_));
+        for (std::int64_t c = c_lo; c <= c_hi; ++c) visit(static_cast<std::size_t>(r * cols_ + c));
+    }
+}
+
+EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double tolerance_m, double cell_m)
+    : edges_(std::move(edges)), tolerance_m_(tolerance_m) {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const auto& e : edges_) {
+        lo = lo.cwiseMin(e.a).cwiseMin(e.b);
+        hi = hi.cwiseMax(e.a).cwiseMax(e.b);
+    }
+    if (edges_.empty()) lo = hi = Eigen::Vector2d::Zero();
+    origin_ = lo - Eigen::Vector2d::Constant(tolerance_m_);
+    const Eigen::Vector2d extent = (hi - lo).array() + 2.0 * tolerance_m_ + 1e-9;
+    const double cells_wanted = 2.0 * static_cast<double>(edges_.size()) + 16.0;
+    const double area = extent.x() * extent.y();
+    cell_m_ = cell_m > 0.0 ? cell_m : std::sqrt(area / cells_wanted);
+    cell_m_ = std::max({cell_m_, 2.0 * tolerance_m_, 1e-6});
+    // Long thin extents: never more than 1 << 22 cells.
+    while (std::ceil(extent.x() / cell_m_) * std::ceil(extent.y() / cell_m_) > 4194304.0) cell_m_ *= 2.0;
+    cols_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.x() / cell_m_)));
+    rows_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.y() / cell_m_)));
+
+    const auto cells = static_cast<std::size_t>(cols_ * rows_);
+    cell_start_.assign(cells + 1, 0);
+    for (const auto& e : edges_) ForEachCell(e.a, e.b, [&](std::size_t c) { ++cell_start_[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_edges_.resize(cell_start_.back());
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+        ForEachCell(edges_[i].a, edges_[i].b,
+                    [&](std::size_t c) { cell_edges_[fill[c]++] = static_cast<std::uint32_t>(i); });
+    }
+}
+
+void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     std::vector<std::size_t>& out) const {
+    out.clear();
+    ForEachCell(a, b, [&](std::size_t c) {
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) out.push_back(cell_edges_[k]);
+    });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+}  // namespace ariadne::mapping

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/Polygon2.hpp"
+
+namespace ariadne::mapping {
+
+/// A uniform grid over labelled segments (map frame, m) answering "which segments pass within
+/// `tolerance_m` of this segment?" in time proportional to the cells the query crosses. Owns a
+/// copy of the segments. Immutable after construction, so concurrent queries are safe.
+class EdgeIndex {
+public:
+    /// Indexes `edges`; cell_m <= 0 picks a cell size from the edges' extent and count.
+    EdgeIndex(std::vector<geometry::LabeledSegment> edges, double tolerance_m, double cell_m = 0.0);
+
+    /// Replaces `out` with the sorted, distinct indices of the edges whose widened cells meet the
+    /// widened query a-b: a superset of the edges within tolerance_m of it. `out` is a scratch
+    /// buffer the caller reuses across queries.
+    void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<std::size_t>& out) const;
+
+    const std::vector<geometry::LabeledSegment>& edges() const { return edges_; }
+    double cell_m() const { return cell_m_; }
+
+private:
+    /// Calls visit(cell index) for every cell the widened segment a-b may touch.
+    template <typename Visit>
+    void ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const;
+
+    std::vector<geometry::LabeledSegment> edges_;
+    double tolerance_m_ = 0.0;
+    double cell_m_ = 1.0;
+    Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+    std::int64_t cols_ = 0;
+    std::int64_t rows_ = 0;
+    std::vector<std::uint32_t> cell_start_;  ///< CSR offsets into cell_edges_, size cells + 1
+    std::vector<std::uint32_t> cell_edges_;
+};
+
+}  // namespace ariadne::mapping

@@ -1,0 +1,151 @@
+#include "mapping/LabelRecovery.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace ariadne::mapping {
+namespace {
+
+using geometry::EdgeLabel;
+
+struct Interval {
+    double lo = 0.0;
+    double hi = 0.0;
+};
+
+enum class Cover : std::uint8_t { kSeen, kUnseen, kNone };
+
+/// A stretch [lo, hi] (m along the edge) of one result edge and what covers it.
+struct Piece {
+    double lo = 0.0;
+    double hi = 0.0;
+    Cover cover = Cover::kNone;
+};
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+/// Interval [a, b] intersected with where k*s + c lies in [lo, hi], for s in [a, b].
+std::optional<Interval> Restrict(Interval in, double k, double c, double lo, double hi) {
+    if (std::abs(k) < 1e-12) {
+        if (c < lo || c > hi) return std::nullopt;
+        return in;
+    }
+    double s0 = (lo - c) / k, s1 = (hi - c) / k;
+    if (s0 > s1) std::swap(s0, s1);
+    in.lo = std::max(in.lo, s0);
+    in.hi = std::min(in.hi, s1);
+    if (in.hi <= in.lo) return std::nullopt;
+    return in;
+}
+
+/// Where along the result edge p + s u, s in [0, length], the input edge e lies on it.
+/// `tol` bounds the distance off e's line; coverage ends exactly at e's ends (rounding gaps there
+/// are shorter than min_label_run_m and Smooth closes them).
+std::optional<Interval> Coverage(const Eigen::Vector2d& p, const Eigen::Vector2d& u, double length,
+                                 const geometry::LabeledSegment& e, double tol, double max_sin) {
+    const Eigen::Vector2d d = e.b - e.a;
+    const double e_length = d.norm();
+    if (e_length == 0.0) return std::nullopt;
+    const Eigen::Vector2d ue = d / e_length;
+    // Short result edges (rounding at crossings) have no reliable direction.
+    if (std::abs(Cross(u, ue)) > max_sin && length > 4.0 * tol) return std::nullopt;
+    const Eigen::Vector2d ne(-ue.y(), ue.x());
+    const Eigen::Vector2d rel = p - e.a;
+    auto in = Restrict({0.0, length}, ne.dot(u), ne.dot(rel), -tol, tol);  // off the line
+    if (!in) return std::nullopt;
+    return Restrict(*in, ue.dot(u), ue.dot(rel), 0.0, e_length);  // within its ends
+}
+
+bool Contains(const std::vector<Interval>& intervals, double s) {
+    return std::any_of(intervals.begin(), intervals.end(),
+                       [&](const Interval& i) { return i.lo <= s && s <= i.hi; });
+}
+
+std::vector<Piece> Pieces(double length, const std::vector<Interval>& seen,
+                          const std::vector<Interval>& unseen) {
+    std::vector<double> cuts{0.0, length};
+    for (const auto* list : {&seen, &unseen}) {
+        for (const Interval& i : *list) {
+            if (i.lo > 0.0 && i.lo < length) cuts.push_back(i.lo);
+            if (i.hi > 0.0 && i.hi < length) cuts.push_back(i.hi);
+        }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<Piece> pieces;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        if (cuts[k + 1] - cuts[k] <= 1e-12) continue;
+        const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+        const Cover cover = Contains(seen, mid)     ? Cover::kSeen
+                            : Contains(unseen, mid) ? Cover::kUnseen
+                                                    : Cover::kNone;
+        if (!pieces.empty() && pieces.back().cover == cover) {
+            pieces.back().hi = cuts[k + 1];
+        } else {
+            pieces.push_back({cuts[k], cuts[k + 1], cover});
+        }
+    }
+    return pieces;
+}
+
+EdgeLabel LabelOf(Cover c) { return c == Cover::kSeen ? EdgeLabel::kSeen : EdgeLabel::kUnseen; }
+
+/// Short runs between (or next to) runs of one label take that label; then equal labels merge.
+std::vector<Piece> Smooth(std::vector<Piece> pieces, double min_run) {
+    for (std::size_t k = 0; k < pieces.size() && pieces.size() > 1; ++k) {
+        if (pieces[k].hi - pieces[k].lo >= min_run) continue;
+        const Piece* before = k > 0 ? &pieces[k - 1] : nullptr;
+        const Piece* after = k + 1 < pieces.size() ? &pieces[k + 1] : nullptr;
+        if (before && after && LabelOf(before->cover) != LabelOf(after->cover)) continue;
+        pieces[k].cover = (before ? before : after)->cover;
+    }
+    std::vector<Piece> merged;
+    for (const Piece& p : pieces) {
+        if (!merged.empty() && LabelOf(merged.back().cover) == LabelOf(p.cover)) {
+            merged.back().hi = p.hi;
+            if (p.cover == Cover::kNone) merged.back().cover = Cover::kNone;
+        } else {
+            merged.push_back(p);
+        }
+    }
+    return merged;
+}
+
+}  // namespace
+
+RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
+                          const UnionConfig& config) {
+    RelabeledRing out;
+    const double tol = config.label_tolerance_m;
+    const double max_sin = std::sin(config.label_max_angle_rad);
+    std::vector<std::size_t> near;
+    std::vector<Interval> seen, unseen;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Eigen::Vector2d& p = ring[i];
+        const Eigen::Vector2d& q = ring[(i + 1) % ring.size()];
+        const double length = (q - p).norm();
+        if (length == 0.0) continue;
+        const Eigen::Vector2d u = (q - p) / length;
+        seen.clear();
+        unseen.clear();
+        inputs.Near(p, q, near);
+        for (std::size_t k : near) {
+            const geometry::LabeledSegment& e = inputs.edges()[k];
+            if (auto cover = Coverage(p, u, length, e, tol, max_sin)) {
+                (e.label == EdgeLabel::kSeen ? seen : unseen).push_back(*cover);
+            }
+        }
+        for (const Piece& piece : Smooth(Pieces(length, seen, unseen), config.min_label_run_m)) {
+            out.ring.vertices.push_back(p + piece.lo * u);
+            out.ring.labels.push_back(LabelOf(piece.cover));
+            const double run = piece.hi - piece.lo;
+            (piece.cover == Cover::kSeen ? out.stats.seen_m : out.stats.unseen_m) += run;
+            if (piece.cover == Cover::kNone) out.stats.uncovered_m += run;
+        }
+    }
+    return out;
+}
+
+}  // namespace ariadne::mapping

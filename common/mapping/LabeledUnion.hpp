@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/Polygon2.hpp"
+#include "mapping/MappingConfig.hpp"
+
+namespace ariadne::mapping {
+
+/// The union of labelled polygons, map frame.
+struct UnionResult {
+    std::vector<geometry::LabeledPolygon> polygons;  ///< outer CCW, holes CW; disjoint
+    double area_m2 = 0.0;
+    double seen_length_m = 0.0;
+    double unseen_length_m = 0.0;
+    double uncovered_length_m = 0.0;  ///< result edges on no input edge (labelled unseen)
+    std::size_t slivers_removed = 0;  ///< rings dropped as slivers or tiny islands
+    bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
+};
+
+/// Label-preserving union (section "Union across scans" of docs/algorithms.md): Clipper's Vatti
+/// union in integer units (config.scale_per_m) with the non-zero fill rule, Clipper's
+/// CleanPolygons, removal of rings thinner than config.sliver_width_m (mean width 2A/P) and of
+/// islands smaller than config.min_island_area_m2; then every result edge is labelled from the
+/// input edges it lies on (seen if any covering input edge is seen). Input rings may have either
+/// orientation; rings with fewer than three vertices are ignored.
+UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
+                         const UnionConfig& config);
+
+/// Reverses a labelled ring, keeping every label on its edge.
+geometry::LabeledRing Reversed(const geometry::LabeledRing& ring);
+
+}  // namespace ariadne::mapping

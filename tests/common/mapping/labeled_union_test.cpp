@@ -1,0 +1,226 @@
+#include "mapping/LabeledUnion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "SyntheticScene.hpp"
+#include "mapping/LineDetection.hpp"
+#include "mapping/RingCheck.hpp"
+#include "mapping/ScanPolygon.hpp"
+
+namespace ariadne::mapping {
+namespace {
+
+using Eigen::Vector2d;
+using geometry::EdgeLabel;
+constexpr EdgeLabel S = EdgeLabel::kSeen;
+constexpr EdgeLabel U = EdgeLabel::kUnseen;
+
+/// Axis-aligned rectangle, CCW from the lower left; labels bottom, right, top, left.
+geometry::LabeledPolygon Rect(double x0, double y0, double x1, double y1,
+                              std::vector<EdgeLabel> labels = {S, S, S, S}) {
+    geometry::LabeledPolygon p;
+    p.outer.vertices = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    p.outer.labels = std::move(labels);
+    return p;
+}
+
+double TotalArea(const UnionResult& r) {
+    double a = 0.0;
+    for (const auto& p : r.polygons) a += geometry::Area(p);
+    return a;
+}
+
+double Length(const UnionResult& r, EdgeLabel label) {
+    double l = 0.0;
+    for (const auto& p : r.polygons) l += geometry::LabeledLength(p, label);
+    return l;
+}
+
+void ExpectValid(const UnionResult& r) {
+    for (const auto& p : r.polygons) {
+        EXPECT_GT(geometry::SignedArea(p.outer.vertices), 0.0);
+        EXPECT_TRUE(IsSimpleExact(p.outer.vertices));
+        EXPECT_EQ(p.outer.labels.size(), p.outer.vertices.size());
+        for (const auto& h : p.holes) {
+            EXPECT_LT(geometry::SignedArea(h.vertices), 0.0);
+            EXPECT_TRUE(IsSimpleExact(h.vertices));
+            EXPECT_EQ(h.labels.size(), h.vertices.size());
+        }
+    }
+}
+
+TEST(LabeledUnion, ReversedKeepsEveryLabelOnItsEdge) {
+    geometry::LabeledRing r{{{0, 0}, {2, 0}, {2, 1}, {0, 1}}, {S, U, U, S}};
+    const auto rev = Reversed(r);
+    for (const auto& e : geometry::Edges(geometry::LabeledPolygon{r, {}})) {
+        bool found = false;
+        for (const auto& f : geometry::Edges(geometry::LabeledPolygon{rev, {}})) {
+            if (f.a == e.b && f.b == e.a) found = (f.label == e.label);
+        }
+        EXPECT_TRUE(found);
+    }
+}
+
+TEST(LabeledUnion, EmptyInputGivesEmptyMap) {
+    EXPECT_TRUE(LabeledUnion({}, UnionConfig{}).polygons.empty());
+}
+
+TEST(LabeledUnion, OneRectangleComesBackUnchanged) {
+    const auto r = LabeledUnion({Rect(0, 0, 3, 2, {S, U, S, U})}, UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    EXPECT_NEAR(TotalArea(r), 6.0, 1e-9);
+    EXPECT_NEAR(Length(r, S), 6.0, 1e-9);
+    EXPECT_NEAR(Length(r, U), 4.0, 1e-9);
+    EXPECT_NEAR(r.uncovered_length_m, 0.0, 1e-9);
+}
+
+TEST(LabeledUnion, WrongOrientationOfAnInputIsCorrected) {
+    auto p = Rect(0, 0, 3, 2, {S, U, S, U});
+    p.outer = Reversed(p.outer);
+    const auto r = LabeledUnion({p}, UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    EXPECT_NEAR(TotalArea(r), 6.0, 1e-9);
+    EXPECT_NEAR(Length(r, S), 6.0, 1e-9);
+}
+
+/// An unseen rectangle poking out of a seen square: the poking part stays unseen, the square's
+/// edge inside the rectangle and the rectangle's edge inside the square vanish.
+TEST(LabeledUnion, EdgesInsideTheOtherPolygonDisappear) {
+    const auto r = LabeledUnion({Rect(0, 0, 2, 2), Rect(1, 0.5, 3, 1.5, {U, U, U, U})}, UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    ExpectValid(r);
+    EXPECT_NEAR(TotalArea(r), 5.0, 1e-9);
+    EXPECT_NEAR(Length(r, S), 7.0, 1e-9);
+    EXPECT_NEAR(Length(r, U), 3.0, 1e-9);
+}
+
+TEST(LabeledUnion, SeenWinsOnASharedEdge) {
+    const auto r = LabeledUnion({Rect(0, 0, 2, 2, {S, S, S, U}), Rect(0, 0, 1, 2)}, UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    EXPECT_NEAR(TotalArea(r), 4.0, 1e-9);
+    EXPECT_NEAR(Length(r, S), 8.0, 1e-9);
+    EXPECT_NEAR(Length(r, U), 0.0, 1e-9);
+}
+
+TEST(LabeledUnion, PartlyCoveredEdgeIsSplitWhereTheLabelChanges) {
+    const auto r = LabeledUnion({Rect(0, 0, 4, 2, {S, S, S, U}), Rect(0, 0.5, 1, 1.5)}, UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    ExpectValid(r);
+    EXPECT_NEAR(Length(r, S), 11.0, 1e-9);
+    EXPECT_NEAR(Length(r, U), 1.0, 1e-9);
+    int on_left = 0;
+    for (const auto& v : r.polygons[0].outer.vertices) on_left += std::abs(v.x()) < 1e-9;
+    EXPECT_EQ(on_left, 4);  // two corners and the two vertices where seen begins and ends
+}
+
+/// Four rooms around a pillar: the pillar survives as a hole whose walls are seen.
+TEST(LabeledUnion, HoleAroundAPillarSurvives) {
+    const auto r = LabeledUnion({Rect(0, 0, 3, 1, {U, U, S, U}), Rect(0, 2, 3, 3, {S, U, U, U}),
+                                 Rect(0, 0, 1, 3, {U, S, U, U}), Rect(2, 0, 3, 3, {U, U, U, S})},
+                                UnionConfig{});
+    ASSERT_EQ(r.polygons.size(), 1u);
+    ExpectValid(r);
+    ASSERT_EQ(r.polygons[0].holes.size(), 1u);
+    EXPECT_NEAR(TotalArea(r), 8.0, 1e-9);
+    EXPECT_NEAR(geometry::LabeledLength(geometry::LabeledPolygon{r.polygons[0].holes[0], {}}, S), 4.0, 1e-9);
+    EXPECT_NEAR(Length(r, U), 12.0, 1e-9);
+}
+
+TEST(LabeledUnion, SliversAndTinyIslandsAreRemovedButPillarsStay) {
+    // A 3 mm gap between two rooms closed at both ends: a sliver hole. A 4 cm pillar: a real hole.
+    const std::vector<geometry::LabeledPolygon> rooms{Rect(0, 0, 2, 1), Rect(0, 1.003, 2, 2),
+                                                      Rect(0, 0, 0.5, 2), Rect(1.5, 0, 2, 2)};
+    UnionConfig config;
+    const auto r = LabeledUnion(rooms, config);
+    ASSERT_EQ(r.polygons.size(), 1u);
+    EXPECT_TRUE(r.polygons[0].holes.empty());
+    EXPECT_EQ(r.slivers_removed, 1u);
+    EXPECT_NEAR(TotalArea(r), 4.0, 1e-9);
+
+    auto with_pillar = Rect(0, 0, 2, 2);
+    with_pillar.holes.push_back(Reversed(Rect(1, 1, 1.04, 1.04).outer));
+    const auto island = Rect(5, 5, 5.03, 5.03);  // 9 cm^2 of free space alone: an artefact
+    const auto p = LabeledUnion({with_pillar, island}, config);
+    ASSERT_EQ(p.polygons.size(), 1u);
+    EXPECT_EQ(p.polygons[0].holes.size(), 1u);
+    EXPECT_NEAR(TotalArea(p), 4.0 - 0.0016, 1e-9);
+}
+
+/// Scan polygons of a real-looking room: the union is valid, at least as large as each input,
+/// no larger than their sum, independent of the order of the inputs, and labels are kept: every
+/// seen result edge lies on a seen input edge and every seen input edge on the boundary stays seen.
+TEST(LabeledUnion, ScanPolygonsOfARoomUniteWithTheirLabels) {
+    test::Scene scene;
+    test::AddLoop(scene, {{0, 0}, {8, 0}, {8, 3}, {5, 3}, {5, 6}, {0, 6}});  // an L-shaped room
+    test::AddPillar(scene, {2.5, 3.0}, {0.2, 0.2});
+    std::mt19937 rng(21);
+    std::vector<geometry::LabeledPolygon> scans;
+    for (const auto& [x, y, yaw] : std::vector<std::array<double, 3>>{
+             {1, 1, 0.6}, {6.5, 1.5, 3.0}, {1.5, 5, -1.0}, {4, 1.5, 1.8}, {3.5, 4.5, -2.5}, {7, 2, 2.5}}) {
+        const SliceViewpoint v{{x, y}, yaw, std::numbers::pi};
+        const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+        const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
+        ASSERT_TRUE(polygon.valid) << polygon.reason;
+        scans.push_back(polygon.polygon);
+    }
+    const UnionConfig config;
+    const auto all = LabeledUnion(scans, config);
+    ExpectValid(all);
+    double sum = 0.0;
+    for (const auto& s : scans) {
+        EXPECT_GE(TotalArea(all), geometry::Area(s) - 1e-6);
+        sum += geometry::Area(s);
+    }
+    EXPECT_LE(TotalArea(all), sum + 1e-6);
+    EXPECT_LE(TotalArea(all), 39.0 - 0.16 + 0.5);  // the room's free area, plus line noise
+
+    std::vector<std::size_t> order{0, 1, 2, 3, 4, 5};
+    for (int shuffle = 0; shuffle < 5; ++shuffle) {
+        std::shuffle(order.begin(), order.end(), rng);
+        std::vector<geometry::LabeledPolygon> permuted;
+        for (std::size_t i : order) permuted.push_back(scans[i]);
+        EXPECT_NEAR(TotalArea(LabeledUnion(permuted, config)), TotalArea(all), 1e-6);
+    }
+
+    std::vector<geometry::LabeledSegment> input_edges, result_edges;
+    for (const auto& s : scans) {
+        for (const auto& e : geometry::Edges(s)) input_edges.push_back(e);
+    }
+    for (const auto& p : all.polygons) {
+        for (const auto& e : geometry::Edges(p)) result_edges.push_back(e);
+    }
+    const double tol = 2.0 * config.label_tolerance_m;
+    const auto on = [&](const Vector2d& x, const geometry::LabeledSegment& e) {
+        return geometry::DistanceToSegment(x, e.a, e.b) <= tol;
+    };
+    for (const auto& r : result_edges) {
+        if (r.label != S || (r.b - r.a).norm() < 4 * tol) continue;
+        const Vector2d mid = 0.5 * (r.a + r.b);
+        EXPECT_TRUE(std::any_of(input_edges.begin(), input_edges.end(),
+                                [&](const auto& e) { return e.label == S && on(mid, e); }));
+    }
+    int checked = 0;
+    for (const auto& e : input_edges) {
+        if (e.label != S) continue;
+        for (double t = 0.1; t < 1.0; t += 0.2) {
+            const Vector2d x = e.a + t * (e.b - e.a);
+            const auto hit = std::find_if(result_edges.begin(), result_edges.end(), [&](const auto& r) {
+                const Vector2d ur = (r.b - r.a).normalized(), ue = (e.b - e.a).normalized();
+                const bool parallel = std::abs(ur.x() * ue.y() - ur.y() * ue.x()) < 0.03;
+                return on(x, r) && parallel && (r.b - r.a).norm() > 4 * tol;
+            });
+            if (hit == result_edges.end()) continue;  // inside the union now
+            EXPECT_EQ(hit->label, S);
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 50);
+}
+
+}  // namespace
+}  // namespace ariadne::mapping
