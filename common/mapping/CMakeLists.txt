@@ -11,11 +11,18 @@ ariadne_add_library(mapping
     EdgeIndex.cpp
     LabelRecovery.cpp
     LabeledUnion.cpp
+    LabeledMap.cpp
     ScanMapping.cpp
+    MultiSliceMap.cpp
+    GeoJsonParse.cpp
+    GeoJsonRead.cpp
+    GeoJsonWrite.cpp
+    MapPicture.cpp
   DEPS
     ariadne::geometry
     Eigen3::Eigen
     ${OpenCV_LIBS}
   PRIVATE_DEPS
     PkgConfig::POLYCLIPPING
+    nlohmann_json::nlohmann_json
 )

@@ -90,6 +90,10 @@ std::vector<Piece> Pieces(double length, const std::vector<Interval>& seen,
     return pieces;
 }
 
+Eigen::Vector2d OnGrid(const Eigen::Vector2d& p, double scale) {
+    return {std::round(p.x() * scale) / scale, std::round(p.y() * scale) / scale};
+}
+
 EdgeLabel LabelOf(Cover c) { return c == Cover::kSeen ? EdgeLabel::kSeen : EdgeLabel::kUnseen; }
 
 /// Short runs between (or next to) runs of one label take that label; then equal labels merge.
@@ -138,7 +142,8 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
             }
         }
         for (const Piece& piece : Smooth(Pieces(length, seen, unseen), config.min_label_run_m)) {
-            out.ring.vertices.push_back(p + piece.lo * u);
+            // Split points go onto the integer grid, so that merging again reproduces them.
+            out.ring.vertices.push_back(piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m));
             out.ring.labels.push_back(LabelOf(piece.cover));
             const double run = piece.hi - piece.lo;
             (piece.cover == Cover::kSeen ? out.stats.seen_m : out.stats.unseen_m) += run;

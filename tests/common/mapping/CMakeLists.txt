@@ -9,6 +9,10 @@ foreach(src
     scan_polygon_test.cpp
     edge_index_test.cpp
     labeled_union_test.cpp
-    room_mapping_test.cpp)
+    room_mapping_test.cpp
+    labeled_map_test.cpp
+    geojson_test.cpp
+    map_picture_test.cpp
+    mapping_config_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne::mapping ariadne_mapping_test_scene)
 endforeach()
