@@ -10,6 +10,7 @@ ariadne_add_library(mapping
     ScanPolygon.cpp
     EdgeIndex.cpp
     LabelRecovery.cpp
+    UnionPlan.cpp
     LabeledUnion.cpp
     LabeledMap.cpp
     ScanMapping.cpp

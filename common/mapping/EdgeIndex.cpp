@@ -83,4 +83,22 @@ void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+void EdgeIndex::InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const {
+    out.clear();
+    if (box.isEmpty()) return;
+    const Eigen::Vector2d lo = box.min() - origin_, hi = box.max() - origin_;
+    const std::int64_t r_lo = std::max<std::int64_t>(0, FloorDiv(lo.y() - tolerance_m_, cell_m_));
+    const std::int64_t r_hi = std::min<std::int64_t>(rows_ - 1, FloorDiv(hi.y() + tolerance_m_, cell_m_));
+    const std::int64_t c_lo = std::max<std::int64_t>(0, FloorDiv(lo.x() - tolerance_m_, cell_m_));
+    const std::int64_t c_hi = std::min<std::int64_t>(cols_ - 1, FloorDiv(hi.x() + tolerance_m_, cell_m_));
+    for (std::int64_t r = r_lo; r <= r_hi; ++r) {
+        for (std::int64_t c = c_lo; c <= c_hi; ++c) {
+            const auto cell = static_cast<std::size_t>(r * cols_ + c);
+            for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) out.push_back(cell_edges_[k]);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
 }  // namespace ariadne::mapping

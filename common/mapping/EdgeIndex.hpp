@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "geometry/Polygon2.hpp"
 
@@ -22,6 +23,10 @@ public:
     /// widened query a-b: a superset of the edges within tolerance_m of it. `out` is a scratch
     /// buffer the caller reuses across queries.
     void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<std::size_t>& out) const;
+
+    /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
+    /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.
+    void InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const;
 
     const std::vector<geometry::LabeledSegment>& edges() const { return edges_; }
     double cell_m() const { return cell_m_; }

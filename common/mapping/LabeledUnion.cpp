@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <polyclipping/clipper.hpp>
 
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/LabelRecovery.hpp"
+#include "mapping/UnionPlan.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -34,40 +36,50 @@ geometry::Ring2 FromPath(const cl::Path& path, double scale) {
     return ring;
 }
 
-/// Rings with the orientation the fill rule needs: outers CCW, holes CW.
-LabeledRing Oriented(const LabeledRing& ring, bool ccw) {
-    return (geometry::SignedArea(ring.vertices) > 0.0) == ccw ? ring : Reversed(ring);
-}
-
-void AddRing(const LabeledRing& ring, bool ccw, double scale, cl::Paths& paths,
-             std::vector<geometry::LabeledSegment>& edges) {
-    if (ring.vertices.size() < 3) return;
-    const LabeledRing r = Oriented(ring, ccw);
-    paths.push_back(ToPath(r.vertices, scale));
-    const std::size_t n = r.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const geometry::EdgeLabel label = i < r.labels.size() ? r.labels[i] : geometry::EdgeLabel::kSeen;
-        edges.push_back({r.vertices[i], r.vertices[(i + 1) % n], label});
+/// The polygon with the orientation the non-zero fill rule needs: outer CCW, holes CW.
+LabeledPolygon Normalized(const LabeledPolygon& polygon) {
+    const auto oriented = [](const LabeledRing& ring, bool ccw) {
+        LabeledRing r = (geometry::SignedArea(ring.vertices) > 0.0) == ccw ? ring : Reversed(ring);
+        r.labels.resize(r.vertices.size(), geometry::EdgeLabel::kSeen);
+        return r;
+    };
+    LabeledPolygon out;
+    out.outer = oriented(polygon.outer, true);
+    for (const auto& hole : polygon.holes) {
+        if (hole.vertices.size() >= 3) out.holes.push_back(oriented(hole, false));
     }
+    return out;
 }
 
-/// Weakly simple output (a ring touching itself at a vertex) shows as a repeated vertex.
-bool HasRepeatedVertex(cl::PolyTree& tree) {
-    for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
-        cl::Path sorted = node->Contour;
-        std::sort(sorted.begin(), sorted.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
-            return a.X != b.X ? a.X < b.X : a.Y < b.Y;
-        });
-        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return true;
+void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>& edges) {
+    const std::size_t n = ring.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) edges.push_back({ring.vertices[i], ring.vertices[(i + 1) % n], ring.labels[i]});
+}
+
+/// Weakly simple output (a ring touching itself or another at a vertex) shows as a repeated vertex.
+bool HasRepeatedVertex(const cl::Paths& paths) {
+    cl::Path all;
+    for (const cl::Path& p : paths) all.insert(all.end(), p.begin(), p.end());
+    std::sort(all.begin(), all.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
+        return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+    });
+    return std::adjacent_find(all.begin(), all.end()) != all.end();
+}
+
+/// Runs a Clipper operation into a tree; reruns StrictlySimple when the output touches itself.
+bool Execute(cl::ClipType op, const cl::Paths& subject, const cl::Paths& clip, cl::PolyTree& tree) {
+    for (const bool strict : {false, true}) {
+        cl::Clipper clipper;
+        clipper.StrictlySimple(strict);
+        clipper.AddPaths(subject, cl::ptSubject, true);
+        if (!clip.empty()) clipper.AddPaths(clip, cl::ptClip, true);
+        tree.Clear();
+        clipper.Execute(op, tree, cl::pftNonZero, cl::pftNonZero);
+        cl::Paths out;
+        cl::PolyTreeToPaths(tree, out);
+        if (strict || !HasRepeatedVertex(out)) return strict;
     }
-    return false;
-}
-
-void Union(const cl::Paths& paths, bool strictly_simple, cl::PolyTree& tree) {
-    cl::Clipper clipper;
-    clipper.StrictlySimple(strictly_simple);
-    clipper.AddPaths(paths, cl::ptSubject, true);
-    clipper.Execute(cl::ctUnion, tree, cl::pftNonZero, cl::pftNonZero);
+    return true;
 }
 
 double Perimeter(const cl::Path& path) {
@@ -91,35 +103,105 @@ bool IsSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
     return outer && area < c.min_island_area_m2;
 }
 
-/// Converts the outer `node` (with its holes, and the islands inside those holes) to polygons.
-void Collect(const cl::PolyNode& node, const EdgeIndex& index, const UnionConfig& c,
-             UnionResult& result) {
-    if (IsSliver(node.Contour, true, c)) {
-        ++result.slivers_removed;  // descendants lie inside it and are smaller still
-        return;
+/// Builds the result rings: cleaning, sliver rule, relabelling from the input edges.
+class Assembler {
+public:
+    Assembler(const EdgeIndex& index, const UnionConfig& config, UnionResult& result)
+        : index_(index), c_(config), result_(result) {}
+
+    /// The outer `node` with its holes, and the islands inside those holes, as polygons.
+    void AddTree(const cl::PolyNode& node) {
+        if (IsSliver(node.Contour, true, c_)) {
+            ++result_.slivers_removed;  // its holes and islands lie inside it, smaller still
+            return;
+        }
+        LabeledPolygon polygon;
+        polygon.outer = Relabel(node.Contour, true);
+        for (const cl::PolyNode* hole : node.Childs) {
+            if (IsSliver(hole->Contour, false, c_)) {
+                result_.slivers_removed += 1 + static_cast<std::size_t>(hole->ChildCount());
+                continue;  // filled: islands inside it are now covered
+            }
+            polygon.holes.push_back(Relabel(hole->Contour, false));
+            for (const cl::PolyNode* island : hole->Childs) AddTree(*island);
+        }
+        result_.polygons.push_back(std::move(polygon));
     }
-    const auto relabel = [&](const cl::Path& path, bool ccw) {
-        geometry::Ring2 ring = FromPath(path, c.scale_per_m);
+
+    /// A hole found locally, relabelled from the inputs unless it passed through unchanged.
+    void AddHole(cl::Path path, const LabeledRing* unchanged) {
+        if (c_.clean_distance_m > 0.0 && !unchanged) cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
+        if (IsSliver(path, false, c_)) {
+            ++result_.slivers_removed;
+            return;
+        }
+        holes_.push_back(unchanged ? *unchanged : Relabel(path, false));
+    }
+
+    /// Puts every local hole into the smallest result polygon whose outer ring holds it.
+    void PlaceHoles() {
+        std::vector<double> area(result_.polygons.size());
+        std::vector<Eigen::AlignedBox2d> boxes(result_.polygons.size());
+        for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
+            area[p] = geometry::SignedArea(result_.polygons[p].outer.vertices);
+            for (const auto& v : result_.polygons[p].outer.vertices) boxes[p].extend(v);
+        }
+        for (LabeledRing& hole : holes_) {
+            const Eigen::Vector2d probe = hole.vertices.front();
+            std::optional<std::size_t> best;
+            for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
+                if (!boxes[p].contains(probe) || (best && area[p] >= area[*best])) continue;
+                if (geometry::PointInRing(result_.polygons[p].outer.vertices, probe)) best = p;
+            }
+            if (best) {
+                result_.polygons[*best].holes.push_back(std::move(hole));
+            } else {
+                ++result_.holes_unplaced;
+            }
+        }
+    }
+
+private:
+    LabeledRing Relabel(const cl::Path& path, bool ccw) {
+        geometry::Ring2 ring = FromPath(path, c_.scale_per_m);
         if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
-        RelabeledRing r = RelabelRing(ring, index, c);
-        result.seen_length_m += r.stats.seen_m;
-        result.unseen_length_m += r.stats.unseen_m;
-        result.uncovered_length_m += r.stats.uncovered_m;
+        RelabeledRing r = RelabelRing(ring, index_, c_);
+        result_.uncovered_length_m += r.stats.uncovered_m;
         return std::move(r.ring);
-    };
-    LabeledPolygon polygon;
-    polygon.outer = relabel(node.Contour, true);
-    for (const cl::PolyNode* hole : node.Childs) {
-        if (IsSliver(hole->Contour, false, c)) {
-            ++result.slivers_removed;  // filled: islands inside it are now covered
-            result.slivers_removed += static_cast<std::size_t>(hole->ChildCount());
+    }
+
+    const EdgeIndex& index_;
+    const UnionConfig& c_;
+    UnionResult& result_;
+    std::vector<LabeledRing> holes_;
+};
+
+/// The part of a local cluster outside the union: points in a hole of every owner. Empty when
+/// it cannot stay local (the intersection encloses free space: an island).
+std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionPlan& plan,
+                                        const std::vector<LabeledPolygon>& polygons, double scale,
+                                        bool& strict) {
+    std::optional<cl::Paths> x;
+    for (std::size_t owner : cluster.owners) {
+        cl::Paths own;
+        for (std::size_t h : cluster.holes) {
+            const HoleRef& ref = plan.holes[h];
+            if (ref.polygon == owner) own.push_back(ToPath(polygons[owner].holes[ref.hole].vertices, scale));
+        }
+        if (!x) {
+            x = std::move(own);
             continue;
         }
-        polygon.holes.push_back(relabel(hole->Contour, false));
-        for (const cl::PolyNode* island : hole->Childs) Collect(*island, index, c, result);
+        cl::PolyTree tree;
+        strict |= Execute(cl::ctIntersection, *x, own, tree);
+        x->clear();
+        for (const cl::PolyNode* node : tree.Childs) {
+            if (node->ChildCount() > 0) return std::nullopt;
+            x->push_back(node->Contour);
+        }
+        if (x->empty()) break;
     }
-    result.area_m2 += geometry::Area(polygon);
-    result.polygons.push_back(std::move(polygon));
+    return x;
 }
 
 }  // namespace
@@ -138,31 +220,69 @@ LabeledRing Reversed(const LabeledRing& ring) {
 
 UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionConfig& config) {
     UnionResult result;
-    cl::Paths paths;
+    std::vector<LabeledPolygon> polygons;
+    for (const LabeledPolygon& input : inputs) {
+        if (input.outer.vertices.size() >= 3) polygons.push_back(Normalized(input));
+    }
+    if (polygons.empty()) return result;
+    const double s = config.scale_per_m;
+    // Holes closer than this to an outer ring, or to each other, are resolved together.
+    const double margin =
+        2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) + 2.0 / s;
+    UnionPlan plan = PlanUnion(polygons, margin);
+    if (!config.local_holes) {  // everything through the global sweep (the reference path)
+        plan.global_holes.clear();
+        for (std::size_t h = 0; h < plan.holes.size(); ++h) plan.global_holes.push_back(h);
+        plan.local.clear();
+    }
+    const auto hole = [&](std::size_t h) -> const LabeledRing& {
+        return polygons[plan.holes[h].polygon].holes[plan.holes[h].hole];
+    };
+
+    // Only rings that Clipper reshapes need relabelling, so only their edges are indexed.
+    cl::Paths global;
     std::vector<geometry::LabeledSegment> edges;
-    for (const LabeledPolygon& polygon : inputs) {
-        AddRing(polygon.outer, true, config.scale_per_m, paths, edges);
-        for (const LabeledRing& hole : polygon.holes) {
-            AddRing(hole, false, config.scale_per_m, paths, edges);
+    const auto add_global = [&](const LabeledRing& ring) {
+        global.push_back(ToPath(ring.vertices, s));
+        AppendEdges(ring, edges);
+    };
+    for (const LabeledPolygon& p : polygons) add_global(p.outer);
+    for (std::size_t h : plan.global_holes) add_global(hole(h));
+    std::vector<std::pair<cl::Paths, const LabeledRing*>> local_holes;
+    for (const HoleCluster& cluster : plan.local) {
+        if (cluster.covered) continue;
+        if (cluster.owners.size() == 1) {  // nothing else reaches these holes: unchanged
+            for (std::size_t h : cluster.holes) local_holes.push_back({{ToPath(hole(h).vertices, s)}, &hole(h)});
+            continue;
+        }
+        if (auto x = ResolveCluster(cluster, plan, polygons, s, result.strictly_simple_pass)) {
+            local_holes.push_back({std::move(*x), nullptr});
+            for (std::size_t h : cluster.holes) AppendEdges(hole(h), edges);
+        } else {
+            for (std::size_t h : cluster.holes) add_global(hole(h));
         }
     }
-    if (paths.empty()) return result;
 
     cl::PolyTree tree;
-    Union(paths, false, tree);
-    if (HasRepeatedVertex(tree)) {
-        result.strictly_simple_pass = true;
-        tree.Clear();
-        Union(paths, true, tree);
-    }
-    const double clean = config.clean_distance_m * config.scale_per_m;
-    if (clean > 0.0) {
+    result.strictly_simple_pass |= Execute(cl::ctUnion, global, {}, tree);
+    if (config.clean_distance_m > 0.0) {
         for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
-            cl::CleanPolygon(node->Contour, clean);
+            cl::CleanPolygon(node->Contour, config.clean_distance_m * s);
         }
     }
     const EdgeIndex index(std::move(edges), config.label_tolerance_m);
-    for (const cl::PolyNode* outer : tree.Childs) Collect(*outer, index, config, result);
+    Assembler assembler(index, config, result);
+    for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
+    for (auto& [paths, unchanged] : local_holes) {
+        for (cl::Path& path : paths) assembler.AddHole(std::move(path), unchanged);
+    }
+    assembler.PlaceHoles();
+    result.local_clusters = plan.local.size();
+    for (const LabeledPolygon& p : result.polygons) {
+        result.area_m2 += geometry::Area(p);
+        result.seen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kSeen);
+        result.unseen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kUnseen);
+    }
     return result;
 }
 

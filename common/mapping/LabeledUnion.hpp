@@ -17,14 +17,17 @@ struct UnionResult {
     double uncovered_length_m = 0.0;  ///< result edges on no input edge (labelled unseen)
     std::size_t slivers_removed = 0;  ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
+    std::size_t local_clusters = 0;  ///< clusters of holes resolved locally (see UnionPlan.hpp)
+    std::size_t holes_unplaced = 0;  ///< local holes no result polygon held (never expected)
 };
 
 /// Label-preserving union (section "Union across scans" of docs/algorithms.md): Clipper's Vatti
 /// union in integer units (config.scale_per_m) with the non-zero fill rule, Clipper's
 /// CleanPolygons, removal of rings thinner than config.sliver_width_m (mean width 2A/P) and of
 /// islands smaller than config.min_island_area_m2; then every result edge is labelled from the
-/// input edges it lies on (seen if any covering input edge is seen). Input rings may have either
-/// orientation; rings with fewer than three vertices are ignored.
+/// input edges it lies on (seen if any covering input edge is seen). Holes away from every outer
+/// ring are resolved locally instead of in the global sweep (UnionPlan.hpp); the result is the
+/// same. Input rings may have either orientation; rings with fewer than three vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
 

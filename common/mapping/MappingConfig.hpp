@@ -61,6 +61,7 @@ struct UnionConfig {
     double clean_distance_m = 0.001;  ///< Clipper CleanPolygons distance (spikes, near-collinear), m
     double sliver_width_m = 0.01;     ///< rings whose mean width 2A/P is below this are removed, m
     double min_island_area_m2 = 0.0025;  ///< separate free-space rings smaller than this are removed, m^2
+    bool local_holes = true;  ///< resolve holes away from outer rings locally (faster, same result)
 };
 
 /// Everything map building needs, with the paper's defaults.

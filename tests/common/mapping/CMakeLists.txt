@@ -16,3 +16,5 @@ foreach(src
     mapping_config_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne::mapping ariadne_mapping_test_scene)
 endforeach()
+ariadne_add_gtest(realdata_mapping_test.cpp LIBS ariadne::mapping ariadne_mapping_test_scene
+                  LABELS realdata)

@@ -222,5 +222,45 @@ TEST(LabeledUnion, ScanPolygonsOfARoomUniteWithTheirLabels) {
     EXPECT_GT(checked, 50);
 }
 
+/// Holes resolved locally give the same union as the plain global sweep: maps of a hall full of
+/// pillars and boxes, built from different scans, united with and without local holes.
+TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
+    test::Scene scene;
+    test::AddLoop(scene, {{0, 0}, {24, 0}, {24, 16}, {0, 16}});
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double x = 3; x < 24; x += 3) {
+        for (double y = 3; y < 16; y += 3) test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
+    }
+    UnionConfig local, global;
+    global.local_holes = false;
+    for (int round = 0; round < 3; ++round) {
+        std::vector<geometry::LabeledPolygon> maps;
+        for (int m = 0; m < 2; ++m) {
+            std::vector<geometry::LabeledPolygon> scans;
+            for (int k = 0; k < 25; ++k) {
+                const SliceViewpoint v{{1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
+                const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+                const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
+                if (polygon.valid) scans.push_back(polygon.polygon);
+            }
+            for (auto& p : LabeledUnion(scans, local).polygons) maps.push_back(std::move(p));
+        }
+        const auto a = LabeledUnion(maps, local);
+        const auto b = LabeledUnion(maps, global);
+        ExpectValid(a);
+        EXPECT_GT(a.local_clusters, 0u);
+        EXPECT_EQ(b.local_clusters, 0u);
+        EXPECT_EQ(a.holes_unplaced, 0u);
+        EXPECT_NEAR(TotalArea(a), TotalArea(b), 1e-6 * TotalArea(b));
+        EXPECT_NEAR(Length(a, S), Length(b, S), 0.01);
+        std::size_t holes_a = 0, holes_b = 0;
+        for (const auto& p : a.polygons) holes_a += p.holes.size();
+        for (const auto& p : b.polygons) holes_b += p.holes.size();
+        EXPECT_EQ(holes_a, holes_b);
+        EXPECT_GT(holes_a, 5u);
+    }
+}
+
 }  // namespace
 }  // namespace ariadne::mapping

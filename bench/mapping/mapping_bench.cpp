@@ -1,0 +1,160 @@
+// Map-building benchmarks (docs/benchmarks.md, "Map building"). Run on one core:
+//   taskset -c 0 build/bin/bench_mapping
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "SyntheticScene.hpp"
+#include "mapping/LabeledMap.hpp"
+#include "mapping/LabeledUnion.hpp"
+#include "mapping/LineDetection.hpp"
+#include "geometry/Polygon2.hpp"
+#include "mapping/ScanMapping.hpp"
+#include "mapping/ScanPolygon.hpp"
+
+namespace {
+
+using namespace ariadne;
+using namespace ariadne::mapping;
+using Eigen::Vector2d;
+
+/// An office room 10 x 7 m: walls with a door, two pillars, a cabinet and table legs.
+test::Scene Office() {
+    test::Scene scene;
+    test::AddLoop(scene, {{0, 0}, {10, 0}, {10, 7}, {6, 7}, {6, 7.5}, {5, 7.5}, {5, 7}, {0, 7}});
+    test::AddPillar(scene, {3.0, 3.5}, {0.2, 0.2});
+    test::AddPillar(scene, {7.0, 3.5}, {0.2, 0.2});
+    test::AddPillar(scene, {8.5, 1.0}, {0.6, 0.3});  // cabinet
+    for (const Vector2d& leg : {Vector2d(4.5, 5.0), Vector2d(5.7, 5.0), Vector2d(4.5, 5.8), Vector2d(5.7, 5.8)}) {
+        test::AddPillar(scene, leg, {0.025, 0.025});
+    }
+    return scene;
+}
+
+/// A hall 100 x 60 m with a pillar every 4 m and 1500 boxes of clutter, for maps of many edges.
+test::Scene Hall() {
+    std::mt19937 rng(99);
+    test::Scene scene;
+    test::AddLoop(scene, {{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double x = 4; x < 100; x += 4) {
+        for (double y = 4; y < 60; y += 4) test::AddPillar(scene, {x, y}, {0.2, 0.2});
+    }
+    for (int i = 0; i < 1500; ++i) {
+        test::AddPillar(scene, {2 + 96 * u(rng), 2 + 56 * u(rng)}, {0.05 + 0.3 * u(rng), 0.05 + 0.3 * u(rng)});
+    }
+    return scene;
+}
+
+/// The walls of `scene` within `range_m` of p (ray casting only needs those).
+test::Scene Near(const test::Scene& scene, const Vector2d& p, double range_m) {
+    test::Scene local;
+    local.ceiling_m = scene.ceiling_m;
+    for (const auto& w : scene.walls) {
+        if (geometry::DistanceToSegment(p, w.a, w.b) <= range_m) local.walls.push_back(w);
+    }
+    return local;
+}
+
+/// A 180-degree scan polygon of the hall from v (2D slice of 361 rays, 1 cm noise, 12 m range).
+geometry::LabeledPolygon HallScan(const test::Scene& hall, const SliceViewpoint& v, std::mt19937& rng) {
+    const auto slice = test::SimulateSlice(Near(hall, v.position_m, 12.5), v, 361, 0.01, rng, 12.0);
+    return BuildScanPolygon(DetectLines(slice, LineDetectionConfig{}).lines, v, PolygonConfig{}).polygon;
+}
+
+void BM_SliceToLabeledPolygon(benchmark::State& state) {
+    const test::Scene scene = Office();
+    std::mt19937 rng(1);
+    const geometry::ScannerGeometry g;  // 181 x 256
+    const geometry::Pose2 T{2.0, 2.0, 0.6};
+    const geometry::PointCloud cloud = test::SimulateScan(scene, T, g, 0.01, rng);
+    const SliceViewpoint v = MakeViewpoint(geometry::ToIsometry3(T), g);
+    const MappingConfig config;
+    SliceScanResult r;
+    for (auto _ : state) {
+        r = ProcessSlice(cloud, v, SliceSpec{}, config);
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["cloud_points"] = static_cast<double>(cloud.size());
+    state.counters["slice_points"] = static_cast<double>(r.slice.size());
+    state.counters["lines"] = static_cast<double>(r.lines.lines.size());
+    state.counters["edges"] = static_cast<double>(r.polygon.polygon.outer.vertices.size());
+    state.counters["valid"] = r.polygon.valid;
+}
+BENCHMARK(BM_SliceToLabeledPolygon)->Unit(benchmark::kMillisecond);
+
+/// Stage timings of the same slice.
+void BM_SliceStages(benchmark::State& state) {
+    const test::Scene scene = Office();
+    std::mt19937 rng(1);
+    const geometry::ScannerGeometry g;
+    const geometry::Pose2 T{2.0, 2.0, 0.6};
+    const geometry::PointCloud cloud = test::SimulateScan(scene, T, g, 0.01, rng);
+    const SliceViewpoint v = MakeViewpoint(geometry::ToIsometry3(T), g);
+    const MappingConfig config;
+    const Slice2D slice = ExtractSlice(cloud, v, SliceSpec{}, config.slice);
+    const LineDetectionResult lines = DetectLines(slice, config.lines);
+    for (auto _ : state) {
+        switch (state.range(0)) {
+            case 0: benchmark::DoNotOptimize(ExtractSlice(cloud, v, SliceSpec{}, config.slice)); break;
+            case 1: benchmark::DoNotOptimize(DetectLines(slice, config.lines)); break;
+            default: benchmark::DoNotOptimize(BuildScanPolygon(lines.lines, v, config.polygon)); break;
+        }
+    }
+    state.SetLabel(state.range(0) == 0 ? "slice" : state.range(0) == 1 ? "hough lines" : "polygon");
+}
+BENCHMARK(BM_SliceStages)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+/// A map of at least `edges` edges from 180-degree scans at random places in the hall.
+LabeledMap HallMap(std::size_t edges, unsigned seed) {
+    static const test::Scene hall = Hall();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    LabeledMap map;
+    for (int scans = 0; scans < 20000 && EdgeCount(map.data()) < edges; ++scans) {
+        const SliceViewpoint v{{1 + 98 * u(rng), 1 + 58 * u(rng)}, 2 * std::numbers::pi * u(rng), std::numbers::pi};
+        map.Merge(HallScan(hall, v, rng));
+    }
+    return map;
+}
+
+void BM_UnionOfTwoMaps(benchmark::State& state) {
+    const auto edges = static_cast<std::size_t>(state.range(0));
+    const LabeledMap a = HallMap(edges, 1), b = HallMap(edges, 2);
+    std::vector<geometry::LabeledPolygon> inputs = a.polygons();
+    inputs.insert(inputs.end(), b.polygons().begin(), b.polygons().end());
+    UnionResult r;
+    for (auto _ : state) {
+        r = LabeledUnion(inputs, UnionConfig{});
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["edges_a"] = static_cast<double>(EdgeCount(a.data()));
+    state.counters["edges_b"] = static_cast<double>(EdgeCount(b.data()));
+    std::size_t out = 0;
+    for (const auto& p : r.polygons) out += geometry::Edges(p).size();
+    state.counters["edges_out"] = static_cast<double>(out);
+    state.counters["area_m2"] = r.area_m2;
+}
+BENCHMARK(BM_UnionOfTwoMaps)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+/// The per-scan cost in practice: one scan polygon merged into a map of that many edges.
+void BM_MergeScanIntoMap(benchmark::State& state) {
+    const LabeledMap base = HallMap(static_cast<std::size_t>(state.range(0)), 3);
+    std::mt19937 rng(4);
+    const geometry::LabeledPolygon scan = HallScan(Hall(), {{50.5, 31.0}, 0.3, std::numbers::pi}, rng);
+    for (auto _ : state) {
+        state.PauseTiming();
+        LabeledMap map = base;
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(map.Merge(scan));
+    }
+    state.counters["map_edges"] = static_cast<double>(EdgeCount(base.data()));
+    state.counters["scan_edges"] = static_cast<double>(scan.outer.vertices.size());
+}
+BENCHMARK(BM_MergeScanIntoMap)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
