@@ -1,0 +1,29 @@
+ariadne_add_library(mapping
+  SOURCES
+    MappingConfig.cpp
+    Slice.cpp
+    LineFit.cpp
+    LineDetection.cpp
+    PointClusters.cpp
+    VisibilityEnvelope.cpp
+    RingCheck.cpp
+    ScanPolygon.cpp
+    EdgeIndex.cpp
+    LabelRecovery.cpp
+    UnionPlan.cpp
+    LabeledUnion.cpp
+    LabeledMap.cpp
+    ScanMapping.cpp
+    MultiSliceMap.cpp
+    GeoJsonParse.cpp
+    GeoJsonRead.cpp
+    GeoJsonWrite.cpp
+    MapPicture.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+    ${OpenCV_LIBS}
+  PRIVATE_DEPS
+    PkgConfig::POLYCLIPPING
+    nlohmann_json::nlohmann_json
+)
