@@ -1,0 +1,21 @@
+ariadne_add_library(planning
+  SOURCES
+    PlanningConfig.cpp
+    PlanningInput.cpp
+    PlanResult.cpp
+    EdgeGrid.cpp
+    CandidateSampler.cpp
+    ViewGain.cpp
+    ViewScore.cpp
+    RobotFootprint.cpp
+    Router.cpp
+    SliceModel.cpp
+    ViewSelection.cpp
+    SlicePlanner.cpp
+    NextBestView.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+  PRIVATE_DEPS
+    ${OpenCV_LIBS}
+)

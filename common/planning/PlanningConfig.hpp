@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ariadne::planning {
+
+/// The simulated laser that rates a candidate (paper, section 3): a 180 deg fan, cast over a
+/// full turn so that the best half turn can be chosen.
+struct LaserConfig {
+    double angular_step_deg = 1.0;  ///< angle between neighbouring rays, deg; must divide 180
+    double min_range_m = 0.5;       ///< hits nearer than this are not measured, m
+    double max_range_m = 15.0;      ///< hits farther than this are not measured, m
+};
+
+/// Range limits for the slice cut at one height; overrides LaserConfig's limits there.
+struct SliceRangeConfig {
+    double height_m = 0.5;     ///< the slice's height above the floor, m (matched to 1 cm)
+    double min_range_m = 0.5;  ///< m
+    double max_range_m = 15.0; ///< m
+};
+
+/// The robot's body as the planner sees it. The footprint is a rectangle in the robot frame
+/// (x forward, y left, origin at the axle midpoint).
+struct RobotShapeConfig {
+    double length_m = 0.8;             ///< footprint along x, m
+    double width_m = 0.6;              ///< footprint along y, m
+    double center_offset_x_m = 0.0;    ///< footprint centre ahead of the axle midpoint, m
+    double height_m = 0.9;             ///< object boxes overlapping [0, height] are obstacles, m
+    double clearance_margin_m = 0.05;  ///< added on every side of the footprint, m
+};
+
+/// Weights of the score V * exp(-c1 * d) * exp(-c2 * rotation) (paper, section 3).
+/// Defaults come from the exploration ablation in docs/algorithms.md.
+struct ScoreConfig {
+    double c1_per_m = 0.1;    ///< c1, per metre of driven path (the paper prints 0.05 "cm^-1")
+    double c2_per_rad = 0.1;  ///< c2, per radian of total rotation (the paper prints 0.01)
+};
+
+/// The waypoint router used when a candidate cannot be reached directly.
+struct RouterConfig {
+    bool enabled = true;                    ///< route through waypoints when the direct path fails
+    double resolution_m = 0.05;             ///< raster cell size, m (coarsened to respect max_cells)
+    std::size_t max_cells = 4'000'000;      ///< upper bound on raster cells
+    double clearance_weight = 2.0;          ///< extra cost for passing closer than the turning radius
+};
+
+/// Everything the next-best-view planner needs besides its input.
+struct PlanningConfig {
+    std::size_t num_candidates = 200;   ///< nc, positions drawn per slice
+    std::uint64_t seed = 1;             ///< seed of the candidate draw; equal seeds give equal plans
+    LaserConfig laser;                  ///< default laser model
+    std::vector<SliceRangeConfig> slice_ranges;  ///< per-height range overrides (may be empty)
+    RobotShapeConfig robot;
+    ScoreConfig score;
+    RouterConfig router;
+    double min_gain_deg = 3.0;          ///< a view must see unseen edges over at least this fan angle, deg
+    double min_overlap_fraction = 0.2;  ///< share of the fan's rays that must hit seen edges (registration)
+    std::size_t max_reachability_checks = 200;  ///< calls of the reachability check per slice
+    std::size_t max_slices = 5;         ///< upper bound on the number of slices accepted
+};
+
+/// Every problem with the configuration, one message per field; empty when it is usable.
+std::vector<std::string> Validate(const PlanningConfig& config);
+
+/// The laser's range limits for a slice at height_m: the matching override or the defaults.
+struct RangeLimits {
+    double min_m = 0.5;   ///< m
+    double max_m = 15.0;  ///< m
+};
+RangeLimits RangeForHeight(const PlanningConfig& config, double height_m);
+
+/// Number of rays over a full turn (360 / angular_step_deg) and in one half-turn window
+/// (180 / angular_step_deg + 1, both ends included, as the real 181-point fan).
+int RaysPerTurn(const LaserConfig& laser);
+int RaysPerWindow(const LaserConfig& laser);
+
+/// The gain threshold in rays: ceil(min_gain_deg / angular_step_deg), at least 1.
+int MinGainRays(const PlanningConfig& config);
+
+}  // namespace ariadne::planning

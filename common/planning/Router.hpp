@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/OrientedBox.hpp"
+#include "geometry/Polygon2.hpp"
+#include "planning/EdgeGrid.hpp"
+#include "planning/PlanningConfig.hpp"
+
+namespace ariadne::planning {
+
+/// A route through free space to one goal, map frame.
+struct Route {
+    bool found = false;
+    std::string reason;                        ///< why not, when not found
+    std::vector<Eigen::Vector2d> waypoints_m;  ///< points after the start; the goal is the last
+    double length_m = 0.0;                     ///< polyline length from the start, m
+};
+
+/// Shortest routes from one start through a slice's free space for the inflated robot, so that
+/// doors and corridors can be passed (beyond the paper). A raster of the free polygon at
+/// RouterConfig::resolution_m: a cell is passable when the disc of InscribedClearance around its
+/// centre is free of edges and boxes (decided from the distance transform where that is certain,
+/// exactly from the edge grid in the band where it is not). One Dijkstra run from the start
+/// (8-connected, no corner cutting) serves every goal; the step cost grows where the clearance
+/// is below the turning radius, so routes keep to the middle of doors. Routes are shortened by
+/// line-of-sight pulling that never passes closer to obstacles than the raw route did.
+/// Refers to the grid only while constructing.
+class RouteField {
+public:
+    RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
+               const std::vector<geometry::OrientedBox>& obstacles, const Eigen::Vector2d& start_m,
+               const RobotShapeConfig& robot, const RouterConfig& config);
+
+    /// The route to goal_m, or the reason there is none.
+    Route RouteTo(const Eigen::Vector2d& goal_m) const;
+
+    double ResolutionM() const { return res_m_; }
+    int Cols() const { return cols_; }
+    int Rows() const { return rows_; }
+    /// Cells reachable from the start.
+    std::size_t ReachedCells() const { return reached_; }
+
+private:
+    int CellOf(const Eigen::Vector2d& p) const;  // -1 outside the raster
+    Eigen::Vector2d CenterOf(int cell) const;
+    void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
+                       const std::vector<geometry::OrientedBox>& obstacles);
+    void RunDijkstra(const Eigen::Vector2d& start_m);
+    bool LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const;
+    std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells) const;
+
+    RobotShapeConfig robot_;
+    RouterConfig config_;
+    Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+    Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
+    double res_m_ = 0.1;
+    int cols_ = 0, rows_ = 0;
+    std::vector<float> clearance_m_;    // distance-transform estimate, m
+    std::vector<std::uint8_t> passable_;
+    std::vector<float> cost_;           // Dijkstra cost from the start, inf when unreached
+    std::vector<std::int32_t> parent_;
+    std::size_t reached_ = 0;
+    std::string failure_;               // set when no route can exist at all
+};
+
+}  // namespace ariadne::planning
