@@ -1,0 +1,104 @@
+#include "planning/Router.hpp"
+
+#include <gtest/gtest.h>
+
+#include "PlanningFixtures.hpp"
+#include "planning/RobotFootprint.hpp"
+
+namespace ariadne::planning {
+namespace {
+
+// Two 5 m x 5 m rooms with a 0.2 m wall between them and a door of the given width.
+geometry::LabeledPolygon TwoRoomsWithDoor(double door_m) {
+    const double y0 = 2.5 - 0.5 * door_m, y1 = 2.5 + 0.5 * door_m;
+    return {test::MakeRing({{0, 0}, {5, 0}, {5, y0}, {5.2, y0}, {5.2, 0}, {10.2, 0}, {10.2, 5},
+                            {5.2, 5}, {5.2, y1}, {5, y1}, {5, 5}, {0, 5}}),
+            {}};
+}
+
+double Clearance(const std::vector<geometry::LabeledSegment>& edges, const Eigen::Vector2d& p) {
+    double d = 1e9;
+    for (const auto& e : edges) d = std::min(d, geometry::DistanceToSegment(p, e.a, e.b));
+    return d;
+}
+
+struct Scene {
+    std::vector<geometry::LabeledPolygon> polygons;
+    std::vector<geometry::LabeledSegment> edges;
+    EdgeGrid grid;
+    explicit Scene(geometry::LabeledPolygon p)
+        : polygons{std::move(p)}, edges(SliceEdges(polygons)), grid(edges) {}
+};
+
+TEST(Router, PassesTheDoorKeepingClearOfWalls) {
+    const Scene scene(TwoRoomsWithDoor(1.0));
+    const RobotShapeConfig robot;
+    const Eigen::Vector2d start(1.0, 1.0), goal(9.0, 4.0);
+    const RouteField field(scene.polygons, scene.grid, {}, start, robot, RouterConfig{});
+    const Route route = field.RouteTo(goal);
+    ASSERT_TRUE(route.found) << route.reason;
+    ASSERT_GE(route.waypoints_m.size(), 2u);
+    EXPECT_EQ(route.waypoints_m.back(), goal);
+    // Every point along the route keeps the inscribed clearance (to within a raster cell).
+    std::vector<Eigen::Vector2d> points{start};
+    points.insert(points.end(), route.waypoints_m.begin(), route.waypoints_m.end());
+    double length = 0.0;
+    bool through_door = false;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        length += (points[i + 1] - points[i]).norm();
+        for (double t = 0.0; t <= 1.0; t += 0.01) {
+            const Eigen::Vector2d p = points[i] + t * (points[i + 1] - points[i]);
+            EXPECT_GE(Clearance(scene.edges, p), InscribedClearance(robot) - field.ResolutionM());
+            if (std::abs(p.x() - 5.1) < 0.01) through_door = std::abs(p.y() - 2.5) < 0.5;
+        }
+    }
+    EXPECT_TRUE(through_door);
+    EXPECT_NEAR(route.length_m, length, 1e-9);
+    EXPECT_GT(route.length_m, (goal - start).norm());
+    EXPECT_LT(route.length_m, 1.25 * (goal - start).norm());
+}
+
+TEST(Router, ADoorNarrowerThanTheRobotIsNotPassed) {
+    const Scene scene(TwoRoomsWithDoor(0.55));
+    const RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
+                           RouterConfig{});
+    const Route route = field.RouteTo({9.0, 4.0});
+    EXPECT_FALSE(route.found);
+    EXPECT_NE(route.reason.find("no route"), std::string::npos) << route.reason;
+    EXPECT_TRUE(field.RouteTo({4.0, 4.0}).found);  // the robot's own room stays reachable
+}
+
+TEST(Router, GoesAroundABox) {
+    geometry::LabeledPolygon hall{test::Rectangle(0, 0, 12, 6), {}};
+    const Scene scene(hall);
+    const auto box = test::Box(6.0, 3.0, 2.0, 4.0);  // leaves 1 m on either side
+    const Eigen::Vector2d start(2.0, 3.0), goal(10.0, 3.0);
+    const RouteField field(scene.polygons, scene.grid, {box}, start, RobotShapeConfig{}, RouterConfig{});
+    const Route route = field.RouteTo(goal);
+    ASSERT_TRUE(route.found) << route.reason;
+    Eigen::Vector2d from = start;
+    for (const auto& to : route.waypoints_m) {
+        EXPECT_FALSE(geometry::FootprintIntersectsSegment(box, from, to));
+        from = to;
+    }
+    EXPECT_GT(route.length_m, 8.5);
+}
+
+TEST(Router, RobotParkedAgainstAWallCanLeave) {
+    const Scene scene(TwoRoomsWithDoor(1.0));
+    const Eigen::Vector2d start(0.32, 2.5);  // nearer to the wall than the inscribed clearance
+    const RouteField field(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, RouterConfig{});
+    EXPECT_TRUE(field.RouteTo({3.0, 2.5}).found);
+}
+
+TEST(Router, CoarsensToRespectTheCellBudget) {
+    const Scene scene(TwoRoomsWithDoor(1.0));
+    RouterConfig config;
+    config.max_cells = 2000;
+    const RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{}, config);
+    EXPECT_LE(field.Cols() * field.Rows(), 2600);  // the padding adds a few cells
+    EXPECT_GT(field.ResolutionM(), config.resolution_m);
+}
+
+}  // namespace
+}  // namespace ariadne::planning
