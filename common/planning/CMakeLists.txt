@@ -13,9 +13,12 @@ ariadne_add_library(planning
     ViewSelection.cpp
     SlicePlanner.cpp
     NextBestView.cpp
+    PlanJson.cpp
+    BoxesJson.cpp
+    PlanImage.cpp
   DEPS
     ariadne::geometry
     Eigen3::Eigen
-  PRIVATE_DEPS
+    nlohmann_json::nlohmann_json
     ${OpenCV_LIBS}
 )

@@ -35,15 +35,16 @@ struct RobotShapeConfig {
 /// Weights of the score V * exp(-c1 * d) * exp(-c2 * rotation) (paper, section 3).
 /// Defaults come from the exploration ablation in docs/algorithms.md.
 struct ScoreConfig {
-    double c1_per_m = 0.1;    ///< c1, per metre of driven path (the paper prints 0.05 "cm^-1")
-    double c2_per_rad = 0.1;  ///< c2, per radian of total rotation (the paper prints 0.01)
+    double c1_per_m = 0.2;    ///< c1, per metre of driven path (the paper prints 0.05 "cm^-1")
+    double c2_per_rad = 0.2;  ///< c2, per radian of total rotation (the paper prints 0.01)
 };
 
 /// The waypoint router used when a candidate cannot be reached directly.
 struct RouterConfig {
     bool enabled = true;                    ///< route through waypoints when the direct path fails
-    double resolution_m = 0.05;             ///< raster cell size, m (coarsened to respect max_cells)
+    double resolution_m = 0.1;              ///< raster cell size, m (coarsened to respect max_cells)
     std::size_t max_cells = 4'000'000;      ///< upper bound on raster cells
+    double max_route_radius_m = 50.0;       ///< the raster covers the map this far around the robot, m
     double clearance_weight = 2.0;          ///< extra cost for passing closer than the turning radius
 };
 

@@ -12,7 +12,6 @@
 namespace ariadne::planning {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr int kShift = 4;  // OpenCV sub-pixel bits for drawing
 // How far the true distance to an obstacle may differ from the raster's: a drawn line's pixels
 // lie within about 1.12 px of every point of the line.
@@ -41,9 +40,12 @@ RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, co
                        const Eigen::Vector2d& start_m, const RobotShapeConfig& robot,
                        const RouterConfig& config)
     : robot_(robot), config_(config), start_m_(start_m) {
-    const Extent extent = PolygonExtent(polygons);
+    Extent extent = PolygonExtent(polygons);
+    const Eigen::Vector2d window = Eigen::Vector2d::Constant(config.max_route_radius_m);
+    extent.lo = extent.lo.cwiseMax(start_m - window);
+    extent.hi = extent.hi.cwiseMin(start_m + window);
     if (!(extent.hi.x() > extent.lo.x() && extent.hi.y() > extent.lo.y())) {
-        failure_ = "the map has no area to route through";
+        failure_ = "the map has no area to route through near the robot";
         return;
     }
     const Eigen::Vector2d size = extent.hi - extent.lo;
@@ -54,7 +56,7 @@ RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, co
     cols_ = static_cast<int>(std::ceil(size.x() / res_m_)) + 2 * pad;
     rows_ = static_cast<int>(std::ceil(size.y() / res_m_)) + 2 * pad;
     BuildPassable(polygons, grid, obstacles);
-    RunDijkstra(start_m);
+    MarkStartRegion(start_m);
 }
 
 int RouteField::CellOf(const Eigen::Vector2d& p) const {
@@ -115,9 +117,26 @@ void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& poly
     }
 }
 
-void RouteField::RunDijkstra(const Eigen::Vector2d& start_m) {
-    const int start = CellOf(start_m);
-    if (start < 0) {
+template <typename Visit>
+void RouteField::ForEachMove(int cell, Visit&& visit) const {
+    const int c = cell % cols_, r = cell / cols_;
+    for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+            if ((dr == 0 && dc == 0) || c + dc < 0 || r + dr < 0 || c + dc >= cols_ || r + dr >= rows_) {
+                continue;
+            }
+            const int next = cell + dr * cols_ + dc;
+            if (!passable_[next]) continue;
+            const bool diagonal = dr != 0 && dc != 0;
+            if (diagonal && (!passable_[cell + dc] || !passable_[cell + dr * cols_])) continue;
+            visit(next, diagonal ? std::sqrt(2.0) * res_m_ : res_m_);
+        }
+    }
+}
+
+void RouteField::MarkStartRegion(const Eigen::Vector2d& start_m) {
+    start_cell_ = CellOf(start_m);
+    if (start_cell_ < 0) {
         failure_ = "the robot is outside the routing raster";
         return;
     }
@@ -127,7 +146,7 @@ void RouteField::RunDijkstra(const Eigen::Vector2d& start_m) {
     const int reach = static_cast<int>(std::ceil(escape / res_m_));
     for (int dr = -reach; dr <= reach; ++dr) {
         for (int dc = -reach; dc <= reach; ++dc) {
-            const int c = start % cols_ + dc, r = start / cols_ + dr;
+            const int c = start_cell_ % cols_ + dc, r = start_cell_ / cols_ + dr;
             if (c < 0 || r < 0 || c >= cols_ || r >= rows_) continue;
             const int cell = r * cols_ + c;
             if ((CenterOf(cell) - start_m).norm() <= escape && clearance_m_[cell] > 0.0f) {
@@ -135,44 +154,88 @@ void RouteField::RunDijkstra(const Eigen::Vector2d& start_m) {
             }
         }
     }
-    passable_[start] = 1;
-    const std::size_t n = passable_.size();
-    cost_.assign(n, kInf);
-    parent_.assign(n, -1);
-    const double preferred = CircumscribedClearance(robot_);
-    using Item = std::pair<float, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    cost_[start] = 0.0f;
-    open.push({0.0f, start});
-    while (!open.empty()) {
-        const auto [cost, cell] = open.top();
-        open.pop();
-        if (cost > cost_[cell]) continue;
+    passable_[start_cell_] = 1;
+    // The start's region. A diagonal move needs both orthogonal neighbours passable, so the
+    // moves connect exactly the 4-connected components: a 4-connected flood fill finds it.
+    region_.assign(passable_.size(), 0);
+    std::vector<int> todo{start_cell_};
+    region_[start_cell_] = 1;
+    const auto visit = [&](int next) {
+        if (passable_[next] && !region_[next]) {
+            region_[next] = 1;
+            todo.push_back(next);
+        }
+    };
+    while (!todo.empty()) {
+        const int cell = todo.back();
+        todo.pop_back();
         ++reached_;
-        const int c = cell % cols_, r = cell / cols_;
-        for (int dr = -1; dr <= 1; ++dr) {
-            for (int dc = -1; dc <= 1; ++dc) {
-                if ((dr == 0 && dc == 0) || c + dc < 0 || r + dr < 0 || c + dc >= cols_ ||
-                    r + dr >= rows_) {
-                    continue;
-                }
-                const int next = cell + dr * cols_ + dc;
-                if (!passable_[next]) continue;
-                if (dr != 0 && dc != 0 && (!passable_[cell + dc] || !passable_[cell + dr * cols_])) {
-                    continue;  // no cutting corners
-                }
-                const double shortfall = std::max(0.0, preferred - clearance_m_[next]) / preferred;
-                const double step = res_m_ * ((dr != 0 && dc != 0) ? std::sqrt(2.0) : 1.0);
-                const float total =
-                    cost + static_cast<float>(step * (1.0 + config_.clearance_weight * shortfall));
-                if (total < cost_[next]) {
-                    cost_[next] = total;
-                    parent_[next] = cell;
-                    open.push({total, next});
-                }
-            }
+        const int c = cell % cols_;
+        if (c > 0) visit(cell - 1);
+        if (c + 1 < cols_) visit(cell + 1);
+        if (cell >= cols_) visit(cell - cols_);
+        if (cell + cols_ < static_cast<int>(passable_.size())) visit(cell + cols_);
+    }
+    nodes_.assign(passable_.size(), Node{});
+}
+
+// The goal cell, or the nearest cell of the start's region next to it (the raster is coarser
+// than the map, and the goal's own cell may fail the conservative test); -1 when none.
+int RouteField::TargetCell(const Eigen::Vector2d& goal_m) const {
+    const int goal = CellOf(goal_m);
+    if (goal < 0 || region_[goal]) return goal;
+    const double near = InscribedClearance(robot_) + 2.0 * res_m_;
+    const int reach = static_cast<int>(std::ceil(near / res_m_));
+    int best = -1;
+    double best_gap = near;
+    for (int dr = -reach; dr <= reach; ++dr) {
+        for (int dc = -reach; dc <= reach; ++dc) {
+            const int c = goal % cols_ + dc, r = goal / cols_ + dr;
+            if (c < 0 || r < 0 || c >= cols_ || r >= rows_ || !region_[r * cols_ + c]) continue;
+            const double gap = (CenterOf(r * cols_ + c) - goal_m).norm();
+            if (gap <= best_gap) best_gap = gap, best = r * cols_ + c;
         }
     }
+    return best;
+}
+
+// A* from the start to target; the step cost (length times a clearance penalty >= 1) keeps the
+// octile distance an admissible and consistent heuristic.
+bool RouteField::Search(int target) {
+    if (++search_ == 0) {
+        for (Node& node : nodes_) node.stamp = 0;
+        search_ = 1;
+    }
+    const int goal_c = target % cols_, goal_r = target / cols_;
+    const auto heuristic = [&](int cell) {  // octile distance, m
+        const int dc = std::abs(cell % cols_ - goal_c), dr = std::abs(cell / cols_ - goal_r);
+        return static_cast<float>(res_m_ * (std::max(dc, dr) + (std::sqrt(2.0) - 1.0) * std::min(dc, dr)));
+    };
+    // Steps into cells closer to obstacles than the turning radius cost more.
+    const float preferred = static_cast<float>(CircumscribedClearance(robot_));
+    const float weight = static_cast<float>(config_.clearance_weight) / preferred;
+    using Item = std::pair<float, int>;  // f = g + h
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    nodes_[start_cell_] = {0.0f, -1, search_};
+    open.push({heuristic(start_cell_), start_cell_});
+    expanded_ = 0;
+    while (!open.empty()) {
+        const auto [f, cell] = open.top();
+        open.pop();
+        const float g = nodes_[cell].cost;
+        if (f > g + heuristic(cell) + 1e-4f) continue;  // a stale entry
+        ++expanded_;
+        if (cell == target) return true;
+        ForEachMove(cell, [&](int next, double step) {
+            const float factor = 1.0f + weight * std::max(0.0f, preferred - clearance_m_[next]);
+            const float total = g + static_cast<float>(step) * factor;
+            Node& node = nodes_[next];
+            if (node.stamp == search_ && total >= node.cost) return;
+            node = {total, cell, search_};
+            open.push({total + heuristic(next), next});
+        });
+    }
+    return false;
 }
 
 bool RouteField::LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const {
@@ -185,57 +248,52 @@ bool RouteField::LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, f
     return true;
 }
 
+// Greedy line-of-sight pulling. A line may pass no closer to obstacles than the raw route did
+// between its ends; a point where the robot turns must leave room to turn on the spot (the
+// turning radius) wherever the raw route offers such a point, so narrow doors are driven
+// straight through and turns happen before and after them.
 std::vector<Eigen::Vector2d> RouteField::Pull(const std::vector<int>& cells) const {
-    const float preferred = static_cast<float>(CircumscribedClearance(robot_));
+    const float turning = static_cast<float>(CircumscribedClearance(robot_));
     std::vector<Eigen::Vector2d> points{CenterOf(cells.front())};
     std::size_t i = 0;
     while (i + 1 < cells.size()) {
-        std::size_t next = i + 1;
+        std::size_t farthest = i + 1, farthest_turnable = 0;
         float lowest = std::min(clearance_m_[cells[i]], clearance_m_[cells[i + 1]]);
-        for (std::size_t j = i + 2; j < cells.size(); ++j) {
+        for (std::size_t j = i + 1; j < cells.size(); ++j) {
             lowest = std::min(lowest, clearance_m_[cells[j]]);
-            if (!LineClear(CenterOf(cells[i]), CenterOf(cells[j]), std::min(preferred, lowest))) break;
-            next = j;
+            if (j > i + 1 &&
+                !LineClear(CenterOf(cells[i]), CenterOf(cells[j]), std::min(turning, lowest))) {
+                break;
+            }
+            farthest = j;
+            if (clearance_m_[cells[j]] >= turning || j + 1 == cells.size()) farthest_turnable = j;
         }
+        const std::size_t next = farthest_turnable > i ? farthest_turnable : farthest;
         points.push_back(CenterOf(cells[next]));
         i = next;
     }
     return points;
 }
 
-Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) const {
+Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
     Route route;
     if (!failure_.empty()) {
         route.reason = failure_;
         return route;
     }
-    const int goal = CellOf(goal_m);
-    if (goal < 0) {
-        route.reason = "the goal is outside the routing raster";
+    if (CellOf(goal_m) < 0) {
+        route.reason = "the goal is outside the routing raster (farther than " +
+                       std::to_string(static_cast<int>(config_.max_route_radius_m)) + " m from the robot?)";
         return route;
     }
-    // The goal cell, or the best reached cell next to it (the raster is coarser than the map).
-    int best = std::isfinite(cost_[goal]) ? goal : -1;
-    const double near = InscribedClearance(robot_) + 2.0 * res_m_;
-    const int reach = static_cast<int>(std::ceil(near / res_m_));
-    double best_cost = best >= 0 ? cost_[goal] : std::numeric_limits<double>::infinity();
-    for (int dr = -reach; goal != best && dr <= reach; ++dr) {
-        for (int dc = -reach; dc <= reach; ++dc) {
-            const int c = goal % cols_ + dc, r = goal / cols_ + dr;
-            if (c < 0 || r < 0 || c >= cols_ || r >= rows_) continue;
-            const int cell = r * cols_ + c;
-            const double gap = (CenterOf(cell) - goal_m).norm();
-            if (!std::isfinite(cost_[cell]) || gap > near) continue;
-            if (cost_[cell] + gap < best_cost) best_cost = cost_[cell] + gap, best = cell;
-        }
-    }
-    if (best < 0) {
+    const int target = TargetCell(goal_m);
+    if (target < 0 || !Search(target)) {
         route.reason = "no route for the inflated footprint (" + std::to_string(reached_) +
                        " raster cells reachable from the robot)";
         return route;
     }
     std::vector<int> cells;
-    for (int cell = best; cell >= 0; cell = parent_[cell]) cells.push_back(cell);
+    for (int cell = target; cell >= 0; cell = nodes_[cell].parent) cells.push_back(cell);
     std::reverse(cells.begin(), cells.end());
     std::vector<Eigen::Vector2d> points = Pull(cells);
     points.front() = start_m_;

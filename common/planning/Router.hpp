@@ -23,13 +23,14 @@ struct Route {
 
 /// Shortest routes from one start through a slice's free space for the inflated robot, so that
 /// doors and corridors can be passed (beyond the paper). A raster of the free polygon at
-/// RouterConfig::resolution_m: a cell is passable when the disc of InscribedClearance around its
-/// centre is free of edges and boxes (decided from the distance transform where that is certain,
-/// exactly from the edge grid in the band where it is not). One Dijkstra run from the start
-/// (8-connected, no corner cutting) serves every goal; the step cost grows where the clearance
-/// is below the turning radius, so routes keep to the middle of doors. Routes are shortened by
-/// line-of-sight pulling that never passes closer to obstacles than the raw route did.
-/// Refers to the grid only while constructing.
+/// RouterConfig::resolution_m, within max_route_radius_m of the start: a cell is passable when
+/// the disc of InscribedClearance around its centre is free of edges and boxes (decided from the
+/// distance transform where that is certain, exactly from the edge grid in the band where it is
+/// not). The start's connected region is flood-filled once, so unreachable goals are refused at
+/// once; each goal then gets an A* search (8-connected, no corner cutting, octile heuristic)
+/// whose step cost grows where the clearance is below the turning radius, so routes keep to the
+/// middle of doors. Routes are shortened by line-of-sight pulling that never passes closer to
+/// obstacles than the raw route did. Refers to the grid only while constructing; one thread.
 class RouteField {
 public:
     RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
@@ -37,20 +38,26 @@ public:
                const RobotShapeConfig& robot, const RouterConfig& config);
 
     /// The route to goal_m, or the reason there is none.
-    Route RouteTo(const Eigen::Vector2d& goal_m) const;
+    Route RouteTo(const Eigen::Vector2d& goal_m);
 
     double ResolutionM() const { return res_m_; }
     int Cols() const { return cols_; }
     int Rows() const { return rows_; }
-    /// Cells reachable from the start.
+    /// Cells in the start's connected region.
     std::size_t ReachedCells() const { return reached_; }
+    /// Cells expanded by the last A* search.
+    std::size_t ExpandedCells() const { return expanded_; }
 
 private:
     int CellOf(const Eigen::Vector2d& p) const;  // -1 outside the raster
     Eigen::Vector2d CenterOf(int cell) const;
     void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                        const std::vector<geometry::OrientedBox>& obstacles);
-    void RunDijkstra(const Eigen::Vector2d& start_m);
+    void MarkStartRegion(const Eigen::Vector2d& start_m);
+    int TargetCell(const Eigen::Vector2d& goal_m) const;
+    bool Search(int target);
+    template <typename Visit>
+    void ForEachMove(int cell, Visit&& visit) const;
     bool LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const;
     std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells) const;
 
@@ -62,9 +69,17 @@ private:
     int cols_ = 0, rows_ = 0;
     std::vector<float> clearance_m_;    // distance-transform estimate, m
     std::vector<std::uint8_t> passable_;
-    std::vector<float> cost_;           // Dijkstra cost from the start, inf when unreached
-    std::vector<std::int32_t> parent_;
+    std::vector<std::uint8_t> region_;  // 1 in the start's connected region
+    int start_cell_ = -1;
+    struct Node {
+        float cost = 0.0f;        // A* cost from the start, valid where stamp == search_
+        std::int32_t parent = -1;
+        std::uint32_t stamp = 0;
+    };
+    std::vector<Node> nodes_;
+    std::uint32_t search_ = 0;
     std::size_t reached_ = 0;
+    std::size_t expanded_ = 0;
     std::string failure_;               // set when no route can exist at all
 };
 

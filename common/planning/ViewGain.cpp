@@ -18,9 +18,36 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() * b.y() - a.y() * b.x();
 }
 
-double AngleOf(const Eigen::Vector2d& v) {
-    const double a = std::atan2(v.y(), v.x());
-    return a < 0.0 ? a + kTwoPi : a;
+// atan2 in [0, 2 pi) to within 0.005 rad: only a first guess of a ray index, which the exact
+// side tests below then correct.
+double RoughAngle(const Eigen::Vector2d& v) {
+    const double ax = std::abs(v.x()), ay = std::abs(v.y());
+    const double r = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-300);
+    double a = r * (0.25 * std::numbers::pi + 0.273 * (1.0 - r));  // atan(r), r in [0, 1]
+    if (ay > ax) a = 0.5 * std::numbers::pi - a;
+    if (v.x() < 0.0) a = std::numbers::pi - a;
+    if (v.y() < 0.0) a = kTwoPi - a;
+    return a;
+}
+
+// The first ray k (counting up from `guess`, indices unwrapped) with cross(v, dir_k) >= 0, i.e.
+// on or counter-clockwise of v within a half turn. Exact: neighbouring edges test their shared
+// vertex with the same, exactly negated cross products, so no ray slips between them.
+int FirstRayFrom(const RayFan& fan, const Eigen::Vector2d& v, int guess) {
+    const int n = fan.num_rays;
+    const auto at = [&](int k) { return fan.dir[((k % n) + n) % n]; };
+    for (int step = 0; step < n && Cross(v, at(guess)) < 0.0; ++step) ++guess;
+    for (int step = 0; step < n && Cross(v, at(guess - 1)) >= 0.0; ++step) --guess;
+    return guess;
+}
+
+// The last ray k with cross(dir_k, v) >= 0: on or clockwise of v within a half turn.
+int LastRayTo(const RayFan& fan, const Eigen::Vector2d& v, int guess) {
+    const int n = fan.num_rays;
+    const auto at = [&](int k) { return fan.dir[((k % n) + n) % n]; };
+    for (int step = 0; step < n && Cross(at(guess), v) < 0.0; ++step) --guess;
+    for (int step = 0; step < n && Cross(at(guess + 1), v) >= 0.0; ++step) ++guess;
+    return guess;
 }
 
 // The longest circular run of windows with the best gain: its first window and length.
@@ -64,24 +91,27 @@ void CastFullTurn(const EdgeGrid& grid, const RayFan& fan, const Eigen::Vector2d
     const double inv_step = 1.0 / fan.step_rad;
     const auto& edges = grid.Edges();
     const Eigen::Vector2d reach = Eigen::Vector2d::Constant(max_range_m);
+    const double max_sq = max_range_m * max_range_m;
     grid.ForEachEdgeIn(p - reach, p + reach, [&](std::size_t i) {
         Eigen::Vector2d va = edges[i].a - p, vb = edges[i].b - p;
         double cross = Cross(va, vb);
-        if (std::abs(cross) <= 1e-12 * va.norm() * vb.norm()) return;
-        if (geometry::DistanceToSegment(p, edges[i].a, edges[i].b) > max_range_m) return;
+        if (cross * cross <= 1e-24 * va.squaredNorm() * vb.squaredNorm()) return;  // edge-on
+        const Eigen::Vector2d d = vb - va;
+        const double along = std::clamp(-va.dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((va + along * d).squaredNorm() > max_sq) return;
         if (cross < 0.0) {  // orient a -> b counter-clockwise as seen from p
             std::swap(va, vb);
             cross = -cross;
         }
-        const double angle_a = AngleOf(va), angle_b = AngleOf(vb);
-        const int k_a = static_cast<int>(std::ceil(angle_a * inv_step));
-        int k_b = static_cast<int>(std::floor(angle_b * inv_step));
-        if (angle_b < angle_a) k_b += n;  // the edge straddles phi = 0
-        const Eigen::Vector2d d = vb - va;
+        const int k_a = FirstRayFrom(fan, va, static_cast<int>(std::ceil(RoughAngle(va) * inv_step)));
+        int k_b = LastRayTo(fan, vb, static_cast<int>(std::floor(RoughAngle(vb) * inv_step)));
+        if (k_b < k_a) k_b += n;  // the edge straddles phi = 0
+        if (k_b - k_a >= n / 2 + 1) k_b -= n;  // guesses a turn apart: the span is < pi
+        const Eigen::Vector2d e = vb - va;
         const bool seen = edges[i].label == geometry::EdgeLabel::kSeen;
         for (int k = k_a; k <= k_b; ++k) {
-            const int kk = k % n;
-            const double denom = Cross(fan.dir[kk], d);
+            const int kk = ((k % n) + n) % n;
+            const double denom = Cross(fan.dir[kk], e);
             if (denom <= 0.0) continue;
             const double t = cross / denom;  // p + t u = a + s (b - a)
             double& best = out.range_m[kk];

@@ -4,12 +4,14 @@
 // a simple reachability check of our own. Header-only; not part of the library.
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "geometry/Angles.hpp"
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Polygon2.hpp"
+#include "planning/EdgeGrid.hpp"
 #include "planning/PlanningConfig.hpp"
 #include "planning/PlanningInput.hpp"
 #include "planning/Reachability.hpp"
@@ -90,6 +92,8 @@ struct StraightSegmentCheck {
     std::vector<geometry::OrientedBox> boxes;
     RobotShapeConfig robot;
     int* calls = nullptr;  ///< counts calls when set
+    /// When set, edges are looked up in this index instead of by brute force (benchmarks).
+    std::shared_ptr<const EdgeGrid> grid;
 
     static StraightSegmentCheck For(const PlanningInput& input, const RobotShapeConfig& robot = {}) {
         StraightSegmentCheck check;
@@ -108,6 +112,11 @@ struct StraightSegmentCheck {
                 what = "box " + std::to_string(i);
                 return true;
             }
+        }
+        if (grid) {
+            if (!grid->AnyEdgeIntersects(shape)) return false;
+            what = "map edge";
+            return true;
         }
         for (const auto& e : edges) {
             if (geometry::FootprintIntersectsSegment(shape, e.a, e.b)) {

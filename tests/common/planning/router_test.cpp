@@ -34,7 +34,7 @@ TEST(Router, PassesTheDoorKeepingClearOfWalls) {
     const Scene scene(TwoRoomsWithDoor(1.0));
     const RobotShapeConfig robot;
     const Eigen::Vector2d start(1.0, 1.0), goal(9.0, 4.0);
-    const RouteField field(scene.polygons, scene.grid, {}, start, robot, RouterConfig{});
+    RouteField field(scene.polygons, scene.grid, {}, start, robot, RouterConfig{});
     const Route route = field.RouteTo(goal);
     ASSERT_TRUE(route.found) << route.reason;
     ASSERT_GE(route.waypoints_m.size(), 2u);
@@ -49,7 +49,11 @@ TEST(Router, PassesTheDoorKeepingClearOfWalls) {
         for (double t = 0.0; t <= 1.0; t += 0.01) {
             const Eigen::Vector2d p = points[i] + t * (points[i + 1] - points[i]);
             EXPECT_GE(Clearance(scene.edges, p), InscribedClearance(robot) - field.ResolutionM());
-            if (std::abs(p.x() - 5.1) < 0.01) through_door = std::abs(p.y() - 2.5) < 0.5;
+        }
+        const Eigen::Vector2d a = points[i], b = points[i + 1];
+        if ((a.x() - 5.1) * (b.x() - 5.1) <= 0.0 && a.x() != b.x()) {  // crosses the wall's middle
+            const double y = a.y() + (b.y() - a.y()) * (5.1 - a.x()) / (b.x() - a.x());
+            through_door = std::abs(y - 2.5) < 0.5 - InscribedClearance(robot) + 0.1;
         }
     }
     EXPECT_TRUE(through_door);
@@ -60,7 +64,7 @@ TEST(Router, PassesTheDoorKeepingClearOfWalls) {
 
 TEST(Router, ADoorNarrowerThanTheRobotIsNotPassed) {
     const Scene scene(TwoRoomsWithDoor(0.55));
-    const RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
+    RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
                            RouterConfig{});
     const Route route = field.RouteTo({9.0, 4.0});
     EXPECT_FALSE(route.found);
@@ -73,7 +77,7 @@ TEST(Router, GoesAroundABox) {
     const Scene scene(hall);
     const auto box = test::Box(6.0, 3.0, 2.0, 4.0);  // leaves 1 m on either side
     const Eigen::Vector2d start(2.0, 3.0), goal(10.0, 3.0);
-    const RouteField field(scene.polygons, scene.grid, {box}, start, RobotShapeConfig{}, RouterConfig{});
+    RouteField field(scene.polygons, scene.grid, {box}, start, RobotShapeConfig{}, RouterConfig{});
     const Route route = field.RouteTo(goal);
     ASSERT_TRUE(route.found) << route.reason;
     Eigen::Vector2d from = start;
@@ -87,7 +91,7 @@ TEST(Router, GoesAroundABox) {
 TEST(Router, RobotParkedAgainstAWallCanLeave) {
     const Scene scene(TwoRoomsWithDoor(1.0));
     const Eigen::Vector2d start(0.32, 2.5);  // nearer to the wall than the inscribed clearance
-    const RouteField field(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, RouterConfig{});
+    RouteField field(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, RouterConfig{});
     EXPECT_TRUE(field.RouteTo({3.0, 2.5}).found);
 }
 
@@ -95,10 +99,50 @@ TEST(Router, CoarsensToRespectTheCellBudget) {
     const Scene scene(TwoRoomsWithDoor(1.0));
     RouterConfig config;
     config.max_cells = 2000;
-    const RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{}, config);
+    RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{}, config);
     EXPECT_LE(field.Cols() * field.Rows(), 2600);  // the padding adds a few cells
     EXPECT_GT(field.ResolutionM(), config.resolution_m);
 }
 
+// A room above a 2 m corridor, joined by a 1 m door in a 0.2 m wall.
+geometry::LabeledPolygon RoomOverCorridor() {
+    return {test::MakeRing({{0, 0}, {12, 0}, {12, 2}, {4.5, 2}, {4.5, 2.2}, {8, 2.2}, {8, 8.2}, {0, 8.2},
+                            {0, 2.2}, {3.5, 2.2}, {3.5, 2}, {0, 2}}),
+            {}};
+}
+
+TEST(Router, TurnsHappenWhereTheRobotCanTurnSoEveryLegIsDrivable) {
+    // Through a 1 m door the robot (0.7 m wide with margins) must drive straight: the waypoints
+    // before and after the door leave it room to turn, and every leg passes the swept-footprint
+    // check of the tests.
+    const RobotShapeConfig robot;
+    const std::vector<std::pair<geometry::LabeledPolygon, std::vector<Eigen::Vector2d>>> scenes = {
+        {TwoRoomsWithDoor(1.0), {{1.0, 4.0}, {9.0, 4.0}, {6.0, 0.8}, {9.5, 1.0}}},
+        {RoomOverCorridor(), {{2.8, 6.1}, {10.0, 1.0}, {1.0, 0.8}, {6.0, 1.5}, {8.0, 1.2}}},
+    };
+    for (const auto& [polygon, points] : scenes) {
+        const Scene scene(polygon);
+        const PlanningInput input = test::OneSlice(scene.polygons, {points[0].x(), points[0].y(), 2.9});
+        const auto check = test::StraightSegmentCheck::For(input, robot);
+        for (std::size_t g = 1; g < points.size(); ++g) {
+            RouteField field(scene.polygons, scene.grid, {}, points[0], robot, RouterConfig{});
+            const Route route = field.RouteTo(points[g]);
+            ASSERT_TRUE(route.found) << route.reason;
+            geometry::Pose2 from = input.T_map_robot;
+            for (std::size_t i = 0; i < route.waypoints_m.size(); ++i) {
+                const Eigen::Vector2d& w = route.waypoints_m[i];
+                const bool last = i + 1 == route.waypoints_m.size();
+                const Eigen::Vector2d next = last ? w : route.waypoints_m[i + 1];
+                const geometry::Pose2 to{w.x(), w.y(), last ? from.yaw_rad : std::atan2(next.y() - w.y(), next.x() - w.x())};
+                if (!last) {
+                    EXPECT_GE(Clearance(scene.edges, w), CircumscribedClearance(robot) - field.ResolutionM());
+                }
+                const Reachability r = check(from, to);
+                EXPECT_TRUE(r.collision_free) << "goal " << g << " leg " << i + 1 << " to " << w.transpose() << ": " << r.reason;
+                from = to;
+            }
+        }
+    }
+}
 }  // namespace
 }  // namespace ariadne::planning

@@ -174,5 +174,30 @@ TEST(ViewGain, EqualRangeOnASharedVertexCountsAsSeen) {
     EXPECT_NEAR(hits.range_m[45], 5.0 * std::sqrt(2.0), 1e-9);
 }
 
+TEST(ViewGain, NoRaySlipsThroughAVertexLyingOnARay) {
+    // A 72-gon around p whose vertices lie exactly on ray directions (every 5 deg), at
+    // alternating radii; each ray must hit an edge at the right range.
+    const Eigen::Vector2d p(0.3, -0.2);
+    geometry::LabeledPolygon polygon;
+    for (int k = 0; k < 72; ++k) {
+        const double a = DegToRad(5.0 * k), r = k % 2 ? 4.0 : 6.0;
+        polygon.outer.vertices.push_back(p + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        polygon.outer.labels.push_back(k % 3 ? EdgeLabel::kSeen : EdgeLabel::kUnseen);
+    }
+    const EdgeGrid grid(SliceEdges({polygon}));
+    for (const double step : {1.0, 0.5, 5.0}) {
+        LaserConfig laser;
+        laser.angular_step_deg = step;
+        const RayFan fan = MakeRayFan(laser);
+        RayHits hits;
+        CastFullTurn(grid, fan, p, 15.0, hits);
+        for (int k = 0; k < fan.num_rays; ++k) {
+            ASSERT_GE(hits.edge[k], 0) << "ray " << k << " at step " << step << " slipped through";
+            EXPECT_GE(hits.range_m[k], 4.0 * std::cos(DegToRad(2.5)) - 1e-9);
+            EXPECT_LE(hits.range_m[k], 6.0 + 1e-9);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace ariadne::planning
