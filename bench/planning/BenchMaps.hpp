@@ -60,7 +60,8 @@ inline geometry::LabeledRing Pillar(const Eigen::Vector2d& c, double radius, boo
     for (int k = 0; k < 8; ++k) {
         const Eigen::Vector2d mid = 0.5 * (ring.vertices[k] + ring.vertices[(k + 1) % 8]);
         const bool faces_viewer = (mid - c).dot(viewer - c) > 0.0;
-        ring.labels.push_back(far_side_unseen && !faces_viewer ? EdgeLabel::kUnseen : EdgeLabel::kSeen);
+        ring.labels.push_back(far_side_unseen && !faces_viewer ? EdgeLabel::kUnseen
+                                                               : EdgeLabel::kSeen);
     }
     return ring;
 }
@@ -73,7 +74,8 @@ inline PlanningInput CastleHallLike() {
         const bool far = m.y() > 20.0;
         const bool door = m.x() < 1e-9 && m.y() > 10.0 && m.y() < 12.0;  // west wall 10..12 m
         const bool east = std::abs(m.x() - 20.0) < 1e-9;  // pillar shadows at 8..11 and 14..17 m
-        const bool shadow = east && ((m.y() > 8.0 && m.y() < 11.0) || (m.y() > 14.0 && m.y() < 17.0));
+        const bool shadow =
+            east && ((m.y() > 8.0 && m.y() < 11.0) || (m.y() > 14.0 && m.y() < 17.0));
         return far || door || shadow;
     });
     for (const double x : {6.5, 13.5}) {
@@ -84,9 +86,10 @@ inline PlanningInput CastleHallLike() {
     PlanningInput input;
     input.slices.push_back({0.5, {hall}});
     input.T_map_robot = {robot.x(), robot.y(), std::numbers::pi / 2};
-    input.boxes = {MakeBox(10.0, 4.0, 1.6, 0.8, 0, 0, 0.75),   MakeBox(10.0, 9.0, 1.6, 0.8, 90, 0, 0.75),
-                   MakeBox(3.5, 15.0, 1.6, 0.8, 20, 0, 0.75),  MakeBox(16.5, 21.0, 1.6, 0.8, 0, 0, 0.75),
-                   MakeBox(19.6, 5.0, 0.6, 2.0, 0, 0, 1.8),    MakeBox(0.3, 20.0, 0.4, 2.5, 0, 1.2, 2.0)};
+    input.boxes = {
+        MakeBox(10.0, 4.0, 1.6, 0.8, 0, 0, 0.75),  MakeBox(10.0, 9.0, 1.6, 0.8, 90, 0, 0.75),
+        MakeBox(3.5, 15.0, 1.6, 0.8, 20, 0, 0.75), MakeBox(16.5, 21.0, 1.6, 0.8, 0, 0, 0.75),
+        MakeBox(19.6, 5.0, 0.6, 2.0, 0, 0, 1.8),   MakeBox(0.3, 20.0, 0.4, 2.5, 0, 1.2, 2.0)};
     return input;
 }
 
@@ -119,7 +122,8 @@ inline PlanningInput PillarForest(int n) {
     const std::vector<Eigen::Vector2d> corners{{0, 0}, {side, 0}, {side, side}, {0, side}};
     for (int s = 0; s < 4; ++s) {
         for (int k = 0; k < n; ++k) {
-            hall.outer.vertices.push_back(corners[s] + (corners[(s + 1) % 4] - corners[s]) * (static_cast<double>(k) / n));
+            hall.outer.vertices.push_back(corners[s] + (corners[(s + 1) % 4] - corners[s]) *
+                                                           (static_cast<double>(k) / n));
             hall.outer.labels.push_back((k + s) % 3 == 0 ? EdgeLabel::kUnseen : EdgeLabel::kSeen);
         }
     }
@@ -127,7 +131,8 @@ inline PlanningInput PillarForest(int n) {
         for (int j = 0; j < n; ++j) {
             const double x = 5.0 * i + 2.5, y = 5.0 * j + 2.5;
             geometry::LabeledRing p;
-            p.vertices = {{x - 0.4, y - 0.4}, {x - 0.4, y + 0.4}, {x + 0.4, y + 0.4}, {x + 0.4, y - 0.4}};
+            p.vertices = {
+                {x - 0.4, y - 0.4}, {x - 0.4, y + 0.4}, {x + 0.4, y + 0.4}, {x + 0.4, y - 0.4}};
             p.labels = {EdgeLabel::kSeen, (i + j) % 2 ? EdgeLabel::kUnseen : EdgeLabel::kSeen,
                         EdgeLabel::kSeen, EdgeLabel::kUnseen};
             hall.holes.push_back(p);

@@ -42,8 +42,10 @@ inline void SplitUnseen(geometry::LabeledRing& ring, double piece_m) {
     const std::size_t n = ring.vertices.size();
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d a = ring.vertices[i], b = ring.vertices[(i + 1) % n];
-        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece_m - 1e-9)));
-        for (int k = 0; k < pieces; ++k) out.vertices.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+        const int pieces =
+            std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece_m - 1e-9)));
+        for (int k = 0; k < pieces; ++k)
+            out.vertices.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
     }
     out.labels.assign(out.vertices.size(), geometry::EdgeLabel::kUnseen);
     ring = std::move(out);
@@ -59,17 +61,17 @@ inline World Prepared(World world) {
 
 /// The outcome of one simulated exploration.
 struct ExplorationResult {
-    int scans = 0;                  ///< scans taken, the first included
-    double coverage = 0.0;          ///< final share of wall length seen
+    int scans = 0;          ///< scans taken, the first included
+    double coverage = 0.0;  ///< final share of wall length seen
     double path_m = 0.0, rotation_rad = 0.0;
-    int scans_to[3] = {-1, -1, -1}; ///< scans to reach 90, 95, 99 % coverage (-1: never)
+    int scans_to[3] = {-1, -1, -1};  ///< scans to reach 90, 95, 99 % coverage (-1: never)
     double path_to95_m = 0.0, rotation_to95_rad = 0.0;
-    std::string stop;               ///< status that ended the run
-    double plan_ms = 0.0;           ///< total planning time
+    std::string stop;      ///< status that ended the run
+    double plan_ms = 0.0;  ///< total planning time
 };
 
 class ExplorationSim {
-public:
+  public:
     explicit ExplorationSim(World world)
         : world_(Prepared(std::move(world))),
           truth_(std::make_shared<EdgeGrid>(SliceEdges(world_.polygons))) {
@@ -97,7 +99,9 @@ public:
             for (int m = 0; m < 3; ++m) {
                 if (result.scans_to[m] < 0 && result.coverage >= marks[m]) {
                     result.scans_to[m] = result.scans;
-                    if (m == 1) result.path_to95_m = result.path_m, result.rotation_to95_rad = result.rotation_rad;
+                    if (m == 1)
+                        result.path_to95_m = result.path_m,
+                        result.rotation_to95_rad = result.rotation_rad;
                 }
             }
             if (result.scans >= max_scans) {
@@ -113,16 +117,21 @@ public:
             const NextBestViewPlan plan = PlanNextBestView(input, step, Check());
             result.plan_ms += plan.planning_time_ms;
             if (trace) {
-                std::fprintf(trace, "scan %2d at (%5.2f, %5.2f, %4.0f deg) coverage %.3f -> %s: %s\n", result.scans,
-                             pose.x_m, pose.y_m, pose.yaw_rad * 180 / std::numbers::pi, result.coverage,
+                std::fprintf(trace,
+                             "scan %2d at (%5.2f, %5.2f, %4.0f deg) coverage %.3f -> %s: %s\n",
+                             result.scans, pose.x_m, pose.y_m,
+                             pose.yaw_rad * 180 / std::numbers::pi, result.coverage,
                              std::string(ToString(plan.status)).c_str(), plan.reason.c_str());
             }
             if (trace && !plan.has_view && !plan.slices.empty()) {
                 std::map<std::string, int> reasons;
-                for (const Candidate& c : plan.slices[0].candidates) ++reasons[std::string(ToString(c.status)) + ": " + c.reason.substr(0, 70)];
-                for (const auto& [reason, count] : reasons) std::fprintf(trace, "    %3d x %s\n", count, reason.c_str());
+                for (const Candidate& c : plan.slices[0].candidates)
+                    ++reasons[std::string(ToString(c.status)) + ": " + c.reason.substr(0, 70)];
+                for (const auto& [reason, count] : reasons)
+                    std::fprintf(trace, "    %3d x %s\n", count, reason.c_str());
                 const char* png = std::getenv("ARIADNE_TRACE_PNG");
-                if (png && plan.status == PlanStatus::kNoReachableView) WritePng(png, RenderPlan(input, plan, 0));
+                if (png && plan.status == PlanStatus::kNoReachableView)
+                    WritePng(png, RenderPlan(input, plan, 0));
             }
             if (!plan.has_view) {
                 result.stop = std::string(ToString(plan.status));
@@ -135,7 +144,7 @@ public:
         return result;
     }
 
-private:
+  private:
     static constexpr double kCell = 0.1;
 
     // The scan: marks the first piece each ray hits within range, and the cells it passes.
@@ -145,43 +154,52 @@ private:
         const RayFan fan = MakeRayFan(laser);
         RayHits hits;
         CastFullTurn(*truth_, fan, pose.Translation(), 15.0, hits);
-        const int first = static_cast<int>(std::lround(geometry::WrapToTwoPi(pose.yaw_rad - std::numbers::pi / 2) / fan.step_rad));
+        const int first = static_cast<int>(
+            std::lround(geometry::WrapToTwoPi(pose.yaw_rad - std::numbers::pi / 2) / fan.step_rad));
         for (int j = 0; j < fan.window_rays; ++j) {
             const int k = (first + j) % fan.num_rays;
             const double range = hits.edge[k] >= 0 ? hits.range_m[k] : 15.0;
-            for (double t = 0.0; t <= range; t += 0.5 * kCell) Mark(pose.Translation() + t * fan.dir[k]);
-            if (hits.edge[k] >= 0 && range >= 0.5) *labels_[hits.edge[k]] = geometry::EdgeLabel::kSeen;
+            for (double t = 0.0; t <= range; t += 0.5 * kCell)
+                Mark(pose.Translation() + t * fan.dir[k]);
+            if (hits.edge[k] >= 0 && range >= 0.5)
+                *labels_[hits.edge[k]] = geometry::EdgeLabel::kSeen;
         }
     }
 
     void Mark(const Eigen::Vector2d& p) {
-        const int c = static_cast<int>((p.x() - lo_.x()) / kCell), r = static_cast<int>((p.y() - lo_.y()) / kCell);
-        if (c >= 0 && r >= 0 && c < cols_ && r < rows_) explored_[static_cast<std::size_t>(r) * cols_ + c] = 1;
+        const int c = static_cast<int>((p.x() - lo_.x()) / kCell),
+                  r = static_cast<int>((p.y() - lo_.y()) / kCell);
+        if (c >= 0 && r >= 0 && c < cols_ && r < rows_)
+            explored_[static_cast<std::size_t>(r) * cols_ + c] = 1;
     }
 
     bool Explored(const Eigen::Vector2d& p) const {
-        const int c = static_cast<int>((p.x() - lo_.x()) / kCell), r = static_cast<int>((p.y() - lo_.y()) / kCell);
-        return c >= 0 && r >= 0 && c < cols_ && r < rows_ && explored_[static_cast<std::size_t>(r) * cols_ + c];
+        const int c = static_cast<int>((p.x() - lo_.x()) / kCell),
+                  r = static_cast<int>((p.y() - lo_.y()) / kCell);
+        return c >= 0 && r >= 0 && c < cols_ && r < rows_ &&
+               explored_[static_cast<std::size_t>(r) * cols_ + c];
     }
 
     double Coverage() const {
         double seen = 0.0;
         for (std::size_t i = 0; i < labels_.size(); ++i) {
-            if (*labels_[i] == geometry::EdgeLabel::kSeen) seen += (truth_->Edges()[i].b - truth_->Edges()[i].a).norm();
+            if (*labels_[i] == geometry::EdgeLabel::kSeen)
+                seen += (truth_->Edges()[i].b - truth_->Edges()[i].a).norm();
         }
         return seen / total_m_;
     }
 
     ReachabilityCheck Check() const {
-        auto footprint = test::StraightSegmentCheck::For(
-            test::OneSlice({}, {}, world_.boxes), RobotShapeConfig{});
+        auto footprint = test::StraightSegmentCheck::For(test::OneSlice({}, {}, world_.boxes),
+                                                         RobotShapeConfig{});
         footprint.grid = truth_;
         return [this, footprint](const geometry::Pose2& from, const geometry::Pose2& to) {
             const Eigen::Vector2d a = from.Translation(), b = to.Translation();
             const int steps = std::max(1, static_cast<int>((b - a).norm() / kCell));
             for (int i = 0; i <= steps; ++i) {
                 if (!Explored(a + (b - a) * (static_cast<double>(i) / steps))) {
-                    return Reachability{false, "leaves the explored area", std::nan(""), std::nan("")};
+                    return Reachability{false, "leaves the explored area", std::nan(""),
+                                        std::nan("")};
                 }
             }
             return footprint(from, to);

@@ -22,7 +22,8 @@ World CastleTruth() {
     geometry::LabeledPolygon hall;
     hall.outer = test::Rectangle(0, 0, 20, 30);
     for (const double x : {6.5, 13.5}) {
-        for (const double y : {6.0, 12.0, 18.0, 24.0}) hall.holes.push_back(Pillar({x, y}, 0.43, false, {0, 0}));
+        for (const double y : {6.0, 12.0, 18.0, 24.0})
+            hall.holes.push_back(Pillar({x, y}, 0.43, false, {0, 0}));
     }
     w.polygons = {hall};
     w.boxes = CastleHallLike().boxes;
@@ -34,11 +35,11 @@ World Office() {
     World w;
     w.name = "office: corridor, 3 rooms, 1 m doors";
     geometry::LabeledPolygon office;
-    office.outer = test::MakeRing({{0, 0}, {24, 0}, {24, 2}, {20.5, 2}, {20.5, 2.2}, {24, 2.2}, {24, 8.2},
-                                   {16.1, 8.2}, {16.1, 2.2}, {19.5, 2.2}, {19.5, 2}, {12.5, 2}, {12.5, 2.2},
-                                   {15.9, 2.2}, {15.9, 8.2}, {8.1, 8.2}, {8.1, 2.2}, {11.5, 2.2}, {11.5, 2},
-                                   {4.5, 2}, {4.5, 2.2}, {7.9, 2.2}, {7.9, 8.2}, {0, 8.2}, {0, 2.2},
-                                   {3.5, 2.2}, {3.5, 2}, {0, 2}});
+    office.outer = test::MakeRing(
+        {{0, 0},      {24, 0},     {24, 2},     {20.5, 2},   {20.5, 2.2}, {24, 2.2},   {24, 8.2},
+         {16.1, 8.2}, {16.1, 2.2}, {19.5, 2.2}, {19.5, 2},   {12.5, 2},   {12.5, 2.2}, {15.9, 2.2},
+         {15.9, 8.2}, {8.1, 8.2},  {8.1, 2.2},  {11.5, 2.2}, {11.5, 2},   {4.5, 2},    {4.5, 2.2},
+         {7.9, 2.2},  {7.9, 8.2},  {0, 8.2},    {0, 2.2},    {3.5, 2.2},  {3.5, 2},    {0, 2}});
     w.polygons = {office};
     for (const double x : {2.0, 10.0, 18.0}) {
         w.boxes.push_back(MakeBox(x, 7.2, 1.6, 0.8, 0, 0, 0.75));
@@ -64,24 +65,27 @@ void Add(Summary& s, const ExplorationResult& r) {
     s.scans95 += r.scans_to[1];
     s.path95 += r.path_to95_m;
     s.rot95 += r.rotation_to95_rad;
-    s.time95 += r.scans_to[1] * kScanS + r.path_to95_m / kSpeedMps + r.rotation_to95_rad / kTurnRadps;
+    s.time95 +=
+        r.scans_to[1] * kScanS + r.path_to95_m / kSpeedMps + r.rotation_to95_rad / kTurnRadps;
 }
 
 void Print(const std::string& label, const Summary& s) {
     const double n = s.reached95 > 0 ? s.reached95 : 1;
-    std::printf("| %s | %d/%d | %.1f | %.1f | %.1f | %.0f | %.3f | %.1f | %s |\n", label.c_str(), s.reached95,
-                s.runs, s.scans95 / n, s.path95 / n, s.rot95 / n, s.time95 / n, s.coverage / s.runs,
-                s.scans / s.runs, s.stops.c_str());
+    std::printf("| %s | %d/%d | %.1f | %.1f | %.1f | %.0f | %.3f | %.1f | %s |\n", label.c_str(),
+                s.reached95, s.runs, s.scans95 / n, s.path95 / n, s.rot95 / n, s.time95 / n,
+                s.coverage / s.runs, s.scans / s.runs, s.stops.c_str());
 }
 
 void Header(const char* first) {
-    std::printf("| %s | reached 95 %% | scans to 95 %% | path to 95 %% m | rotation to 95 %% rad | T95 s |"
-                " final coverage | scans | early stops |\n", first);
+    std::printf(
+        "| %s | reached 95 %% | scans to 95 %% | path to 95 %% m | rotation to 95 %% rad | T95 s |"
+        " final coverage | scans | early stops |\n",
+        first);
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
 }
 
-Summary RunAll(const std::vector<World>& worlds, const PlanningConfig& base, int seeds, int max_scans,
-               std::vector<Summary>* per_world = nullptr) {
+Summary RunAll(const std::vector<World>& worlds, const PlanningConfig& base, int seeds,
+               int max_scans, std::vector<Summary>* per_world = nullptr) {
     Summary all;
     for (std::size_t w = 0; w < worlds.size(); ++w) {
         Summary one;
@@ -120,13 +124,15 @@ int main(int argc, char** argv) {
     const int seeds = quick ? 1 : 5, max_scans = 40;
     PlanningConfig base;
     base.max_reachability_checks = 2000;  // candidates outside the explored area fail the check
-    std::printf("T95 = scans * %.1f s + path / %.1f m/s + rotation / %.1f rad/s; %d seeds x %zu worlds\n\n", kScanS,
-                kSpeedMps, kTurnRadps, seeds, worlds.size());
+    std::printf(
+        "T95 = scans * %.1f s + path / %.1f m/s + rotation / %.1f rad/s; %d seeds x %zu worlds\n\n",
+        kScanS, kSpeedMps, kTurnRadps, seeds, worlds.size());
 
     std::printf("### c1 (1/m), c2 (1/rad), both worlds\n\n");
     Header("c1, c2");
-    const std::vector<double> c1s = quick ? std::vector<double>{0.0, 0.1, 5.0}
-                                          : std::vector<double>{0.0, 0.02, 0.05, 0.1, 0.2, 0.5, 5.0};
+    const std::vector<double> c1s = quick
+                                        ? std::vector<double>{0.0, 0.1, 5.0}
+                                        : std::vector<double>{0.0, 0.02, 0.05, 0.1, 0.2, 0.5, 5.0};
     const std::vector<double> c2s = quick ? std::vector<double>{0.0, 0.1}
                                           : std::vector<double>{0.0, 0.05, 0.1, 0.2, 0.5, 0.573};
     for (const double c1 : c1s) {
@@ -142,8 +148,9 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::printf("\n### Defaults (c1 = %.3g, c2 = %.3g) per world, and the overlap and gain thresholds\n\n",
-                base.score.c1_per_m, base.score.c2_per_rad);
+    std::printf(
+        "\n### Defaults (c1 = %.3g, c2 = %.3g) per world, and the overlap and gain thresholds\n\n",
+        base.score.c1_per_m, base.score.c2_per_rad);
     Header("setting");
     std::vector<Summary> per_world;
     RunAll(worlds, base, seeds, max_scans, &per_world);
@@ -151,12 +158,14 @@ int main(int argc, char** argv) {
     for (const double overlap : {0.0, 0.1, 0.3}) {
         PlanningConfig config = base;
         config.min_overlap_fraction = overlap;
-        Print("min_overlap_fraction " + std::to_string(overlap).substr(0, 4), RunAll(worlds, config, seeds, max_scans));
+        Print("min_overlap_fraction " + std::to_string(overlap).substr(0, 4),
+              RunAll(worlds, config, seeds, max_scans));
     }
     for (const double gain : {1.0, 5.0, 10.0}) {
         PlanningConfig config = base;
         config.min_gain_deg = gain;
-        Print("min_gain_deg " + std::to_string(gain).substr(0, 4), RunAll(worlds, config, seeds, max_scans));
+        Print("min_gain_deg " + std::to_string(gain).substr(0, 4),
+              RunAll(worlds, config, seeds, max_scans));
     }
     return 0;
 }

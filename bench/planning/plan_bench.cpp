@@ -5,10 +5,10 @@
 // Writes OUTPUT_DIR/castle_like_plan.{json,png} (default ./ariadne-out/planning).
 
 #include <algorithm>
-#include <numeric>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -42,13 +42,16 @@ test::StraightSegmentCheck GridCheck(const PlanningInput& input) {
 }
 
 // Plans with seeds 1, 2, ... until min_total_ms of planning or max_runs.
-Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs, double min_total_ms) {
+Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
+              double min_total_ms) {
     const auto check = GridCheck(input);
     PlanningConfig config;
     config.num_candidates = candidates;
     std::vector<double> total, index, sampling, gain, selection, checks;
     Stats stats;
-    for (int run = 0; run < max_runs && (run < 3 || std::accumulate(total.begin(), total.end(), 0.0) < min_total_ms); ++run) {
+    for (int run = 0; run < max_runs &&
+                      (run < 3 || std::accumulate(total.begin(), total.end(), 0.0) < min_total_ms);
+         ++run) {
         config.seed = static_cast<std::uint64_t>(run + 1);
         const NextBestViewPlan plan = PlanNextBestView(input, config, check);
         total.push_back(plan.planning_time_ms);
@@ -64,33 +67,40 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs, 
     stats.median_ms = Quantile(total, 0.5);
     stats.p90_ms = Quantile(total, 0.9);
     stats.max_ms = *std::max_element(total.begin(), total.end());
-    stats.phases = {Quantile(index, 0.5), Quantile(sampling, 0.5), Quantile(gain, 0.5), Quantile(selection, 0.5)};
+    stats.phases = {Quantile(index, 0.5), Quantile(sampling, 0.5), Quantile(gain, 0.5),
+                    Quantile(selection, 0.5)};
     stats.checks = Quantile(checks, 0.5);
     return stats;
 }
 
 void Header(const char* first) {
-    std::printf("| %s | runs | median ms | p90 ms | max ms | index | draw | gain | select | checks | status |\n", first);
+    std::printf(
+        "| %s | runs | median ms | p90 ms | max ms | index | draw | gain | select | checks | "
+        "status |\n",
+        first);
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void Row(const std::string& first, const Stats& s) {
-    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %s |\n", first.c_str(), s.runs,
-                s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms, s.phases.sampling_ms, s.phases.gain_ms,
-                s.phases.selection_ms, s.checks, s.status.c_str());
+    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %s |\n",
+                first.c_str(), s.runs, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
+                s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks,
+                s.status.c_str());
 }
 
 void WriteCastlePlan(const PlanningInput& input, const std::filesystem::path& dir) {
     std::filesystem::create_directories(dir);
     const auto plan = PlanNextBestView(input, PlanningConfig{}, GridCheck(input));
     const std::string json_error = WritePlanJson(dir / "castle_like_plan.json", plan);
-    const std::string png_error = WritePng(dir / "castle_like_plan.png", RenderPlan(input, plan, 0));
-    std::printf("\nplan written to %s/castle_like_plan.{json,png} %s%s\n", dir.c_str(), json_error.c_str(),
-                png_error.c_str());
+    const std::string png_error =
+        WritePng(dir / "castle_like_plan.png", RenderPlan(input, plan, 0));
+    std::printf("\nplan written to %s/castle_like_plan.{json,png} %s%s\n", dir.c_str(),
+                json_error.c_str(), png_error.c_str());
     if (plan.has_view) {
-        std::printf("view (%.2f, %.2f, %.1f deg), V = %d, score %.3f, d = %.2f m, %s\n", plan.T_map_view.x_m,
-                    plan.T_map_view.y_m, plan.T_map_view.yaw_rad * 180.0 / 3.141592653589793, plan.gain_rays,
-                    plan.score, plan.path_length_m, plan.reason.c_str());
+        std::printf("view (%.2f, %.2f, %.1f deg), V = %d, score %.3f, d = %.2f m, %s\n",
+                    plan.T_map_view.x_m, plan.T_map_view.y_m,
+                    plan.T_map_view.yaw_rad * 180.0 / 3.141592653589793, plan.gain_rays, plan.score,
+                    plan.path_length_m, plan.reason.c_str());
     }
 }
 
@@ -102,7 +112,8 @@ int main(int argc, char** argv) {
     using namespace ariadne::planning::bench;
     const std::filesystem::path out = argc > 1 ? argv[1] : "ariadne-out/planning";
     const PlanningInput castle = CastleHallLike();
-    std::printf("castle_hall stand-in: %zu edges, %zu boxes\n\n", EdgeCount(castle), castle.boxes.size());
+    std::printf("castle_hall stand-in: %zu edges, %zu boxes\n\n", EdgeCount(castle),
+                castle.boxes.size());
 
     std::printf("### One plan, castle_hall stand-in, nc = 200, seeds 1..N\n\n");
     Header("map");
@@ -115,7 +126,8 @@ int main(int argc, char** argv) {
         Row(std::to_string(nc), Measure(castle, nc, 100, 2000.0));
     }
 
-    std::printf("\n### Edges: castle_hall stand-in with every edge split (same area), nc = 200\n\n");
+    std::printf(
+        "\n### Edges: castle_hall stand-in with every edge split (same area), nc = 200\n\n");
     Header("edges");
     for (const int pieces : {1, 6, 61, 610}) {
         const PlanningInput map = Subdivided(castle, pieces);
@@ -126,7 +138,8 @@ int main(int argc, char** argv) {
     Header("edges (side m)");
     for (const int n : {5, 16, 50, 158}) {
         const PlanningInput map = PillarForest(n);
-        Row(std::to_string(EdgeCount(map)) + " (" + std::to_string(5 * n) + ")", Measure(map, 200, 100, 2000.0));
+        Row(std::to_string(EdgeCount(map)) + " (" + std::to_string(5 * n) + ")",
+            Measure(map, 200, 100, 2000.0));
     }
     WriteCastlePlan(castle, out);
     return 0;

@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "geometry/Angles.hpp"
 
@@ -39,11 +38,11 @@ std::size_t LineOfBox(std::string_view text, std::size_t index) {
 }
 
 class Reader {
-public:
+  public:
     Reader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
     BoxesReadResult Run();
 
-private:
+  private:
     void Fail(std::size_t line, const std::string& what) {
         result_.errors.push_back(source_ + ":" + std::to_string(line) + ": " + what);
     }

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "planning/EdgeGrid.hpp"
 
@@ -14,14 +13,14 @@ namespace ariadne::planning {
 /// (fixed by the standard) turned into doubles from its top 53 bits and into indices by
 /// rejection, so equal seeds give equal candidates everywhere.
 class UniformRng {
-public:
+  public:
     explicit UniformRng(std::uint64_t seed) : engine_(seed) {}
     /// Uniform in [0, 1).
     double Uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
     /// Uniform in {0, ..., n - 1}; n > 0.
     std::size_t Index(std::size_t n);
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

@@ -45,10 +45,12 @@ EdgeGrid::EdgeGrid(std::vector<geometry::LabeledSegment> edges, double cell_size
     origin_ = lo - Eigen::Vector2d::Constant(pad);
     const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-3) + Eigen::Vector2d::Constant(2 * pad);
     const double area = size.x() * size.y();
-    double cell = cell_size_m > 0.0
-                      ? cell_size_m
-                      : std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, edges_.size())));
-    cell = std::max(cell, std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, max_cells))));
+    double cell =
+        cell_size_m > 0.0
+            ? cell_size_m
+            : std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, edges_.size())));
+    cell =
+        std::max(cell, std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, max_cells))));
     cell_m_ = cell;
     cols_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell)));
     rows_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell)));
@@ -103,19 +105,21 @@ void EdgeGrid::Register() {
 // Cells without edges are wholly inside or outside: one sweep per row along its centre line
 // decides all of them (crossing parity, as in Contains).
 void EdgeGrid::ClassifyCells() {
-    state_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), Cell::kOutside);
+    state_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_),
+                  Cell::kOutside);
     std::vector<double> crossings;
     for (int r = 0; r < rows_; ++r) {
         const double y = origin_.y() + (r + 0.5) * cell_m_;
         crossings.clear();
-        ForEachEdgeIn(Eigen::Vector2d(origin_.x(), y),
-                      Eigen::Vector2d(origin_.x() + cols_ * cell_m_, y), [&](std::size_t i) {
-                          const auto& e = edges_[i];
-                          if ((e.a.y() > y) != (e.b.y() > y)) {
-                              crossings.push_back((e.b.x() - e.a.x()) * (y - e.a.y()) /
-                                                      (e.b.y() - e.a.y()) + e.a.x());
-                          }
-                      });
+        ForEachEdgeIn(
+            Eigen::Vector2d(origin_.x(), y), Eigen::Vector2d(origin_.x() + cols_ * cell_m_, y),
+            [&](std::size_t i) {
+                const auto& e = edges_[i];
+                if ((e.a.y() > y) != (e.b.y() > y)) {
+                    crossings.push_back((e.b.x() - e.a.x()) * (y - e.a.y()) / (e.b.y() - e.a.y()) +
+                                        e.a.x());
+                }
+            });
         std::sort(crossings.begin(), crossings.end());
         std::size_t left = 0;  // crossings at or left of the cell centre
         for (int c = 0; c < cols_; ++c) {

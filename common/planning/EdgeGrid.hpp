@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Polygon2.hpp"
@@ -15,7 +14,7 @@ namespace ariadne::planning {
 /// tests, clearance and footprint checks and the candidate draw. Map frame, metres. Owns a copy
 /// of the edges. Queries stamp edges to visit each once, so one grid serves one thread.
 class EdgeGrid {
-public:
+  public:
     /// Whether a cell lies wholly outside the map, wholly inside, or is crossed by an edge.
     enum class Cell : std::uint8_t { kOutside = 0, kInside = 1, kBoundary = 2 };
 
@@ -44,7 +43,7 @@ public:
     /// True when some edge crosses or touches the box's footprint.
     bool AnyEdgeIntersects(const geometry::OrientedBox& footprint) const;
 
-private:
+  private:
     std::size_t Index(int col, int row) const {
         return static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) +
                static_cast<std::size_t>(col);

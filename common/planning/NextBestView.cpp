@@ -49,7 +49,9 @@ void CombineSlices(NextBestViewPlan& plan, Models& models, const ScoreConfig& sc
         int total = view.gain_rays;
         for (std::size_t t = 0; t < models.size(); ++t) {
             if (t == s || !models[t]->Grid().Contains(view.T_map_view.Translation())) continue;
-            total += models[t]->Rater().RateWindow(view.T_map_view.Translation(), view.window_start)
+            total += models[t]
+                         ->Rater()
+                         .RateWindow(view.T_map_view.Translation(), view.window_start)
                          .gain_rays;
         }
         own.combined_gain_rays = total;
@@ -59,9 +61,9 @@ void CombineSlices(NextBestViewPlan& plan, Models& models, const ScoreConfig& sc
 
 // The most telling outcome when no slice has a view: the furthest any slice got.
 PlanStatus WorstCase(const std::vector<SlicePlan>& slices) {
-    const PlanStatus order[] = {PlanStatus::kNoReachableView, PlanStatus::kInsufficientOverlap,
+    const PlanStatus order[] = {PlanStatus::kNoReachableView,    PlanStatus::kInsufficientOverlap,
                                 PlanStatus::kGainBelowThreshold, PlanStatus::kNoFreeCandidates,
-                                PlanStatus::kNoUnseenEdges, PlanStatus::kPoseOutsideMap};
+                                PlanStatus::kNoUnseenEdges,      PlanStatus::kPoseOutsideMap};
     for (const PlanStatus status : order) {
         for (const SlicePlan& s : slices) {
             if (s.status == status) return status;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +14,7 @@ namespace ariadne::planning {
 namespace {
 
 const cv::Scalar kFree(235, 235, 235), kSeen(0, 0, 0), kUnseen(0, 0, 220), kBox(60, 110, 160),
-    kRobot(200, 90, 20), kChosen(40, 160, 40), kRejected(170, 170, 170);
+    kRobot(200, 90, 20), kChosen(40, 160, 40), kRejected(170, 170, 170), kNoOverlap(0, 150, 255);
 
 struct Canvas {
     cv::Mat image;
@@ -34,7 +33,8 @@ struct Canvas {
     }
 };
 
-Canvas MakeCanvas(const MapSlice& slice, const geometry::Pose2& robot, const PlanImageConfig& config) {
+Canvas MakeCanvas(const MapSlice& slice, const geometry::Pose2& robot,
+                  const PlanImageConfig& config) {
     Eigen::Vector2d lo = robot.Translation(), hi = robot.Translation();
     for (const auto& polygon : slice.polygons) {
         for (const auto& v : polygon.outer.vertices) {
@@ -46,18 +46,22 @@ Canvas MakeCanvas(const MapSlice& slice, const geometry::Pose2& robot, const Pla
     Canvas canvas;
     canvas.lo = lo;
     canvas.margin = config.margin_px;
-    canvas.scale = std::min(config.pixels_per_m, (config.max_side_px - 2.0 * config.margin_px) / size.maxCoeff());
+    canvas.scale = std::min(config.pixels_per_m,
+                            (config.max_side_px - 2.0 * config.margin_px) / size.maxCoeff());
     const int cols = static_cast<int>(std::ceil(size.x() * canvas.scale)) + 2 * config.margin_px;
-    const int rows = static_cast<int>(std::ceil(size.y() * canvas.scale)) + 2 * config.margin_px + 40;
+    const int rows =
+        static_cast<int>(std::ceil(size.y() * canvas.scale)) + 2 * config.margin_px + 40;
     canvas.image = cv::Mat(rows, cols, CV_8UC3, cv::Scalar(255, 255, 255));
     return canvas;
 }
 
 void DrawMap(Canvas& canvas, const MapSlice& slice) {
     for (const auto& polygon : slice.polygons) {
-        cv::fillPoly(canvas.image, std::vector<std::vector<cv::Point>>{canvas.Px(polygon.outer.vertices)}, kFree);
+        cv::fillPoly(canvas.image,
+                     std::vector<std::vector<cv::Point>>{canvas.Px(polygon.outer.vertices)}, kFree);
         for (const auto& hole : polygon.holes) {
-            cv::fillPoly(canvas.image, std::vector<std::vector<cv::Point>>{canvas.Px(hole.vertices)},
+            cv::fillPoly(canvas.image,
+                         std::vector<std::vector<cv::Point>>{canvas.Px(hole.vertices)},
                          cv::Scalar(255, 255, 255));
         }
     }
@@ -87,8 +91,10 @@ void DrawFootprint(Canvas& canvas, const geometry::Pose2& pose, const RobotShape
     for (const auto& c : corners) pts.push_back(canvas.Px(c));
     cv::polylines(canvas.image, pts, true, color, 2, cv::LINE_AA);
     const Eigen::Vector2d tip =
-        pose.Translation() + 0.6 * robot.length_m * Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
-    cv::arrowedLine(canvas.image, canvas.Px(pose.Translation()), canvas.Px(tip), color, 2, cv::LINE_AA, 0, 0.3);
+        pose.Translation() +
+        0.6 * robot.length_m * Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+    cv::arrowedLine(canvas.image, canvas.Px(pose.Translation()), canvas.Px(tip), color, 2,
+                    cv::LINE_AA, 0, 0.3);
 }
 
 void DrawFan(Canvas& canvas, const geometry::Pose2& pose, double radius_m) {
@@ -117,21 +123,27 @@ void DrawCandidates(Canvas& canvas, const SlicePlan& plan) {
     cv::applyColorMap(ramp, colors, cv::COLORMAP_VIRIDIS);
     for (const Candidate& c : plan.candidates) {
         const cv::Point p = canvas.Px(c.T_map_view.Translation());
-        if (c.status == CandidateStatus::kFootprintHitsBox || c.status == CandidateStatus::kFootprintHitsEdge) {
+        if (c.status == CandidateStatus::kFootprintHitsBox ||
+            c.status == CandidateStatus::kFootprintHitsEdge) {
             cv::drawMarker(canvas.image, p, kRejected, cv::MARKER_CROSS, 6, 1);
+        } else if (c.status == CandidateStatus::kOverlapTooSmall) {
+            cv::circle(canvas.image, p, 2, kNoOverlap, cv::FILLED);
         } else if (!Rated(c.status)) {
             cv::circle(canvas.image, p, 2, kRejected, cv::FILLED);
         } else {
             const double share = best > 0.0 ? c.bound_score / best : 0.0;
             const cv::Vec3b v = colors.at<cv::Vec3b>(static_cast<int>(std::lround(255 * share)));
-            cv::circle(canvas.image, p, 3 + static_cast<int>(3 * share), cv::Scalar(v[0], v[1], v[2]), cv::FILLED, cv::LINE_AA);
-            if (c.status == CandidateStatus::kUnreachable) cv::circle(canvas.image, p, 8, kUnseen, 1, cv::LINE_AA);
+            cv::circle(canvas.image, p, 3 + static_cast<int>(3 * share),
+                       cv::Scalar(v[0], v[1], v[2]), cv::FILLED, cv::LINE_AA);
+            if (c.status == CandidateStatus::kUnreachable)
+                cv::circle(canvas.image, p, 8, kUnseen, 1, cv::LINE_AA);
         }
     }
 }
 
 void DrawText(Canvas& canvas, const NextBestViewPlan& plan, const SlicePlan& slice) {
-    std::string text = "slice " + FormatNumber(slice.height_m) + " m: " + std::string(ToString(slice.status));
+    std::string text =
+        "slice " + FormatNumber(slice.height_m) + " m: " + std::string(ToString(slice.status));
     if (slice.chosen) {
         const Candidate& c = slice.candidates[*slice.chosen];
         text += "  V=" + std::to_string(c.gain_rays) + "  score=" + FormatNumber(c.score) +
@@ -148,7 +160,9 @@ cv::Mat RenderPlan(const PlanningInput& input, const NextBestViewPlan& plan, std
                    const PlanImageConfig& config) {
     if (slice >= input.slices.size() || slice >= plan.slices.size()) {
         cv::Mat image(60, 480, CV_8UC3, cv::Scalar(255, 255, 255));
-        cv::putText(image, "no slice " + std::to_string(slice) + " in this plan: " + std::string(ToString(plan.status)),
+        cv::putText(image,
+                    "no slice " + std::to_string(slice) +
+                        " in this plan: " + std::string(ToString(plan.status)),
                     {10, 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
         return image;
     }

@@ -2,9 +2,8 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "planning/PlanResult.hpp"
 #include "planning/PlanningConfig.hpp"
@@ -23,8 +22,9 @@ struct PlanImageConfig {
 
 /// A picture of one slice's plan like the paper's figure 4, x right and y up: free area grey,
 /// seen edges black, unseen edges red (dashed), object boxes brown, the robot blue, candidates
-/// as dots shaded by score (grey crosses where the footprint does not fit, grey dots where the
-/// gain is too low, red rings where unreachable), the chosen view green with its fan and the
+/// as dots shaded by their bound score (grey crosses where the footprint does not fit, grey dots
+/// where the gain is too low, orange dots where the overlap is too small, red rings where
+/// unreachable), the chosen view green with its fan and the
 /// route. BGR, 8 bit. An empty or unknown slice gives a small picture saying so.
 cv::Mat RenderPlan(const PlanningInput& input, const NextBestViewPlan& plan, std::size_t slice,
                    const PlanImageConfig& config = {});

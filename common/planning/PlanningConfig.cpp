@@ -28,8 +28,8 @@ void RequireRange(double min_m, double max_m, const std::string& where,
                   std::vector<std::string>& errors) {
     if (!(min_m >= 0.0) || !(max_m > min_m) || !std::isfinite(max_m)) {
         std::ostringstream s;
-        s << where << ": need 0 <= min_range_m < max_range_m < inf (got " << min_m << ", "
-          << max_m << ")";
+        s << where << ": need 0 <= min_range_m < max_range_m < inf (got " << min_m << ", " << max_m
+          << ")";
         errors.push_back(s.str());
     }
 }

@@ -17,9 +17,9 @@ struct LaserConfig {
 
 /// Range limits for the slice cut at one height; overrides LaserConfig's limits there.
 struct SliceRangeConfig {
-    double height_m = 0.5;     ///< the slice's height above the floor, m (matched to 1 cm)
-    double min_range_m = 0.5;  ///< m
-    double max_range_m = 15.0; ///< m
+    double height_m = 0.5;      ///< the slice's height above the floor, m (matched to 1 cm)
+    double min_range_m = 0.5;   ///< m
+    double max_range_m = 15.0;  ///< m
 };
 
 /// The robot's body as the planner sees it. The footprint is a rectangle in the robot frame
@@ -41,26 +41,27 @@ struct ScoreConfig {
 
 /// The waypoint router used when a candidate cannot be reached directly.
 struct RouterConfig {
-    bool enabled = true;                    ///< route through waypoints when the direct path fails
-    double resolution_m = 0.1;              ///< raster cell size, m (coarsened to respect max_cells)
-    std::size_t max_cells = 4'000'000;      ///< upper bound on raster cells
-    double max_route_radius_m = 50.0;       ///< the raster covers the map this far around the robot, m
-    double clearance_weight = 2.0;          ///< extra cost for passing closer than the turning radius
+    bool enabled = true;                ///< route through waypoints when the direct path fails
+    double resolution_m = 0.1;          ///< raster cell size, m (coarsened to respect max_cells)
+    std::size_t max_cells = 4'000'000;  ///< upper bound on raster cells
+    double max_route_radius_m = 50.0;   ///< the raster covers the map this far around the robot, m
+    double clearance_weight = 2.0;      ///< extra cost for passing closer than the turning radius
 };
 
 /// Everything the next-best-view planner needs besides its input.
 struct PlanningConfig {
-    std::size_t num_candidates = 200;   ///< nc, positions drawn per slice
-    std::uint64_t seed = 1;             ///< seed of the candidate draw; equal seeds give equal plans
-    LaserConfig laser;                  ///< default laser model
+    std::size_t num_candidates = 200;  ///< nc, positions drawn per slice
+    std::uint64_t seed = 1;            ///< seed of the candidate draw; equal seeds give equal plans
+    LaserConfig laser;                 ///< default laser model
     std::vector<SliceRangeConfig> slice_ranges;  ///< per-height range overrides (may be empty)
     RobotShapeConfig robot;
     ScoreConfig score;
     RouterConfig router;
-    double min_gain_deg = 3.0;          ///< a view must see unseen edges over at least this fan angle, deg
-    double min_overlap_fraction = 0.2;  ///< share of the fan's rays that must hit seen edges (registration)
+    double min_gain_deg = 3.0;  ///< a view must see unseen edges over at least this fan angle, deg
+    double min_overlap_fraction =
+        0.2;  ///< share of the fan's rays that must hit seen edges (registration)
     std::size_t max_reachability_checks = 200;  ///< calls of the reachability check per slice
-    std::size_t max_slices = 5;         ///< upper bound on the number of slices accepted
+    std::size_t max_slices = 5;                 ///< upper bound on the number of slices accepted
 };
 
 /// Every problem with the configuration, one message per field; empty when it is usable.

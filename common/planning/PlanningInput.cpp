@@ -26,7 +26,8 @@ std::string RingError(const geometry::LabeledRing& ring, const std::string& wher
     }
     for (std::size_t k = 0; k < ring.labels.size(); ++k) {
         const auto label = static_cast<unsigned>(ring.labels[k]);
-        if (label > 1u) return where + ".labels[" + std::to_string(k) + "] is neither seen nor unseen";
+        if (label > 1u)
+            return where + ".labels[" + std::to_string(k) + "] is neither seen nor unseen";
     }
     return {};
 }

@@ -12,16 +12,16 @@ namespace ariadne::planning {
 /// The map cut at one height: the union of the scans' labelled polygons there (outer rings
 /// counter-clockwise, holes clockwise, every edge labelled seen or unseen). Map frame, metres.
 struct MapSlice {
-    double height_m = 0.5;                              ///< height of the cut above the floor, m
-    std::vector<geometry::LabeledPolygon> polygons;     ///< disjoint polygons of free space
+    double height_m = 0.5;                           ///< height of the cut above the floor, m
+    std::vector<geometry::LabeledPolygon> polygons;  ///< disjoint polygons of free space
 };
 
 /// What one planning step is given. The planner only reads it.
 struct PlanningInput {
-    std::vector<MapSlice> slices;               ///< one to PlanningConfig::max_slices heights
-    std::vector<geometry::OrientedBox> boxes;   ///< segmented objects, map frame; those overlapping
-                                                ///< the robot's height are obstacles
-    geometry::Pose2 T_map_robot;                ///< the robot's current pose
+    std::vector<MapSlice> slices;              ///< one to PlanningConfig::max_slices heights
+    std::vector<geometry::OrientedBox> boxes;  ///< segmented objects, map frame; those overlapping
+                                               ///< the robot's height are obstacles
+    geometry::Pose2 T_map_robot;               ///< the robot's current pose
 };
 
 /// The first problem found in the input (a NaN, a ring whose labels do not match its vertices,

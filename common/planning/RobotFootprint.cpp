@@ -5,7 +5,8 @@
 
 namespace ariadne::planning {
 
-geometry::OrientedBox FootprintAt(const geometry::Pose2& T_map_robot, const RobotShapeConfig& robot) {
+geometry::OrientedBox FootprintAt(const geometry::Pose2& T_map_robot,
+                                  const RobotShapeConfig& robot) {
     geometry::OrientedBox box;
     const Eigen::Vector2d forward(std::cos(T_map_robot.yaw_rad), std::sin(T_map_robot.yaw_rad));
     box.center_xy = T_map_robot.Translation() + robot.center_offset_x_m * forward;

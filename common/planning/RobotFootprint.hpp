@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Pose2.hpp"
@@ -13,7 +12,8 @@ namespace ariadne::planning {
 
 /// The robot's footprint at T_map_robot, grown by the clearance margin on every side, as a box
 /// in the map frame from the floor to the robot's height.
-geometry::OrientedBox FootprintAt(const geometry::Pose2& T_map_robot, const RobotShapeConfig& robot);
+geometry::OrientedBox FootprintAt(const geometry::Pose2& T_map_robot,
+                                  const RobotShapeConfig& robot);
 
 /// Radius around the robot's origin that its inflated footprint covers at every heading, m: no
 /// heading fits where an obstacle is nearer than this.

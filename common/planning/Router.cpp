@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
-
 #include <opencv2/imgproc.hpp>
+#include <queue>
 
 #include "planning/RobotFootprint.hpp"
 
@@ -75,8 +74,10 @@ void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& poly
                                const std::vector<geometry::OrientedBox>& obstacles) {
     const double scale = (1 << kShift) / res_m_;
     const auto to_px = [&](const Eigen::Vector2d& p) {
-        const Eigen::Vector2d q = (p - origin_) * scale - Eigen::Vector2d::Constant(0.5 * (1 << kShift));
-        return cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+        const Eigen::Vector2d q =
+            (p - origin_) * scale - Eigen::Vector2d::Constant(0.5 * (1 << kShift));
+        return cv::Point(static_cast<int>(std::lround(q.x())),
+                         static_cast<int>(std::lround(q.y())));
     };
     const auto ring_px = [&](const geometry::LabeledRing& ring) {
         std::vector<cv::Point> pts;
@@ -91,7 +92,8 @@ void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& poly
         for (const auto& hole : polygon.holes) holes.push_back(ring_px(hole));
         if (!holes.empty()) cv::fillPoly(free, holes, 0, cv::LINE_8, kShift);
     }
-    for (const auto& e : grid.Edges()) cv::line(free, to_px(e.a), to_px(e.b), 0, 1, cv::LINE_8, kShift);
+    for (const auto& e : grid.Edges())
+        cv::line(free, to_px(e.a), to_px(e.b), 0, 1, cv::LINE_8, kShift);
     for (const auto& box : obstacles) {
         std::vector<cv::Point> pts;
         for (const auto& c : geometry::FootprintCorners(box)) pts.push_back(to_px(c));
@@ -111,8 +113,8 @@ void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& poly
             const double clearance = dist.at<float>(r, c) * res_m_;
             clearance_m_[cell] = static_cast<float>(clearance);
             if (free.at<std::uint8_t>(r, c) == 0 || clearance + slack < need) continue;
-            passable_[cell] = clearance - slack >= need ||
-                              DiscIsFree(CenterOf(cell), need, grid, obstacles);
+            passable_[cell] =
+                clearance - slack >= need || DiscIsFree(CenterOf(cell), need, grid, obstacles);
         }
     }
 }
@@ -122,7 +124,8 @@ void RouteField::ForEachMove(int cell, Visit&& visit) const {
     const int c = cell % cols_, r = cell / cols_;
     for (int dr = -1; dr <= 1; ++dr) {
         for (int dc = -1; dc <= 1; ++dc) {
-            if ((dr == 0 && dc == 0) || c + dc < 0 || r + dr < 0 || c + dc >= cols_ || r + dr >= rows_) {
+            if ((dr == 0 && dc == 0) || c + dc < 0 || r + dr < 0 || c + dc >= cols_ ||
+                r + dr >= rows_) {
                 continue;
             }
             const int next = cell + dr * cols_ + dc;
@@ -209,7 +212,8 @@ bool RouteField::Search(int target) {
     const int goal_c = target % cols_, goal_r = target / cols_;
     const auto heuristic = [&](int cell) {  // octile distance, m
         const int dc = std::abs(cell % cols_ - goal_c), dr = std::abs(cell / cols_ - goal_r);
-        return static_cast<float>(res_m_ * (std::max(dc, dr) + (std::sqrt(2.0) - 1.0) * std::min(dc, dr)));
+        return static_cast<float>(res_m_ *
+                                  (std::max(dc, dr) + (std::sqrt(2.0) - 1.0) * std::min(dc, dr)));
     };
     // Steps into cells closer to obstacles than the turning radius cost more.
     const float preferred = static_cast<float>(CircumscribedClearance(robot_));
@@ -283,7 +287,8 @@ Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
     }
     if (CellOf(goal_m) < 0) {
         route.reason = "the goal is outside the routing raster (farther than " +
-                       std::to_string(static_cast<int>(config_.max_route_radius_m)) + " m from the robot?)";
+                       std::to_string(static_cast<int>(config_.max_route_radius_m)) +
+                       " m from the robot?)";
         return route;
     }
     const int target = TargetCell(goal_m);
@@ -301,7 +306,8 @@ Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
     points.back() = goal_m;
     route.found = true;
     route.waypoints_m.assign(points.begin() + 1, points.end());
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) route.length_m += (points[i + 1] - points[i]).norm();
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        route.length_m += (points[i + 1] - points[i]).norm();
     return route;
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Polygon2.hpp"
@@ -32,7 +31,7 @@ struct Route {
 /// middle of doors. Routes are shortened by line-of-sight pulling that never passes closer to
 /// obstacles than the raw route did. Refers to the grid only while constructing; one thread.
 class RouteField {
-public:
+  public:
     RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                const std::vector<geometry::OrientedBox>& obstacles, const Eigen::Vector2d& start_m,
                const RobotShapeConfig& robot, const RouterConfig& config);
@@ -48,7 +47,7 @@ public:
     /// Cells expanded by the last A* search.
     std::size_t ExpandedCells() const { return expanded_; }
 
-private:
+  private:
     int CellOf(const Eigen::Vector2d& p) const;  // -1 outside the raster
     Eigen::Vector2d CenterOf(int cell) const;
     void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
@@ -67,12 +66,12 @@ private:
     Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
     double res_m_ = 0.1;
     int cols_ = 0, rows_ = 0;
-    std::vector<float> clearance_m_;    // distance-transform estimate, m
+    std::vector<float> clearance_m_;  // distance-transform estimate, m
     std::vector<std::uint8_t> passable_;
     std::vector<std::uint8_t> region_;  // 1 in the start's connected region
     int start_cell_ = -1;
     struct Node {
-        float cost = 0.0f;        // A* cost from the start, valid where stamp == search_
+        float cost = 0.0f;  // A* cost from the start, valid where stamp == search_
         std::int32_t parent = -1;
         std::uint32_t stamp = 0;
     };
@@ -80,7 +79,7 @@ private:
     std::uint32_t search_ = 0;
     std::size_t reached_ = 0;
     std::size_t expanded_ = 0;
-    std::string failure_;               // set when no route can exist at all
+    std::string failure_;  // set when no route can exist at all
 };
 
 }  // namespace ariadne::planning

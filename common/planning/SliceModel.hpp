@@ -14,7 +14,7 @@ namespace ariadne::planning {
 /// to the slice (which must outlive it); not copyable or movable because the rater refers to
 /// the grid.
 class SliceModel {
-public:
+  public:
     SliceModel(const MapSlice& slice, const PlanningConfig& config);
     SliceModel(const SliceModel&) = delete;
     SliceModel& operator=(const SliceModel&) = delete;
@@ -27,7 +27,7 @@ public:
     std::size_t UnseenEdges() const { return unseen_edges_; }
     double BuildMs() const { return build_ms_; }
 
-private:
+  private:
     const MapSlice& slice_;
     std::chrono::steady_clock::time_point started_;  // first: times the members' construction
     double build_ms_ = 0.0;

@@ -71,7 +71,8 @@ void RateCandidates(SlicePlan& plan, SliceModel& model,
                     const geometry::Pose2& robot, const PlanningConfig& config) {
     const int min_gain = MinGainRays(config);
     const int window = model.Rater().Fan().window_rays;
-    const int min_overlap = static_cast<int>(std::ceil(config.min_overlap_fraction * window - 1e-9));
+    const int min_overlap =
+        static_cast<int>(std::ceil(config.min_overlap_fraction * window - 1e-9));
     for (Candidate& c : plan.candidates) {
         if (c.status != CandidateStatus::kNotChecked) continue;
         const ViewRating rating = model.Rater().Rate(c.T_map_view.Translation());
@@ -79,15 +80,18 @@ void RateCandidates(SlicePlan& plan, SliceModel& model,
         c.gain_rays = rating.gain_rays;
         c.overlap_rays = rating.overlap_rays;
         c.window_start = rating.window_start;
-        const FootprintHit hit = CheckFootprint(c.T_map_view, config.robot, model.Grid(), obstacles);
+        const FootprintHit hit =
+            CheckFootprint(c.T_map_view, config.robot, model.Grid(), obstacles);
         if (hit == FootprintHit::kBox) {
-            Reject(c, CandidateStatus::kFootprintHitsBox, "footprint at the view heading hits a box");
+            Reject(c, CandidateStatus::kFootprintHitsBox,
+                   "footprint at the view heading hits a box");
         } else if (hit == FootprintHit::kEdge) {
             Reject(c, CandidateStatus::kFootprintHitsEdge,
                    "footprint at the view heading hits a map edge");
         } else if (c.gain_rays < min_gain) {
-            Reject(c, CandidateStatus::kGainBelowThreshold,
-                   "V = " + std::to_string(c.gain_rays) + " rays, below " + std::to_string(min_gain));
+            Reject(
+                c, CandidateStatus::kGainBelowThreshold,
+                "V = " + std::to_string(c.gain_rays) + " rays, below " + std::to_string(min_gain));
         } else if (c.overlap_rays < min_overlap) {
             Reject(c, CandidateStatus::kOverlapTooSmall,
                    std::to_string(c.overlap_rays) + " rays on seen edges, need " +

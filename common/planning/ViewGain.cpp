@@ -103,9 +103,10 @@ void CastFullTurn(const EdgeGrid& grid, const RayFan& fan, const Eigen::Vector2d
             std::swap(va, vb);
             cross = -cross;
         }
-        const int k_a = FirstRayFrom(fan, va, static_cast<int>(std::ceil(RoughAngle(va) * inv_step)));
+        const int k_a =
+            FirstRayFrom(fan, va, static_cast<int>(std::ceil(RoughAngle(va) * inv_step)));
         int k_b = LastRayTo(fan, vb, static_cast<int>(std::floor(RoughAngle(vb) * inv_step)));
-        if (k_b < k_a) k_b += n;  // the edge straddles phi = 0
+        if (k_b < k_a) k_b += n;               // the edge straddles phi = 0
         if (k_b - k_a >= n / 2 + 1) k_b -= n;  // guesses a turn apart: the span is < pi
         const Eigen::Vector2d e = vb - va;
         const bool seen = edges[i].label == geometry::EdgeLabel::kSeen;

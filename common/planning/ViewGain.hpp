@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "planning/EdgeGrid.hpp"
 #include "planning/PlanningConfig.hpp"
@@ -47,7 +46,7 @@ struct ViewRating {
 /// Rates positions of one slice; owns its ray buffers, refers to the grid (which must outlive
 /// it). One rater per thread.
 class ViewRater {
-public:
+  public:
     ViewRater(const EdgeGrid& grid, const LaserConfig& laser, RangeLimits range);
 
     /// V(p) = max over k of sum_{j < window_rays} f_{k+j}, f_i = 1 when ray i first hits an
@@ -62,7 +61,7 @@ public:
     const RayFan& Fan() const { return fan_; }
     const RayHits& LastHits() const { return hits_; }
 
-private:
+  private:
     void Classify(const Eigen::Vector2d& p);
     int CountInWindow(int start, std::uint8_t ray_class) const;
 

@@ -51,7 +51,8 @@ double PolylineLength(const geometry::Pose2& from, const std::vector<Eigen::Vect
                       const geometry::Pose2& to) {
     const std::vector<Eigen::Vector2d> points = Points(from, via, to);
     double length = 0.0;
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) length += (points[i + 1] - points[i]).norm();
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        length += (points[i + 1] - points[i]).norm();
     return length;
 }
 

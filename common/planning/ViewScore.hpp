@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/Pose2.hpp"
 #include "planning/PlanningConfig.hpp"

@@ -14,9 +14,9 @@ namespace ariadne::planning {
 namespace {
 
 struct Entry {
-    double key;          // bound score, or the real score once checked
-    bool exact;          // key is the real score
-    std::size_t index;   // into plan.candidates
+    double key;         // bound score, or the real score once checked
+    bool exact;         // key is the real score
+    std::size_t index;  // into plan.candidates
 };
 
 // Highest key first; on equal keys a checked entry, then the earlier drawn candidate.
@@ -31,16 +31,20 @@ struct Lower {
 enum class Outcome { kReachable, kUnreachable, kBudget };
 
 class Selector {
-public:
+  public:
     Selector(SlicePlan& plan, const SliceModel& model,
              const std::vector<geometry::OrientedBox>& obstacles, const geometry::Pose2& robot,
              const PlanningConfig& config, const ReachabilityCheck& check)
-        : plan_(plan), model_(model), obstacles_(obstacles), robot_(robot), config_(config),
+        : plan_(plan),
+          model_(model),
+          obstacles_(obstacles),
+          robot_(robot),
+          config_(config),
           check_(check) {}
 
     void Run();
 
-private:
+  private:
     Outcome Evaluate(Candidate& c, std::size_t index);
     Outcome TryRoute(Candidate& c, std::size_t index, const std::string& direct_reason);
     bool BudgetLeft() const { return plan_.reachability_checks < config_.max_reachability_checks; }
@@ -101,8 +105,8 @@ Outcome Selector::TryRoute(Candidate& c, std::size_t index, const std::string& d
     }
     const planning::Route route = field_->RouteTo(c.T_map_view.Translation());
     if (!route.found || route.waypoints_m.size() < 2) {
-        c.reason = direct_reason + "; route: " +
-                   (route.found ? "the only route is the direct line" : route.reason);
+        c.reason = direct_reason +
+                   "; route: " + (route.found ? "the only route is the direct line" : route.reason);
         return Outcome::kUnreachable;
     }
     double length = 0.0, rotation = 0.0;
@@ -112,16 +116,19 @@ Outcome Selector::TryRoute(Candidate& c, std::size_t index, const std::string& d
         geometry::Pose2 to = c.T_map_view;
         if (i + 1 < legs) {
             const Eigen::Vector2d next = route.waypoints_m[i + 1] - route.waypoints_m[i];
-            to = {route.waypoints_m[i].x(), route.waypoints_m[i].y(), std::atan2(next.y(), next.x())};
+            to = {route.waypoints_m[i].x(), route.waypoints_m[i].y(),
+                  std::atan2(next.y(), next.x())};
         }
         if (!BudgetLeft()) return Outcome::kBudget;
         const Reachability leg = Check(from, to);
         if (!leg.collision_free) {
             c.reason = direct_reason + "; route leg " + std::to_string(i + 1) + "/" +
-                       std::to_string(legs) + ": " + (leg.reason.empty() ? "collision" : leg.reason);
+                       std::to_string(legs) + ": " +
+                       (leg.reason.empty() ? "collision" : leg.reason);
             return Outcome::kUnreachable;
         }
-        length += std::isfinite(leg.path_length_m) ? leg.path_length_m : PolylineLength(from, {}, to);
+        length +=
+            std::isfinite(leg.path_length_m) ? leg.path_length_m : PolylineLength(from, {}, to);
         rotation += std::isfinite(leg.rotation_rad) ? leg.rotation_rad
                                                     : TurnDriveTurnRotation(from, {}, to);
         from = to;
@@ -182,7 +189,8 @@ void Selector::MarkTheRest(std::priority_queue<Entry, std::vector<Entry>, Lower>
         if (plan_.chosen && e.index == *plan_.chosen) continue;
         if (e.exact) {
             c.status = CandidateStatus::kReachable;
-            c.reason = "reachable, score " + FormatNumber(c.score) + " below the chosen " + FormatNumber(chosen_score);
+            c.reason = "reachable, score " + FormatNumber(c.score) + " below the chosen " +
+                       FormatNumber(chosen_score);
         } else if (plan_.budget_exhausted) {
             c.status = CandidateStatus::kCheckBudgetExhausted;
             c.reason = "not checked: the reachability check budget ran out";
@@ -195,8 +203,9 @@ void Selector::MarkTheRest(std::priority_queue<Entry, std::vector<Entry>, Lower>
     if (plan_.chosen) {
         Candidate& c = plan_.candidates[*plan_.chosen];
         c.status = CandidateStatus::kChosen;
-        c.reason = plan_.budget_exhausted ? "best reachable view found before the check budget ran out"
-                                          : "highest score among reachable views";
+        c.reason = plan_.budget_exhausted
+                       ? "best reachable view found before the check budget ran out"
+                       : "highest score among reachable views";
         plan_.waypoints_m = routes_[*plan_.chosen];
     }
 }

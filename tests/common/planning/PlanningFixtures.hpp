@@ -23,7 +23,8 @@ using geometry::LabeledPolygon;
 using geometry::LabeledRing;
 
 /// A ring through the vertices, every edge with the same label.
-inline LabeledRing MakeRing(std::vector<Eigen::Vector2d> vertices, EdgeLabel label = EdgeLabel::kSeen) {
+inline LabeledRing MakeRing(std::vector<Eigen::Vector2d> vertices,
+                            EdgeLabel label = EdgeLabel::kSeen) {
     LabeledRing ring;
     ring.labels.assign(vertices.size(), label);
     ring.vertices = std::move(vertices);
@@ -42,7 +43,7 @@ inline LabeledRing Rectangle(double x0, double y0, double x1, double y1, bool cl
 inline LabeledPolygon RoomWithUnseenGap(double x_left = 3.0, double x_right = 7.0) {
     LabeledPolygon room;
     room.outer.vertices = {{0, 0}, {10, 0}, {10, 10}, {x_right, 10}, {x_left, 10}, {0, 10}};
-    room.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kSeen,
+    room.outer.labels = {EdgeLabel::kSeen,   EdgeLabel::kSeen, EdgeLabel::kSeen,
                          EdgeLabel::kUnseen, EdgeLabel::kSeen, EdgeLabel::kSeen};
     return room;
 }
@@ -95,7 +96,8 @@ struct StraightSegmentCheck {
     /// When set, edges are looked up in this index instead of by brute force (benchmarks).
     std::shared_ptr<const EdgeGrid> grid;
 
-    static StraightSegmentCheck For(const PlanningInput& input, const RobotShapeConfig& robot = {}) {
+    static StraightSegmentCheck For(const PlanningInput& input,
+                                    const RobotShapeConfig& robot = {}) {
         StraightSegmentCheck check;
         for (const auto& polygon : input.slices.front().polygons) {
             const auto e = geometry::Edges(polygon);
@@ -132,7 +134,8 @@ struct StraightSegmentCheck {
         Reachability r;
         const Eigen::Vector2d a = from.Translation(), b = to.Translation();
         const double length = (b - a).norm();
-        const double heading = length > 1e-3 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : to.yaw_rad;
+        const double heading =
+            length > 1e-3 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : to.yaw_rad;
         std::string what;
         if (length > 1e-3 && Collides(SweptFootprint(a, b, heading, robot), what)) {
             r.reason = "straight drive hits " + what;

@@ -1,11 +1,10 @@
-#include "planning/CandidateSampler.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
 #include "PlanningFixtures.hpp"
+#include "planning/CandidateSampler.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -79,8 +78,9 @@ TEST(CandidateSampler, TheChiSquareTestCatchesANonUniformDraw) {
     std::vector<Eigen::Vector2d> points;
     while (points.size() < 40'000) {
         const bool bottom = rng.Uniform01() < 0.5;
-        const Eigen::Vector2d p = bottom ? Eigen::Vector2d(6 * rng.Uniform01(), 2 * rng.Uniform01())
-                                         : Eigen::Vector2d(2 * rng.Uniform01(), 2 + 4 * rng.Uniform01());
+        const Eigen::Vector2d p =
+            bottom ? Eigen::Vector2d(6 * rng.Uniform01(), 2 * rng.Uniform01())
+                   : Eigen::Vector2d(2 * rng.Uniform01(), 2 + 4 * rng.Uniform01());
         if (geometry::PointInPolygon(l, p)) points.push_back(p);
     }
     int dof = 0;
@@ -90,8 +90,8 @@ TEST(CandidateSampler, TheChiSquareTestCatchesANonUniformDraw) {
 
 TEST(CandidateSampler, SeparatePolygonsGetPointsInProportionToArea) {
     geometry::LabeledPolygon small, large;
-    small.outer = test::Rectangle(0, 0, 2, 2);       // 4 m^2
-    large.outer = test::Rectangle(5, 0, 11, 2);      // 12 m^2
+    small.outer = test::Rectangle(0, 0, 2, 2);   // 4 m^2
+    large.outer = test::Rectangle(5, 0, 11, 2);  // 12 m^2
     const EdgeGrid grid(SliceEdges({small, large}));
     UniformRng rng(4);
     const auto points = SampleUniform(grid, 20'000, rng);

@@ -1,11 +1,10 @@
-#include "planning/EdgeGrid.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <random>
 
 #include "PlanningFixtures.hpp"
+#include "planning/EdgeGrid.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -28,7 +27,8 @@ std::vector<geometry::LabeledPolygon> TwoRooms(std::mt19937_64& rng) {
     return {star, annex};
 }
 
-bool BruteForceInside(const std::vector<geometry::LabeledPolygon>& polygons, const Eigen::Vector2d& p) {
+bool BruteForceInside(const std::vector<geometry::LabeledPolygon>& polygons,
+                      const Eigen::Vector2d& p) {
     for (const auto& polygon : polygons) {
         if (geometry::PointInPolygon(polygon, p)) return true;
     }
@@ -62,7 +62,8 @@ TEST(EdgeGrid, CellsWithoutEdgesAreClassifiedWhole) {
             const auto state = grid.CellState(c, r);
             if (state == EdgeGrid::Cell::kBoundary) continue;
             for (int k = 0; k < 5; ++k) {
-                const Eigen::Vector2d p = grid.Origin() + grid.CellSize() * Eigen::Vector2d(c + u(rng), r + u(rng));
+                const Eigen::Vector2d p =
+                    grid.Origin() + grid.CellSize() * Eigen::Vector2d(c + u(rng), r + u(rng));
                 ASSERT_EQ(BruteForceInside(polygons, p), state == EdgeGrid::Cell::kInside);
             }
             (state == EdgeGrid::Cell::kInside ? inside : outside)++;
@@ -77,7 +78,8 @@ TEST(EdgeGrid, ProximityAndFootprintQueriesMatchBruteForce) {
     const auto polygons = TwoRooms(rng);
     const auto edges = SliceEdges(polygons);
     const EdgeGrid grid(edges);
-    std::uniform_real_distribution<double> x(-9.0, 15.0), y(-9.0, 9.0), yaw(-3.0, 3.0), r(0.05, 1.5);
+    std::uniform_real_distribution<double> x(-9.0, 15.0), y(-9.0, 9.0), yaw(-3.0, 3.0),
+        r(0.05, 1.5);
     for (int i = 0; i < 3000; ++i) {
         const Eigen::Vector2d p(x(rng), y(rng));
         const double radius = r(rng);

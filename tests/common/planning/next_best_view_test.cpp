@@ -1,5 +1,3 @@
-#include "planning/NextBestView.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include "PlanningFixtures.hpp"
 #include "geometry/Angles.hpp"
 #include "planning/EdgeGrid.hpp"
+#include "planning/NextBestView.hpp"
 #include "planning/RobotFootprint.hpp"
 #include "planning/ViewGain.hpp"
 #include "planning/ViewScore.hpp"
@@ -22,12 +21,14 @@ using geometry::Pose2;
 PlanningInput Hall() {
     geometry::LabeledPolygon hall;
     hall.outer.vertices = {{0, 0}, {16, 0}, {16, 4}, {16, 7}, {16, 10}, {11, 10}, {8, 10}, {0, 10}};
-    hall.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen,
-                         EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen, EdgeLabel::kSeen};
+    hall.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kUnseen,
+                         EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kUnseen,
+                         EdgeLabel::kSeen, EdgeLabel::kSeen};
     hall.holes.push_back(test::Rectangle(5, 4, 6, 5, true));
     hall.holes.push_back(test::Rectangle(10, 4, 11, 5, true));
-    return test::OneSlice({hall}, {2.0, 2.0, 0.0},
-                          {test::Box(8.0, 2.0, 1.6, 0.8, 0.3), test::Box(12.0, 7.5, 2.0, 1.0, -0.4)});
+    return test::OneSlice(
+        {hall}, {2.0, 2.0, 0.0},
+        {test::Box(8.0, 2.0, 1.6, 0.8, 0.3), test::Box(12.0, 7.5, 2.0, 1.0, -0.4)});
 }
 
 bool SamePlan(const NextBestViewPlan& a, const NextBestViewPlan& b) {
@@ -53,7 +54,8 @@ TEST(NextBestView, FindsAReachableViewOfTheGaps) {
     EXPECT_TRUE(plan.reachability_checked);
     EXPECT_EQ(plan.slices[0].candidates.size(), 200u);
     EXPECT_GE(plan.gain_rays, MinGainRays(PlanningConfig{}));
-    EXPECT_TRUE(check(input.T_map_robot, plan.T_map_view).collision_free || plan.waypoints_m.size() > 1);
+    EXPECT_TRUE(check(input.T_map_robot, plan.T_map_view).collision_free ||
+                plan.waypoints_m.size() > 1);
     EXPECT_EQ(plan.waypoints_m.back(), plan.T_map_view.Translation());
     EXPECT_GT(plan.planning_time_ms, 0.0);
 }
@@ -63,7 +65,8 @@ TEST(NextBestView, SameSeedSamePlanOtherSeedOtherCandidates) {
     const auto check = test::StraightSegmentCheck::For(input);
     PlanningConfig config;
     config.seed = 5;
-    const auto a = PlanNextBestView(input, config, check), b = PlanNextBestView(input, config, check);
+    const auto a = PlanNextBestView(input, config, check),
+               b = PlanNextBestView(input, config, check);
     EXPECT_TRUE(SamePlan(a, b));
     config.seed = 6;
     const auto c = PlanNextBestView(input, config, check);
@@ -89,7 +92,8 @@ TEST(NextBestView, NoKeptCandidateOverlapsABoxOrAnEdge) {
         ASSERT_FALSE(inside_box) << "a candidate inside a box was kept: " << ToString(c.status);
         if (c.status == CandidateStatus::kFootprintHitsEdge) continue;
         const auto footprint = FootprintAt(c.T_map_view, config.robot);
-        for (const auto& box : input.boxes) ASSERT_FALSE(geometry::FootprintsOverlap(footprint, box));
+        for (const auto& box : input.boxes)
+            ASSERT_FALSE(geometry::FootprintsOverlap(footprint, box));
         for (const auto& e : edges) {
             ASSERT_FALSE(geometry::FootprintIntersectsSegment(footprint, e.a, e.b));
         }
@@ -110,13 +114,17 @@ TEST(NextBestView, TheChosenViewIsTheBestOfAnExhaustiveSearch) {
         const auto& slice = plan.slices[0];
         double best = -1.0;
         for (const Candidate& c : slice.candidates) {
-            const bool rated = c.status == CandidateStatus::kChosen || c.status == CandidateStatus::kReachable ||
-                               c.status == CandidateStatus::kNotChecked || c.status == CandidateStatus::kUnreachable;
+            const bool rated = c.status == CandidateStatus::kChosen ||
+                               c.status == CandidateStatus::kReachable ||
+                               c.status == CandidateStatus::kNotChecked ||
+                               c.status == CandidateStatus::kUnreachable;
             if (!rated) continue;
             const Reachability r = check(input.T_map_robot, c.T_map_view);
             if (!r.collision_free) continue;
-            const double turn = std::abs(geometry::AngleDiff(c.T_map_view.yaw_rad, input.T_map_robot.yaw_rad));
-            best = std::max(best, Score(c.gain_rays, r.path_length_m, std::max(r.rotation_rad, turn), config.score));
+            const double turn =
+                std::abs(geometry::AngleDiff(c.T_map_view.yaw_rad, input.T_map_robot.yaw_rad));
+            best = std::max(best, Score(c.gain_rays, r.path_length_m,
+                                        std::max(r.rotation_rad, turn), config.score));
         }
         EXPECT_NEAR(plan.score, best, 1e-12);
         EXPECT_LT(slice.reachability_checks, slice.candidates.size());  // lazy: not all checked
@@ -132,8 +140,8 @@ TEST(NextBestView, RoutesThroughADoorWhenNoViewIsDirectlyReachable) {
     // Left room explored; the right room, behind a wall with a 1.2 m door near the bottom, has
     // its unseen far wall out of sight of the left room.
     geometry::LabeledPolygon rooms;
-    rooms.outer.vertices = {{0, 0}, {5, 0}, {5, 0.4}, {5.2, 0.4}, {5.2, 0}, {10.2, 0},
-                            {10.2, 8}, {5.2, 8}, {5.2, 1.6}, {5, 1.6}, {5, 8}, {0, 8}};
+    rooms.outer.vertices = {{0, 0},    {5, 0},   {5, 0.4},   {5.2, 0.4}, {5.2, 0}, {10.2, 0},
+                            {10.2, 8}, {5.2, 8}, {5.2, 1.6}, {5, 1.6},   {5, 8},   {0, 8}};
     rooms.outer.labels.assign(12, EdgeLabel::kSeen);
     rooms.outer.labels[6] = EdgeLabel::kUnseen;  // (10.2, 8) -> (5.2, 8): the right room's top
     PlanningInput input = test::OneSlice({rooms}, {1.5, 6.0, 0.0});
@@ -148,7 +156,8 @@ TEST(NextBestView, RoutesThroughADoorWhenNoViewIsDirectlyReachable) {
     EXPECT_TRUE(view.routed);
     EXPECT_GT(plan.T_map_view.x_m, 5.2);
     ASSERT_GE(plan.waypoints_m.size(), 2u);
-    EXPECT_GT(plan.path_length_m, (plan.T_map_view.Translation() - input.T_map_robot.Translation()).norm());
+    EXPECT_GT(plan.path_length_m,
+              (plan.T_map_view.Translation() - input.T_map_robot.Translation()).norm());
     EXPECT_EQ(static_cast<std::size_t>(calls), plan.slices[0].reachability_checks);
     Pose2 from = input.T_map_robot;  // every leg passes our own check
     for (std::size_t i = 0; i < plan.waypoints_m.size(); ++i) {
@@ -165,7 +174,9 @@ TEST(NextBestView, RoutesThroughADoorWhenNoViewIsDirectlyReachable) {
 }
 
 TEST(NextBestView, TerminationSaysWhy) {
-    const auto check_of = [](const PlanningInput& in) { return test::StraightSegmentCheck::For(in); };
+    const auto check_of = [](const PlanningInput& in) {
+        return test::StraightSegmentCheck::For(in);
+    };
     geometry::LabeledPolygon closed{test::Rectangle(0, 0, 10, 10), {}};
     PlanningInput done = test::OneSlice({closed}, {5, 5, 0});
     EXPECT_EQ(PlanNextBestView(done, {}, check_of(done)).status, PlanStatus::kNoUnseenEdges);
@@ -203,7 +214,8 @@ TEST(NextBestView, TooLittleOverlapIsReported) {
     EXPECT_EQ(plan.status, PlanStatus::kInsufficientOverlap) << plan.reason;
     PlanningConfig lax;
     lax.min_overlap_fraction = 0.0;
-    EXPECT_EQ(PlanNextBestView(input, lax, test::StraightSegmentCheck::For(input)).status, PlanStatus::kOk);
+    EXPECT_EQ(PlanNextBestView(input, lax, test::StraightSegmentCheck::For(input)).status,
+              PlanStatus::kOk);
 }
 
 TEST(NextBestView, BadInputGivesAClearResultNeverACrash) {
@@ -217,15 +229,18 @@ TEST(NextBestView, BadInputGivesAClearResultNeverACrash) {
     };
     expect(PlanningInput{}, PlanStatus::kEmptyMap, "no slice");
     expect(test::OneSlice({}, {1, 1, 0}), PlanStatus::kEmptyMap, "no free area");
-    expect(test::OneSlice({test::RoomWithUnseenGap()}, {20, 5, 0}), PlanStatus::kPoseOutsideMap, "outside");
-    expect(test::OneSlice({test::RoomWithUnseenGap()}, {nan, 5, 0}), PlanStatus::kInvalidInput, "T_map_robot");
+    expect(test::OneSlice({test::RoomWithUnseenGap()}, {20, 5, 0}), PlanStatus::kPoseOutsideMap,
+           "outside");
+    expect(test::OneSlice({test::RoomWithUnseenGap()}, {nan, 5, 0}), PlanStatus::kInvalidInput,
+           "T_map_robot");
     auto bad_vertex = test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0});
     bad_vertex.slices[0].polygons[0].outer.vertices[2].x() = nan;
     expect(bad_vertex, PlanStatus::kInvalidInput, "slices[0].polygons[0].outer.vertices[2]");
     auto bad_labels = test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0});
     bad_labels.slices[0].polygons[0].outer.labels.pop_back();
     expect(bad_labels, PlanStatus::kInvalidInput, "edge labels");
-    auto bad_box = test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0}, {test::Box(2, 2, nan, 1)});
+    auto bad_box =
+        test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0}, {test::Box(2, 2, nan, 1)});
     expect(bad_box, PlanStatus::kInvalidInput, "boxes[0]");
     PlanningConfig bad_config;
     bad_config.score.c1_per_m = -1.0;
@@ -242,7 +257,8 @@ TEST(NextBestView, WithoutACheckEveryViewCountsAsDirect) {
     ASSERT_TRUE(plan.has_view);
     EXPECT_FALSE(plan.reachability_checked);
     EXPECT_EQ(plan.slices[0].reachability_checks, 0u);
-    EXPECT_NEAR(plan.path_length_m, (plan.T_map_view.Translation() - input.T_map_robot.Translation()).norm(), 1e-12);
+    EXPECT_NEAR(plan.path_length_m,
+                (plan.T_map_view.Translation() - input.T_map_robot.Translation()).norm(), 1e-12);
 }
 
 TEST(NextBestView, SlicesAreComparedByTheGainSummedOverHeights) {
@@ -251,8 +267,8 @@ TEST(NextBestView, SlicesAreComparedByTheGainSummedOverHeights) {
     PlanningInput input = test::OneSlice({test::RoomWithUnseenGap(4.5, 5.5)}, {5, 3, 0});
     geometry::LabeledPolygon upper{test::Rectangle(0, 0, 10, 10), {}};
     upper.outer.vertices = {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 7}, {0, 2}};
-    upper.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kSeen,
-                          EdgeLabel::kUnseen, EdgeLabel::kSeen};
+    upper.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kSeen,   EdgeLabel::kSeen,
+                          EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen};
     input.slices.push_back({1.5, {upper}});
     PlanningConfig config;
     const auto plan = PlanNextBestView(input, config, test::StraightSegmentCheck::For(input));
@@ -266,13 +282,17 @@ TEST(NextBestView, SlicesAreComparedByTheGainSummedOverHeights) {
         const std::size_t t = 1 - s;
         const EdgeGrid other(SliceEdges(input.slices[t].polygons));
         ViewRater rater(other, config.laser, RangeForHeight(config, input.slices[t].height_m));
-        const int expected = view.gain_rays + rater.RateWindow(view.T_map_view.Translation(), view.window_start).gain_rays;
+        const int expected =
+            view.gain_rays +
+            rater.RateWindow(view.T_map_view.Translation(), view.window_start).gain_rays;
         EXPECT_EQ(slice.combined_gain_rays, expected);
-        EXPECT_NEAR(slice.combined_score, Score(expected, view.path_length_m, view.rotation_rad, config.score), 1e-12);
+        EXPECT_NEAR(slice.combined_score,
+                    Score(expected, view.path_length_m, view.rotation_rad, config.score), 1e-12);
     }
     const std::size_t winner = *plan.chosen_slice;
     EXPECT_GE(plan.slices[winner].combined_score, plan.slices[1 - winner].combined_score);
-    EXPECT_EQ(plan.T_map_view.x_m, plan.slices[winner].candidates[*plan.slices[winner].chosen].T_map_view.x_m);
+    EXPECT_EQ(plan.T_map_view.x_m,
+              plan.slices[winner].candidates[*plan.slices[winner].chosen].T_map_view.x_m);
 }
 
 }  // namespace

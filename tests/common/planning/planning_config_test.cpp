@@ -1,10 +1,10 @@
-#include "planning/PlanningConfig.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+
+#include "planning/PlanningConfig.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -28,7 +28,10 @@ TEST(PlanningConfig, EveryBadFieldIsNamed) {
         {"laser.angular_step_deg", [](PlanningConfig& c) { c.laser.angular_step_deg = 0.7; }},
         {"laser.angular_step_deg", [&](PlanningConfig& c) { c.laser.angular_step_deg = nan; }},
         {"laser", [](PlanningConfig& c) { c.laser.min_range_m = 20.0; }},
-        {"slice_ranges[0]", [](PlanningConfig& c) { c.slice_ranges.push_back({1.0, 2.0, 1.0}); }},
+        {"slice_ranges[0]",
+         [](PlanningConfig& c) {
+             c.slice_ranges.push_back({1.0, 2.0, 1.0});
+         }},
         {"robot.width_m", [](PlanningConfig& c) { c.robot.width_m = -0.6; }},
         {"robot.clearance_margin_m", [&](PlanningConfig& c) { c.robot.clearance_margin_m = nan; }},
         {"score.c1_per_m", [](PlanningConfig& c) { c.score.c1_per_m = -1.0; }},

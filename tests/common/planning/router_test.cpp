@@ -11,8 +11,18 @@ namespace {
 // Two 5 m x 5 m rooms with a 0.2 m wall between them and a door of the given width.
 geometry::LabeledPolygon TwoRoomsWithDoor(double door_m) {
     const double y0 = 2.5 - 0.5 * door_m, y1 = 2.5 + 0.5 * door_m;
-    return {test::MakeRing({{0, 0}, {5, 0}, {5, y0}, {5.2, y0}, {5.2, 0}, {10.2, 0}, {10.2, 5},
-                            {5.2, 5}, {5.2, y1}, {5, y1}, {5, 5}, {0, 5}}),
+    return {test::MakeRing({{0, 0},
+                            {5, 0},
+                            {5, y0},
+                            {5.2, y0},
+                            {5.2, 0},
+                            {10.2, 0},
+                            {10.2, 5},
+                            {5.2, 5},
+                            {5.2, y1},
+                            {5, y1},
+                            {5, 5},
+                            {0, 5}}),
             {}};
 }
 
@@ -65,7 +75,7 @@ TEST(Router, PassesTheDoorKeepingClearOfWalls) {
 TEST(Router, ADoorNarrowerThanTheRobotIsNotPassed) {
     const Scene scene(TwoRoomsWithDoor(0.55));
     RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
-                           RouterConfig{});
+                     RouterConfig{});
     const Route route = field.RouteTo({9.0, 4.0});
     EXPECT_FALSE(route.found);
     EXPECT_NE(route.reason.find("no route"), std::string::npos) << route.reason;
@@ -106,8 +116,18 @@ TEST(Router, CoarsensToRespectTheCellBudget) {
 
 // A room above a 2 m corridor, joined by a 1 m door in a 0.2 m wall.
 geometry::LabeledPolygon RoomOverCorridor() {
-    return {test::MakeRing({{0, 0}, {12, 0}, {12, 2}, {4.5, 2}, {4.5, 2.2}, {8, 2.2}, {8, 8.2}, {0, 8.2},
-                            {0, 2.2}, {3.5, 2.2}, {3.5, 2}, {0, 2}}),
+    return {test::MakeRing({{0, 0},
+                            {12, 0},
+                            {12, 2},
+                            {4.5, 2},
+                            {4.5, 2.2},
+                            {8, 2.2},
+                            {8, 8.2},
+                            {0, 8.2},
+                            {0, 2.2},
+                            {3.5, 2.2},
+                            {3.5, 2},
+                            {0, 2}}),
             {}};
 }
 
@@ -122,7 +142,8 @@ TEST(Router, TurnsHappenWhereTheRobotCanTurnSoEveryLegIsDrivable) {
     };
     for (const auto& [polygon, points] : scenes) {
         const Scene scene(polygon);
-        const PlanningInput input = test::OneSlice(scene.polygons, {points[0].x(), points[0].y(), 2.9});
+        const PlanningInput input =
+            test::OneSlice(scene.polygons, {points[0].x(), points[0].y(), 2.9});
         const auto check = test::StraightSegmentCheck::For(input, robot);
         for (std::size_t g = 1; g < points.size(); ++g) {
             RouteField field(scene.polygons, scene.grid, {}, points[0], robot, RouterConfig{});
@@ -133,12 +154,16 @@ TEST(Router, TurnsHappenWhereTheRobotCanTurnSoEveryLegIsDrivable) {
                 const Eigen::Vector2d& w = route.waypoints_m[i];
                 const bool last = i + 1 == route.waypoints_m.size();
                 const Eigen::Vector2d next = last ? w : route.waypoints_m[i + 1];
-                const geometry::Pose2 to{w.x(), w.y(), last ? from.yaw_rad : std::atan2(next.y() - w.y(), next.x() - w.x())};
+                const geometry::Pose2 to{
+                    w.x(), w.y(),
+                    last ? from.yaw_rad : std::atan2(next.y() - w.y(), next.x() - w.x())};
                 if (!last) {
-                    EXPECT_GE(Clearance(scene.edges, w), CircumscribedClearance(robot) - field.ResolutionM());
+                    EXPECT_GE(Clearance(scene.edges, w),
+                              CircumscribedClearance(robot) - field.ResolutionM());
                 }
                 const Reachability r = check(from, to);
-                EXPECT_TRUE(r.collision_free) << "goal " << g << " leg " << i + 1 << " to " << w.transpose() << ": " << r.reason;
+                EXPECT_TRUE(r.collision_free) << "goal " << g << " leg " << i + 1 << " to "
+                                              << w.transpose() << ": " << r.reason;
                 from = to;
             }
         }

@@ -1,5 +1,3 @@
-#include "planning/ViewGain.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 
 #include "PlanningFixtures.hpp"
 #include "geometry/Angles.hpp"
+#include "planning/ViewGain.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -22,7 +21,9 @@ EdgeGrid GridOf(const std::vector<geometry::LabeledPolygon>& polygons) {
 
 // Rays k whose direction k * step lies in the interval from angle_lo to angle_hi (deg, lo < hi).
 int RaysBetween(double angle_lo_deg, double angle_hi_deg, double step_deg) {
-    return static_cast<int>(std::floor(angle_hi_deg / step_deg) - std::ceil(angle_lo_deg / step_deg)) + 1;
+    return static_cast<int>(std::floor(angle_hi_deg / step_deg) -
+                            std::ceil(angle_lo_deg / step_deg)) +
+           1;
 }
 
 // From p inside RoomWithUnseenGap(3, 7), the unseen edge spans these directions (deg).
@@ -127,8 +128,10 @@ geometry::LabeledPolygon RandomStarRoom(std::mt19937_64& rng) {
         polygon.outer.vertices.push_back(radius(rng) * Eigen::Vector2d(std::cos(a), std::sin(a)));
         polygon.outer.labels.push_back(unseen(rng) ? EdgeLabel::kUnseen : EdgeLabel::kSeen);
     }
-    for (const auto& c : {Eigen::Vector2d(-2, -1), Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(2, -2)}) {
-        polygon.holes.push_back(test::Rectangle(c.x() - 0.4, c.y() - 0.4, c.x() + 0.4, c.y() + 0.4, true));
+    for (const auto& c :
+         {Eigen::Vector2d(-2, -1), Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(2, -2)}) {
+        polygon.holes.push_back(
+            test::Rectangle(c.x() - 0.4, c.y() - 0.4, c.x() + 0.4, c.y() + 0.4, true));
     }
     return polygon;
 }

@@ -1,5 +1,3 @@
-#include "planning/ViewScore.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +5,7 @@
 #include <random>
 
 #include "geometry/Angles.hpp"
+#include "planning/ViewScore.hpp"
 
 namespace ariadne::planning {
 namespace {
