@@ -32,6 +32,43 @@ Extent PolygonExtent(const std::vector<geometry::LabeledPolygon>& polygons) {
     return e;
 }
 
+// The free polygon minus edges and boxes, 255 = free, as a raster whose cell (c, r) covers
+// [origin + res (c, r), origin + res (c + 1, r + 1)].
+cv::Mat RasterizeFree(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
+                      const std::vector<geometry::OrientedBox>& obstacles,
+                      const Eigen::Vector2d& origin, double res_m, int cols, int rows) {
+    const double scale = (1 << kShift) / res_m;
+    const auto to_px = [&](const Eigen::Vector2d& p) {
+        const Eigen::Vector2d q =
+            (p - origin) * scale - Eigen::Vector2d::Constant(0.5 * (1 << kShift));
+        return cv::Point(static_cast<int>(std::lround(q.x())),
+                         static_cast<int>(std::lround(q.y())));
+    };
+    const auto ring_px = [&](const geometry::LabeledRing& ring) {
+        std::vector<cv::Point> pts;
+        for (const auto& v : ring.vertices) pts.push_back(to_px(v));
+        return pts;
+    };
+    cv::Mat free(rows, cols, CV_8U, cv::Scalar(0));
+    for (const auto& polygon : polygons) {
+        cv::fillPoly(free, std::vector<std::vector<cv::Point>>{ring_px(polygon.outer)}, 255,
+                     cv::LINE_8, kShift);
+        std::vector<std::vector<cv::Point>> holes;
+        for (const auto& hole : polygon.holes) holes.push_back(ring_px(hole));
+        if (!holes.empty()) cv::fillPoly(free, holes, 0, cv::LINE_8, kShift);
+    }
+    for (const auto& e : grid.Edges()) {
+        cv::line(free, to_px(e.a), to_px(e.b), 0, 1, cv::LINE_8, kShift);
+    }
+    for (const auto& box : obstacles) {
+        std::vector<cv::Point> pts;
+        for (const auto& c : geometry::FootprintCorners(box)) pts.push_back(to_px(c));
+        cv::fillConvexPoly(free, pts, 0, cv::LINE_8, kShift);
+        cv::polylines(free, pts, true, 0, 1, cv::LINE_8, kShift);
+    }
+    return free;
+}
+
 }  // namespace
 
 RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
@@ -72,34 +109,7 @@ Eigen::Vector2d RouteField::CenterOf(int cell) const {
 void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons,
                                const EdgeGrid& grid,
                                const std::vector<geometry::OrientedBox>& obstacles) {
-    const double scale = (1 << kShift) / res_m_;
-    const auto to_px = [&](const Eigen::Vector2d& p) {
-        const Eigen::Vector2d q =
-            (p - origin_) * scale - Eigen::Vector2d::Constant(0.5 * (1 << kShift));
-        return cv::Point(static_cast<int>(std::lround(q.x())),
-                         static_cast<int>(std::lround(q.y())));
-    };
-    const auto ring_px = [&](const geometry::LabeledRing& ring) {
-        std::vector<cv::Point> pts;
-        for (const auto& v : ring.vertices) pts.push_back(to_px(v));
-        return pts;
-    };
-    cv::Mat free(rows_, cols_, CV_8U, cv::Scalar(0));
-    for (const auto& polygon : polygons) {
-        cv::fillPoly(free, std::vector<std::vector<cv::Point>>{ring_px(polygon.outer)}, 255,
-                     cv::LINE_8, kShift);
-        std::vector<std::vector<cv::Point>> holes;
-        for (const auto& hole : polygon.holes) holes.push_back(ring_px(hole));
-        if (!holes.empty()) cv::fillPoly(free, holes, 0, cv::LINE_8, kShift);
-    }
-    for (const auto& e : grid.Edges())
-        cv::line(free, to_px(e.a), to_px(e.b), 0, 1, cv::LINE_8, kShift);
-    for (const auto& box : obstacles) {
-        std::vector<cv::Point> pts;
-        for (const auto& c : geometry::FootprintCorners(box)) pts.push_back(to_px(c));
-        cv::fillConvexPoly(free, pts, 0, cv::LINE_8, kShift);
-        cv::polylines(free, pts, true, 0, 1, cv::LINE_8, kShift);
-    }
+    const cv::Mat free = RasterizeFree(polygons, grid, obstacles, origin_, res_m_, cols_, rows_);
     cv::Mat dist;
     cv::distanceTransform(free, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     const double need = InscribedClearance(robot_);
