@@ -22,7 +22,7 @@ namespace ariadne::planning::bench {
 namespace {
 
 struct Stats {
-    double median_ms = 0, p90_ms = 0, max_ms = 0;
+    double min_ms = 0, median_ms = 0, p90_ms = 0, max_ms = 0;
     PhaseTimes phases;  // medians
     double checks = 0;
     std::string status;
@@ -64,6 +64,7 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
         stats.status = std::string(ToString(plan.status));
     }
     stats.runs = static_cast<int>(total.size());
+    stats.min_ms = *std::min_element(total.begin(), total.end());
     stats.median_ms = Quantile(total, 0.5);
     stats.p90_ms = Quantile(total, 0.9);
     stats.max_ms = *std::max_element(total.begin(), total.end());
@@ -75,15 +76,15 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
 
 void Header(const char* first) {
     std::printf(
-        "| %s | runs | median ms | p90 ms | max ms | index | draw | gain | select | checks | "
-        "status |\n",
+        "| %s | runs | min ms | median ms | p90 ms | max ms | index | draw | gain | select | "
+        "checks | status |\n",
         first);
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void Row(const std::string& first, const Stats& s) {
-    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %s |\n",
-                first.c_str(), s.runs, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
+    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %s |\n",
+                first.c_str(), s.runs, s.min_ms, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
                 s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks,
                 s.status.c_str());
 }

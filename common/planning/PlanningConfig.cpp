@@ -59,6 +59,7 @@ void ValidateRobot(const RobotShapeConfig& robot, std::vector<std::string>& erro
 void ValidateRouter(const RouterConfig& router, std::vector<std::string>& errors) {
     RequirePositive(router.resolution_m, "router.resolution_m", errors);
     RequirePositive(router.max_route_radius_m, "router.max_route_radius_m", errors);
+    RequireNonNegative(router.window_margin_m, "router.window_margin_m", errors);
     RequireNonNegative(router.clearance_weight, "router.clearance_weight", errors);
     if (router.max_cells < 16) errors.push_back("router.max_cells must be at least 16");
 }

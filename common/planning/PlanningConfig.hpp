@@ -44,7 +44,8 @@ struct RouterConfig {
     bool enabled = true;                ///< route through waypoints when the direct path fails
     double resolution_m = 0.1;          ///< raster cell size, m (coarsened to respect max_cells)
     std::size_t max_cells = 4'000'000;  ///< upper bound on raster cells
-    double max_route_radius_m = 50.0;   ///< the raster covers the map this far around the robot, m
+    double window_margin_m = 10.0;      ///< first raster: robot and goal plus this margin, m
+    double max_route_radius_m = 60.0;   ///< at most the map this far around the robot, m
     double clearance_weight = 2.0;      ///< extra cost for passing closer than the turning radius
 };
 

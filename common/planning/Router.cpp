@@ -74,12 +74,15 @@ cv::Mat RasterizeFree(const std::vector<geometry::LabeledPolygon>& polygons, con
 RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                        const std::vector<geometry::OrientedBox>& obstacles,
                        const Eigen::Vector2d& start_m, const RobotShapeConfig& robot,
-                       const RouterConfig& config)
+                       const RouterConfig& config, const std::optional<Eigen::AlignedBox2d>& window)
     : robot_(robot), config_(config), start_m_(start_m) {
     Extent extent = PolygonExtent(polygons);
-    const Eigen::Vector2d window = Eigen::Vector2d::Constant(config.max_route_radius_m);
-    extent.lo = extent.lo.cwiseMax(start_m - window);
-    extent.hi = extent.hi.cwiseMin(start_m + window);
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(config.max_route_radius_m);
+    Eigen::AlignedBox2d bound(start_m - reach, start_m + reach);
+    if (window) bound = bound.intersection(*window);
+    extent.lo = extent.lo.cwiseMax(bound.min());
+    extent.hi = extent.hi.cwiseMin(bound.max());
+    window_ = Eigen::AlignedBox2d(extent.lo, extent.hi);
     if (!(extent.hi.x() > extent.lo.x() && extent.hi.y() > extent.lo.y())) {
         failure_ = "the map has no area to route through near the robot";
         return;
@@ -296,9 +299,9 @@ Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
         return route;
     }
     if (CellOf(goal_m) < 0) {
-        route.reason = "the goal is outside the routing raster (farther than " +
+        route.reason = "the goal lies outside the routing window (at most " +
                        std::to_string(static_cast<int>(config_.max_route_radius_m)) +
-                       " m from the robot?)";
+                       " m from the robot along x and y)";
         return route;
     }
     const int target = TargetCell(goal_m);

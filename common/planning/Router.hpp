@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,7 @@ struct Route {
 
 /// Shortest routes from one start through a slice's free space for the inflated robot, so that
 /// doors and corridors can be passed (beyond the paper). A raster of the free polygon at
-/// RouterConfig::resolution_m, within max_route_radius_m of the start: a cell is passable when
+/// RouterConfig::resolution_m over a window of the map around the start: a cell is passable when
 /// the disc of InscribedClearance around its centre is free of edges and boxes (decided from the
 /// distance transform where that is certain, exactly from the edge grid in the band where it is
 /// not). The start's connected region is flood-filled once, so unreachable goals are refused at
@@ -32,14 +34,19 @@ struct Route {
 /// obstacles than the raw route did. Refers to the grid only while constructing; one thread.
 class RouteField {
   public:
+    /// The raster covers the map within `window` (map frame; default and upper bound: the square
+    /// of half-side max_route_radius_m around the start).
     RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                const std::vector<geometry::OrientedBox>& obstacles, const Eigen::Vector2d& start_m,
-               const RobotShapeConfig& robot, const RouterConfig& config);
+               const RobotShapeConfig& robot, const RouterConfig& config,
+               const std::optional<Eigen::AlignedBox2d>& window = std::nullopt);
 
     /// The route to goal_m, or the reason there is none.
     Route RouteTo(const Eigen::Vector2d& goal_m);
 
     double ResolutionM() const { return res_m_; }
+    /// The part of the map frame the raster covers.
+    const Eigen::AlignedBox2d& Window() const { return window_; }
     int Cols() const { return cols_; }
     int Rows() const { return rows_; }
     /// Cells in the start's connected region.
@@ -62,6 +69,7 @@ class RouteField {
 
     RobotShapeConfig robot_;
     RouterConfig config_;
+    Eigen::AlignedBox2d window_;
     Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
     Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
     double res_m_ = 0.1;

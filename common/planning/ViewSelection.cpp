@@ -47,6 +47,7 @@ class Selector {
   private:
     Outcome Evaluate(Candidate& c, std::size_t index);
     Outcome TryRoute(Candidate& c, std::size_t index, const std::string& direct_reason);
+    planning::Route RouteTo(const Eigen::Vector2d& goal);
     bool BudgetLeft() const { return plan_.reachability_checks < config_.max_reachability_checks; }
     Reachability Check(const geometry::Pose2& from, const geometry::Pose2& to) {
         ++plan_.reachability_checks;
@@ -62,6 +63,7 @@ class Selector {
     const PlanningConfig& config_;
     const ReachabilityCheck& check_;
     std::optional<RouteField> field_;
+    bool full_window_ = false;  // field_ covers all the router may use
     std::map<std::size_t, std::vector<Eigen::Vector2d>> routes_;
 };
 
@@ -98,12 +100,32 @@ Outcome Selector::Evaluate(Candidate& c, std::size_t index) {
     return TryRoute(c, index, reason);
 }
 
-Outcome Selector::TryRoute(Candidate& c, std::size_t index, const std::string& direct_reason) {
-    if (!field_) {
+// The raster grows with need: it covers the robot and the goal with a margin for detours, and
+// only when no route is found there the whole window the router may use.
+planning::Route Selector::RouteTo(const Eigen::Vector2d& goal) {
+    const auto build = [&](const std::optional<Eigen::AlignedBox2d>& window) {
         field_.emplace(model_.Slice().polygons, model_.Grid(), obstacles_, robot_.Translation(),
-                       config_.robot, config_.router);
+                       config_.robot, config_.router, window);
+        full_window_ = !window;
+    };
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(config_.router.window_margin_m);
+    Eigen::AlignedBox2d needed(robot_.Translation().cwiseMin(goal) - margin,
+                               robot_.Translation().cwiseMax(goal) + margin);
+    if (!field_) {
+        build(needed);
+    } else if (!full_window_ && !field_->Window().contains(goal)) {
+        build(needed.extend(field_->Window()));
     }
-    const planning::Route route = field_->RouteTo(c.T_map_view.Translation());
+    planning::Route route = field_->RouteTo(goal);
+    if (!route.found && !full_window_) {
+        build(std::nullopt);
+        route = field_->RouteTo(goal);
+    }
+    return route;
+}
+
+Outcome Selector::TryRoute(Candidate& c, std::size_t index, const std::string& direct_reason) {
+    const planning::Route route = RouteTo(c.T_map_view.Translation());
     if (!route.found || route.waypoints_m.size() < 2) {
         c.reason = direct_reason +
                    "; route: " + (route.found ? "the only route is the direct line" : route.reason);

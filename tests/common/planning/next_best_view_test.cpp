@@ -295,5 +295,22 @@ TEST(NextBestView, SlicesAreComparedByTheGainSummedOverHeights) {
               plan.slices[winner].candidates[*plan.slices[winner].chosen].T_map_view.x_m);
 }
 
+TEST(NextBestViewRouting, TheRoutingWindowGrowsWhenTheDetourIsLong) {
+    // The U of the router test: the only unseen edge is the bottom of the right arm, out of
+    // sight from the left arm; the route through the top is far longer than the first window.
+    geometry::LabeledPolygon u{
+        test::MakeRing({{0, 0}, {4, 0}, {4, 20}, {6, 20}, {6, 0}, {10, 0}, {10, 24}, {0, 24}}), {}};
+    u.outer.labels[4] = EdgeLabel::kUnseen;  // (6, 0) -> (10, 0)
+    const PlanningInput input = test::OneSlice({u}, {2.0, 2.0, 0.0});
+    PlanningConfig config;
+    config.min_overlap_fraction = 0.0;
+    config.score = {0.02, 0.1};  // a far view must still be worth the drive
+    const auto plan = PlanNextBestView(input, config, test::StraightSegmentCheck::For(input));
+    ASSERT_EQ(plan.status, PlanStatus::kOk) << plan.reason;
+    EXPECT_GT(plan.T_map_view.x_m, 6.0);
+    EXPECT_GT(plan.path_length_m, 20.0);
+    EXPECT_GE(plan.waypoints_m.size(), 3u);
+}
+
 }  // namespace
 }  // namespace ariadne::planning

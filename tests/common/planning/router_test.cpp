@@ -169,5 +169,27 @@ TEST(Router, TurnsHappenWhereTheRobotCanTurnSoEveryLegIsDrivable) {
         }
     }
 }
+TEST(Router, AWindowLimitsTheRasterTheDefaultWindowIsTheWholeReach) {
+    // A U: two 4 m wide arms, 24 m long, joined at the top. Start and goal at the bottom of the
+    // two arms are 6 m apart; the route runs 40 m and more through the top.
+    const geometry::LabeledPolygon u{
+        test::MakeRing({{0, 0}, {4, 0}, {4, 20}, {6, 20}, {6, 0}, {10, 0}, {10, 24}, {0, 24}}), {}};
+    const Scene scene(u);
+    const Eigen::Vector2d start(2.0, 2.0), goal(8.0, 2.0);
+    const Eigen::AlignedBox2d small(Eigen::Vector2d(-8.0, -8.0), Eigen::Vector2d(18.0, 12.0));
+    RouteField windowed(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, RouterConfig{},
+                        small);
+    EXPECT_FALSE(windowed.RouteTo(goal).found);
+    EXPECT_LE(windowed.Window().max().y(), 12.0);
+    RouteField whole(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, RouterConfig{});
+    const Route route = whole.RouteTo(goal);
+    ASSERT_TRUE(route.found) << route.reason;
+    EXPECT_GT(route.length_m, 40.0);
+    RouterConfig near;
+    near.max_route_radius_m = 15.0;  // the top of the U is beyond reach
+    RouteField limited(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, near);
+    EXPECT_FALSE(limited.RouteTo(goal).found);
+}
+
 }  // namespace
 }  // namespace ariadne::planning
