@@ -25,7 +25,7 @@ struct Stats {
     double min_ms = 0, median_ms = 0, p90_ms = 0, max_ms = 0;
     PhaseTimes phases;  // medians
     double checks = 0;
-    std::string status;
+    int views = 0;  // runs that found a view
     int runs = 0;
 };
 
@@ -61,7 +61,7 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
         gain.push_back(s.times.gain_ms);
         selection.push_back(s.times.selection_ms);
         checks.push_back(static_cast<double>(s.reachability_checks));
-        stats.status = std::string(ToString(plan.status));
+        stats.views += plan.has_view;
     }
     stats.runs = static_cast<int>(total.size());
     stats.min_ms = *std::min_element(total.begin(), total.end());
@@ -77,16 +77,15 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
 void Header(const char* first) {
     std::printf(
         "| %s | runs | min ms | median ms | p90 ms | max ms | index | draw | gain | select | "
-        "checks | status |\n",
+        "checks | views |\n",
         first);
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void Row(const std::string& first, const Stats& s) {
-    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %s |\n",
+    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %d |\n",
                 first.c_str(), s.runs, s.min_ms, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
-                s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks,
-                s.status.c_str());
+                s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks, s.views);
 }
 
 void WriteCastlePlan(const PlanningInput& input, const std::filesystem::path& dir) {
