@@ -3,7 +3,7 @@
 // Maps built in code for the planning benchmarks (bench only).
 //
 // CastleHallLike(): a stand-in for castle_hall until the world and mapping modules exist: a
-// 20 m x 30 m hall whose walls come as 1 m lines (as Hough lines of a few scans would), a 1.2 m
+// 20 m x 30 m hall whose walls come as 1 m lines (as Hough lines of a few scans would), a 2 m
 // door gap in the west wall, the far third (y > 20 m) not yet seen, 8 octagonal pillars (0.8 m)
 // whose far sides are unseen, 4 tables and 2 cupboards (one a shelf above the robot). 164 edges,
 // 72 of them unseen. Robot at (3, 3) facing north.

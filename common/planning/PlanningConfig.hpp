@@ -52,15 +52,21 @@ struct RouterConfig {
 /// Everything the next-best-view planner needs besides its input.
 struct PlanningConfig {
     std::size_t num_candidates = 200;  ///< nc, positions drawn per slice
-    std::uint64_t seed = 1;            ///< seed of the candidate draw; equal seeds give equal plans
-    LaserConfig laser;                 ///< default laser model
+    /// Seed of the candidate draw: equal seeds give equal plans. Give every planning step its
+    /// own (e.g. DeriveSeed(seed, step)) so an unchanged part of the map gets new candidates.
+    std::uint64_t seed = 1;
+    LaserConfig laser;                           ///< default laser model
     std::vector<SliceRangeConfig> slice_ranges;  ///< per-height range overrides (may be empty)
     RobotShapeConfig robot;
     ScoreConfig score;
     RouterConfig router;
     double min_gain_deg = 3.0;  ///< a view must see unseen edges over at least this fan angle, deg
-    double min_overlap_fraction =
-        0.2;  ///< share of the fan's rays that must hit seen edges (registration)
+    /// Share of the fan's rays that must hit seen edges, so the scan can be registered.
+    double min_overlap_fraction = 0.2;
+    /// A view must leave the robot room to turn on the spot (the disc swept by the inflated
+    /// footprint free), so that it can take the scan's heading and leave again; false: the
+    /// footprint at the view's heading only has to fit.
+    bool view_needs_turning_room = true;
     std::size_t max_reachability_checks = 200;  ///< calls of the reachability check per slice
     std::size_t max_slices = 5;                 ///< upper bound on the number of slices accepted
 };

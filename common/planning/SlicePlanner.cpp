@@ -43,12 +43,16 @@ bool FinishedBeforeDraw(SlicePlan& plan, const SliceModel& model, const geometry
     return true;
 }
 
-// Positions only: a footprint that cannot fit at any heading is left out before rating.
+// Positions only: a footprint that cannot fit at any heading (or, by default, cannot turn on the
+// spot) is left out before rating.
 void DrawCandidates(SlicePlan& plan, const SliceModel& model,
                     const std::vector<geometry::OrientedBox>& obstacles,
                     const PlanningConfig& config, std::uint64_t seed) {
     UniformRng rng(seed);
-    const double radius = InscribedClearance(config.robot);
+    const double radius = config.view_needs_turning_room ? CircumscribedClearance(config.robot)
+                                                         : InscribedClearance(config.robot);
+    const std::string what =
+        config.view_needs_turning_room ? ": no room to turn" : ": no heading fits";
     for (const Eigen::Vector2d& p : SampleUniform(model.Grid(), config.num_candidates, rng)) {
         Candidate& c = plan.candidates.emplace_back();
         c.T_map_view = {p.x(), p.y(), 0.0};
@@ -56,12 +60,12 @@ void DrawCandidates(SlicePlan& plan, const SliceModel& model,
             if (DistanceToFootprint(obstacles[b], p) < radius) {
                 Reject(c, CandidateStatus::kFootprintHitsBox,
                        "inside or nearer than " + FormatNumber(radius) + " m to box " +
-                           std::to_string(b) + ": no heading fits");
+                           std::to_string(b) + what);
             }
         }
         if (c.reason.empty() && model.Grid().AnyEdgeWithin(p, radius)) {
             Reject(c, CandidateStatus::kFootprintHitsEdge,
-                   "a map edge is nearer than " + FormatNumber(radius) + " m: no heading fits");
+                   "a map edge is nearer than " + FormatNumber(radius) + " m" + what);
         }
     }
 }

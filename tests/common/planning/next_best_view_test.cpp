@@ -101,6 +101,38 @@ TEST(NextBestView, NoKeptCandidateOverlapsABoxOrAnEdge) {
     EXPECT_GT(box_rejections, 10);
 }
 
+TEST(NextBestView, ViewsLeaveRoomToTurnUnlessToldOtherwise) {
+    const PlanningInput input = Hall();
+    const auto edges = SliceEdges(input.slices[0].polygons);
+    const auto nearest = [&](const Eigen::Vector2d& p) {
+        double d = 1e9;
+        for (const auto& e : edges) d = std::min(d, geometry::DistanceToSegment(p, e.a, e.b));
+        for (const auto& b : input.boxes) d = std::min(d, DistanceToFootprint(b, p));
+        return d;
+    };
+    PlanningConfig config;
+    config.num_candidates = 2000;
+    for (const bool turning : {true, false}) {
+        config.view_needs_turning_room = turning;
+        const auto plan = PlanNextBestView(input, config);
+        int kept = 0, tight = 0;
+        for (const Candidate& c : plan.slices[0].candidates) {
+            if (c.status == CandidateStatus::kFootprintHitsBox ||
+                c.status == CandidateStatus::kFootprintHitsEdge) {
+                continue;
+            }
+            ++kept;
+            tight += nearest(c.T_map_view.Translation()) < CircumscribedClearance(config.robot);
+        }
+        EXPECT_GT(kept, 1000);
+        if (turning) {
+            EXPECT_EQ(tight, 0);
+        } else {
+            EXPECT_GT(tight, 20);
+        }
+    }
+}
+
 TEST(NextBestView, TheChosenViewIsTheBestOfAnExhaustiveSearch) {
     PlanningConfig config;
     config.router.enabled = false;
