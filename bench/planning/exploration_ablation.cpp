@@ -49,6 +49,16 @@ World Office() {
     return w;
 }
 
+// The planner's defaults, but 1000 candidates: the sim's map is the whole floor plan while the
+// real map covers only what was seen, so about as many candidates as the real planner's 200
+// fall in the explored part early on; the rest fail the check (hence the larger budget).
+PlanningConfig SimConfig() {
+    PlanningConfig config;
+    config.num_candidates = 1000;
+    config.max_reachability_checks = 2000;
+    return config;
+}
+
 struct Summary {
     std::string stops;  // the runs that ended before the map was complete, and why
     int runs = 0, reached95 = 0;
@@ -111,7 +121,7 @@ int main(int argc, char** argv) {
     const bool quick = argc > 1 && std::string(argv[1]) == "quick";
     if (argc > 1 && std::string(argv[1]) == "trace") {  // trace [c1 c2 seed]: one run per world
         PlanningConfig config;
-        config.max_reachability_checks = 2000;
+        config = SimConfig();
         if (argc > 4) config.score = {std::stod(argv[2]), std::stod(argv[3])};
         if (argc > 4) config.seed = std::stoull(argv[4]);
         for (const World& world : {CastleTruth(), Office()}) {
@@ -122,8 +132,7 @@ int main(int argc, char** argv) {
     }
     const std::vector<World> worlds{CastleTruth(), Office()};
     const int seeds = quick ? 1 : 5, max_scans = 40;
-    PlanningConfig base;
-    base.max_reachability_checks = 2000;  // candidates outside the explored area fail the check
+    const PlanningConfig base = SimConfig();
     std::printf(
         "T95 = scans * %.1f s + path / %.1f m/s + rotation / %.1f rad/s; %d seeds x %zu worlds\n\n",
         kScanS, kSpeedMps, kTurnRadps, seeds, worlds.size());
