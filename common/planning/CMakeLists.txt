@@ -1,0 +1,24 @@
+ariadne_add_library(planning
+  SOURCES
+    PlanningConfig.cpp
+    PlanningInput.cpp
+    PlanResult.cpp
+    EdgeGrid.cpp
+    CandidateSampler.cpp
+    ViewGain.cpp
+    ViewScore.cpp
+    RobotFootprint.cpp
+    Router.cpp
+    SliceModel.cpp
+    ViewSelection.cpp
+    SlicePlanner.cpp
+    NextBestView.cpp
+    PlanJson.cpp
+    BoxesJson.cpp
+    PlanImage.cpp
+  DEPS
+    ariadne::geometry
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+    ${OpenCV_LIBS}
+)
