@@ -74,7 +74,7 @@ fdds::DataReader* CreateReader(ParticipantCore& core, fdds::Topic& topic, std::s
 void DeleteReader(ParticipantCore& core, fdds::DataReader* reader) {
     if (reader == nullptr) return;
     // No more callbacks into the owner, which is being destroyed.
-    (void)reader->set_listener(nullptr);
+    LogUnlessOk(reader->set_listener(nullptr), "DDS teardown: removing a reader's listener");
     const ReturnCode rc = core.subscriber().delete_datareader(reader);
     if (rc != ReturnCode::RETCODE_OK) {
         spdlog::error("DDS teardown: delete_datareader failed: {}", ReturnCodeName(rc));
@@ -87,6 +87,10 @@ SampleMeta ToMeta(const fdds::SampleInfo& info) {
     meta.reception_time = ToTimePoint(info.reception_timestamp);
     meta.writer_sequence = info.sample_identity.sequence_number().to64long();
     return meta;
+}
+
+void LogUnlessOk(const ReturnCode& code, const std::string& what) {
+    if (code != ReturnCode::RETCODE_OK) spdlog::error("{}: {}", what, ReturnCodeName(code));
 }
 
 void LogReaderEvent(const std::string& topic, std::size_t occurrence, std::string_view what) {

@@ -71,6 +71,8 @@ fdds::DataReader* CreateReader(ParticipantCore& core, fdds::Topic& topic, std::s
                                fdds::DataReaderListener* listener, bool data_in_listener);
 void DeleteReader(ParticipantCore& core, fdds::DataReader* reader);
 SampleMeta ToMeta(const fdds::SampleInfo& info);
+/// Logs (spdlog error) a return code that is not RETCODE_OK: for paths that must not throw.
+void LogUnlessOk(const ReturnCode& code, const std::string& what);
 /// Logs the first occurrence of a reader problem at warn level, the others at debug level.
 void LogReaderEvent(const std::string& topic, std::size_t occurrence, std::string_view what);
 
@@ -113,8 +115,10 @@ class Reader {
     ~Reader() {
         if (!options_.on_value) {
             // Detach before the reader goes: the condition belongs to it.
-            (void)waitset_.detach_condition(reader_->get_statuscondition());
-            (void)waitset_.detach_condition(wake_);
+            detail::LogUnlessOk(waitset_.detach_condition(reader_->get_statuscondition()),
+                                topic_name_ + ": detaching the data condition");
+            detail::LogUnlessOk(waitset_.detach_condition(wake_),
+                                topic_name_ + ": detaching the wake condition");
         }
         detail::DeleteReader(*core_, reader_);
     }
@@ -139,12 +143,14 @@ class Reader {
             detail::LogReaderEvent(topic_name_, wait_errors_++,
                                    "wait failed: " + ReturnCodeName(rc));
         }
-        if (wake_.get_trigger_value()) (void)wake_.set_trigger_value(false);
+        if (wake_.get_trigger_value()) {
+            detail::LogUnlessOk(wake_.set_trigger_value(false), topic_name_ + ": resetting wake");
+        }
         return Take();
     }
 
     /// Makes a Wait() in progress (or the next one) return early, e.g. on shutdown.
-    void Wake() { (void)wake_.set_trigger_value(true); }
+    void Wake() { detail::LogUnlessOk(wake_.set_trigger_value(true), topic_name_ + ": wake"); }
 
     /// Waits until at least `writers` writers are matched; false on timeout.
     bool WaitForMatch(std::size_t writers, std::chrono::milliseconds timeout) const {
