@@ -14,3 +14,6 @@ foreach(src dds_loopback_test.cpp dds_bad_input_test.cpp)
   get_filename_component(name ${src} NAME_WE)
   add_dependencies(test_integration_${name} ariadne-dds-probe)
 endforeach()
+
+# The harness's own tests (in-process, fast).
+ariadne_add_gtest(process_harness_test.cpp LIBS ariadne_process_harness LABELS unit)
