@@ -145,16 +145,7 @@ ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {
     result.segmentation = segmentation.stats;
     result.objects_note =
         stats_.valid_returns == 0 ? "the scan holds no valid returns" : segmentation.note;
-    std::vector<Eigen::Vector3d> points;
-    std::vector<std::uint32_t> cells;
-    points.reserve(stats_.valid_returns);
-    cells.reserve(stats_.valid_returns);
-    for (std::size_t i = 0; i < cell_points_.size(); ++i) {
-        if (!cell_points_[i].allFinite()) continue;
-        points.push_back(cell_points_[i].cast<double>());
-        cells.push_back(static_cast<std::uint32_t>(i));
-    }
-    result.reduced_robot = VoxelReduce(points, cells, config_.reduction.voxel_size_m);
+    result.reduced_robot = VoxelReduce(cell_points_, config_.reduction.voxel_size_m);
     rays_.reset();
     return result;
 }

@@ -35,7 +35,16 @@ PointMoments MomentsOf(const SliceProfile& profile, int first, int last) {
 }  // namespace
 
 SliceLineDetector::SliceLineDetector(const LineDetectionConfig& config, double azimuth_step_rad)
-    : config_(config), azimuth_step_rad_(azimuth_step_rad) {}
+    : config_(config), azimuth_step_rad_(azimuth_step_rad) {
+    // sin(dphi) / sin(lambda - dphi) for neighbours 1 .. max_missing_rays + 1 rays apart; 0
+    // where dphi reaches lambda (always a break).
+    const double lambda = geometry::DegToRad(config_.breakpoint_incidence_deg);
+    breakpoint_factor_.assign(static_cast<std::size_t>(config_.max_missing_rays) + 2, 0.0);
+    for (std::size_t gap = 1; gap < breakpoint_factor_.size(); ++gap) {
+        const double dphi = azimuth_step_rad_ * static_cast<double>(gap);
+        if (dphi < lambda) breakpoint_factor_[gap] = std::sin(dphi) / std::sin(lambda - dphi);
+    }
+}
 
 double SliceLineDetector::SplitThreshold(double range_m) const {
     return config_.split_distance_m + config_.split_distance_per_m * range_m;
@@ -49,17 +58,15 @@ std::vector<SliceLineDetector::Range> SliceLineDetector::Breakpoints(
     std::vector<Range> runs;
     const auto& pts = profile.points;
     if (pts.empty()) return runs;
-    const double lambda = geometry::DegToRad(config_.breakpoint_incidence_deg);
     int first = 0;
     for (int i = 1; i < static_cast<int>(pts.size()); ++i) {
         const auto& prev = pts[static_cast<std::size_t>(i - 1)];
         const auto& cur = pts[static_cast<std::size_t>(i)];
-        const int ray_gap = cur.ray - prev.ray;
-        const double dphi = azimuth_step_rad_ * ray_gap;
-        bool split = ray_gap - 1 > config_.max_missing_rays || dphi >= lambda;
+        const auto ray_gap = static_cast<std::size_t>(cur.ray - prev.ray);
+        bool split = ray_gap >= breakpoint_factor_.size() || breakpoint_factor_[ray_gap] <= 0.0;
         if (!split) {
-            const double d_max = prev.range_m * std::sin(dphi) / std::sin(lambda - dphi) +
-                                 3.0 * config_.range_noise_m;
+            const double d_max =
+                prev.range_m * breakpoint_factor_[ray_gap] + 3.0 * config_.range_noise_m;
             split = (cur.p_robot - prev.p_robot).norm() > d_max;
         }
         if (split) {

@@ -55,6 +55,7 @@ class SliceLineDetector {
 
     LineDetectionConfig config_;
     double azimuth_step_rad_;
+    std::vector<double> breakpoint_factor_;  // per ray gap, see Breakpoints
 };
 
 }  // namespace ariadne::scan_processing

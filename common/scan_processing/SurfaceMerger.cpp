@@ -53,7 +53,10 @@ double Parallelism(const SliceLine& a, const SliceLine& b) {
 }  // namespace
 
 SurfaceMerger::SurfaceMerger(const SurfaceMergeConfig& config, double pitch_step_rad)
-    : config_(config), pitch_step_rad_(pitch_step_rad) {}
+    : config_(config),
+      pitch_step_rad_(pitch_step_rad),
+      min_parallelism_(std::cos(geometry::DegToRad(config.max_line_angle_deg))),
+      sin_min_incidence_(std::sin(geometry::DegToRad(config.min_incidence_deg))) {}
 
 double SurfaceMerger::RmsBound(double range_m) const {
     return config_.plane_rms_m + config_.plane_rms_per_m * range_m;
@@ -72,11 +75,10 @@ bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice
     // one, and nearly parallel to it: neighbouring fans cut one plane in nearly parallel lines,
     // while two lines meeting at a corner (floor and wall) are coplanar but not parallel.
     double gap_m = std::numeric_limits<double>::infinity();
-    const double min_parallelism = std::cos(geometry::DegToRad(config_.max_line_angle_deg));
     for (int id : track.ref_lines) {
         const SliceLine& ref = lines_[static_cast<std::size_t>(id)];
         if (RayOverlap(line, ref) < config_.min_ray_overlap ||
-            Parallelism(line, ref) < min_parallelism)
+            Parallelism(line, ref) < min_parallelism_)
             continue;
         gap_m = std::min(gap_m, SegmentDistance(line.start, line.end, ref.start, ref.end));
     }
@@ -96,8 +98,7 @@ bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice
     // 3. Proximity: slices k apart leave r * k * dpitch / sin(incidence) between their lines.
     const Eigen::Vector3d mid = 0.5 * (line.start + line.end);
     const Eigen::Vector3d ray = (mid - origin).normalized();
-    const double sin_incidence = std::max(std::abs(fit.normal.dot(ray)),
-                                          std::sin(geometry::DegToRad(config_.min_incidence_deg)));
+    const double sin_incidence = std::max(std::abs(fit.normal.dot(ray)), sin_min_incidence_);
     const double spacing = (mid - origin).norm() * pitch_step_rad_ *
                            static_cast<double>(slice - track.ref_slice) / sin_incidence;
     if (gap_m > config_.adjacency_m + config_.adjacency_spacing_factor * spacing) return false;

@@ -56,6 +56,8 @@ class SurfaceMerger {
 
     SurfaceMergeConfig config_;
     double pitch_step_rad_;
+    double min_parallelism_;  // cos of max_line_angle_deg
+    double sin_min_incidence_;
     std::vector<SliceLine> lines_;
     std::vector<Track> tracks_;
     std::vector<int> open_;  // root tracks that may still grow
