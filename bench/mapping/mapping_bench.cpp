@@ -1,16 +1,16 @@
 // Map-building benchmarks (docs/benchmarks.md, "Map building"). Run on one core:
 //   taskset -c 0 build/bin/bench_mapping
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <benchmark/benchmark.h>
-
 #include "SyntheticScene.hpp"
+#include "geometry/Polygon2.hpp"
 #include "mapping/LabeledMap.hpp"
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/LineDetection.hpp"
-#include "geometry/Polygon2.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mapping/ScanPolygon.hpp"
 
@@ -27,7 +27,8 @@ test::Scene Office() {
     test::AddPillar(scene, {3.0, 3.5}, {0.2, 0.2});
     test::AddPillar(scene, {7.0, 3.5}, {0.2, 0.2});
     test::AddPillar(scene, {8.5, 1.0}, {0.6, 0.3});  // cabinet
-    for (const Vector2d& leg : {Vector2d(4.5, 5.0), Vector2d(5.7, 5.0), Vector2d(4.5, 5.8), Vector2d(5.7, 5.8)}) {
+    for (const Vector2d& leg :
+         {Vector2d(4.5, 5.0), Vector2d(5.7, 5.0), Vector2d(4.5, 5.8), Vector2d(5.7, 5.8)}) {
         test::AddPillar(scene, leg, {0.025, 0.025});
     }
     return scene;
@@ -43,7 +44,8 @@ test::Scene Hall() {
         for (double y = 4; y < 60; y += 4) test::AddPillar(scene, {x, y}, {0.2, 0.2});
     }
     for (int i = 0; i < 1500; ++i) {
-        test::AddPillar(scene, {2 + 96 * u(rng), 2 + 56 * u(rng)}, {0.05 + 0.3 * u(rng), 0.05 + 0.3 * u(rng)});
+        test::AddPillar(scene, {2 + 96 * u(rng), 2 + 56 * u(rng)},
+                        {0.05 + 0.3 * u(rng), 0.05 + 0.3 * u(rng)});
     }
     return scene;
 }
@@ -59,9 +61,11 @@ test::Scene Near(const test::Scene& scene, const Vector2d& p, double range_m) {
 }
 
 /// A 180-degree scan polygon of the hall from v (2D slice of 361 rays, 1 cm noise, 12 m range).
-geometry::LabeledPolygon HallScan(const test::Scene& hall, const SliceViewpoint& v, std::mt19937& rng) {
+geometry::LabeledPolygon HallScan(const test::Scene& hall, const SliceViewpoint& v,
+                                  std::mt19937& rng) {
     const auto slice = test::SimulateSlice(Near(hall, v.position_m, 12.5), v, 361, 0.01, rng, 12.0);
-    return BuildScanPolygon(DetectLines(slice, LineDetectionConfig{}).lines, v, PolygonConfig{}).polygon;
+    return BuildScanPolygon(DetectLines(slice, LineDetectionConfig{}).lines, v, PolygonConfig{})
+        .polygon;
 }
 
 void BM_SliceToLabeledPolygon(benchmark::State& state) {
@@ -98,9 +102,15 @@ void BM_SliceStages(benchmark::State& state) {
     const LineDetectionResult lines = DetectLines(slice, config.lines);
     for (auto _ : state) {
         switch (state.range(0)) {
-            case 0: benchmark::DoNotOptimize(ExtractSlice(cloud, v, SliceSpec{}, config.slice)); break;
-            case 1: benchmark::DoNotOptimize(DetectLines(slice, config.lines)); break;
-            default: benchmark::DoNotOptimize(BuildScanPolygon(lines.lines, v, config.polygon)); break;
+            case 0:
+                benchmark::DoNotOptimize(ExtractSlice(cloud, v, SliceSpec{}, config.slice));
+                break;
+            case 1:
+                benchmark::DoNotOptimize(DetectLines(slice, config.lines));
+                break;
+            default:
+                benchmark::DoNotOptimize(BuildScanPolygon(lines.lines, v, config.polygon));
+                break;
         }
     }
     state.SetLabel(state.range(0) == 0 ? "slice" : state.range(0) == 1 ? "hough lines" : "polygon");
@@ -114,7 +124,8 @@ LabeledMap HallMap(std::size_t edges, unsigned seed) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     LabeledMap map;
     for (int scans = 0; scans < 20000 && EdgeCount(map.data()) < edges; ++scans) {
-        const SliceViewpoint v{{1 + 98 * u(rng), 1 + 58 * u(rng)}, 2 * std::numbers::pi * u(rng), std::numbers::pi};
+        const SliceViewpoint v{
+            {1 + 98 * u(rng), 1 + 58 * u(rng)}, 2 * std::numbers::pi * u(rng), std::numbers::pi};
         map.Merge(HallScan(hall, v, rng));
     }
     return map;
@@ -143,7 +154,8 @@ BENCHMARK(BM_UnionOfTwoMaps)->Arg(10000)->Unit(benchmark::kMillisecond);
 void BM_MergeScanIntoMap(benchmark::State& state) {
     const LabeledMap base = HallMap(static_cast<std::size_t>(state.range(0)), 3);
     std::mt19937 rng(4);
-    const geometry::LabeledPolygon scan = HallScan(Hall(), {{50.5, 31.0}, 0.3, std::numbers::pi}, rng);
+    const geometry::LabeledPolygon scan =
+        HallScan(Hall(), {{50.5, 31.0}, 0.3, std::numbers::pi}, rng);
     for (auto _ : state) {
         state.PauseTiming();
         LabeledMap map = base;

@@ -7,7 +7,9 @@
 namespace ariadne::mapping {
 namespace {
 
-std::int64_t FloorDiv(double v, double cell) { return static_cast<std::int64_t>(std::floor(v / cell)); }
+std::int64_t FloorDiv(double v, double cell) {
+    return static_cast<std::int64_t>(std::floor(v / cell));
+}
 
 }  // namespace
 
@@ -17,7 +19,8 @@ void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     const double tol = tolerance_m_;
     const Eigen::Vector2d pa = a - origin_;
     const Eigen::Vector2d pb = b - origin_;
-    const std::int64_t r_lo = std::max<std::int64_t>(0, FloorDiv(std::min(pa.y(), pb.y()) - tol, cell_m_));
+    const std::int64_t r_lo =
+        std::max<std::int64_t>(0, FloorDiv(std::min(pa.y(), pb.y()) - tol, cell_m_));
     const std::int64_t r_hi =
         std::min<std::int64_t>(rows_ - 1, FloorDiv(std::max(pa.y(), pb.y()) + tol, cell_m_));
     const double dy = pb.y() - pa.y();
@@ -34,7 +37,8 @@ void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         }
         const double x0 = pa.x() + t0 * (pb.x() - pa.x());
         const double x1 = pa.x() + t1 * (pb.x() - pa.x());
-        const std::int64_t c_lo = std::max<std::int64_t>(0, FloorDiv(std::min(x0, x1) - tol, cell_m_));
+        const std::int64_t c_lo =
+            std::max<std::int64_t>(0, FloorDiv(std::min(x0, x1) - tol, cell_m_));
         const std::int64_t c_hi =
             std::min<std::int64_t>(cols_ - 1, FloorDiv(std::max(x0, x1) + tol, cell_m_));
         for (std::int64_t c = c_lo; c <= c_hi; ++c) visit(static_cast<std::size_t>(r * cols_ + c));
@@ -57,13 +61,15 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     cell_m_ = cell_m > 0.0 ? cell_m : std::sqrt(area / cells_wanted);
     cell_m_ = std::max({cell_m_, 2.0 * tolerance_m_, 1e-6});
     // Long thin extents: never more than 1 << 22 cells.
-    while (std::ceil(extent.x() / cell_m_) * std::ceil(extent.y() / cell_m_) > 4194304.0) cell_m_ *= 2.0;
+    while (std::ceil(extent.x() / cell_m_) * std::ceil(extent.y() / cell_m_) > 4194304.0)
+        cell_m_ *= 2.0;
     cols_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.x() / cell_m_)));
     rows_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.y() / cell_m_)));
 
     const auto cells = static_cast<std::size_t>(cols_ * rows_);
     cell_start_.assign(cells + 1, 0);
-    for (const auto& e : edges_) ForEachCell(e.a, e.b, [&](std::size_t c) { ++cell_start_[c + 1]; });
+    for (const auto& e : edges_)
+        ForEachCell(e.a, e.b, [&](std::size_t c) { ++cell_start_[c + 1]; });
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_edges_.resize(cell_start_.back());
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
@@ -77,7 +83,8 @@ void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      std::vector<std::size_t>& out) const {
     out.clear();
     ForEachCell(a, b, [&](std::size_t c) {
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) out.push_back(cell_edges_[k]);
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+            out.push_back(cell_edges_[k]);
     });
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -88,13 +95,16 @@ void EdgeIndex::InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& 
     if (box.isEmpty()) return;
     const Eigen::Vector2d lo = box.min() - origin_, hi = box.max() - origin_;
     const std::int64_t r_lo = std::max<std::int64_t>(0, FloorDiv(lo.y() - tolerance_m_, cell_m_));
-    const std::int64_t r_hi = std::min<std::int64_t>(rows_ - 1, FloorDiv(hi.y() + tolerance_m_, cell_m_));
+    const std::int64_t r_hi =
+        std::min<std::int64_t>(rows_ - 1, FloorDiv(hi.y() + tolerance_m_, cell_m_));
     const std::int64_t c_lo = std::max<std::int64_t>(0, FloorDiv(lo.x() - tolerance_m_, cell_m_));
-    const std::int64_t c_hi = std::min<std::int64_t>(cols_ - 1, FloorDiv(hi.x() + tolerance_m_, cell_m_));
+    const std::int64_t c_hi =
+        std::min<std::int64_t>(cols_ - 1, FloorDiv(hi.x() + tolerance_m_, cell_m_));
     for (std::int64_t r = r_lo; r <= r_hi; ++r) {
         for (std::int64_t c = c_lo; c <= c_hi; ++c) {
             const auto cell = static_cast<std::size_t>(r * cols_ + c);
-            for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) out.push_back(cell_edges_[k]);
+            for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+                out.push_back(cell_edges_[k]);
         }
     }
     std::sort(out.begin(), out.end());

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "geometry/Polygon2.hpp"
 
@@ -15,14 +14,15 @@ namespace ariadne::mapping {
 /// `tolerance_m` of this segment?" in time proportional to the cells the query crosses. Owns a
 /// copy of the segments. Immutable after construction, so concurrent queries are safe.
 class EdgeIndex {
-public:
+  public:
     /// Indexes `edges`; cell_m <= 0 picks a cell size from the edges' extent and count.
     EdgeIndex(std::vector<geometry::LabeledSegment> edges, double tolerance_m, double cell_m = 0.0);
 
     /// Replaces `out` with the sorted, distinct indices of the edges whose widened cells meet the
     /// widened query a-b: a superset of the edges within tolerance_m of it. `out` is a scratch
     /// buffer the caller reuses across queries.
-    void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<std::size_t>& out) const;
+    void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+              std::vector<std::size_t>& out) const;
 
     /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
     /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.
@@ -31,7 +31,7 @@ public:
     const std::vector<geometry::LabeledSegment>& edges() const { return edges_; }
     double cell_m() const { return cell_m_; }
 
-private:
+  private:
     /// Calls visit(cell index) for every cell the widened segment a-b may touch.
     template <typename Visit>
     void ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const;

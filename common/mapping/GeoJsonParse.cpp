@@ -11,7 +11,8 @@ void Fail(const std::string& pointer, const std::string& message) {
 }
 
 const json& Member(const json& object, const std::string& pointer, const char* key) {
-    if (!object.is_object()) Fail(pointer, "expected an object, found " + std::string(object.type_name()));
+    if (!object.is_object())
+        Fail(pointer, "expected an object, found " + std::string(object.type_name()));
     const auto it = object.find(key);
     if (it == object.end()) Fail(pointer, std::string("missing member \"") + key + "\"");
     return *it;
@@ -42,7 +43,8 @@ const json& Array(const json& j, const std::string& pointer) {
 void Expect(const json& object, const std::string& pointer, const char* key, const char* value) {
     const std::string found = String(Member(object, pointer, key), pointer + "/" + key);
     if (found != value) {
-        Fail(pointer + "/" + key, "expected \"" + std::string(value) + "\", found \"" + found + "\"");
+        Fail(pointer + "/" + key,
+             "expected \"" + std::string(value) + "\", found \"" + found + "\"");
     }
 }
 

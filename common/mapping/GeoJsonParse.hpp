@@ -4,10 +4,9 @@
 // problem with its JSON pointer (RFC 6901) by throwing GeoJsonError; ReadGeoJson turns it into
 // data at its boundary.
 
-#include <string>
-
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "geometry/Polygon2.hpp"
 

@@ -10,7 +10,9 @@ namespace {
 using nlohmann::json;
 using namespace geojson;
 
-std::string Sub(const std::string& pointer, std::size_t i) { return pointer + "/" + std::to_string(i); }
+std::string Sub(const std::string& pointer, std::size_t i) {
+    return pointer + "/" + std::to_string(i);
+}
 
 geometry::LabeledRing Ring(const json& coordinates, const json& labels, const std::string& cp,
                            const std::string& lp, bool outer) {
@@ -29,7 +31,8 @@ geometry::LabeledRing Ring(const json& coordinates, const json& labels, const st
         Fail(lp, "has " + std::to_string(labels.size()) + " labels for " +
                      std::to_string(ring.vertices.size()) + " edges");
     }
-    for (std::size_t i = 0; i < labels.size(); ++i) ring.labels.push_back(Label(labels[i], Sub(lp, i)));
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        ring.labels.push_back(Label(labels[i], Sub(lp, i)));
     const double area = geometry::SignedArea(ring.vertices);
     if (outer && !(area > 0.0)) Fail(cp, "an outer ring must be counter-clockwise (positive area)");
     if (!outer && !(area < 0.0)) Fail(cp, "a hole must be clockwise (negative area)");
@@ -43,8 +46,10 @@ std::size_t SliceOf(const json& props, const std::string& pp, const MapSnapshot&
         Fail(pp + "/slice", "slice " + std::to_string(slice) + " is not among the " +
                                 std::to_string(map.slices.size()) + " of /ariadne_map/slices");
     }
-    if (Number(Member(props, pp, "height_m"), pp + "/height_m") != map.slices[slice].spec.height_m) {
-        Fail(pp + "/height_m", "differs from /ariadne_map/slices/" + std::to_string(slice) + "/height_m");
+    if (Number(Member(props, pp, "height_m"), pp + "/height_m") !=
+        map.slices[slice].spec.height_m) {
+        Fail(pp + "/height_m",
+             "differs from /ariadne_map/slices/" + std::to_string(slice) + "/height_m");
     }
     return slice;
 }
@@ -64,12 +69,13 @@ void ReadPolygon(const json& feature, const std::string& fp, MapSnapshot& map) {
     if (rings.empty()) Fail(gp + "/coordinates", "a polygon needs an outer ring");
     if (labels.size() != rings.size()) {
         Fail(pp + "/edge_labels", "has " + std::to_string(labels.size()) +
-                                      " arrays of labels for " + std::to_string(rings.size()) + " rings");
+                                      " arrays of labels for " + std::to_string(rings.size()) +
+                                      " rings");
     }
     geometry::LabeledPolygon polygon;
     for (std::size_t r = 0; r < rings.size(); ++r) {
-        auto ring = Ring(rings[r], labels[r], Sub(gp + "/coordinates", r), Sub(pp + "/edge_labels", r),
-                         r == 0);
+        auto ring = Ring(rings[r], labels[r], Sub(gp + "/coordinates", r),
+                         Sub(pp + "/edge_labels", r), r == 0);
         (r == 0 ? polygon.outer : polygon.holes.emplace_back()) = std::move(ring);
     }
     polygons.push_back(std::move(polygon));
@@ -121,7 +127,8 @@ void CheckEdge(const json& feature, const std::string& fp, const MapSnapshot& ma
     }
 }
 
-void ReadEdges(const json& features, const std::vector<std::size_t>& edge_features, MapSnapshot& map) {
+void ReadEdges(const json& features, const std::vector<std::size_t>& edge_features,
+               MapSnapshot& map) {
     std::vector<std::vector<std::vector<std::vector<bool>>>> found(map.slices.size());
     std::size_t expected = 0;
     for (std::size_t s = 0; s < map.slices.size(); ++s) {
@@ -143,10 +150,12 @@ void ReadEdges(const json& features, const std::vector<std::size_t>& edge_featur
 MapSnapshot ReadDocument(const json& doc) {
     Expect(doc, "", "type", "FeatureCollection");
     const json& header = Member(doc, "", "ariadne_map");
-    const int version = static_cast<int>(Index(Member(header, "/ariadne_map", "version"), "/ariadne_map/version"));
+    const int version =
+        static_cast<int>(Index(Member(header, "/ariadne_map", "version"), "/ariadne_map/version"));
     if (version != kGeoJsonMapVersion) {
         Fail("/ariadne_map/version", "unsupported version " + std::to_string(version) +
-                                         " (this reader knows " + std::to_string(kGeoJsonMapVersion) + ")");
+                                         " (this reader knows " +
+                                         std::to_string(kGeoJsonMapVersion) + ")");
     }
     Expect(header, "/ariadne_map", "frame", "map");
     Expect(header, "/ariadne_map", "units", "m");
@@ -156,20 +165,28 @@ MapSnapshot ReadDocument(const json& doc) {
         const std::string sp = Sub("/ariadne_map/slices", s);
         SliceMap& slice = map.slices.emplace_back();
         slice.spec.height_m = Number(Member(slices[s], sp, "height_m"), sp + "/height_m");
-        slice.spec.half_thickness_m = Number(Member(slices[s], sp, "half_thickness_m"), sp + "/half_thickness_m");
-        if (!(slice.spec.half_thickness_m > 0.0)) Fail(sp + "/half_thickness_m", "must be positive");
+        slice.spec.half_thickness_m =
+            Number(Member(slices[s], sp, "half_thickness_m"), sp + "/half_thickness_m");
+        if (!(slice.spec.half_thickness_m > 0.0))
+            Fail(sp + "/half_thickness_m", "must be positive");
     }
     const json& features = Array(Member(doc, "", "features"), "/features");
     std::vector<std::size_t> edge_features;
     for (std::size_t i = 0; i < features.size(); ++i) {
         const std::string fp = Sub("/features", i);
         Expect(features[i], fp, "type", "Feature");
-        const std::string kind = String(Member(Member(features[i], fp, "properties"), fp + "/properties", "kind"),
-                                        fp + "/properties/kind");
-        if (kind == "free_space") ReadPolygon(features[i], fp, map);
-        else if (kind == "edge") edge_features.push_back(i);
-        else if (kind == "viewpoint") ReadViewpoint(features[i], fp, map);
-        else Fail(fp + "/properties/kind", "unknown kind \"" + kind + "\" (free_space, edge, viewpoint)");
+        const std::string kind =
+            String(Member(Member(features[i], fp, "properties"), fp + "/properties", "kind"),
+                   fp + "/properties/kind");
+        if (kind == "free_space")
+            ReadPolygon(features[i], fp, map);
+        else if (kind == "edge")
+            edge_features.push_back(i);
+        else if (kind == "viewpoint")
+            ReadViewpoint(features[i], fp, map);
+        else
+            Fail(fp + "/properties/kind",
+                 "unknown kind \"" + kind + "\" (free_space, edge, viewpoint)");
     }
     ReadEdges(features, edge_features, map);
     return map;

@@ -1,5 +1,4 @@
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "mapping/GeoJson.hpp"
@@ -26,7 +25,8 @@ json RingCoordinates(const geometry::LabeledRing& ring) {
 json RingLabels(const geometry::LabeledRing& ring) {
     json out = json::array();
     for (std::size_t i = 0; i < ring.vertices.size(); ++i) {
-        out.push_back(LabelName(i < ring.labels.size() ? ring.labels[i] : geometry::EdgeLabel::kSeen));
+        out.push_back(
+            LabelName(i < ring.labels.size() ? ring.labels[i] : geometry::EdgeLabel::kSeen));
     }
     return out;
 }
@@ -42,15 +42,20 @@ json PolygonFeature(const geometry::LabeledPolygon& polygon, std::size_t slice, 
     return {{"type", "Feature"},
             {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(coordinates)}}},
             {"properties",
-             {{"kind", "free_space"}, {"slice", slice}, {"height_m", height}, {"polygon", index},
-              {"area_m2", geometry::Area(polygon)}, {"edge_labels", std::move(labels)}}}};
+             {{"kind", "free_space"},
+              {"slice", slice},
+              {"height_m", height},
+              {"polygon", index},
+              {"area_m2", geometry::Area(polygon)},
+              {"edge_labels", std::move(labels)}}}};
 }
 
 void AppendEdgeFeatures(const geometry::LabeledRing& ring, std::size_t slice, double height,
                         std::size_t polygon, std::size_t ring_index, json& features) {
     const std::size_t n = ring.vertices.size();
     for (std::size_t e = 0; e < n; ++e) {
-        const geometry::EdgeLabel label = e < ring.labels.size() ? ring.labels[e] : geometry::EdgeLabel::kSeen;
+        const geometry::EdgeLabel label =
+            e < ring.labels.size() ? ring.labels[e] : geometry::EdgeLabel::kSeen;
         features.push_back(
             {{"type", "Feature"},
              {"geometry",
@@ -58,8 +63,13 @@ void AppendEdgeFeatures(const geometry::LabeledRing& ring, std::size_t slice, do
                {"coordinates",
                 json::array({Position(ring.vertices[e]), Position(ring.vertices[(e + 1) % n])})}}},
              {"properties",
-              {{"kind", "edge"}, {"slice", slice}, {"height_m", height}, {"polygon", polygon},
-               {"ring", ring_index}, {"edge", e}, {"label", LabelName(label)}}}});
+              {{"kind", "edge"},
+               {"slice", slice},
+               {"height_m", height},
+               {"polygon", polygon},
+               {"ring", ring_index},
+               {"edge", e},
+               {"label", LabelName(label)}}}});
     }
 }
 
@@ -67,7 +77,9 @@ json ViewpointFeature(const SliceViewpoint& v, std::size_t index) {
     return {{"type", "Feature"},
             {"geometry", {{"type", "Point"}, {"coordinates", Position(v.position_m)}}},
             {"properties",
-             {{"kind", "viewpoint"}, {"index", index}, {"heading_rad", v.heading_rad},
+             {{"kind", "viewpoint"},
+              {"index", index},
+              {"heading_rad", v.heading_rad},
               {"fan_rad", v.fan_rad}}}};
 }
 
@@ -78,8 +90,8 @@ std::string WriteGeoJson(const MapSnapshot& map, int indent) {
     json features = json::array();
     for (std::size_t s = 0; s < map.slices.size(); ++s) {
         const SliceMap& slice = map.slices[s];
-        slices.push_back({{"height_m", slice.spec.height_m},
-                          {"half_thickness_m", slice.spec.half_thickness_m}});
+        slices.push_back(
+            {{"height_m", slice.spec.height_m}, {"half_thickness_m", slice.spec.half_thickness_m}});
         for (std::size_t p = 0; p < slice.polygons.size(); ++p) {
             features.push_back(PolygonFeature(slice.polygons[p], s, slice.spec.height_m, p));
         }
@@ -99,7 +111,9 @@ std::string WriteGeoJson(const MapSnapshot& map, int indent) {
     }
     const json doc = {{"type", "FeatureCollection"},
                       {"ariadne_map",
-                       {{"version", kGeoJsonMapVersion}, {"frame", "map"}, {"units", "m"},
+                       {{"version", kGeoJsonMapVersion},
+                        {"frame", "map"},
+                        {"units", "m"},
                         {"slices", std::move(slices)}}},
                       {"features", std::move(features)}};
     return doc.dump(indent) + "\n";

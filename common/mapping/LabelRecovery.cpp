@@ -142,8 +142,9 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
             }
         }
         const auto whole = [&](const std::vector<Interval>& list) {
-            return std::any_of(list.begin(), list.end(),
-                               [&](const Interval& i) { return i.lo <= 1e-12 && i.hi >= length - 1e-12; });
+            return std::any_of(list.begin(), list.end(), [&](const Interval& i) {
+                return i.lo <= 1e-12 && i.hi >= length - 1e-12;
+            });
         };
         if (whole(seen) || (seen.empty() && whole(unseen))) {  // the common case: one input edge
             const bool is_seen = !seen.empty();
@@ -154,7 +155,8 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         }
         for (const Piece& piece : Smooth(Pieces(length, seen, unseen), config.min_label_run_m)) {
             // Split points go onto the integer grid, so that merging again reproduces them.
-            out.ring.vertices.push_back(piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m));
+            out.ring.vertices.push_back(
+                piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m));
             out.ring.labels.push_back(LabelOf(piece.cover));
             const double run = piece.hi - piece.lo;
             (piece.cover == Cover::kSeen ? out.stats.seen_m : out.stats.unseen_m) += run;

@@ -1,8 +1,7 @@
 #include "mapping/LabeledMap.hpp"
 
-#include <algorithm>
-
 #include <Eigen/Geometry>
+#include <algorithm>
 
 namespace ariadne::mapping {
 namespace {
@@ -46,12 +45,9 @@ std::size_t EdgeCount(const SliceMap& map) {
     return count;
 }
 
-LabeledMap::LabeledMap(SliceSpec spec, UnionConfig config) : config_(config) {
-    map_.spec = spec;
-}
+LabeledMap::LabeledMap(SliceSpec spec, UnionConfig config) : config_(config) { map_.spec = spec; }
 
-LabeledMap::LabeledMap(SliceMap map, UnionConfig config)
-    : map_(std::move(map)), config_(config) {}
+LabeledMap::LabeledMap(SliceMap map, UnionConfig config) : map_(std::move(map)), config_(config) {}
 
 MergeStats LabeledMap::Merge(const geometry::LabeledPolygon& scan_polygon) {
     MergeStats stats;

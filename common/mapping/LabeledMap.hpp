@@ -27,22 +27,22 @@ std::size_t EdgeCount(const SliceMap& map);
 
 /// What one Merge did.
 struct MergeStats {
-    bool merged = false;          ///< false when the scan polygon was empty (nothing changed)
+    bool merged = false;  ///< false when the scan polygon was empty (nothing changed)
     double area_before_m2 = 0.0;
     double area_after_m2 = 0.0;
-    double seen_length_m = 0.0;   ///< of the whole map after the merge
+    double seen_length_m = 0.0;  ///< of the whole map after the merge
     double unseen_length_m = 0.0;
     std::size_t polygons = 0;
     std::size_t edges = 0;
     std::size_t polygons_reunited = 0;  ///< old polygons whose box met the scan's and took part
     std::size_t slivers_removed = 0;
-    double uncovered_length_m = 0.0;    ///< result edges on no input edge, labelled unseen
+    double uncovered_length_m = 0.0;  ///< result edges on no input edge, labelled unseen
 };
 
 /// The incrementally built map of one slice height (the paper's merge of successive scans):
 /// Merge(scan polygon) replaces the map by its label-preserving union with the scan's polygon.
 class LabeledMap {
-public:
+  public:
     /// An empty map of the slice `spec`.
     explicit LabeledMap(SliceSpec spec = {}, UnionConfig config = {});
     /// Adopts `map` as it is (e.g. read from GeoJSON); later merges build on it.
@@ -62,7 +62,7 @@ public:
     std::size_t merged_scans() const { return merged_scans_; }
     bool empty() const { return map_.polygons.empty(); }
 
-private:
+  private:
     SliceMap map_;
     UnionConfig config_;
     std::size_t merged_scans_ = 0;

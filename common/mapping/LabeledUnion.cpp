@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-
 #include <polyclipping/clipper.hpp>
 
 #include "mapping/EdgeIndex.hpp"
@@ -53,7 +52,8 @@ LabeledPolygon Normalized(const LabeledPolygon& polygon) {
 
 void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>& edges) {
     const std::size_t n = ring.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) edges.push_back({ring.vertices[i], ring.vertices[(i + 1) % n], ring.labels[i]});
+    for (std::size_t i = 0; i < n; ++i)
+        edges.push_back({ring.vertices[i], ring.vertices[(i + 1) % n], ring.labels[i]});
 }
 
 /// Weakly simple output (a ring touching itself or another at a vertex) shows as a repeated vertex.
@@ -105,7 +105,7 @@ bool IsSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
 
 /// Builds the result rings: cleaning, sliver rule, relabelling from the input edges.
 class Assembler {
-public:
+  public:
     Assembler(const EdgeIndex& index, const UnionConfig& config, UnionResult& result)
         : index_(index), c_(config), result_(result) {}
 
@@ -130,7 +130,8 @@ public:
 
     /// A hole found locally, relabelled from the inputs unless it passed through unchanged.
     void AddHole(cl::Path path, const LabeledRing* unchanged) {
-        if (c_.clean_distance_m > 0.0 && !unchanged) cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
+        if (c_.clean_distance_m > 0.0 && !unchanged)
+            cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
         if (IsSliver(path, false, c_)) {
             ++result_.slivers_removed;
             return;
@@ -161,7 +162,7 @@ public:
         }
     }
 
-private:
+  private:
     LabeledRing Relabel(const cl::Path& path, bool ccw) {
         geometry::Ring2 ring = FromPath(path, c_.scale_per_m);
         if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
@@ -186,7 +187,8 @@ std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionP
         cl::Paths own;
         for (std::size_t h : cluster.holes) {
             const HoleRef& ref = plan.holes[h];
-            if (ref.polygon == owner) own.push_back(ToPath(polygons[owner].holes[ref.hole].vertices, scale));
+            if (ref.polygon == owner)
+                own.push_back(ToPath(polygons[owner].holes[ref.hole].vertices, scale));
         }
         if (!x) {
             x = std::move(own);
@@ -228,7 +230,8 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     const double s = config.scale_per_m;
     // Holes closer than this to an outer ring, or to each other, are resolved together.
     const double margin =
-        2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) + 2.0 / s;
+        2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) +
+        2.0 / s;
     UnionPlan plan = PlanUnion(polygons, margin);
     if (!config.local_holes) {  // everything through the global sweep (the reference path)
         plan.global_holes.clear();
@@ -252,7 +255,8 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     for (const HoleCluster& cluster : plan.local) {
         if (cluster.covered) continue;
         if (cluster.owners.size() == 1) {  // nothing else reaches these holes: unchanged
-            for (std::size_t h : cluster.holes) local_holes.push_back({{ToPath(hole(h).vertices, s)}, &hole(h)});
+            for (std::size_t h : cluster.holes)
+                local_holes.push_back({{ToPath(hole(h).vertices, s)}, &hole(h)});
             continue;
         }
         if (auto x = ResolveCluster(cluster, plan, polygons, s, result.strictly_simple_pass)) {

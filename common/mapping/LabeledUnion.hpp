@@ -14,11 +14,11 @@ struct UnionResult {
     double area_m2 = 0.0;
     double seen_length_m = 0.0;
     double unseen_length_m = 0.0;
-    double uncovered_length_m = 0.0;  ///< result edges on no input edge (labelled unseen)
-    std::size_t slivers_removed = 0;  ///< rings dropped as slivers or tiny islands
+    double uncovered_length_m = 0.0;    ///< result edges on no input edge (labelled unseen)
+    std::size_t slivers_removed = 0;    ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
-    std::size_t local_clusters = 0;  ///< clusters of holes resolved locally (see UnionPlan.hpp)
-    std::size_t holes_unplaced = 0;  ///< local holes no result polygon held (never expected)
+    std::size_t local_clusters = 0;     ///< clusters of holes resolved locally (see UnionPlan.hpp)
+    std::size_t holes_unplaced = 0;     ///< local holes no result polygon held (never expected)
 };
 
 /// Label-preserving union (section "Union across scans" of docs/algorithms.md): Clipper's Vatti

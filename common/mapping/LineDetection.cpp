@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <unordered_set>
-
-#include <opencv2/imgproc.hpp>
 
 #include "geometry/Polygon2.hpp"
 #include "mapping/LineFit.hpp"
@@ -49,7 +48,8 @@ std::vector<cv::Vec3d> HoughPeaks(const Workspace& ws, const LineDetectionConfig
     double max_norm = 0.0;
     for (std::size_t i = 0; i < ws.points.size(); ++i) {
         if (ws.used[i]) continue;
-        pts.emplace_back(static_cast<float>(ws.points[i].x()), static_cast<float>(ws.points[i].y()));
+        pts.emplace_back(static_cast<float>(ws.points[i].x()),
+                         static_cast<float>(ws.points[i].y()));
         max_norm = std::max(max_norm, ws.points[i].norm());
     }
     std::vector<cv::Vec3d> peaks;
@@ -77,8 +77,8 @@ std::vector<Indices> SplitRuns(const Workspace& ws, const LineFit& line, Indices
     });
     std::vector<Indices> runs;
     for (std::size_t k = 0; k < inliers.size(); ++k) {
-        if (k == 0 || line.Along(ws.points[inliers[k]]) - line.Along(ws.points[inliers[k - 1]]) >
-                          max_gap) {
+        if (k == 0 ||
+            line.Along(ws.points[inliers[k]]) - line.Along(ws.points[inliers[k - 1]]) > max_gap) {
             runs.emplace_back();
         }
         runs.back().push_back(inliers[k]);
@@ -103,8 +103,8 @@ Indices BestOverlap(const std::vector<Indices>& runs, const Indices& previous) {
 std::optional<DetectedLine> GrowLine(Workspace& ws, Indices run, const LineDetectionConfig& c) {
     for (int iteration = 0; iteration < 4; ++iteration) {
         const LineFit fit = FitLine(ws.points, run);
-        Indices next = BestOverlap(
-            SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c.max_gap_m), run);
+        Indices next =
+            BestOverlap(SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c.max_gap_m), run);
         if (next.size() < static_cast<std::size_t>(c.min_line_points)) return std::nullopt;
         const bool stable = next.size() == run.size();
         run = std::move(next);
@@ -136,8 +136,8 @@ std::size_t HoughRound(Workspace& ws, const LineDetectionConfig& c,
         const double theta = peak[2];
         coarse.centroid = peak[1] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
         coarse.direction = Eigen::Vector2d(-std::sin(theta), std::cos(theta));
-        for (Indices& run : SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m),
-                                      c.max_gap_m)) {
+        for (Indices& run :
+             SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c.max_gap_m)) {
             std::erase_if(run, [&](std::size_t i) { return ws.used[i] != 0; });
             if (run.size() < static_cast<std::size_t>(c.min_line_points)) continue;
             if (auto line = GrowLine(ws, std::move(run), c)) {

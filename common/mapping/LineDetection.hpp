@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mapping/MappingConfig.hpp"
 #include "mapping/Slice.hpp"
@@ -16,7 +15,7 @@ struct DetectedLine {
     Eigen::Vector2d a_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d b_m = Eigen::Vector2d::Zero();
     std::size_t num_inliers = 0;  ///< points explained by the line (after decimation)
-    double rms_m = 0.0;           ///< RMS orthogonal residual of the inliers (spread for clusters), m
+    double rms_m = 0.0;  ///< RMS orthogonal residual of the inliers (spread for clusters), m
 
     double Length() const { return (b_m - a_m).norm(); }
     bool IsPoint() const { return a_m == b_m; }

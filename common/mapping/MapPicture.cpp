@@ -1,14 +1,13 @@
 #include "mapping/MapPicture.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <sstream>
-
-#include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 namespace ariadne::mapping {
 namespace {
@@ -73,7 +72,8 @@ std::string SvgLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Fr
            "\" y2=\"" + Num(q.y()) + "\" " + style + "/>\n";
 }
 
-std::string SvgCircle(const Eigen::Vector2d& c, double r, const Frame& f, const std::string& style) {
+std::string SvgCircle(const Eigen::Vector2d& c, double r, const Frame& f,
+                      const std::string& style) {
     const Eigen::Vector2d p = f.ToPicture(c);
     return "<circle cx=\"" + Num(p.x()) + "\" cy=\"" + Num(p.y()) + "\" r=\"" + Num(r) + "\" " +
            style + "/>\n";
@@ -92,9 +92,11 @@ void DashedLine(cv::Mat& image, const Eigen::Vector2d& a, const Eigen::Vector2d&
     for (double s = 0.0; s < length; s += period) {
         const Eigen::Vector2d u = p + (q - p) * (s / length);
         const Eigen::Vector2d v = p + (q - p) * (std::min(s + dash, length) / length);
-        cv::line(image, cv::Point(static_cast<int>(std::lround(u.x())), static_cast<int>(std::lround(u.y()))),
-                 cv::Point(static_cast<int>(std::lround(v.x())), static_cast<int>(std::lround(v.y()))),
-                 colour, 2, cv::LINE_AA);
+        cv::line(
+            image,
+            cv::Point(static_cast<int>(std::lround(u.x())), static_cast<int>(std::lround(u.y()))),
+            cv::Point(static_cast<int>(std::lround(v.x())), static_cast<int>(std::lround(v.y()))),
+            colour, 2, cv::LINE_AA);
     }
 }
 
@@ -113,18 +115,22 @@ std::string RenderSvg(const SliceMap& map, const std::vector<SliceViewpoint>& vi
     }
     for (const auto& e : Edges(map)) {
         svg += e.label == geometry::EdgeLabel::kSeen
-                   ? SvgLine(e.a, e.b, f, "stroke=\"black\" stroke-width=\"2.5\" stroke-linecap=\"round\"")
-                   : SvgLine(e.a, e.b, f, "stroke=\"#d62728\" stroke-width=\"1.5\" stroke-dasharray=\"6,4\"");
+                   ? SvgLine(e.a, e.b, f,
+                             "stroke=\"black\" stroke-width=\"2.5\" stroke-linecap=\"round\"")
+                   : SvgLine(e.a, e.b, f,
+                             "stroke=\"#d62728\" stroke-width=\"1.5\" stroke-dasharray=\"6,4\"");
     }
     for (const auto& p : overlay.points_m) svg += SvgCircle(p, 1.2, f, "fill=\"#1f77b4\"");
     for (const auto& l : overlay.lines) {
-        svg += l.IsPoint() ? SvgCircle(l.a_m, 4.0, f, "fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"1.5\"")
+        svg += l.IsPoint() ? SvgCircle(l.a_m, 4.0, f,
+                                       "fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"1.5\"")
                            : SvgLine(l.a_m, l.b_m, f, "stroke=\"#2ca02c\" stroke-width=\"1.5\"");
     }
     for (const auto& v : viewpoints) {
         svg += SvgCircle(v.position_m, 5.0, f, "fill=\"#ff7f0e\" stroke=\"black\"");
-        const Eigen::Vector2d tip = v.position_m + (12.0 / f.scale) * Eigen::Vector2d(std::cos(v.heading_rad),
-                                                                                      std::sin(v.heading_rad));
+        const Eigen::Vector2d tip =
+            v.position_m +
+            (12.0 / f.scale) * Eigen::Vector2d(std::cos(v.heading_rad), std::sin(v.heading_rad));
         svg += SvgLine(v.position_m, tip, f, "stroke=\"black\" stroke-width=\"2\"");
     }
     svg += "</svg>\n";
@@ -137,7 +143,8 @@ cv::Mat RenderImage(const SliceMap& map, const std::vector<SliceViewpoint>& view
     const double largest = std::max(f.Width(), f.Height());
     if (largest > options.max_size_px) f.scale *= options.max_size_px / largest;
     cv::Mat image(std::max(1, static_cast<int>(std::ceil(f.Height()))),
-                  std::max(1, static_cast<int>(std::ceil(f.Width()))), CV_8UC3, cv::Scalar(255, 255, 255));
+                  std::max(1, static_cast<int>(std::ceil(f.Width()))), CV_8UC3,
+                  cv::Scalar(255, 255, 255));
     for (const auto& polygon : map.polygons) {
         std::vector<std::vector<cv::Point>> rings;
         const auto add = [&](const geometry::LabeledRing& r) {
@@ -155,18 +162,21 @@ cv::Mat RenderImage(const SliceMap& map, const std::vector<SliceViewpoint>& view
             DashedLine(image, e.a, e.b, f, cv::Scalar(40, 39, 214));
         }
     }
-    for (const auto& p : overlay.points_m) cv::circle(image, Pixel(p, f), 1, cv::Scalar(180, 119, 31), -1);
+    for (const auto& p : overlay.points_m)
+        cv::circle(image, Pixel(p, f), 1, cv::Scalar(180, 119, 31), -1);
     for (const auto& l : overlay.lines) {
         if (l.IsPoint()) {
             cv::circle(image, Pixel(l.a_m, f), 4, cv::Scalar(44, 160, 44), 1, cv::LINE_AA);
         } else {
-            cv::line(image, Pixel(l.a_m, f), Pixel(l.b_m, f), cv::Scalar(44, 160, 44), 1, cv::LINE_AA);
+            cv::line(image, Pixel(l.a_m, f), Pixel(l.b_m, f), cv::Scalar(44, 160, 44), 1,
+                     cv::LINE_AA);
         }
     }
     for (const auto& v : viewpoints) {
         cv::circle(image, Pixel(v.position_m, f), 5, cv::Scalar(14, 127, 255), -1, cv::LINE_AA);
         const Eigen::Vector2d tip =
-            v.position_m + (12.0 / f.scale) * Eigen::Vector2d(std::cos(v.heading_rad), std::sin(v.heading_rad));
+            v.position_m +
+            (12.0 / f.scale) * Eigen::Vector2d(std::cos(v.heading_rad), std::sin(v.heading_rad));
         cv::line(image, Pixel(v.position_m, f), Pixel(tip, f), cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
     }
     return image;
@@ -182,7 +192,8 @@ std::string WriteTextFile(const std::filesystem::path& path, const std::string& 
 
 std::string WritePng(const std::filesystem::path& path, const cv::Mat& image) {
     std::vector<unsigned char> png;
-    if (image.empty() || !cv::imencode(".png", image, png)) return path.string() + ": PNG encoding failed";
+    if (image.empty() || !cv::imencode(".png", image, png))
+        return path.string() + ": PNG encoding failed";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) return path.string() + ": cannot open for writing";
     out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));

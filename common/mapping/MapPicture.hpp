@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "mapping/LabeledMap.hpp"
 #include "mapping/LineDetection.hpp"

@@ -8,7 +8,7 @@ namespace {
 
 /// Collects messages "<prefix><field> <rule>" for failed checks.
 class Checker {
-public:
+  public:
     explicit Checker(std::string prefix) : prefix_(std::move(prefix)) {}
 
     void Positive(double value, const char* field) {
@@ -25,7 +25,7 @@ public:
     }
     std::vector<std::string> Take() { return std::move(errors_); }
 
-private:
+  private:
     void Fail(const char* field, const std::string& rule) {
         errors_.push_back(prefix_ + field + " " + rule);
     }

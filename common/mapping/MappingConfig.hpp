@@ -17,51 +17,50 @@ struct SliceSpec {
 /// Which points of a registered scan make a slice (section "Slice" of docs/algorithms.md).
 struct SliceConfig {
     std::vector<SliceSpec> slices{SliceSpec{}};  ///< one to five bands, distinct heights
-    double min_range_m = 0.10;   ///< horizontal range from the scanner below which points are dropped, m
-    double max_range_m = 30.0;   ///< horizontal range beyond which points are dropped, m
+    double min_range_m = 0.10;  ///< nearer points (horizontal range) are dropped, m
+    double max_range_m = 30.0;  ///< farther points are dropped, m
     double fan_margin_rad = geometry::DegToRad(5.0);  ///< tolerance on the fan's edges, rad
 };
 
 /// Hough line detection in one slice (OpenCV HoughLinesPointSet, then inlier fits).
 struct LineDetectionConfig {
-    double decimation_cell_m = 0.02;   ///< one point per cell of this size enters the Hough, m (0: all)
-    double rho_step_m = 0.04;          ///< Hough distance resolution, m
+    double decimation_cell_m = 0.02;  ///< one point per cell enters the Hough, m (0: all)
+    double rho_step_m = 0.04;         ///< Hough distance resolution, m
     double theta_step_rad = geometry::DegToRad(1.0);  ///< Hough angle resolution, rad
-    int max_candidates = 48;           ///< Hough peaks examined per round
-    int max_rounds = 4;                ///< Hough rounds on the points still unexplained
-    double inlier_distance_m = 0.04;   ///< a point within this distance of a line supports it, m
-    double max_gap_m = 0.30;           ///< a line is split where consecutive inliers are further apart, m
-    int min_line_points = 5;           ///< fewest inliers of a line (of positive length)
-    double min_line_length_m = 0.20;   ///< shortest line of positive length, m
-    double corner_snap_m = 0.15;       ///< endpoints this close to two lines' intersection move onto it, m
-    double min_corner_angle_rad = geometry::DegToRad(20.0);  ///< only lines this far from parallel snap
-    double cluster_radius_m = 0.10;    ///< leftover points closer than this form one cluster, m
-    int min_cluster_points = 2;        ///< fewest points of a cluster that becomes a line of length 0
-    double max_cluster_extent_m = 0.15;  ///< larger clusters are split into several length-0 lines, m
+    int max_candidates = 48;                          ///< Hough peaks examined per round
+    int max_rounds = 4;               ///< Hough rounds on the points still unexplained
+    double inlier_distance_m = 0.04;  ///< points this near a line support it, m
+    double max_gap_m = 0.30;          ///< a line splits where its inliers are further apart, m
+    int min_line_points = 5;          ///< fewest inliers of a line of positive length
+    double min_line_length_m = 0.20;  ///< shortest line of positive length, m
+    double corner_snap_m = 0.15;      ///< ends this near two lines' crossing move onto it, m
+    double min_corner_angle_rad = geometry::DegToRad(20.0);  ///< snap only less parallel lines
+    double cluster_radius_m = 0.10;      ///< leftover points this close form one cluster, m
+    int min_cluster_points = 2;          ///< fewest points of a line of length 0
+    double max_cluster_extent_m = 0.15;  ///< wider clusters split into several, m
 };
 
 /// Polygon construction from the lines of one slice (the paper's figure 3).
 struct PolygonConfig {
-    double point_shadow_half_angle_rad = geometry::DegToRad(0.5);  ///< angular half-width a line of
-                                                                   ///< length 0 occludes, rad
-    double min_line_distance_m = 0.05;  ///< lines passing closer to the scanner are dropped, m
-    double fan_margin_rad = geometry::DegToRad(5.0);  ///< lines clipped to fan + this, rad
-    double max_chord_angle_rad = geometry::DegToRad(150.0);  ///< wider unseen chords get extra vertices
-    double chord_min_range_m = 0.30;    ///< range of those extra vertices at least, m
-    double vertex_merge_m = 1e-4;       ///< consecutive vertices closer than this are merged, m
-    double min_area_m2 = 1e-3;          ///< smaller polygons are reported as empty, m^2
+    double point_shadow_half_angle_rad = geometry::DegToRad(0.5);  ///< a cluster's shadow, rad
+    double min_line_distance_m = 0.05;  ///< lines passing nearer the scanner are dropped, m
+    double fan_margin_rad = geometry::DegToRad(5.0);  ///< lines are clipped to fan + this, rad
+    double max_chord_angle_rad = geometry::DegToRad(150.0);  ///< wider chords get more vertices
+    double chord_min_range_m = 0.30;  ///< those vertices lie at least this far out, m
+    double vertex_merge_m = 1e-4;     ///< nearer consecutive vertices are merged, m
+    double min_area_m2 = 1e-3;        ///< smaller polygons are reported as empty, m^2
 };
 
 /// Label-preserving union of labelled polygons with Clipper (Vatti), in integer coordinates.
 struct UnionConfig {
-    double scale_per_m = 1e4;         ///< integer units per metre (1e4: 0.1 mm)
-    double label_tolerance_m = 0.005; ///< a result edge within this distance of an input edge lies on it, m
-    double label_max_angle_rad = geometry::DegToRad(2.0);  ///< and is parallel to it within this angle
-    double min_label_run_m = 0.01;    ///< shorter runs of one label inside an edge take the neighbours', m
-    double clean_distance_m = 0.001;  ///< Clipper CleanPolygons distance (spikes, near-collinear), m
-    double sliver_width_m = 0.01;     ///< rings whose mean width 2A/P is below this are removed, m
-    double min_island_area_m2 = 0.0025;  ///< separate free-space rings smaller than this are removed, m^2
-    bool local_holes = true;  ///< resolve holes away from outer rings locally (faster, same result)
+    double scale_per_m = 1e4;          ///< integer units per metre (1e4: 0.1 mm)
+    double label_tolerance_m = 0.005;  ///< result edges this near an input edge lie on it, m
+    double label_max_angle_rad = geometry::DegToRad(2.0);  ///< and parallel within this, rad
+    double min_label_run_m = 0.01;       ///< shorter label runs take their neighbours' label, m
+    double clean_distance_m = 0.001;     ///< Clipper CleanPolygons distance, m
+    double sliver_width_m = 0.01;        ///< rings of mean width 2A/P below this go, m
+    double min_island_area_m2 = 0.0025;  ///< smaller separate free-space rings go, m^2
+    bool local_holes = true;  ///< resolve holes away from outer rings locally (same result)
 };
 
 /// Everything map building needs, with the paper's defaults.

@@ -20,7 +20,7 @@ struct MapSnapshot {
 
 /// One LabeledMap per configured slice height, merged scan by scan.
 class MultiSliceMap {
-public:
+  public:
     /// Empty maps for the slices of `config.slice.slices`, merged with `config.merge`.
     explicit MultiSliceMap(const MappingConfig& config);
     /// Adopts a snapshot (e.g. read from GeoJSON); merges continue from it.
@@ -38,7 +38,7 @@ public:
     /// A copy of everything as plain data.
     MapSnapshot Snapshot() const;
 
-private:
+  private:
     std::vector<LabeledMap> slices_;
     std::vector<SliceViewpoint> viewpoints_;
 };

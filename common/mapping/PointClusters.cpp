@@ -61,7 +61,8 @@ void SplitCluster(const std::vector<Eigen::Vector2d>& points, std::vector<std::s
                   double max_extent, std::vector<DetectedLine>& out) {
     const LineFit fit = FitLine(points, members);
     double extent = 0.0;
-    for (std::size_t i : members) extent = std::max(extent, 2.0 * (points[i] - fit.centroid).norm());
+    for (std::size_t i : members)
+        extent = std::max(extent, 2.0 * (points[i] - fit.centroid).norm());
     if (extent <= max_extent || members.size() < 2) {
         double sq = 0.0;
         for (std::size_t i : members) sq += (points[i] - fit.centroid).squaredNorm();
@@ -87,7 +88,8 @@ std::size_t Root(std::vector<std::size_t>& parent, std::size_t i) {
 }
 
 std::uint64_t CellKey(std::int64_t ix, std::int64_t iy) {
-    return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xffffffffULL);
+    return (static_cast<std::uint64_t>(ix) << 32) ^
+           (static_cast<std::uint64_t>(iy) & 0xffffffffULL);
 }
 
 }  // namespace

@@ -59,8 +59,10 @@ bool IsSimpleExact(const geometry::Ring2& ring, double resolution_m) {
             if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
             const P& b0 = v[j];
             const P& b1 = v[(j + 1) % n];
-            if (std::max(a0.x, a1.x) < std::min(b0.x, b1.x) || std::max(b0.x, b1.x) < std::min(a0.x, a1.x) ||
-                std::max(a0.y, a1.y) < std::min(b0.y, b1.y) || std::max(b0.y, b1.y) < std::min(a0.y, a1.y)) {
+            if (std::max(a0.x, a1.x) < std::min(b0.x, b1.x) ||
+                std::max(b0.x, b1.x) < std::min(a0.x, a1.x) ||
+                std::max(a0.y, a1.y) < std::min(b0.y, b1.y) ||
+                std::max(b0.y, b1.y) < std::min(a0.y, a1.y)) {
                 continue;
             }
             if (Intersect(a0, a1, b0, b1)) return false;

@@ -53,8 +53,8 @@ void AddClipped(Occluder o, const Span& span, std::vector<Occluder>& out) {
     parts.push_back(o);
     for (Occluder& part : parts) {
         if (part.phi1 < span.lo || part.phi0 > span.hi) continue;
-        if (part.point && (BearingOf(span, part.centre) < span.lo ||
-                           BearingOf(span, part.centre) > span.hi)) {
+        if (part.point &&
+            (BearingOf(span, part.centre) < span.lo || BearingOf(span, part.centre) > span.hi)) {
             continue;
         }
         if (part.phi0 < span.lo) part.p0 = PointAt(part, span.heading, part.phi0 = span.lo);
@@ -88,7 +88,8 @@ std::vector<Occluder> MakeOccluders(const std::vector<DetectedLine>& lines,
     for (std::size_t i = 0; i < lines.size(); ++i) {
         Eigen::Vector2d a = lines[i].a_m - origin;
         Eigen::Vector2d b = lines[i].b_m - origin;
-        if (geometry::DistanceToSegment(Eigen::Vector2d::Zero(), a, b) < config.min_line_distance_m) {
+        if (geometry::DistanceToSegment(Eigen::Vector2d::Zero(), a, b) <
+            config.min_line_distance_m) {
             ++stats.lines_near;
             continue;
         }
@@ -200,8 +201,9 @@ ScanPolygonResult BuildScanPolygon(const std::vector<DetectedLine>& lines,
     for (const EnvelopePiece& piece : pieces) {
         if (piece.occluder) visible[occluders[*piece.occluder].source] = true;
     }
-    result.lines_hidden = static_cast<std::size_t>(std::count(visible.begin(), visible.end(), false)) -
-                          result.lines_near;
+    result.lines_hidden =
+        static_cast<std::size_t>(std::count(visible.begin(), visible.end(), false)) -
+        result.lines_near;
 
     std::vector<Vertex> ring = Chain(pieces, occluders, span, config.vertex_merge_m);
     if (span.full_circle && ring.size() > 1 &&
@@ -209,14 +211,15 @@ ScanPolygonResult BuildScanPolygon(const std::vector<DetectedLine>& lines,
         ring.pop_back();  // the piece cut at the backward ray closes on itself
     }
     if (!span.full_circle && !ring.empty()) {
-        ring.insert(ring.begin(), Vertex{Eigen::Vector2d::Zero(), span.lo, EdgeLabel::kUnseen, -1, true});
+        ring.insert(ring.begin(),
+                    Vertex{Eigen::Vector2d::Zero(), span.lo, EdgeLabel::kUnseen, -1, true});
         ring.back().out = EdgeLabel::kUnseen;
         ring.back().line = -1;
     }
     ring = SplitWideChords(ring, span, config);
     if (ring.size() < 3) {
-        result.reason = lines.empty() ? "no lines in the slice"
-                                      : "fewer than three distinct vertices in view";
+        result.reason =
+            lines.empty() ? "no lines in the slice" : "fewer than three distinct vertices in view";
         return result;
     }
 

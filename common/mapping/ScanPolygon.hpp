@@ -14,13 +14,13 @@ namespace ariadne::mapping {
 /// The labelled polygon of one slice of one scan (the paper's figure 3), map frame.
 struct ScanPolygonResult {
     geometry::LabeledPolygon polygon;  ///< outer ring CCW, no holes; empty when !valid
-    std::vector<int> edge_line;        ///< per outer edge: index of the line a seen edge lies on, -1 if unseen
-    bool valid = false;                ///< a simple polygon of at least config.min_area_m2
-    std::string reason;                ///< why the polygon is empty (when !valid)
-    std::size_t lines_in = 0;          ///< lines given
-    std::size_t lines_near = 0;        ///< dropped: passing closer than min_line_distance_m to the scanner
-    std::size_t lines_radial = 0;      ///< seen edge-on (along a ray): kept as their nearest point only
-    std::size_t lines_hidden = 0;      ///< wholly occluded by nearer lines or outside the fan
+    std::vector<int> edge_line;    ///< per outer edge: the line a seen edge lies on, -1 if unseen
+    bool valid = false;            ///< a simple polygon of at least config.min_area_m2
+    std::string reason;            ///< why the polygon is empty (when !valid)
+    std::size_t lines_in = 0;      ///< lines given
+    std::size_t lines_near = 0;    ///< dropped: passing within min_line_distance_m of the scanner
+    std::size_t lines_radial = 0;  ///< seen edge-on (along a ray): only their nearest point kept
+    std::size_t lines_hidden = 0;  ///< wholly occluded by nearer lines or outside the fan
     double area_m2 = 0.0;
     double seen_length_m = 0.0;
     double unseen_length_m = 0.0;

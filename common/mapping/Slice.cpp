@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
+#include <numeric>
 
 #include "geometry/Pose2.hpp"
 
@@ -48,8 +48,7 @@ Slice2D ExtractSlice(const geometry::PointCloud& cloud_map, const SliceViewpoint
             ++slice.rejected_range;
             continue;
         }
-        const double bearing =
-            geometry::WrapToPi(std::atan2(d.y(), d.x()) - viewpoint.heading_rad);
+        const double bearing = geometry::WrapToPi(std::atan2(d.y(), d.x()) - viewpoint.heading_rad);
         if (!full_circle && std::abs(bearing) > half_fan) {
             ++slice.rejected_fan;
             continue;

@@ -1,9 +1,8 @@
 #include "mapping/UnionPlan.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
-
-#include <Eigen/Geometry>
 
 #include "mapping/EdgeIndex.hpp"
 
@@ -21,7 +20,8 @@ Eigen::AlignedBox2d BoxOf(const geometry::Ring2& ring, double margin) {
 }
 
 /// True when the segment a-b meets the closed box (Liang-Barsky clipping).
-bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::AlignedBox2d& box) {
+bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::AlignedBox2d& box) {
     double t0 = 0.0, t1 = 1.0;
     const Eigen::Vector2d d = b - a;
     for (int axis = 0; axis < 2; ++axis) {
@@ -55,11 +55,13 @@ std::vector<std::size_t> Overlaps(const std::vector<Eigen::AlignedBox2d>& boxes)
     std::vector<std::size_t> parent(boxes.size());
     std::iota(parent.begin(), parent.end(), std::size_t{0});
     std::vector<std::size_t> order = parent;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return boxes[a].min().x() < boxes[b].min().x(); });
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return boxes[a].min().x() < boxes[b].min().x();
+    });
     std::vector<std::size_t> active;
     for (std::size_t i : order) {
-        std::erase_if(active, [&](std::size_t j) { return boxes[j].max().x() < boxes[i].min().x(); });
+        std::erase_if(active,
+                      [&](std::size_t j) { return boxes[j].max().x() < boxes[i].min().x(); });
         for (std::size_t j : active) {
             if (boxes[i].intersects(boxes[j])) parent[Root(parent, i)] = Root(parent, j);
         }
@@ -79,7 +81,8 @@ UnionPlan PlanUnion(const std::vector<geometry::LabeledPolygon>& polygons, doubl
         const auto& outer = polygons[p].outer.vertices;
         outer_boxes.push_back(BoxOf(outer, 0.0));
         for (std::size_t i = 0; i < outer.size(); ++i) {
-            outer_edges.push_back({outer[i], outer[(i + 1) % outer.size()], geometry::EdgeLabel::kSeen});
+            outer_edges.push_back(
+                {outer[i], outer[(i + 1) % outer.size()], geometry::EdgeLabel::kSeen});
         }
         for (std::size_t h = 0; h < polygons[p].holes.size(); ++h) {
             plan.holes.push_back({p, h});
@@ -102,7 +105,8 @@ UnionPlan PlanUnion(const std::vector<geometry::LabeledPolygon>& polygons, doubl
     for (std::size_t h = 0; h < plan.holes.size(); ++h) groups[root[h]].push_back(h);
     for (auto& members : groups) {
         if (members.empty()) continue;
-        if (std::any_of(members.begin(), members.end(), [&](std::size_t h) { return near_outer[h]; })) {
+        if (std::any_of(members.begin(), members.end(),
+                        [&](std::size_t h) { return near_outer[h]; })) {
             plan.global_holes.insert(plan.global_holes.end(), members.begin(), members.end());
             continue;
         }
@@ -110,7 +114,8 @@ UnionPlan PlanUnion(const std::vector<geometry::LabeledPolygon>& polygons, doubl
         cluster.holes = members;
         for (std::size_t h : members) cluster.owners.push_back(plan.holes[h].polygon);
         std::sort(cluster.owners.begin(), cluster.owners.end());
-        cluster.owners.erase(std::unique(cluster.owners.begin(), cluster.owners.end()), cluster.owners.end());
+        cluster.owners.erase(std::unique(cluster.owners.begin(), cluster.owners.end()),
+                             cluster.owners.end());
         // No outer ring meets the (connected) union of the grown boxes, so each outer ring holds
         // all of the cluster or none of it: one probe point decides.
         const HoleRef& first = plan.holes[members.front()];

@@ -27,8 +27,8 @@ struct HoleRef {
 /// (a point of a cluster lies outside the union if and only if it lies in a hole of every polygon
 /// whose outer ring surrounds the cluster). Everything else goes through one global union.
 struct UnionPlan {
-    std::vector<HoleRef> holes;           ///< every hole of every input polygon
-    std::vector<HoleCluster> local;       ///< clusters resolved locally
+    std::vector<HoleRef> holes;             ///< every hole of every input polygon
+    std::vector<HoleCluster> local;         ///< clusters resolved locally
     std::vector<std::size_t> global_holes;  ///< indices into holes: these join the global union
 };
 

@@ -87,8 +87,8 @@ Eigen::Vector2d PointAt(const Occluder& o, double heading_rad, double phi_rad) {
     return RangeAt(o, heading_rad, phi_rad) * BearingDirection(heading_rad, phi_rad);
 }
 
-std::vector<EnvelopePiece> LowerEnvelope(const std::vector<Occluder>& occluders,
-                                         double heading_rad, double phi_begin, double phi_end) {
+std::vector<EnvelopePiece> LowerEnvelope(const std::vector<Occluder>& occluders, double heading_rad,
+                                         double phi_begin, double phi_end) {
     std::vector<EnvelopePiece> pieces;
     const std::vector<double> b = Breakpoints(occluders, heading_rad, phi_begin, phi_end);
     for (std::size_t k = 0; k + 1 < b.size(); ++k) {

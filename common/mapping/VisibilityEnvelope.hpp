@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ariadne::mapping {
 
@@ -44,7 +43,7 @@ Eigen::Vector2d PointAt(const Occluder& occluder, double heading_rad, double phi
 /// can see): breakpoints are the occluders' ends and their pairwise crossings, and between two
 /// breakpoints the nearest occluder at the middle bearing holds throughout. Adjacent intervals of
 /// the same occluder (or of none) are merged.
-std::vector<EnvelopePiece> LowerEnvelope(const std::vector<Occluder>& occluders,
-                                         double heading_rad, double phi_begin, double phi_end);
+std::vector<EnvelopePiece> LowerEnvelope(const std::vector<Occluder>& occluders, double heading_rad,
+                                         double phi_begin, double phi_end);
 
 }  // namespace ariadne::mapping

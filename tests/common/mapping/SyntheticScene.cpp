@@ -43,7 +43,8 @@ bool Blocked(const Scene& scene, const Eigen::Vector2d& from, const Eigen::Vecto
 
 void AddLoop(Scene& scene, const std::vector<Eigen::Vector2d>& corners) {
     for (std::size_t i = 0; i < corners.size(); ++i) {
-        scene.walls.push_back({corners[i], corners[(i + 1) % corners.size()], 0.0, scene.ceiling_m});
+        scene.walls.push_back(
+            {corners[i], corners[(i + 1) % corners.size()], 0.0, scene.ceiling_m});
     }
 }
 
@@ -52,8 +53,8 @@ void AddPillar(Scene& scene, const Eigen::Vector2d& c, const Eigen::Vector2d& h)
                     c + Eigen::Vector2d(h.x(), h.y()), c + Eigen::Vector2d(-h.x(), h.y())});
 }
 
-std::optional<double> CastRay(const Scene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                              double max_range_m) {
+std::optional<double> CastRay(const Scene& scene, const Eigen::Vector3d& o,
+                              const Eigen::Vector3d& d, double max_range_m) {
     double best = std::numeric_limits<double>::infinity();
     for (const Wall& w : scene.walls) {
         const auto t = HitSegment(o.head<2>(), d.head<2>(), w.a, w.b);
@@ -113,7 +114,8 @@ InView WallsInView(const Scene& scene, const geometry::Pose2& T_map_robot,
                    double step_m) {
     InView out;
     const Eigen::Isometry3d T = geometry::ToIsometry3(T_map_robot);
-    const Eigen::Vector2d axis = (T * Eigen::Vector3d(g.mount_x_m, g.mount_y_m, g.mount_z_m)).head<2>();
+    const Eigen::Vector2d axis =
+        (T * Eigen::Vector3d(g.mount_x_m, g.mount_y_m, g.mount_z_m)).head<2>();
     const double z_low = spec.height_m - spec.half_thickness_m;
     const double z_high = spec.height_m + spec.half_thickness_m;
     for (std::size_t k = 0; k < scene.walls.size(); ++k) {
@@ -127,7 +129,8 @@ InView WallsInView(const Scene& scene, const geometry::Pose2& T_map_robot,
             for (double p_deg = g.pitch_min_deg; p_deg <= g.pitch_max_deg; p_deg += 0.25) {
                 const double pitch = geometry::DegToRad(p_deg);
                 const Eigen::Vector3d o = T * geometry::RayOriginInRobot(g, pitch);
-                const Eigen::Vector2d r = T.linear().topLeftCorner<2, 2>().transpose() * (w - o.head<2>());
+                const Eigen::Vector2d r =
+                    T.linear().topLeftCorner<2, 2>().transpose() * (w - o.head<2>());
                 if (r.x() <= 0.0) continue;  // behind the fan
                 const double beta = std::atan2(r.y(), r.x());
                 const double azimuth = std::atan(std::tan(beta) * std::cos(pitch));
@@ -150,7 +153,8 @@ double IdealPolygonArea(const InView& in_view, const SliceViewpoint& viewpoint) 
     std::vector<std::pair<double, Eigen::Vector2d>> by_bearing;
     for (const auto& s : in_view.samples_m) {
         const Eigen::Vector2d d = s - viewpoint.position_m;
-        by_bearing.emplace_back(geometry::WrapToPi(std::atan2(d.y(), d.x()) - viewpoint.heading_rad), s);
+        by_bearing.emplace_back(
+            geometry::WrapToPi(std::atan2(d.y(), d.x()) - viewpoint.heading_rad), s);
     }
     std::sort(by_bearing.begin(), by_bearing.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -3,11 +3,10 @@
 // Synthetic indoor scenes for the mapping tests: vertical walls between floor and ceiling, scanned
 // by the pitched 2D scanner model of geometry/Scan3D.hpp, with analytic ground truth.
 
+#include <Eigen/Core>
 #include <optional>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/PointCloud.hpp"
 #include "geometry/Pose2.hpp"
@@ -37,8 +36,8 @@ void AddLoop(Scene& scene, const std::vector<Eigen::Vector2d>& corners);
 void AddPillar(Scene& scene, const Eigen::Vector2d& c, const Eigen::Vector2d& h);
 
 /// Distance along the unit ray o + t d to the first wall, floor or ceiling, if within max_range.
-std::optional<double> CastRay(const Scene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                              double max_range_m);
+std::optional<double> CastRay(const Scene& scene, const Eigen::Vector3d& o,
+                              const Eigen::Vector3d& d, double max_range_m);
 
 /// Points (map frame, valid returns only) of a scan by `geometry` on a robot at T_map_robot, with
 /// Gaussian range noise of sigma_m.

@@ -1,11 +1,10 @@
-#include "mapping/EdgeIndex.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "geometry/Polygon2.hpp"
+#include "mapping/EdgeIndex.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -27,7 +26,8 @@ TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
         for (int i = 0; i < 2000; ++i) {
             const Vector2d a(coord(rng), coord(rng));
             const double scale = unit(rng) < 0.05 ? 10.0 : 1.0;  // a few long walls
-            edges.push_back({a, a + scale * Vector2d(step(rng), step(rng)), geometry::EdgeLabel::kSeen});
+            edges.push_back(
+                {a, a + scale * Vector2d(step(rng), step(rng)), geometry::EdgeLabel::kSeen});
         }
         const EdgeIndex index(edges, tolerance);
         std::vector<std::size_t> near;

@@ -1,11 +1,11 @@
 #include "mapping/GeoJson.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
-#include <random>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "support/TestPaths.hpp"
 
@@ -24,11 +24,13 @@ MapSnapshot SampleMap() {
     SliceMap low;
     low.spec = {0.5, 0.05};
     geometry::LabeledPolygon room;
-    room.outer.vertices = {{0.1 + jitter(rng), -0.2}, {4.0 / 3.0, 1e-17}, {3.0, 2.0 + jitter(rng)},
-                           {-1e6 / 7.0, 3.3}};
-    room.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen, EdgeLabel::kUnseen};
-    room.holes.push_back({{{1, 1}, {1, 1.5}, {1.5 + jitter(rng), 1.5}, {1.5, 1}},
-                          {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen}});
+    room.outer.vertices = {
+        {0.1 + jitter(rng), -0.2}, {4.0 / 3.0, 1e-17}, {3.0, 2.0 + jitter(rng)}, {-1e6 / 7.0, 3.3}};
+    room.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen,
+                         EdgeLabel::kUnseen};
+    room.holes.push_back(
+        {{{1, 1}, {1, 1.5}, {1.5 + jitter(rng), 1.5}, {1.5, 1}},
+         {EdgeLabel::kSeen, EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen}});
     low.polygons.push_back(room);
     geometry::LabeledPolygon island;
     island.outer.vertices = {{10, 10}, {11, 10}, {10.5, 11}};
@@ -100,7 +102,8 @@ TEST(GeoJson, EveryEdgeIsALineStringWithItsLabel) {
 }
 
 TEST(GeoJson, FileRoundTrip) {
-    const auto path = std::filesystem::temp_directory_path() / "ariadne_mapping_geojson_test.geojson";
+    const auto path =
+        std::filesystem::temp_directory_path() / "ariadne_mapping_geojson_test.geojson";
     ASSERT_EQ(WriteGeoJsonFile(path, SampleMap()), "");
     const auto back = ReadGeoJsonFile(path);
     ASSERT_TRUE(back.ok) << back.error;
@@ -114,8 +117,8 @@ TEST(GeoJson, FileRoundTrip) {
 /// Each corruption is reported with the JSON pointer of the offending value.
 TEST(GeoJson, MalformedInputGivesTheJsonPointer) {
     const json good = json::parse(WriteGeoJson(SampleMap()));
-    const auto expect_error = [&](const std::function<void(json&)>& corrupt, const std::string& where,
-                                  const std::string& what) {
+    const auto expect_error = [&](const std::function<void(json&)>& corrupt,
+                                  const std::string& where, const std::string& what) {
         json doc = good;
         corrupt(doc);
         const auto r = ReadGeoJson(doc.dump());
@@ -125,13 +128,15 @@ TEST(GeoJson, MalformedInputGivesTheJsonPointer) {
     };
     expect_error([](json& d) { d["type"] = "Feature"; }, "/type", "FeatureCollection");
     expect_error([](json& d) { d.erase("ariadne_map"); }, "/", "ariadne_map");
-    expect_error([](json& d) { d["ariadne_map"]["version"] = 7; }, "/ariadne_map/version", "unsupported");
+    expect_error([](json& d) { d["ariadne_map"]["version"] = 7; }, "/ariadne_map/version",
+                 "unsupported");
     expect_error([](json& d) { d["ariadne_map"]["slices"][0]["half_thickness_m"] = -1; },
                  "/ariadne_map/slices/0/half_thickness_m", "positive");
     expect_error([](json& d) { d["features"][0]["geometry"]["coordinates"][0][2][1] = "x"; },
                  "/features/0/geometry/coordinates/0/2/1", "number");
-    expect_error([](json& d) { d["features"][0]["geometry"]["coordinates"][0][1] = json::array({1.0}); },
-                 "/features/0/geometry/coordinates/0/1", "[x, y]");
+    expect_error(
+        [](json& d) { d["features"][0]["geometry"]["coordinates"][0][1] = json::array({1.0}); },
+        "/features/0/geometry/coordinates/0/1", "[x, y]");
     expect_error([](json& d) { d["features"][0]["geometry"]["coordinates"][0].erase(4); },
                  "/features/0/geometry/coordinates/0", "not closed");
     expect_error([](json& d) { d["features"][0]["properties"]["edge_labels"][1][2] = "maybe"; },
@@ -142,10 +147,12 @@ TEST(GeoJson, MalformedInputGivesTheJsonPointer) {
                  "/features/0/properties/slice", "not among");
     expect_error([](json& d) { d["features"][1]["properties"]["polygon"] = 3; },
                  "/features/1/properties/polygon", "expected polygon index 1");
-    expect_error([](json& d) {
-        auto& ring = d["features"][0]["geometry"]["coordinates"][1];
-        std::reverse(ring.begin(), ring.end());
-    }, "/features/0/geometry/coordinates/1", "clockwise");
+    expect_error(
+        [](json& d) {
+            auto& ring = d["features"][0]["geometry"]["coordinates"][1];
+            std::reverse(ring.begin(), ring.end());
+        },
+        "/features/0/geometry/coordinates/1", "clockwise");
     expect_error([](json& d) { d["features"][2]["properties"]["label"] = "unseen"; },
                  "/features/2/properties/label", "differs");
     expect_error([](json& d) { d["features"][3]["geometry"]["coordinates"][1][0] = 99.0; },

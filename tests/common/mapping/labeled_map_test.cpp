@@ -1,12 +1,11 @@
-#include "mapping/LabeledMap.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "SyntheticScene.hpp"
+#include "mapping/LabeledMap.hpp"
 #include "mapping/LineDetection.hpp"
 #include "mapping/MultiSliceMap.hpp"
 #include "mapping/ScanPolygon.hpp"
@@ -18,8 +17,10 @@ using Eigen::Vector2d;
 using geometry::EdgeLabel;
 constexpr double kPi = std::numbers::pi;
 
-geometry::LabeledPolygon ScanPolygonAt(const test::Scene& scene, const SliceViewpoint& v, std::mt19937& rng) {
-    const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+geometry::LabeledPolygon ScanPolygonAt(const test::Scene& scene, const SliceViewpoint& v,
+                                       std::mt19937& rng) {
+    const auto lines =
+        DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
     const auto r = BuildScanPolygon(lines.lines, v, PolygonConfig{});
     EXPECT_TRUE(r.valid) << r.reason;
     return r.polygon;
@@ -35,7 +36,8 @@ struct Corridor {
         scene.walls.push_back({{7, 1}, {20, 1}});  // a door at x 6..7
         scene.walls.push_back({{20, -1}, {20, 1}});
         scene.walls.push_back({{0, -1}, {0, 1}});
-        for (double x = 1.0; x < 19.0; x += 2.5) views.push_back({{x, 0.1}, x < 10 ? 0.0 : kPi, kPi});
+        for (double x = 1.0; x < 19.0; x += 2.5)
+            views.push_back({{x, 0.1}, x < 10 ? 0.0 : kPi, kPi});
     }
 };
 
@@ -64,7 +66,7 @@ TEST(LabeledMap, IncrementalMergesEqualOneUnionOfAllScans) {
     const UnionResult batch = LabeledUnion(scans, UnionConfig{});
     EXPECT_NEAR(map.area_m2(), batch.area_m2, 1e-4);
     EXPECT_NEAR(map.seen_length_m(), batch.seen_length_m, 0.02);
-    EXPECT_NEAR(map.area_m2(), 40.0, 1.5);  // the corridor, less what no scan saw
+    EXPECT_NEAR(map.area_m2(), 40.0, 1.5);       // the corridor, less what no scan saw
     EXPECT_GT(map.seen_length_m(), 0.9 * 39.0);  // both long walls but the door
     EXPECT_EQ(map.merged_scans(), c.views.size());
 }
@@ -87,7 +89,8 @@ TEST(LabeledMap, EdgeSeenInAnyScanStaysSeen) {
     LabeledMap map;
     geometry::LabeledPolygon first;  // sees the wall y = 2 from x 0 to 4
     first.outer.vertices = {{0, 0}, {4, 0}, {4, 2}, {0, 2}};
-    first.outer.labels = {EdgeLabel::kUnseen, EdgeLabel::kUnseen, EdgeLabel::kSeen, EdgeLabel::kUnseen};
+    first.outer.labels = {EdgeLabel::kUnseen, EdgeLabel::kUnseen, EdgeLabel::kSeen,
+                          EdgeLabel::kUnseen};
     geometry::LabeledPolygon second;  // its unseen chord runs along the same wall
     second.outer.vertices = {{2, -1}, {6, -1}, {6, 2}, {2, 2}};
     second.outer.labels.assign(4, EdgeLabel::kUnseen);
@@ -95,7 +98,8 @@ TEST(LabeledMap, EdgeSeenInAnyScanStaysSeen) {
     map.Merge(second);
     double seen_on_wall = 0.0;
     for (const auto& e : map.edges()) {
-        if (e.label == EdgeLabel::kSeen && std::abs(e.a.y() - 2) < 1e-9 && std::abs(e.b.y() - 2) < 1e-9) {
+        if (e.label == EdgeLabel::kSeen && std::abs(e.a.y() - 2) < 1e-9 &&
+            std::abs(e.b.y() - 2) < 1e-9) {
             seen_on_wall += (e.b - e.a).norm();
         }
     }
@@ -119,7 +123,8 @@ TEST(LabeledMap, PolygonsFarFromTheScanStayBitIdentical) {
     for (const auto& p : map.polygons()) {
         if (p.outer.vertices.front().x() >= 100.0) {
             for (const auto& q : far_before) {
-                if (q.outer.vertices.front().x() >= 100.0) found = q.outer.vertices == p.outer.vertices;
+                if (q.outer.vertices.front().x() >= 100.0)
+                    found = q.outer.vertices == p.outer.vertices;
             }
         }
     }

@@ -1,13 +1,12 @@
-#include "mapping/LabeledUnion.hpp"
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "SyntheticScene.hpp"
+#include "mapping/LabeledUnion.hpp"
 #include "mapping/LineDetection.hpp"
 #include "mapping/RingCheck.hpp"
 #include "mapping/ScanPolygon.hpp"
@@ -91,7 +90,8 @@ TEST(LabeledUnion, WrongOrientationOfAnInputIsCorrected) {
 /// An unseen rectangle poking out of a seen square: the poking part stays unseen, the square's
 /// edge inside the rectangle and the rectangle's edge inside the square vanish.
 TEST(LabeledUnion, EdgesInsideTheOtherPolygonDisappear) {
-    const auto r = LabeledUnion({Rect(0, 0, 2, 2), Rect(1, 0.5, 3, 1.5, {U, U, U, U})}, UnionConfig{});
+    const auto r =
+        LabeledUnion({Rect(0, 0, 2, 2), Rect(1, 0.5, 3, 1.5, {U, U, U, U})}, UnionConfig{});
     ASSERT_EQ(r.polygons.size(), 1u);
     ExpectValid(r);
     EXPECT_NEAR(TotalArea(r), 5.0, 1e-9);
@@ -108,7 +108,8 @@ TEST(LabeledUnion, SeenWinsOnASharedEdge) {
 }
 
 TEST(LabeledUnion, PartlyCoveredEdgeIsSplitWhereTheLabelChanges) {
-    const auto r = LabeledUnion({Rect(0, 0, 4, 2, {S, S, S, U}), Rect(0, 0.5, 1, 1.5)}, UnionConfig{});
+    const auto r =
+        LabeledUnion({Rect(0, 0, 4, 2, {S, S, S, U}), Rect(0, 0.5, 1, 1.5)}, UnionConfig{});
     ASSERT_EQ(r.polygons.size(), 1u);
     ExpectValid(r);
     EXPECT_NEAR(Length(r, S), 11.0, 1e-9);
@@ -127,7 +128,8 @@ TEST(LabeledUnion, HoleAroundAPillarSurvives) {
     ExpectValid(r);
     ASSERT_EQ(r.polygons[0].holes.size(), 1u);
     EXPECT_NEAR(TotalArea(r), 8.0, 1e-9);
-    EXPECT_NEAR(geometry::LabeledLength(geometry::LabeledPolygon{r.polygons[0].holes[0], {}}, S), 4.0, 1e-9);
+    EXPECT_NEAR(geometry::LabeledLength(geometry::LabeledPolygon{r.polygons[0].holes[0], {}}, S),
+                4.0, 1e-9);
     EXPECT_NEAR(Length(r, U), 12.0, 1e-9);
 }
 
@@ -160,10 +162,15 @@ TEST(LabeledUnion, ScanPolygonsOfARoomUniteWithTheirLabels) {
     test::AddPillar(scene, {2.5, 3.0}, {0.2, 0.2});
     std::mt19937 rng(21);
     std::vector<geometry::LabeledPolygon> scans;
-    for (const auto& [x, y, yaw] : std::vector<std::array<double, 3>>{
-             {1, 1, 0.6}, {6.5, 1.5, 3.0}, {1.5, 5, -1.0}, {4, 1.5, 1.8}, {3.5, 4.5, -2.5}, {7, 2, 2.5}}) {
+    for (const auto& [x, y, yaw] : std::vector<std::array<double, 3>>{{1, 1, 0.6},
+                                                                      {6.5, 1.5, 3.0},
+                                                                      {1.5, 5, -1.0},
+                                                                      {4, 1.5, 1.8},
+                                                                      {3.5, 4.5, -2.5},
+                                                                      {7, 2, 2.5}}) {
         const SliceViewpoint v{{x, y}, yaw, std::numbers::pi};
-        const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+        const auto lines =
+            DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
         const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
         ASSERT_TRUE(polygon.valid) << polygon.reason;
         scans.push_back(polygon.polygon);
@@ -209,11 +216,12 @@ TEST(LabeledUnion, ScanPolygonsOfARoomUniteWithTheirLabels) {
         if (e.label != S) continue;
         for (double t = 0.1; t < 1.0; t += 0.2) {
             const Vector2d x = e.a + t * (e.b - e.a);
-            const auto hit = std::find_if(result_edges.begin(), result_edges.end(), [&](const auto& r) {
-                const Vector2d ur = (r.b - r.a).normalized(), ue = (e.b - e.a).normalized();
-                const bool parallel = std::abs(ur.x() * ue.y() - ur.y() * ue.x()) < 0.03;
-                return on(x, r) && parallel && (r.b - r.a).norm() > 4 * tol;
-            });
+            const auto hit =
+                std::find_if(result_edges.begin(), result_edges.end(), [&](const auto& r) {
+                    const Vector2d ur = (r.b - r.a).normalized(), ue = (e.b - e.a).normalized();
+                    const bool parallel = std::abs(ur.x() * ue.y() - ur.y() * ue.x()) < 0.03;
+                    return on(x, r) && parallel && (r.b - r.a).norm() > 4 * tol;
+                });
             if (hit == result_edges.end()) continue;  // inside the union now
             EXPECT_EQ(hit->label, S);
             ++checked;
@@ -230,7 +238,8 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
     std::mt19937 rng(77);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (double x = 3; x < 24; x += 3) {
-        for (double y = 3; y < 16; y += 3) test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
+        for (double y = 3; y < 16; y += 3)
+            test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
     }
     UnionConfig local, global;
     global.local_holes = false;
@@ -239,8 +248,10 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
         for (int m = 0; m < 2; ++m) {
             std::vector<geometry::LabeledPolygon> scans;
             for (int k = 0; k < 25; ++k) {
-                const SliceViewpoint v{{1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
-                const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+                const SliceViewpoint v{
+                    {1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
+                const auto lines = DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng),
+                                               LineDetectionConfig{});
                 const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
                 if (polygon.valid) scans.push_back(polygon.polygon);
             }

@@ -1,13 +1,12 @@
-#include "mapping/LineDetection.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "SyntheticScene.hpp"
 #include "geometry/Polygon2.hpp"
+#include "mapping/LineDetection.hpp"
 #include "mapping/LineFit.hpp"
 
 namespace ariadne::mapping {
@@ -57,7 +56,8 @@ TEST(LineDetection, RoomWallsAreFoundWithCornersFromManyViewpoints) {
         const auto lines = Positive(DetectLines(slice, LineDetectionConfig{}));
         ASSERT_EQ(lines.size(), 4u) << "trial " << trial;
         for (int k = 0; k < 4; ++k) {
-            EXPECT_LT(EndpointError(lines, c[k], c[(k + 1) % 4]), 0.05) << "trial " << trial << " wall " << k;
+            EXPECT_LT(EndpointError(lines, c[k], c[(k + 1) % 4]), 0.05)
+                << "trial " << trial << " wall " << k;
         }
         for (const auto& l : lines) EXPECT_LT(l.rms_m, 0.02);
     }
@@ -100,8 +100,8 @@ TEST(LineDetection, OneWallGivesOneLine) {
     test::Scene scene;
     scene.walls.push_back({{2, -3}, {5, 1}});
     std::mt19937 rng(6);
-    const auto lines = Positive(DetectLines(test::SimulateSlice(scene, SliceViewpoint{}, 181, 0.01, rng),
-                                            LineDetectionConfig{}));
+    const auto lines = Positive(DetectLines(
+        test::SimulateSlice(scene, SliceViewpoint{}, 181, 0.01, rng), LineDetectionConfig{}));
     ASSERT_EQ(lines.size(), 1u);
     EXPECT_LT(EndpointError(lines, {2, -3}, {5, 1}), 0.1);
 }
@@ -124,7 +124,7 @@ TEST(LineDetection, DuplicatedPointsChangeNothing) {
 
 TEST(LineDetection, CornersSnapOntoTheIntersection) {
     std::vector<DetectedLine> lines(3);
-    lines[0].a_m = {0, 0.05}, lines[0].b_m = {0, 3};     // stops 5 cm short of the corner
+    lines[0].a_m = {0, 0.05}, lines[0].b_m = {0, 3};  // stops 5 cm short of the corner
     lines[1].a_m = {0.04, 0}, lines[1].b_m = {3, 0};
     lines[2].a_m = {3.1, 0.02}, lines[2].b_m = {6, 0.02};  // nearly parallel to line 1: no corner
     SnapCorners(lines, LineDetectionConfig{});
@@ -147,8 +147,10 @@ TEST(LineDetection, ClustersAreSplitAndSmallOnesDropped) {
     int small = 0, arc_parts = 0;
     for (const auto& p : r.points) {
         EXPECT_TRUE(p.IsPoint());
-        if ((p.a_m - Vector2d(1.02, 1.0)).norm() < 0.01) ++small;
-        else ++arc_parts;
+        if ((p.a_m - Vector2d(1.02, 1.0)).norm() < 0.01)
+            ++small;
+        else
+            ++arc_parts;
     }
     EXPECT_EQ(small, 1);
     EXPECT_GE(arc_parts, 8);  // 1.2 m of arc in parts of at most 0.15 m

@@ -1,10 +1,10 @@
-#include "mapping/MapPicture.hpp"
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+
+#include "mapping/MapPicture.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -16,7 +16,8 @@ SliceMap RoomWithPillar() {
     geometry::LabeledPolygon room;
     room.outer.vertices = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
     room.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen, EdgeLabel::kSeen};
-    room.holes.push_back({{{1, 1}, {1, 2}, {2, 2}, {2, 1}}, std::vector<EdgeLabel>(4, EdgeLabel::kSeen)});
+    room.holes.push_back(
+        {{{1, 1}, {1, 2}, {2, 2}, {2, 1}}, std::vector<EdgeLabel>(4, EdgeLabel::kSeen)});
     map.polygons.push_back(room);
     return map;
 }
@@ -40,11 +41,12 @@ TEST(MapPicture, ImageFillsFreeSpaceAndLeavesThePillarAndOutsideWhite) {
     ASSERT_EQ(image.cols, 200);  // (4 + 2 * 0.5) m * 40 px/m
     ASSERT_EQ(image.rows, 160);
     const auto at = [&](double x, double y) {  // map metres to the pixel's grey value
-        const int col = static_cast<int>((x + 0.5) * 40), row = static_cast<int>((3.0 - y + 0.5) * 40);
+        const int col = static_cast<int>((x + 0.5) * 40),
+                  row = static_cast<int>((3.0 - y + 0.5) * 40);
         return image.at<cv::Vec3b>(row, col)[1];
     };
-    EXPECT_EQ(at(3.0, 2.5), 221);  // free space
-    EXPECT_EQ(at(1.5, 1.5), 255);  // pillar
+    EXPECT_EQ(at(3.0, 2.5), 221);   // free space
+    EXPECT_EQ(at(1.5, 1.5), 255);   // pillar
     EXPECT_EQ(at(-0.3, 1.5), 255);  // outside
     EXPECT_LT(at(2.0, 0.0), 60);    // a seen wall is drawn dark
 }

@@ -1,6 +1,6 @@
-#include "mapping/MappingConfig.hpp"
-
 #include <gtest/gtest.h>
+
+#include "mapping/MappingConfig.hpp"
 
 namespace ariadne::mapping {
 namespace {

@@ -10,12 +10,12 @@
 // 1.5 m of it lies 0.375 m below the scanner in scan000; farther away the floor descends (about
 // 4-5 %, and the robot's own poses drop 9 cm over 1.57 m to scan001): a ramp, not a tilted
 // scanner. The map frame is scan000's frame shifted so that this floor is z = 0.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "geometry/Polygon2.hpp"
 #include "mapping/LabeledMap.hpp"
@@ -61,17 +61,19 @@ Matrix4d ReadLastFrame(const std::filesystem::path& file) {
 
 SliceViewpoint ViewpointOf(const Matrix4d& M) {
     const Vector3d t = M.block<3, 1>(0, 3), forward = M.block<3, 1>(0, 2);
-    return {Vector2d(t.z(), -t.x()) / 100.0, std::atan2(-forward.x(), forward.z()), std::acos(-1.0)};
+    return {Vector2d(t.z(), -t.x()) / 100.0, std::atan2(-forward.x(), forward.z()),
+            std::acos(-1.0)};
 }
 
 /// The densest 1 cm z bin below the scanner within 1.5 m of it (see the top of the file).
 double FloorBelowScanner(const geometry::PointCloud& cloud) {
     std::map<long, int> bins;
     for (const Vector3d& p : cloud.points) {
-        if (p.head<2>().norm() < 1.5 && p.z() < -0.1) ++bins[std::lround(std::floor(p.z() * 100.0))];
+        if (p.head<2>().norm() < 1.5 && p.z() < -0.1)
+            ++bins[std::lround(std::floor(p.z() * 100.0))];
     }
-    const auto best = std::max_element(bins.begin(), bins.end(),
-                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto best = std::max_element(
+        bins.begin(), bins.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     return (static_cast<double>(best->first) + 0.5) / 100.0;
 }
 
@@ -80,7 +82,8 @@ void ShiftZ(geometry::PointCloud& cloud, double dz) {
 }
 
 /// Points of the slice strictly inside the free space (farther than `margin_m` from its edges).
-double FractionInside(const Slice2D& slice, const geometry::LabeledPolygon& polygon, double margin_m) {
+double FractionInside(const Slice2D& slice, const geometry::LabeledPolygon& polygon,
+                      double margin_m) {
     std::size_t inside = 0;
     const auto edges = geometry::Edges(polygon);
     for (const Vector2d& p : slice.points_m) {
@@ -89,7 +92,8 @@ double FractionInside(const Slice2D& slice, const geometry::LabeledPolygon& poly
         for (const auto& e : edges) d = std::min(d, geometry::DistanceToSegment(p, e.a, e.b));
         inside += d > margin_m;
     }
-    return static_cast<double>(inside) / static_cast<double>(std::max<std::size_t>(1, slice.size()));
+    return static_cast<double>(inside) /
+           static_cast<double>(std::max<std::size_t>(1, slice.size()));
 }
 
 TEST(RealDataMapping, Scan000GivesAValidLabelledPolygon) {
@@ -100,7 +104,8 @@ TEST(RealDataMapping, Scan000GivesAValidLabelledPolygon) {
     EXPECT_NEAR(floor, -0.375, 0.03);
     ShiftZ(cloud, -floor);
 
-    const SliceScanResult r = ProcessSlice(cloud, ViewpointOf(Matrix4d::Identity()), SliceSpec{}, MappingConfig{});
+    const SliceScanResult r =
+        ProcessSlice(cloud, ViewpointOf(Matrix4d::Identity()), SliceSpec{}, MappingConfig{});
     ASSERT_TRUE(r.polygon.valid) << r.polygon.reason;
     EXPECT_TRUE(IsSimpleExact(r.polygon.polygon.outer.vertices));
     EXPECT_GT(r.slice.size(), 1000u);
@@ -109,7 +114,9 @@ TEST(RealDataMapping, Scan000GivesAValidLabelledPolygon) {
     // unseen edges, so only a modest share of the boundary is seen.
     EXPECT_GT(r.polygon.seen_length_m, 5.0);
     EXPECT_GT(r.polygon.area_m2, 10.0);
-    EXPECT_LT(FractionInside(r.slice, r.polygon.polygon, 0.1), 0.02);  // free space holds no returns
+    const double inside = FractionInside(r.slice, r.polygon.polygon, 0.1);
+    EXPECT_LT(inside, 0.02);  // the free space holds (almost) no returns
+    RecordProperty("returns_inside_free_space", std::to_string(inside));
     RecordProperty("slice_points", static_cast<int>(r.slice.size()));
     RecordProperty("lines", static_cast<int>(r.lines.lines.size()));
     RecordProperty("area_m2", std::to_string(r.polygon.area_m2));
@@ -120,7 +127,9 @@ TEST(RealDataMapping, Scan000GivesAValidLabelledPolygon) {
     std::filesystem::create_directories(out);
     SliceMap map{SliceSpec{}, {r.polygon.polygon}};
     const PictureOverlay overlay{r.slice.points_m, r.lines.lines};
-    EXPECT_EQ(WritePng(out / "mapping_realdata_scan000.png", RenderImage(map, {r.slice.viewpoint}, {}, overlay)), "");
+    EXPECT_EQ(WritePng(out / "mapping_realdata_scan000.png",
+                       RenderImage(map, {r.slice.viewpoint}, {}, overlay)),
+              "");
 }
 
 TEST(RealDataMapping, ThreeRegisteredScansUnite) {

@@ -1,10 +1,10 @@
 // End to end on synthetic rooms: a pitched 181 x 256 scan, registered (exact pose), sliced at
 // 0.5 m +- 0.05 m, lines, polygon; compared with the analytic truth of what the scanner can see.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "SyntheticScene.hpp"
 #include "geometry/Polygon2.hpp"
@@ -23,8 +23,8 @@ struct Outcome {
     double ideal_area_m2 = 0.0;
 };
 
-Outcome ScanAndCompare(const test::Scene& scene, const geometry::Pose2& T_map_robot, std::mt19937& rng,
-                       const SliceSpec& spec = {}) {
+Outcome ScanAndCompare(const test::Scene& scene, const geometry::Pose2& T_map_robot,
+                       std::mt19937& rng, const SliceSpec& spec = {}) {
     const geometry::ScannerGeometry g;
     const auto cloud = test::SimulateScan(scene, T_map_robot, g, 0.01, rng);
     const SliceViewpoint v = MakeViewpoint(geometry::ToIsometry3(T_map_robot), g);
@@ -36,11 +36,13 @@ Outcome ScanAndCompare(const test::Scene& scene, const geometry::Pose2& T_map_ro
 }
 
 /// All vertices lie inside the polygon `room` grown by `margin_m` (never beyond the walls).
-void ExpectInside(const geometry::LabeledPolygon& polygon, const geometry::Ring2& room, double margin_m) {
+void ExpectInside(const geometry::LabeledPolygon& polygon, const geometry::Ring2& room,
+                  double margin_m) {
     for (const Vector2d& p : polygon.outer.vertices) {
         bool inside = geometry::PointInRing(room, p);
         for (std::size_t i = 0; i < room.size() && !inside; ++i) {
-            inside = geometry::DistanceToSegment(p, room[i], room[(i + 1) % room.size()]) <= margin_m;
+            inside =
+                geometry::DistanceToSegment(p, room[i], room[(i + 1) % room.size()]) <= margin_m;
         }
         EXPECT_TRUE(inside) << p.transpose();
     }
@@ -68,10 +70,15 @@ TEST(RoomMapping, RectangularRoomFromManyPosesMatchesTheTruth) {
 
 /// A door to a second room: the polygon reaches through the door; the jambs are unseen edges.
 TEST(RoomMapping, DoorOpensOntoTheNextRoomWithUnseenEdges) {
-    test::Scene scene;  // room x 0..4, y -2..2; door at x = 4, |y| < 0.45; next room x 4..8, |y| < 3
-    for (const auto& [a, b] : std::vector<std::pair<Vector2d, Vector2d>>{
-             {{0, -2}, {4, -2}}, {{4, 2}, {0, 2}}, {{4, -3}, {4, -0.45}}, {{4, 0.45}, {4, 3}},
-             {{4, -3}, {8, -3}}, {{8, -3}, {8, 3}}, {{8, 3}, {4, 3}}}) {
+    test::Scene
+        scene;  // room x 0..4, y -2..2; door at x = 4, |y| < 0.45; next room x 4..8, |y| < 3
+    for (const auto& [a, b] : std::vector<std::pair<Vector2d, Vector2d>>{{{0, -2}, {4, -2}},
+                                                                         {{4, 2}, {0, 2}},
+                                                                         {{4, -3}, {4, -0.45}},
+                                                                         {{4, 0.45}, {4, 3}},
+                                                                         {{4, -3}, {8, -3}},
+                                                                         {{8, -3}, {8, 3}},
+                                                                         {{8, 3}, {4, 3}}}) {
         scene.walls.push_back({a, b});
     }
     std::mt19937 rng(12);
@@ -89,7 +96,8 @@ TEST(RoomMapping, DoorOpensOntoTheNextRoomWithUnseenEdges) {
 /// From inside a niche 1 m wide: its side walls lie beside the scanner, where a pitched scanner
 /// never reaches the 0.5 m band; the polygon stays valid and opens onto the room.
 TEST(RoomMapping, ScanFromInsideAnAlcove) {
-    const geometry::Ring2 room{{0, -0.5}, {1.2, -0.5}, {1.2, -3}, {6, -3}, {6, 3}, {1.2, 3}, {1.2, 0.5}, {0, 0.5}};
+    const geometry::Ring2 room{{0, -0.5}, {1.2, -0.5}, {1.2, -3},  {6, -3},
+                               {6, 3},    {1.2, 3},    {1.2, 0.5}, {0, 0.5}};
     test::Scene scene;
     test::AddLoop(scene, room);
     std::mt19937 rng(13);
@@ -110,7 +118,8 @@ TEST(RoomMapping, SlicesAtSeveralHeights) {
     test::Scene scene;
     test::AddLoop(scene, {{-1, -3}, {6, -3}, {6, 3}, {-1, 3}});
     const std::vector<Vector2d> cabinet{{3, -0.5}, {3.5, -0.5}, {3.5, 0.5}, {3, 0.5}};
-    for (std::size_t i = 0; i < 4; ++i) scene.walls.push_back({cabinet[i], cabinet[(i + 1) % 4], 0.0, 0.75});
+    for (std::size_t i = 0; i < 4; ++i)
+        scene.walls.push_back({cabinet[i], cabinet[(i + 1) % 4], 0.0, 0.75});
     std::mt19937 rng(14);
     const geometry::Pose2 T{0.0, 0.0, 0.0};
     const geometry::ScannerGeometry g;
@@ -118,12 +127,14 @@ TEST(RoomMapping, SlicesAtSeveralHeights) {
     MappingConfig config;
     config.slice.slices = {{0.5, 0.05}, {1.0, 0.05}};
     ASSERT_TRUE(Validate(config).empty());
-    const ScanMapResult scan = ProcessScan(cloud, MakeViewpoint(geometry::ToIsometry3(T), g), config);
+    const ScanMapResult scan =
+        ProcessScan(cloud, MakeViewpoint(geometry::ToIsometry3(T), g), config);
     ASSERT_EQ(scan.slices.size(), 2u);
     for (const auto& s : scan.slices) ASSERT_TRUE(s.polygon.valid) << s.polygon.reason;
     const auto on_cabinet = [&](const Slice2D& slice) {
         int n = 0;
-        for (const Vector2d& p : slice.points_m) n += p.x() > 2.97 && p.x() < 3.53 && std::abs(p.y()) < 0.53;
+        for (const Vector2d& p : slice.points_m)
+            n += p.x() > 2.97 && p.x() < 3.53 && std::abs(p.y()) < 0.53;
         return n;
     };
     EXPECT_GT(on_cabinet(scan.slices[0].slice), 10);

@@ -1,19 +1,18 @@
-#include "mapping/ScanPolygon.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include <gtest/gtest.h>
-
 #include "geometry/Angles.hpp"
 #include "mapping/RingCheck.hpp"
+#include "mapping/ScanPolygon.hpp"
 
 namespace ariadne::mapping {
 namespace {
 
-using geometry::EdgeLabel;
 using Eigen::Vector2d;
+using geometry::EdgeLabel;
 constexpr double kPi = std::numbers::pi;
 
 DetectedLine Line(Vector2d a, Vector2d b) {
@@ -82,7 +81,8 @@ TEST(ScanPolygon, NearerLineHidesTheOverlappingPartOfAFartherOne) {
     const auto r = BuildScanPolygon({Line({4, -2}, {4, 2}), Line({2, -0.5}, {2, 0.5})}, Fan(),
                                     PolygonConfig{});
     ASSERT_TRUE(r.valid) << r.reason;
-    const std::vector<Vector2d> expected{{0, 0}, {4, -2}, {4, -1}, {2, -0.5}, {2, 0.5}, {4, 1}, {4, 2}};
+    const std::vector<Vector2d> expected{{0, 0},   {4, -2}, {4, -1}, {2, -0.5},
+                                         {2, 0.5}, {4, 1},  {4, 2}};
     ASSERT_EQ(r.polygon.outer.vertices.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
         EXPECT_NEAR((r.polygon.outer.vertices[i] - expected[i]).norm(), 0.0, 1e-9) << i;
@@ -93,8 +93,8 @@ TEST(ScanPolygon, NearerLineHidesTheOverlappingPartOfAFartherOne) {
 }
 
 TEST(ScanPolygon, CrossingLinesAreCutAtTheCrossing) {
-    const auto r = BuildScanPolygon({Line({2, -1}, {4, 1}), Line({4, -1}, {2, 1})}, Fan(),
-                                    PolygonConfig{});
+    const auto r =
+        BuildScanPolygon({Line({2, -1}, {4, 1}), Line({4, -1}, {2, 1})}, Fan(), PolygonConfig{});
     ASSERT_TRUE(r.valid) << r.reason;
     const std::vector<Vector2d> expected{{0, 0}, {2, -1}, {3, 0}, {2, 1}};
     ASSERT_EQ(r.polygon.outer.vertices.size(), expected.size());
@@ -152,12 +152,13 @@ TEST(ScanPolygon, FullCircleWithOneLineClosesAroundTheScanner) {
 }
 
 TEST(ScanPolygon, RadialLineKeepsOnlyItsNearestPoint) {
-    const auto r = BuildScanPolygon({Line({4, -2}, {4, 2}), Line({1, 0.0}, {3, 0.0})}, Fan(),
-                                    PolygonConfig{});
+    const auto r =
+        BuildScanPolygon({Line({4, -2}, {4, 2}), Line({1, 0.0}, {3, 0.0})}, Fan(), PolygonConfig{});
     ASSERT_TRUE(r.valid) << r.reason;
     EXPECT_EQ(r.lines_radial, 1u);
     bool has_near_point = false;
-    for (const Vector2d& v : r.polygon.outer.vertices) has_near_point |= (v - Vector2d(1, 0)).norm() < 1e-9;
+    for (const Vector2d& v : r.polygon.outer.vertices)
+        has_near_point |= (v - Vector2d(1, 0)).norm() < 1e-9;
     EXPECT_TRUE(has_near_point);
 }
 
@@ -181,8 +182,10 @@ TEST(ScanPolygon, LineOfLengthZeroBecomesAVertexWithItsShadow) {
     }
     ASSERT_LT(at, ring.vertices.size());
     EXPECT_EQ(ring.labels[at], EdgeLabel::kUnseen);
-    EXPECT_EQ(ring.labels[(at + ring.vertices.size() - 1) % ring.vertices.size()], EdgeLabel::kUnseen);
-    EXPECT_NEAR(r.seen_length_m, 4.0 - 2.0 * 4.0 * std::tan(config.point_shadow_half_angle_rad), 1e-9);
+    EXPECT_EQ(ring.labels[(at + ring.vertices.size() - 1) % ring.vertices.size()],
+              EdgeLabel::kUnseen);
+    EXPECT_NEAR(r.seen_length_m, 4.0 - 2.0 * 4.0 * std::tan(config.point_shadow_half_angle_rad),
+                1e-9);
 }
 
 TEST(ScanPolygon, CollinearLinesWithADoorBetweenThem) {
@@ -213,17 +216,21 @@ TEST(ScanPolygon, RandomLinesAlwaysGiveAValidStarShapedPolygon) {
     std::uniform_real_distribution<double> coord(-8.0, 8.0), unit(0.0, 1.0);
     int valid = 0;
     for (int trial = 0; trial < 400; ++trial) {
-        const SliceViewpoint v = Fan({coord(rng) * 0.1, coord(rng) * 0.1}, coord(rng),
-                                     trial % 3 == 0 ? 2 * kPi : kPi);
+        const SliceViewpoint v =
+            Fan({coord(rng) * 0.1, coord(rng) * 0.1}, coord(rng), trial % 3 == 0 ? 2 * kPi : kPi);
         std::vector<DetectedLine> lines;
         const int n = 1 + static_cast<int>(unit(rng) * 30);
         for (int k = 0; k < n; ++k) {
             const Vector2d a(coord(rng), coord(rng));
             const double kind = unit(rng);
-            if (kind < 0.15) lines.push_back(Line(a, a));                         // cluster
-            else if (kind < 0.25 && !lines.empty()) lines.push_back(lines.back());  // duplicate
-            else if (kind < 0.30) lines.push_back(Line(a, v.position_m + 1.5 * (a - v.position_m)));  // radial
-            else lines.push_back(Line(a, a + Vector2d(coord(rng), coord(rng)) * 0.4));
+            if (kind < 0.15)
+                lines.push_back(Line(a, a));  // cluster
+            else if (kind < 0.25 && !lines.empty())
+                lines.push_back(lines.back());  // duplicate
+            else if (kind < 0.30)
+                lines.push_back(Line(a, v.position_m + 1.5 * (a - v.position_m)));  // radial
+            else
+                lines.push_back(Line(a, a + Vector2d(coord(rng), coord(rng)) * 0.4));
         }
         const auto r = BuildScanPolygon(lines, v, PolygonConfig{});
         if (!r.valid) {
@@ -242,8 +249,8 @@ TEST(ScanPolygon, RandomLinesAlwaysGiveAValidStarShapedPolygon) {
             if (ring.labels[i] != EdgeLabel::kSeen) continue;
             const DetectedLine& l = lines[static_cast<std::size_t>(r.edge_line[i])];
             EXPECT_LT(geometry::DistanceToSegment(ring.vertices[i], l.a_m, l.b_m), 1e-7);
-            EXPECT_LT(geometry::DistanceToSegment(ring.vertices[(i + 1) % ring.vertices.size()], l.a_m,
-                                                  l.b_m),
+            EXPECT_LT(geometry::DistanceToSegment(ring.vertices[(i + 1) % ring.vertices.size()],
+                                                  l.a_m, l.b_m),
                       1e-7);
         }
     }

@@ -1,11 +1,11 @@
 #include "mapping/Slice.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
@@ -24,8 +24,14 @@ geometry::PointCloud Cloud(const std::vector<Vector3d>& points) {
 }
 
 TEST(Slice, OnlyPointsInsideTheBandAreKept) {
-    const auto cloud = Cloud({{2, 0, 0.0}, {2, 0.1, 0.4499}, {2, 0.2, 0.45}, {2, 0.3, 0.5},
-                              {2, 0.4, 0.55}, {2, 0.5, 0.5501}, {2, 0.6, 0.75}, {2, 0.7, 2.5}});
+    const auto cloud = Cloud({{2, 0, 0.0},
+                              {2, 0.1, 0.4499},
+                              {2, 0.2, 0.45},
+                              {2, 0.3, 0.5},
+                              {2, 0.4, 0.55},
+                              {2, 0.5, 0.5501},
+                              {2, 0.6, 0.75},
+                              {2, 0.7, 2.5}});
     const Slice2D slice = ExtractSlice(cloud, SliceViewpoint{}, SliceSpec{}, SliceConfig{});
     ASSERT_EQ(slice.size(), 3u);
     EXPECT_EQ(slice.rejected_height, 5u);
@@ -72,8 +78,9 @@ TEST(Slice, PointsAreSortedByBearingAroundTheViewpoint) {
     for (std::size_t i = 0; i < slice.size(); ++i) {
         const Eigen::Vector2d d = slice.points_m[i] - v.position_m;
         EXPECT_NEAR(slice.range_m[i], d.norm(), 1e-12);
-        EXPECT_NEAR(geometry::AngleDiff(std::atan2(d.y(), d.x()) - v.heading_rad, slice.bearing_rad[i]), 0.0,
-                    1e-12);
+        EXPECT_NEAR(
+            geometry::AngleDiff(std::atan2(d.y(), d.x()) - v.heading_rad, slice.bearing_rad[i]),
+            0.0, 1e-12);
         if (i > 0) {
             EXPECT_LE(slice.bearing_rad[i - 1], slice.bearing_rad[i]);
         }
@@ -104,7 +111,8 @@ TEST(Slice, PitchedScanOfARoomGivesWallPointsInTheBand) {
     EXPECT_GT(slice.rejected_height, cloud.size() / 2);
     for (const auto& p : slice.points_m) {
         double nearest = 1e9;
-        for (const auto& w : scene.walls) nearest = std::min(nearest, geometry::DistanceToSegment(p, w.a, w.b));
+        for (const auto& w : scene.walls)
+            nearest = std::min(nearest, geometry::DistanceToSegment(p, w.a, w.b));
         EXPECT_LT(nearest, 0.03);
     }
     for (double b : slice.bearing_rad) EXPECT_LE(std::abs(b), 0.5 * kPi + geometry::DegToRad(5.0));
