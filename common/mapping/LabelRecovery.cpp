@@ -154,10 +154,16 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
             continue;
         }
         for (const Piece& piece : Smooth(Pieces(length, seen, unseen), config.min_label_run_m)) {
-            // Split points go onto the integer grid, so that merging again reproduces them.
-            out.ring.vertices.push_back(
-                piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m));
-            out.ring.labels.push_back(LabelOf(piece.cover));
+            // Split points go onto the integer grid, so that merging again reproduces them; one
+            // that lands on an end of the edge is no split at all.
+            const Eigen::Vector2d v =
+                piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m);
+            if (piece.lo > 0.0 && (v == out.ring.vertices.back() || v == q)) {
+                if (v != q) out.ring.labels.back() = LabelOf(piece.cover);
+            } else {
+                out.ring.vertices.push_back(v);
+                out.ring.labels.push_back(LabelOf(piece.cover));
+            }
             const double run = piece.hi - piece.lo;
             (piece.cover == Cover::kSeen ? out.stats.seen_m : out.stats.unseen_m) += run;
             if (piece.cover == Cover::kNone) out.stats.uncovered_m += run;

@@ -52,7 +52,13 @@ LabeledMap::LabeledMap(SliceMap map, UnionConfig config) : map_(std::move(map)),
 MergeStats LabeledMap::Merge(const geometry::LabeledPolygon& scan_polygon) {
     MergeStats stats;
     stats.area_before_m2 = area_m2();
-    if (scan_polygon.outer.vertices.size() >= 3) {
+    const auto finite = [](const geometry::LabeledRing& r) {
+        return std::all_of(r.vertices.begin(), r.vertices.end(),
+                           [](const Eigen::Vector2d& v) { return v.allFinite(); });
+    };
+    const bool usable = scan_polygon.outer.vertices.size() >= 3 && finite(scan_polygon.outer) &&
+                        std::all_of(scan_polygon.holes.begin(), scan_polygon.holes.end(), finite);
+    if (usable) {
         Eigen::AlignedBox2d scan_box = BoxOf(scan_polygon);
         const double margin = config_.label_tolerance_m;
         scan_box.extend(scan_box.min() - Eigen::Vector2d::Constant(margin));

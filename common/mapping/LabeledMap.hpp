@@ -27,7 +27,7 @@ std::size_t EdgeCount(const SliceMap& map);
 
 /// What one Merge did.
 struct MergeStats {
-    bool merged = false;  ///< false when the scan polygon was empty (nothing changed)
+    bool merged = false;  ///< false when the scan polygon was empty or not finite (no change)
     double area_before_m2 = 0.0;
     double area_after_m2 = 0.0;
     double seen_length_m = 0.0;  ///< of the whole map after the merge

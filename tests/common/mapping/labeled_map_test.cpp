@@ -47,6 +47,11 @@ TEST(LabeledMap, EmptyScanPolygonChangesNothing) {
     EXPECT_FALSE(s.merged);
     EXPECT_TRUE(map.empty());
     EXPECT_EQ(map.merged_scans(), 0u);
+    geometry::LabeledPolygon broken;
+    broken.outer.vertices = {{0, 0}, {1, 0}, {std::nan(""), 1}};
+    broken.outer.labels.assign(3, EdgeLabel::kSeen);
+    EXPECT_FALSE(map.Merge(broken).merged);
+    EXPECT_TRUE(map.empty());
 }
 
 TEST(LabeledMap, IncrementalMergesEqualOneUnionOfAllScans) {

@@ -148,5 +148,28 @@ TEST(RoomMapping, SlicesAtSeveralHeights) {
     EXPECT_TRUE(geometry::PointInPolygon(high, {5.9, 0.0}));  // over it to the wall
 }
 
+/// Degenerate scans through the whole pipeline: nothing in range, and a single wall.
+TEST(RoomMapping, EmptyAndSingleWallScans) {
+    const geometry::ScannerGeometry g;
+    const SliceViewpoint v = MakeViewpoint(Eigen::Isometry3d::Identity(), g);
+    const SliceScanResult none =
+        ProcessSlice(geometry::PointCloud{}, v, SliceSpec{}, MappingConfig{});
+    EXPECT_FALSE(none.polygon.valid);
+    EXPECT_FALSE(none.polygon.reason.empty());
+
+    test::Scene scene;  // one wall ahead, nothing else (no floor returns reach the band)
+    scene.walls.push_back({{3, -2}, {3, 2}});
+    std::mt19937 rng(15);
+    const auto cloud = test::SimulateScan(scene, {0, 0, 0}, g, 0.005, rng);
+    const SliceScanResult one = ProcessSlice(cloud, v, SliceSpec{}, MappingConfig{});
+    ASSERT_TRUE(one.polygon.valid) << one.polygon.reason;
+    ASSERT_EQ(one.polygon.polygon.outer.vertices.size(), 3u);  // the scanner and the wall's ends
+    const test::InView truth = test::WallsInView(scene, {0, 0, 0}, g, SliceSpec{}, 30.0);
+    // A free end is found at its last return: short by up to one sample spacing (7.6 cm at the
+    // ends here, 1 degree at 3.6 m and 33 degrees incidence).
+    EXPECT_LE(one.polygon.seen_length_m, truth.length_m + 0.01);
+    EXPECT_GE(one.polygon.seen_length_m, truth.length_m - 2 * 0.076);
+}
+
 }  // namespace
 }  // namespace ariadne::mapping
