@@ -75,7 +75,7 @@ RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, co
                        const std::vector<geometry::OrientedBox>& obstacles,
                        const Eigen::Vector2d& start_m, const RobotShapeConfig& robot,
                        const RouterConfig& config, const std::optional<Eigen::AlignedBox2d>& window)
-    : robot_(robot), config_(config), start_m_(start_m) {
+    : robot_(robot), config_(config), grid_(&grid), obstacles_(obstacles), start_m_(start_m) {
     Extent extent = PolygonExtent(polygons);
     const Eigen::Vector2d reach = Eigen::Vector2d::Constant(config.max_route_radius_m);
     Eigen::AlignedBox2d bound(start_m - reach, start_m + reach);
@@ -255,40 +255,52 @@ bool RouteField::Search(int target) {
     return false;
 }
 
+// True when the robot's centre can follow a -> b: every sample lies in a passable cell whose
+// clearance estimate is at least need_m, and the inscribed disc around it is free, tested
+// exactly where the estimate leaves doubt (a sample may lie half a cell from its cell's centre).
 bool RouteField::LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const {
+    const double inscribed = InscribedClearance(robot_);
+    const double certain = inscribed + (kSlackPx + 0.75) * res_m_;
     const double length = (b - a).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * res_m_))));
     for (int i = 0; i <= steps; ++i) {
-        const int cell = CellOf(a + (b - a) * (static_cast<double>(i) / steps));
+        const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+        const int cell = CellOf(p);
         if (cell < 0 || !passable_[cell] || clearance_m_[cell] < need_m) return false;
+        if (clearance_m_[cell] < certain && !DiscIsFree(p, inscribed, *grid_, obstacles_)) {
+            return false;
+        }
     }
     return true;
 }
 
-// Greedy line-of-sight pulling. A line may pass no closer to obstacles than the raw route did
-// between its ends; a point where the robot turns must leave room to turn on the spot (the
-// turning radius) wherever the raw route offers such a point, so narrow doors are driven
-// straight through and turns happen before and after them.
-std::vector<Eigen::Vector2d> RouteField::Pull(const std::vector<int>& cells) const {
+// Greedy line-of-sight pulling from the exact start to the exact goal. A line may pass no
+// closer to obstacles than the raw route did between its ends; a point where the robot turns
+// must leave room to turn on the spot (the turning radius) wherever the raw route offers such a
+// point, so narrow doors are driven straight through and turns happen before and after them.
+std::vector<Eigen::Vector2d> RouteField::Pull(const std::vector<int>& cells,
+                                              const Eigen::Vector2d& goal_m) const {
     const float turning = static_cast<float>(CircumscribedClearance(robot_));
-    std::vector<Eigen::Vector2d> points{CenterOf(cells.front())};
+    const std::size_t last = cells.size() - 1;
+    const auto at = [&](std::size_t j) {
+        return j == 0 ? start_m_ : (j == last ? goal_m : CenterOf(cells[j]));
+    };
+    std::vector<Eigen::Vector2d> points{start_m_};
     std::size_t i = 0;
-    while (i + 1 < cells.size()) {
+    while (i < last) {
         std::size_t farthest = i + 1, farthest_turnable = 0;
         float lowest = std::min(clearance_m_[cells[i]], clearance_m_[cells[i + 1]]);
-        for (std::size_t j = i + 1; j < cells.size(); ++j) {
+        for (std::size_t j = i + 1; j <= last; ++j) {
             lowest = std::min(lowest, clearance_m_[cells[j]]);
-            if (j > i + 1 &&
-                !LineClear(CenterOf(cells[i]), CenterOf(cells[j]), std::min(turning, lowest))) {
-                break;
-            }
+            if (j > i + 1 && !LineClear(at(i), at(j), std::min(turning, lowest))) break;
             farthest = j;
-            if (clearance_m_[cells[j]] >= turning || j + 1 == cells.size()) farthest_turnable = j;
+            if (clearance_m_[cells[j]] >= turning || j == last) farthest_turnable = j;
         }
         const std::size_t next = farthest_turnable > i ? farthest_turnable : farthest;
-        points.push_back(CenterOf(cells[next]));
+        points.push_back(at(next));
         i = next;
     }
+    if (points.size() == 1) points.push_back(goal_m);
     return points;
 }
 
@@ -313,10 +325,7 @@ Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
     std::vector<int> cells;
     for (int cell = target; cell >= 0; cell = nodes_[cell].parent) cells.push_back(cell);
     std::reverse(cells.begin(), cells.end());
-    std::vector<Eigen::Vector2d> points = Pull(cells);
-    points.front() = start_m_;
-    if (points.size() == 1) points.push_back(goal_m);
-    points.back() = goal_m;
+    const std::vector<Eigen::Vector2d> points = Pull(cells, goal_m);
     route.found = true;
     route.waypoints_m.assign(points.begin() + 1, points.end());
     for (std::size_t i = 0; i + 1 < points.size(); ++i)

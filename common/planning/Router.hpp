@@ -31,7 +31,8 @@ struct Route {
 /// once; each goal then gets an A* search (8-connected, no corner cutting, octile heuristic)
 /// whose step cost grows where the clearance is below the turning radius, so routes keep to the
 /// middle of doors. Routes are shortened by line-of-sight pulling that never passes closer to
-/// obstacles than the raw route did. Refers to the grid only while constructing; one thread.
+/// obstacles than the raw route did, checked exactly against the edges where the raster is in
+/// doubt. Keeps a pointer to the grid, which must outlive the field; one thread.
 class RouteField {
   public:
     /// The raster covers the map within `window` (map frame; default and upper bound: the square
@@ -65,10 +66,13 @@ class RouteField {
     template <typename Visit>
     void ForEachMove(int cell, Visit&& visit) const;
     bool LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const;
-    std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells) const;
+    std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells,
+                                      const Eigen::Vector2d& goal_m) const;
 
     RobotShapeConfig robot_;
     RouterConfig config_;
+    const EdgeGrid* grid_ = nullptr;  // not owned, outlives the field
+    std::vector<geometry::OrientedBox> obstacles_;
     Eigen::AlignedBox2d window_;
     Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
     Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();
