@@ -11,7 +11,14 @@ ariadne_add_library(io
     detail/TextParsing.cpp
     detail/BinaryFields.cpp
     detail/Lzf.cpp
+    PlyWriter.cpp
+    UosWriter.cpp
+    UosDirectory.cpp
+    RecordedScan.cpp
+    ScanImages.cpp
   DEPS
     ariadne::geometry
     Eigen3::Eigen
+  PRIVATE_DEPS
+    ${OpenCV_LIBS}
 )
