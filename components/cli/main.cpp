@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "CliContext.hpp"
-#include "Explore.hpp"
+#include "ExploreCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {

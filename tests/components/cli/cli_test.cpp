@@ -39,11 +39,25 @@ TEST(Cli, VersionIsTheProjectVersion) {
     EXPECT_EQ(o.out, "ariadne " ARIADNE_TEST_VERSION "\n");
 }
 
-TEST(Cli, ExploreSaysItIsNotAvailableYet) {
-    const Outcome o = Ariadne({"explore", "--world", "castle_hall"});
-    EXPECT_EQ(o.status, 69);
-    EXPECT_NE(o.err.find("not yet available"), std::string::npos) << o.err;
-    EXPECT_NE(o.err.find("issue 9"), std::string::npos) << o.err;
+TEST(Cli, ExploreRefusesBadInputClearly) {
+    Outcome o = Ariadne({"explore", "--world", "no_such_world", "--out", "/tmp/ariadne-cli-x"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("no_such_world"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("castle_hall"), std::string::npos) << o.err;  // lists the known worlds
+    o = Ariadne({"explore", "--world", "small_room", "--out", "/proc/ariadne-cannot-write"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("output folder /proc/ariadne-cannot-write"), std::string::npos) << o.err;
+    o = Ariadne({"explore", "--planner", "greedy"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("--planner: 'greedy' is not one of nbv, random, frontier"),
+              std::string::npos)
+        << o.err;
+    o = Ariadne({"explore", "--resolution", "100x100"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("--resolution"), std::string::npos) << o.err;
+    o = Ariadne({"explore", "--slices", "0.5,abc"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("slice height 'abc'"), std::string::npos) << o.err;
 }
 
 TEST(Cli, ErrorsAreClearAndNonZero) {

@@ -1,0 +1,23 @@
+ariadne_add_library(mission
+  SOURCES
+    MissionConfig.cpp
+    ObjectMap.cpp
+    Explorer.cpp
+    Baselines.cpp
+    MissionRecord.cpp
+    OutputWriters.cpp
+    SimulatedMission.cpp
+  DEPS
+    ariadne::geometry
+    ariadne::scan_processing
+    ariadne::registration
+    ariadne::mapping
+    ariadne::planning
+    ariadne::control
+    ariadne::world
+    ariadne::laser_sim
+    ariadne::io
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+    ${OpenCV_LIBS}
+)

@@ -1,0 +1,173 @@
+#include "mission/Explorer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "control/CollisionScene.hpp"
+#include "control/Rollout.hpp"
+#include "mapping/ScanMapping.hpp"
+#include "mission/Baselines.hpp"
+#include "planning/CandidateSampler.hpp"
+#include "planning/NextBestView.hpp"
+#include "planning/PlanningInput.hpp"
+#include "scan_processing/ScanProcessor.hpp"
+
+namespace ariadne::mission {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Scan processing's boxes are in the level frame; T_map_level = T_map_robot * T_level_robot^-1.
+std::vector<geometry::OrientedBox> BoxesInMap(const scan_processing::ScanProcessingResult& r,
+                                              const Eigen::Isometry3d& T_map_robot) {
+    const Eigen::Isometry3d T_map_level = T_map_robot * r.floor.T_level_robot.inverse();
+    const double yaw = std::atan2(T_map_level.linear()(1, 0), T_map_level.linear()(0, 0));
+    const double dz = T_map_level.translation().z();
+    std::vector<geometry::OrientedBox> out;
+    for (const scan_processing::SegmentedObject& o : r.objects) {
+        geometry::OrientedBox b = o.box;
+        const Eigen::Vector3d c =
+            T_map_level * Eigen::Vector3d(b.center_xy.x(), b.center_xy.y(), 0.0);
+        b.center_xy = c.head<2>();
+        b.yaw_rad = geometry::WrapToPi(b.yaw_rad + yaw);
+        b.z_min_m = std::max(0.0, b.z_min_m + dz);
+        b.z_max_m += dz;
+        out.push_back(b);
+    }
+    return out;
+}
+
+}  // namespace
+
+const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p) {
+    for (const geometry::LabeledPolygon& polygon : map.polygons) {
+        if (geometry::PointInPolygon(polygon, p)) return &polygon;
+    }
+    return nullptr;
+}
+
+std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& waypoints_m,
+                                          const geometry::Pose2& T_map_view) {
+    std::vector<geometry::Pose2> goals;
+    for (std::size_t i = 0; i + 1 < waypoints_m.size(); ++i) {
+        const Eigen::Vector2d d = waypoints_m[i + 1] - waypoints_m[i];
+        goals.push_back({waypoints_m[i].x(), waypoints_m[i].y(), std::atan2(d.y(), d.x())});
+    }
+    goals.push_back(T_map_view);
+    return goals;
+}
+
+Explorer::Explorer(const MissionConfig& config)
+    : config_(config), registrar_(config.registration), map_(config.mapping),
+      objects_(config.objects) {}
+
+Explorer::~Explorer() = default;
+
+planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
+    std::optional<geometry::LabeledPolygon> free_space;
+    if (!map_.slices().empty()) {
+        if (const auto* p = PolygonAt(map_.slices().front().data(), T_map_robot.Translation())) {
+            free_space = *p;
+        }
+    }
+    std::vector<geometry::OrientedBox> boxes;
+    if (config_.objects_as_obstacles) boxes = objects_.Boxes();
+    auto scene = std::make_shared<const control::CollisionScene>(boxes, std::move(free_space),
+                                                                 std::vector<geometry::LabeledSegment>{},
+                                                                 config_.scene);
+    const control::RolloutConfig rollout = config_.rollout;
+    return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
+        const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
+        return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
+                                      r.total_rotation_rad};
+    };
+}
+
+ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
+    ScanCycleResult result;
+    result.scan_index = scans_;
+    result.T_odom_robot = scan.T_odom_robot;
+    auto t0 = Clock::now();
+    const scan_processing::ScanProcessingResult processed =
+        scan_processing::ProcessScan(scan, config_.scan_processing);
+    result.times.processing_ms = MsSince(t0);
+    if (!processed.ok) {
+        result.error = "scan processing: " + (processed.errors.empty() ? std::string("failed")
+                                                                        : processed.errors.front());
+        return result;
+    }
+    // Registration: the odometry guess, corrected by the last correction (eq. of 3DTK's metascan).
+    t0 = Clock::now();
+    const geometry::PointCloud cloud_robot = geometry::ToRobotCloud(scan);
+    const geometry::Pose2 guess = geometry::Compose(T_map_odom_, scan.T_odom_robot);
+    result.registration = registrar_.AddScan(cloud_robot, geometry::ToIsometry3(guess));
+    result.T_map_robot = geometry::FromIsometry3(result.registration.T_map_robot);
+    if (result.registration.registered) {
+        T_map_odom_ =
+            geometry::Compose(result.T_map_robot, geometry::Inverse(scan.T_odom_robot));
+    }
+    result.T_map_odom = T_map_odom_;
+    result.times.registration_ms = MsSince(t0);
+
+    // Mapping: slices of the registered cloud, merged polygon by polygon; objects in the map.
+    t0 = Clock::now();
+    result.cloud_map = geometry::TransformCloud(result.registration.T_map_robot, cloud_robot);
+    const mapping::ScanMapResult slices = mapping::ProcessScan(
+        result.cloud_map, mapping::MakeViewpoint(result.registration.T_map_robot, scan.geometry),
+        config_.mapping);
+    result.merges = map_.MergeScan(slices);
+    const auto boxes = BoxesInMap(processed, result.registration.T_map_robot);
+    result.objects_in_scan = boxes.size();
+    result.objects_merged = objects_.AddScanBoxes(boxes);
+    result.objects_total = objects_.objects().size();
+    if (!map_.slices().empty()) {
+        result.free_area_m2 = map_.slices().front().area_m2();
+        result.unseen_length_m = map_.slices().front().unseen_length_m();
+    }
+    result.times.mapping_ms = MsSince(t0);
+    ++scans_;
+
+    t0 = Clock::now();
+    Plan(result);
+    result.times.planning_ms = MsSince(t0);
+    if (!result.finished && static_cast<int>(scans_) >= config_.max_scans) {
+        result.finished = true;
+        result.termination = "max_scans";
+    }
+    result.ok = true;
+    return result;
+}
+
+void Explorer::Plan(ScanCycleResult& result) const {
+    planning::PlanningInput input;
+    for (const mapping::LabeledMap& slice : map_.slices()) {
+        input.slices.push_back({slice.spec().height_m, slice.polygons()});
+    }
+    if (config_.objects_as_obstacles) input.boxes = objects_.Boxes();
+    input.T_map_robot = result.T_map_robot;
+    planning::PlanningConfig planning = config_.planning;
+    planning.seed = planning::DeriveSeed(config_.seed, scans_);
+    const planning::ReachabilityCheck check = MakeCheck(result.T_map_robot);
+    result.plan = planning::PlanNextBestView(input, planning, check);
+    switch (config_.planner) {
+        case PlannerKind::kNextBestView: result.choice = ChooseNextBestView(result.plan); break;
+        case PlannerKind::kRandom:
+            result.choice = ChooseRandomView(result.plan, check, planning.seed);
+            break;
+        case PlannerKind::kFrontier:
+            result.choice = ChooseFrontierView(result.plan, map_.slices().front().data(), check);
+            break;
+    }
+    if (!result.choice.has_view) {
+        result.finished = true;
+        result.termination = std::string(planning::ToString(result.plan.status));
+    }
+}
+
+}  // namespace ariadne::mission

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/PointCloud.hpp"
+#include "geometry/Pose2.hpp"
+#include "geometry/Scan3D.hpp"
+#include "mapping/MultiSliceMap.hpp"
+#include "mission/MissionConfig.hpp"
+#include "mission/ObjectMap.hpp"
+#include "planning/PlanResult.hpp"
+#include "planning/Reachability.hpp"
+#include "registration/ScanRegistrar.hpp"
+
+namespace ariadne::mission {
+
+/// Wall-clock time of each step of one cycle, ms.
+struct CycleTimes {
+    double processing_ms = 0.0;
+    double registration_ms = 0.0;
+    double mapping_ms = 0.0;
+    double planning_ms = 0.0;
+};
+
+/// Where to go next: the poses to drive through in order (map frame), the last one the view.
+struct ViewChoice {
+    bool has_view = false;
+    geometry::Pose2 T_map_view;
+    std::vector<geometry::Pose2> goals;  ///< waypoints with headings along the route, then the view
+    double path_length_m = 0.0;          ///< predicted, m
+    double rotation_rad = 0.0;           ///< predicted, rad
+    std::string how;                     ///< which planner chose it and how
+};
+
+/// What one scan did to the mission.
+struct ScanCycleResult {
+    bool ok = false;             ///< false: the scan could not be processed (error says why)
+    std::string error;
+    std::size_t scan_index = 0;  ///< 0 for the first scan of the mission
+    geometry::Pose2 T_odom_robot;   ///< odometry at the scan
+    geometry::Pose2 T_map_robot;    ///< registered pose
+    geometry::Pose2 T_map_odom;     ///< correction after this scan: T_map_robot * T_odom_robot^-1
+    registration::ScanRegistration registration;
+    std::size_t objects_in_scan = 0;
+    std::size_t objects_merged = 0;
+    std::size_t objects_total = 0;
+    std::vector<mapping::MergeStats> merges;  ///< one per map slice
+    double free_area_m2 = 0.0;                ///< free area of the first slice after the merge
+    double unseen_length_m = 0.0;             ///< unseen edge length of the first slice
+    planning::NextBestViewPlan plan;          ///< the next-best-view planner's full answer
+    ViewChoice choice;                        ///< what the configured planner chose
+    bool finished = false;                    ///< nothing reachable left unseen, or scan limit
+    std::string termination;                  ///< why finished ("no_unseen_edges", "max_scans")
+    geometry::PointCloud cloud_map;           ///< the scan's valid returns, map frame
+    CycleTimes times;
+};
+
+/// The mapper's per-scan pipeline (the paper's cycle without the robot): process the scan
+/// (objects), register it into the map frame (correcting the odometry), merge its slice polygons
+/// into the map, plan the next view with the reachability check (the rollout of the motor's
+/// controller over the object boxes and the map polygon). Owns all its state; not thread-safe.
+class Explorer {
+  public:
+    /// Precondition: Validate(config) is empty.
+    explicit Explorer(const MissionConfig& config);
+    ~Explorer();
+    Explorer(const Explorer&) = delete;
+    Explorer& operator=(const Explorer&) = delete;
+
+    /// One cycle for a complete scan taken at scan.T_odom_robot.
+    ScanCycleResult OnScan(const geometry::Scan3D& scan);
+
+    /// The map's current correction T_map_odom (identity before the first scan).
+    const geometry::Pose2& T_map_odom() const { return T_map_odom_; }
+    const mapping::MultiSliceMap& map() const { return map_; }
+    const ObjectMap& objects() const { return objects_; }
+    std::size_t scans() const { return scans_; }
+    const MissionConfig& config() const { return config_; }
+
+    /// The reachability check on the current map and objects (rollout over a collision scene).
+    planning::ReachabilityCheck MakeCheck(const geometry::Pose2& T_map_robot) const;
+
+  private:
+    void Plan(ScanCycleResult& result) const;
+
+    MissionConfig config_;
+    registration::ScanRegistrar registrar_;
+    mapping::MultiSliceMap map_;
+    ObjectMap objects_;
+    geometry::Pose2 T_map_odom_;
+    std::size_t scans_ = 0;
+};
+
+/// The polygon of the map slice that contains p (map frame), if any.
+const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p);
+
+/// Turns a route (points, the last one the view's position) into poses: each waypoint heads to
+/// the next one, the last takes the view's heading.
+std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& waypoints_m,
+                                          const geometry::Pose2& T_map_view);
+
+}  // namespace ariadne::mission

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/CollisionScene.hpp"
+#include "control/Rollout.hpp"
+#include "mapping/MappingConfig.hpp"
+#include "planning/PlanningConfig.hpp"
+#include "registration/ScanRegistrarConfig.hpp"
+#include "scan_processing/ScanProcessingConfig.hpp"
+
+namespace ariadne::mission {
+
+/// Which view planner picks the next scan pose.
+enum class PlannerKind : std::uint8_t {
+    kNextBestView,  ///< the paper's next best view (planning::PlanNextBestView)
+    kRandom,        ///< baseline: a random admissible, reachable candidate
+    kFrontier,      ///< baseline: drive to the nearest unseen edge
+};
+
+/// "nbv", "random", "frontier".
+std::string_view ToString(PlannerKind kind);
+/// Parses "nbv" / "random" / "frontier"; nothing for anything else.
+std::optional<PlannerKind> ParsePlannerKind(std::string_view name);
+
+/// Settings of the object map: boxes of every scan merged in the map frame.
+struct ObjectMapConfig {
+    double merge_overlap_ratio = 0.3;  ///< boxes whose footprints overlap by this share of the
+                                       ///< smaller one (and in z) are one object, unitless
+    double max_merged_extent_m = 6.0;  ///< merges that would grow a box beyond this are refused, m
+};
+
+/// Everything one mission cycle needs: the configs of each module, the planner and the limits.
+struct MissionConfig {
+    scan_processing::ScanProcessingConfig scan_processing;
+    registration::ScanRegistrarConfig registration;
+    mapping::MappingConfig mapping;
+    planning::PlanningConfig planning;
+    control::RolloutConfig rollout;  ///< the reachability check (must match the motor's controller)
+    control::SceneConfig scene;
+    ObjectMapConfig objects;
+    PlannerKind planner = PlannerKind::kNextBestView;
+    int max_scans = 60;          ///< the mission ends after this many scans
+    std::uint64_t seed = 1;      ///< seeds the planners' candidate draws (per scan derived)
+    bool objects_as_obstacles = true;  ///< the planner and rollout avoid the segmented boxes
+};
+
+/// Checks every part; one message per problem, naming the field.
+std::vector<std::string> Validate(const MissionConfig& config);
+
+/// Slice heights as a list "0.5,1.2" -> mapping slices (half thickness 0.05 m each), or an error.
+struct SliceListParse {
+    std::vector<mapping::SliceSpec> slices;
+    std::string error;
+};
+SliceListParse ParseSliceList(const std::string& text);
+
+}  // namespace ariadne::mission

@@ -1,0 +1,5 @@
+foreach(src object_map_test.cpp mission_record_test.cpp)
+  ariadne_add_gtest(${src} LIBS ariadne::mission)
+endforeach()
+# A whole mission on the small world (scanner simulation, drive simulation, the Explorer).
+ariadne_add_gtest(simulated_mission_test.cpp LIBS ariadne::mission LABELS unit mission TIMEOUT 300)
