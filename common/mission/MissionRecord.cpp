@@ -95,6 +95,7 @@ nlohmann::json ReportToJson(const MissionRecord& record) {
                          {"free_area_m2", s.free_area_m2},
                          {"unseen_length_m", s.unseen_length_m},
                          {"objects", s.objects_total},
+                         {"map_free_area_coverage", OptionalNumber(s.map_coverage)},
                          {"times_ms",
                           {{"processing", s.times.processing_ms},
                            {"registration", s.times.registration_ms},

@@ -154,6 +154,13 @@ MissionRecord RunSimulatedMission(const world::World& world, const SimulatedMiss
     control::DriveLoop loop(config.executor, std::move(owned));
     const Robot robot{&loop, drive};
     Explorer explorer(config.mission);
+    world::FreeSpaceConfig band;
+    if (!config.mission.mapping.slice.slices.empty()) {
+        const mapping::SliceSpec& spec = config.mission.mapping.slice.slices.front();
+        band.z_min_m = spec.height_m - spec.half_thickness_m;
+        band.z_max_m = spec.height_m + spec.half_thickness_m;
+    }
+    const world::FreeSpaceResult truth = world::ComputeFreeSpace(world, band);
     const Pacer pacer(config.time_scale);
     geometry::PointCloud cloud_all;
     std::uint64_t goal_id = 1;
@@ -185,6 +192,10 @@ MissionRecord RunSimulatedMission(const world::World& world, const SimulatedMiss
         loop.ApplyMapPose(shot.scan.stamp_end_s, cycle.T_map_robot);
         ScanRecord row = MakeScanRecord(cycle, t_start, shot.scan.stamp_end_s);
         row.T_world_robot = shot.T_world_robot;
+        if (config.track_coverage && truth.error.empty() && !explorer.map().slices().empty()) {
+            row.map_coverage =
+                FreeAreaCoverage(explorer.map().slices().front().polygons(), truth.free, 0.1);
+        }
         cloud_all.points.insert(cloud_all.points.end(), cycle.cloud_map.points.begin(),
                                 cycle.cloud_map.points.end());
         cloud_all.reflectance.insert(cloud_all.reflectance.end(),
@@ -215,13 +226,6 @@ MissionRecord RunSimulatedMission(const world::World& world, const SimulatedMiss
     if (loop.Executor().Busy()) loop.Stop(control::GoalReason::kStopRequested, "mission ended");
     record.sim_time_s = loop.Now();
     record.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-    world::FreeSpaceConfig band;
-    if (!config.mission.mapping.slice.slices.empty()) {
-        const mapping::SliceSpec& spec = config.mission.mapping.slice.slices.front();
-        band.z_min_m = spec.height_m - spec.half_thickness_m;
-        band.z_max_m = spec.height_m + spec.half_thickness_m;
-    }
-    const world::FreeSpaceResult truth = world::ComputeFreeSpace(world, band);
     if (truth.error.empty() && !explorer.map().slices().empty()) {
         record.map_free_area_coverage =
             FreeAreaCoverage(explorer.map().slices().front().polygons(), truth.free);

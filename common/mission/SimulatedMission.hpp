@@ -25,6 +25,9 @@ struct SimulatedMissionConfig {
     control::RobotSimConfig robot;
     double time_scale = 0.0;           ///< sim seconds per wall second; 0 = as fast as possible
     double trajectory_period_s = 0.1;  ///< trajectory.csv sample period, s
+    /// Records each scan's share of the true free space (0.1 m raster) for coverage curves;
+    /// the final value is always computed (0.05 m).
+    bool track_coverage = true;
 };
 
 /// Empty when usable; one message per problem.

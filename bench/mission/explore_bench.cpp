@@ -1,0 +1,113 @@
+// bench_mission_explore [--worlds a,b] [--planners nbv,random,frontier] [--seeds N]
+//                       [--slices 256] [--max-scans N]
+// Explores each world with each planner over seeds 1..N (in-process simulated mission) and
+// prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
+// (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mission/SimulatedMission.hpp"
+#include "world/WorldLoader.hpp"
+
+namespace {
+
+using namespace ariadne;
+
+std::vector<std::string> Split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream stream(s);
+    for (std::string item; std::getline(stream, item, ',');) out.push_back(item);
+    return out;
+}
+
+struct Mark {
+    std::optional<std::size_t> scans;
+    double path_m = 0.0;
+};
+
+Mark Reach(const mission::MissionRecord& r, double share) {
+    double path = 0.0;
+    for (const auto& s : r.scans) {
+        if (s.map_coverage && *s.map_coverage >= share) return {s.index + 1, path};
+        path += s.drive.path_length_m;
+    }
+    return {};
+}
+
+std::string Mean(const std::vector<double>& v, std::size_t runs, const char* fmt) {
+    if (v.empty()) return "never";
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), fmt, sum / static_cast<double>(v.size()));
+    std::string out = buf;
+    if (v.size() < runs) out += " (" + std::to_string(v.size()) + "/" + std::to_string(runs) + ")";
+    return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> worlds = {"small_room", "castle_hall", "office_floor",
+                                       "cluttered_hall"};
+    std::vector<std::string> planners = {"nbv", "random", "frontier"};
+    int seeds = 3, slices = 256, max_scans = 60;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string key = argv[i], value = argv[i + 1];
+        if (key == "--worlds") worlds = Split(value);
+        else if (key == "--planners") planners = Split(value);
+        else if (key == "--seeds") seeds = std::atoi(value.c_str());
+        else if (key == "--slices") slices = std::atoi(value.c_str());
+        else if (key == "--max-scans") max_scans = std::atoi(value.c_str());
+        else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
+    }
+    std::printf("| world | planner | runs | scans to 90 %% | path to 90 %%, m | scans to 95 %% | "
+                "path to 95 %%, m | final coverage | scans | path, m | collisions | "
+                "planning, s/run | wall, s/run |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& name : worlds) {
+        const auto loaded = world::LoadWorldFile(std::string(ARIADNE_WORLDS_DIR) + "/" + name + ".yaml");
+        if (!loaded.ok()) { std::fprintf(stderr, "%s\n", loaded.ErrorText().c_str()); return 1; }
+        for (const std::string& planner : planners) {
+            std::vector<double> s90, p90, s95, p95, final_cov, scans, path, plan_s, wall_s;
+            std::size_t collisions = 0;
+            for (int seed = 1; seed <= seeds; ++seed) {
+                mission::SimulatedMissionConfig config;
+                config.mission.planner = *mission::ParsePlannerKind(planner);
+                config.mission.seed = config.robot.seed = config.laser.seed =
+                    static_cast<std::uint64_t>(seed);
+                config.mission.max_scans = max_scans;
+                config.laser.geometry.slices = slices;
+                config.laser.threads = 0;
+                const mission::MissionRecord r =
+                    mission::RunSimulatedMission(*loaded.world, config, {}, {}, {}, nullptr);
+                if (auto m = Reach(r, 0.90); m.scans) s90.push_back(double(*m.scans)), p90.push_back(m.path_m);
+                if (auto m = Reach(r, 0.95); m.scans) s95.push_back(double(*m.scans)), p95.push_back(m.path_m);
+                final_cov.push_back(100.0 * r.map_free_area_coverage.value_or(0.0));
+                scans.push_back(double(r.scans.size()));
+                double p = 0.0, plan_ms = 0.0;
+                for (const auto& s : r.scans) p += s.drive.path_length_m, plan_ms += s.times.planning_ms;
+                path.push_back(p);
+                plan_s.push_back(plan_ms / 1000.0);
+                wall_s.push_back(r.wall_time_s);
+                collisions += r.collisions;
+                std::fprintf(stderr, "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %s, %.1f s\n",
+                             name.c_str(), planner.c_str(), seed, r.scans.size(), p,
+                             final_cov.back(), r.terminated.c_str(), r.wall_time_s);
+            }
+            const auto runs = static_cast<std::size_t>(seeds);
+            std::printf("| %s | %s | %d | %s | %s | %s | %s | %s %% | %s | %s | %zu | %s | %s |\n",
+                        name.c_str(), planner.c_str(), seeds, Mean(s90, runs, "%.1f").c_str(),
+                        Mean(p90, runs, "%.1f").c_str(), Mean(s95, runs, "%.1f").c_str(),
+                        Mean(p95, runs, "%.1f").c_str(), Mean(final_cov, runs, "%.1f").c_str(),
+                        Mean(scans, runs, "%.1f").c_str(), Mean(path, runs, "%.1f").c_str(),
+                        collisions, Mean(plan_s, runs, "%.2f").c_str(),
+                        Mean(wall_s, runs, "%.1f").c_str());
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
