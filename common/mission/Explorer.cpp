@@ -6,6 +6,7 @@
 
 #include "control/CollisionScene.hpp"
 #include "control/Rollout.hpp"
+#include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
 #include "planning/CandidateSampler.hpp"
@@ -41,6 +42,33 @@ std::vector<geometry::OrientedBox> BoxesInMap(const scan_processing::ScanProcess
         out.push_back(b);
     }
     return out;
+}
+
+// The footprint of the standing robot (grown by margin_m) as a CCW polygon with unseen edges.
+geometry::LabeledPolygon StandingFootprint(const control::RobotFootprint& f,
+                                           const geometry::Pose2& T_map_robot, double margin_m) {
+    const double hx = 0.5 * f.length_m + margin_m, hy = 0.5 * f.width_m + margin_m;
+    geometry::LabeledPolygon polygon;
+    for (const auto& [x, y] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}) {
+        polygon.outer.vertices.push_back(geometry::TransformPoint(
+            T_map_robot, Eigen::Vector2d(f.offset_x_m + x, f.offset_y_m + y)));
+    }
+    polygon.outer.labels.assign(4, geometry::EdgeLabel::kUnseen);
+    return polygon;
+}
+
+// Unites every slice polygon of the scan with the standing footprint (see MissionConfig).
+void AddStandingFootprint(mapping::ScanMapResult& scan, const geometry::LabeledPolygon& footprint,
+                          const mapping::UnionConfig& config) {
+    for (mapping::SliceScanResult& slice : scan.slices) {
+        if (!slice.polygon.valid) {
+            slice.polygon.polygon = footprint;
+            slice.polygon.valid = true;
+            continue;
+        }
+        mapping::UnionResult u = mapping::LabeledUnion({slice.polygon.polygon, footprint}, config);
+        if (u.polygons.size() == 1) slice.polygon.polygon = std::move(u.polygons.front());
+    }
 }
 
 }  // namespace
@@ -118,9 +146,15 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     // Mapping: slices of the registered cloud, merged polygon by polygon; objects in the map.
     t0 = Clock::now();
     result.cloud_map = geometry::TransformCloud(result.registration.T_map_robot, cloud_robot);
-    const mapping::ScanMapResult slices = mapping::ProcessScan(
+    mapping::ScanMapResult slices = mapping::ProcessScan(
         result.cloud_map, mapping::MakeViewpoint(result.registration.T_map_robot, scan.geometry),
         config_.mapping);
+    if (config_.standing_footprint_margin_m >= 0.0) {
+        AddStandingFootprint(slices,
+                             StandingFootprint(config_.rollout.footprint, result.T_map_robot,
+                                               config_.standing_footprint_margin_m),
+                             config_.mapping.merge);
+    }
     result.merges = map_.MergeScan(slices);
     const auto boxes = BoxesInMap(processed, result.registration.T_map_robot);
     result.objects_in_scan = boxes.size();

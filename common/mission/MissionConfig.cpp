@@ -38,6 +38,9 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     Append(errors, "planning: ", planning::Validate(config.planning));
     Append(errors, "rollout: ", control::Validate(config.rollout));
     Append(errors, "scene: ", control::Validate(config.scene));
+    if (!std::isfinite(config.standing_footprint_margin_m)) {
+        errors.push_back("standing_footprint_margin_m must be finite");
+    }
     if (config.max_scans < 1) errors.push_back("max_scans must be >= 1");
     if (!(config.objects.merge_overlap_ratio > 0.0 && config.objects.merge_overlap_ratio <= 1.0)) {
         errors.push_back("objects.merge_overlap_ratio must be in (0, 1]");

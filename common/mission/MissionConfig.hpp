@@ -47,6 +47,11 @@ struct MissionConfig {
     int max_scans = 60;          ///< the mission ends after this many scans
     std::uint64_t seed = 1;      ///< seeds the planners' candidate draws (per scan derived)
     bool objects_as_obstacles = true;  ///< the planner and rollout avoid the segmented boxes
+    /// The floor under the robot is free (it stands there): each scan's slice polygons are
+    /// united with the robot's footprint grown by this margin, its new edges unseen. Without it
+    /// the body behind the 180 deg fan lies outside the first scan's polygon and the rollout
+    /// could not start. Negative disables it, m.
+    double standing_footprint_margin_m = 0.05;
 };
 
 /// Checks every part; one message per problem, naming the field.
