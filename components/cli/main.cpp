@@ -6,7 +6,7 @@
 #include <string>
 
 #include "CliContext.hpp"
-#include "Explore.hpp"
+#include "ExploreCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
