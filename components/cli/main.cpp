@@ -7,6 +7,7 @@
 
 #include "CliContext.hpp"
 #include "ExploreCommand.hpp"
+#include "RegisterCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    ariadne::components::cli::RegisterRegister(app);
 
     try {
         app.parse(argc, argv);
