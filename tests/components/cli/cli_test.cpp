@@ -67,8 +67,10 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     EXPECT_NE(o.err.find("subcommand is required"), std::string::npos) << o.err;
     o = Ariadne({"fly"});
     EXPECT_EQ(o.status, 2);
-    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore)"), std::string::npos)
-        << o.err;
+    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: "), std::string::npos) << o.err;
+    for (const char* sub : {"explore", "register"}) {
+        EXPECT_NE(o.err.find(sub, o.err.find("available:")), std::string::npos) << sub << o.err;
+    }
     o = Ariadne({"--bogus", "explore"});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("--bogus"), std::string::npos) << o.err;
