@@ -65,8 +65,10 @@ std::vector<double> EstimateSlicePitches(const std::vector<Eigen::Vector3d>& poi
         }
         if (std::hypot(sx, sz) > 1e-6) pitch[static_cast<std::size_t>(s)] = std::atan2(sz, sx);
     }
-    const auto first = std::find_if(pitch.begin(), pitch.end(), [](double v) { return !std::isnan(v); });
-    const auto last = std::find_if(pitch.rbegin(), pitch.rend(), [](double v) { return !std::isnan(v); });
+    const auto first =
+        std::find_if(pitch.begin(), pitch.end(), [](double v) { return !std::isnan(v); });
+    const auto last =
+        std::find_if(pitch.rbegin(), pitch.rend(), [](double v) { return !std::isnan(v); });
     const double lo = first == pitch.end() ? 0.0 : *first;
     const double hi = first == pitch.end() ? 0.0 : *last;
     for (int s = 0; s < height; ++s) {
@@ -191,7 +193,7 @@ RecordedScan ToRecordedScan(const UosScan& uos, const std::string& file,
     scan.range_m = std::move(range);
     scan.valid = std::move(valid);
     scan.reflectance = uos.cloud_scan.HasReflectance() ? uos.cloud_scan.reflectance
-                                                        : std::vector<float>(p_rec.size(), 0.0F);
+                                                       : std::vector<float>(p_rec.size(), 0.0F);
     ApplyPose(*uos.T_world_scan, p_rec, config, out);
     out.grid_inferred = grid.inferred;
     return out;

@@ -18,8 +18,8 @@ namespace ariadne::io {
 /// it (origin on the floor), and so does the world frame below the recording's world frame:
 ///   T_world_robot = Tz(h) * T_worldrec_rec * Tz(-h),   p_robot = p_rec + (0, 0, h).
 struct RecordedScanConfig {
-    int points_per_slice = 0;  ///< grid width; 0 = the file's "W x H" header, else inferred
-    int slices = 0;            ///< grid height; 0 = likewise (give both or neither)
+    int points_per_slice = 0;    ///< grid width; 0 = the file's "W x H" header, else inferred
+    int slices = 0;              ///< grid height; 0 = likewise (give both or neither)
     double min_range_m = 0.48;   ///< returns closer to the rec origin are invalid, m (3DTK: 48 cm)
     double max_range_m = 32.70;  ///< returns at least this far are invalid (no return ~32.77 m)
     double origin_height_m = 0.0;  ///< h: rec origin above the floor, m (3dtk-dat: ~0.39; 0 for
@@ -41,8 +41,8 @@ struct RecordedScan {
     /// T_world_robot. sequence and stamps are left 0 for the sensor to fill.
     geometry::Scan3D scan;
     Eigen::Isometry3d T_world_robot = Eigen::Isometry3d::Identity();  ///< the full 6-DoF pose
-    double z_m = 0.0;         ///< what the planar pose leaves out: height of the robot frame, m
-    double roll_rad = 0.0;    ///< and its roll and pitch (ToRpy convention), rad
+    double z_m = 0.0;       ///< what the planar pose leaves out: height of the robot frame, m
+    double roll_rad = 0.0;  ///< and its roll and pitch (ToRpy convention), rad
     double pitch_rad = 0.0;
     std::size_t invalid_cells = 0;
     bool grid_inferred = false;  ///< the grid came from the azimuth pattern (no header, no config)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -14,7 +13,8 @@ GreyImage BlankImage(const geometry::ScannerGeometry& g) {
     GreyImage image;
     image.width = g.points_per_slice;
     image.height = g.slices;
-    image.pixels.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), 0);
+    image.pixels.assign(
+        static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), 0);
     return image;
 }
 
@@ -78,7 +78,8 @@ GreyImage MakeReflectanceImage(const geometry::Scan3D& scan) {
 
 WriteResult WritePng(const std::filesystem::path& path, const GreyImage& image) {
     if (image.width <= 0 || image.height <= 0 ||
-        image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+        image.pixels.size() !=
+            static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
         return {path.string() + ": not a consistent image"};
     }
     const cv::Mat mat(image.height, image.width, CV_8UC1,

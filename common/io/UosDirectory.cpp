@@ -17,9 +17,8 @@ int ScanNumber(const std::string& name) {
     }
     const std::string digits =
         name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
-    if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) {
-            return std::isdigit(c) != 0;
-        })) {
+    if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(),
+                                          [](unsigned char c) { return std::isdigit(c) != 0; })) {
         return -1;
     }
     return std::stoi(digits);
@@ -50,8 +49,9 @@ UosDirectoryListing ListUosDirectory(const std::filesystem::path& dir) {
     for (std::size_t k = 0; k < listing.scans.size(); ++k) {
         const UosDirectoryEntry& e = listing.scans[k];
         if (k > 0 && listing.scans[k - 1].index == e.index) {
-            listing.error = dir.string() + ": " + listing.scans[k - 1].scan_path.filename().string() +
-                            " and " + e.scan_path.filename().string() + " have the same number";
+            listing.error = dir.string() + ": " +
+                            listing.scans[k - 1].scan_path.filename().string() + " and " +
+                            e.scan_path.filename().string() + " have the same number";
         } else if (!std::filesystem::is_regular_file(e.pose_path, ec)) {
             listing.error = e.pose_path.string() + ": missing (every scanNNN.3d needs its .pose)";
         }

@@ -8,9 +8,9 @@ namespace ariadne::io {
 
 /// One scan of a 3DTK uos folder: scanNNN.3d with its scanNNN.pose.
 struct UosDirectoryEntry {
-    int index = 0;                     ///< NNN
-    std::filesystem::path scan_path;   ///< .../scanNNN.3d
-    std::filesystem::path pose_path;   ///< .../scanNNN.pose
+    int index = 0;                    ///< NNN
+    std::filesystem::path scan_path;  ///< .../scanNNN.3d
+    std::filesystem::path pose_path;  ///< .../scanNNN.pose
 };
 
 /// The scans of a folder in the order 3DTK reads them (by NNN), or why there are none.

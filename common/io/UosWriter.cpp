@@ -107,7 +107,8 @@ WriteResult WriteUosPose(const std::filesystem::path& file, const Eigen::Isometr
     if (!T_world_scan.matrix().allFinite()) return {FileError(file, "the pose is not finite")};
     const Eigen::Matrix3d R = T_world_scan.linear();
     if (!(R.transpose() * R).isIdentity(1e-6) || R.determinant() < 0.0) {
-        return {FileError(file, "the pose is not rigid (a .pose holds a rotation and a translation)")};
+        return {
+            FileError(file, "the pose is not rigid (a .pose holds a rotation and a translation)")};
     }
     const UosEuler pose = OursToUosPoseDeg(T_world_scan);
     char text[256];

@@ -28,7 +28,8 @@ geometry::PointCloud RandomCloud(std::size_t n, bool with_reflectance, unsigned 
     return cloud;
 }
 
-void ExpectSameWithinFloat(const geometry::PointCloud& expected, const geometry::PointCloud& actual) {
+void ExpectSameWithinFloat(const geometry::PointCloud& expected,
+                           const geometry::PointCloud& actual) {
     ASSERT_EQ(actual.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
         for (int k = 0; k < 3; ++k) {
@@ -45,7 +46,8 @@ TEST(PlyWriter, RoundTripWithReflectanceThroughTheReader) {
         const geometry::PointCloud cloud = RandomCloud(5000, true, seed);
         const auto file = dir.path() / "cloud.ply";
         PlyWriteOptions options;
-        options.comments = {"frame world (x east, y north, z up), metres", "seed " + std::to_string(seed)};
+        options.comments = {"frame world (x east, y north, z up), metres",
+                            "seed " + std::to_string(seed)};
         ASSERT_TRUE(WritePly(file, cloud, options).ok());
         const CloudReadResult read = ReadPly(file);
         ASSERT_TRUE(read.ok()) << read.error;
@@ -96,9 +98,11 @@ TEST(PlyWriter, BadInputIsAnErrorNamingTheFile) {
     const test::TempDir dir;
     geometry::PointCloud cloud = RandomCloud(3, true, 9);
     cloud.reflectance.pop_back();
-    EXPECT_THAT(WritePly(dir.path() / "a.ply", cloud).error, HasSubstr("2 reflectances for 3 points"));
-    EXPECT_THAT(WritePly(dir.path() / "b.ply", RandomCloud(3, false, 9), {{"two\nlines"}, true}).error,
-                HasSubstr("line break"));
+    EXPECT_THAT(WritePly(dir.path() / "a.ply", cloud).error,
+                HasSubstr("2 reflectances for 3 points"));
+    EXPECT_THAT(
+        WritePly(dir.path() / "b.ply", RandomCloud(3, false, 9), {{"two\nlines"}, true}).error,
+        HasSubstr("line break"));
     EXPECT_THAT(WritePly(dir.path() / "no/such/dir/c.ply", RandomCloud(3, false, 9)).error,
                 HasSubstr("no/such/dir/c.ply: cannot open for writing"));
 }

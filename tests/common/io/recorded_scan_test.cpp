@@ -67,7 +67,9 @@ TEST(RecordedScan, InfersTheGridAndMarksInvalidReturnsWithoutDroppingThem) {
         EXPECT_EQ(invalid, s.invalid);
         // Cell points are the recorded points (identity pose, origin on the floor).
         for (std::size_t i = 0; i < r.scan.CellCount(); ++i) {
-            ASSERT_LT((r.scan.cell_points_robot[i].cast<double>() - s.uos.cloud_scan.points[i]).norm(), 1e-5);
+            ASSERT_LT(
+                (r.scan.cell_points_robot[i].cast<double>() - s.uos.cloud_scan.points[i]).norm(),
+                1e-5);
         }
     }
 }
@@ -116,7 +118,8 @@ TEST(RecordedScan, PlanarOdometryPlusAbsorbedTiltPlacesEveryPointAsThe6DofPose) 
     for (int k = 0; k < 20; ++k) {
         Synthetic s = MakeSynthetic(36, 20, 8 + k);
         const double roll = tilt(rng), pitch = tilt(rng), z = t(rng) / 50.0;
-        const Eigen::Isometry3d T_w_rec = geometry::FromXyzRpy(t(rng), t(rng), z, roll, pitch, yaw(rng));
+        const Eigen::Isometry3d T_w_rec =
+            geometry::FromXyzRpy(t(rng), t(rng), z, roll, pitch, yaw(rng));
         s.uos.T_world_scan = T_w_rec;
         RecordedScanConfig config;
         config.origin_height_m = 0.39;

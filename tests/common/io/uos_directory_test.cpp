@@ -16,7 +16,8 @@ TEST(UosDirectory, ListsScansByNumberAndIgnoresOtherFiles) {
         dir.Write(std::string(stem) + ".3d", "1 2 3\n");
         dir.Write(std::string(stem) + ".pose", "0 0 0\n0 0 0\n");
     }
-    for (const char* other : {"scan000.frames", "scanabc.3d", "scan003.3d.bak", "notes.txt", "scan.3d"}) {
+    for (const char* other :
+         {"scan000.frames", "scanabc.3d", "scan003.3d.bak", "notes.txt", "scan.3d"}) {
         dir.Write(other, "x");
     }
     std::filesystem::create_directory(dir.path() / "scan004.3d");  // a folder, not a scan

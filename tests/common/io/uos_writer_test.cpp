@@ -158,14 +158,19 @@ TEST(UosWriter, BadInputIsAnErrorNamingTheFile) {
     const test::TempDir dir;
     Eigen::Isometry3d sheared = Eigen::Isometry3d::Identity();
     sheared.linear()(0, 1) = 0.3;
-    EXPECT_THAT(WriteUosPose(dir.path() / "a.pose", sheared).error, HasSubstr("a.pose: the pose is not rigid"));
-    EXPECT_THAT(WriteUosFrames(dir.path() / "a.frames", {Eigen::Isometry3d::Identity()}, {1, 2}).error,
-                HasSubstr("2 tags for 1 poses"));
+    EXPECT_THAT(WriteUosPose(dir.path() / "a.pose", sheared).error,
+                HasSubstr("a.pose: the pose is not rigid"));
+    EXPECT_THAT(
+        WriteUosFrames(dir.path() / "a.frames", {Eigen::Isometry3d::Identity()}, {1, 2}).error,
+        HasSubstr("2 tags for 1 poses"));
     geometry::Scan3D broken = RandomScan(6);
     broken.range_m.pop_back();
-    EXPECT_THAT(WriteUos3d(dir.path() / "b.3d", broken).error, HasSubstr("b.3d: not a consistent scan"));
-    EXPECT_THAT(WriteUos3d(dir.path() / "c.3d", RandomScan(6), {true, 12}).error, HasSubstr("decimals"));
-    EXPECT_THAT(WriteUosScan(dir.path(), -1, RandomScan(6), {}).error, HasSubstr("index must be >= 0"));
+    EXPECT_THAT(WriteUos3d(dir.path() / "b.3d", broken).error,
+                HasSubstr("b.3d: not a consistent scan"));
+    EXPECT_THAT(WriteUos3d(dir.path() / "c.3d", RandomScan(6), {true, 12}).error,
+                HasSubstr("decimals"));
+    EXPECT_THAT(WriteUosScan(dir.path(), -1, RandomScan(6), {}).error,
+                HasSubstr("index must be >= 0"));
 }
 
 }  // namespace
