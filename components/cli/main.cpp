@@ -8,6 +8,7 @@
 
 #include "CliContext.hpp"
 #include "Explore.hpp"
+#include "ScanCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    cli::RegisterScan(app, context);
 
     try {
         app.parse(argc, argv);

@@ -1,3 +1,6 @@
 ariadne_add_gtest(cli_test.cpp LIBS ariadne_process_harness LABELS unit)
 add_dependencies(test_cli_cli_test ariadne)
 target_compile_definitions(test_cli_cli_test PRIVATE ARIADNE_TEST_VERSION="${PROJECT_VERSION}")
+ariadne_add_gtest(scan_command_test.cpp LIBS ariadne_process_harness ariadne::io ariadne::geometry
+                  ${OpenCV_LIBS} LABELS unit TIMEOUT 180)
+add_dependencies(test_cli_scan_command_test ariadne)

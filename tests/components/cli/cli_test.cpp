@@ -52,7 +52,7 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     EXPECT_NE(o.err.find("subcommand is required"), std::string::npos) << o.err;
     o = Ariadne({"fly"});
     EXPECT_EQ(o.status, 2);
-    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore)"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore, scan)"), std::string::npos) << o.err;
     o = Ariadne({"--bogus", "explore"});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("--bogus"), std::string::npos) << o.err;
