@@ -14,3 +14,13 @@ foreach(src dds_loopback_test.cpp dds_bad_input_test.cpp)
   get_filename_component(name ${src} NAME_WE)
   add_dependencies(test_integration_${name} ariadne-dds-probe)
 endforeach()
+
+# ariadne-sensor: the real executable against a test-side participant (motor + mapper).
+ariadne_add_gtest(sensor_loopback_test.cpp LIBS ariadne_process_harness ariadne::dds
+                  ariadne::conversions ariadne::laser_sim ariadne::world LABELS loopback TIMEOUT 240)
+ariadne_add_gtest(sensor_replay_test.cpp LIBS ariadne_process_harness ariadne::dds
+                  ariadne::conversions ariadne::io LABELS "loopback;realdata" TIMEOUT 180)
+ariadne_add_gtest(sensor_bad_input_test.cpp LIBS ariadne_process_harness LABELS unit TIMEOUT 120)
+add_dependencies(test_integration_sensor_loopback_test ariadne-sensor ariadne)
+add_dependencies(test_integration_sensor_replay_test ariadne-sensor)
+add_dependencies(test_integration_sensor_bad_input_test ariadne-sensor)
