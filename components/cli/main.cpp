@@ -8,6 +8,7 @@
 #include "CliContext.hpp"
 #include "ExploreCommand.hpp"
 #include "RegisterCommand.hpp"
+#include "ScanCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
     // One line per subcommand.
     cli::RegisterExplore(app, context);
     ariadne::components::cli::RegisterRegister(app);
+    cli::RegisterScan(app, context);
 
     try {
         app.parse(argc, argv);
