@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -25,7 +26,9 @@ struct Stats {
     double min_ms = 0, median_ms = 0, p90_ms = 0, max_ms = 0;
     PhaseTimes phases;  // medians
     double checks = 0;
-    int views = 0;  // runs that found a view
+    int views = 0;                      // runs that found a view
+    int routed = 0;                     // of those, reached through waypoints
+    std::map<std::string, int> others;  // statuses of the runs without a view
     int runs = 0;
 };
 
@@ -62,6 +65,11 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
         selection.push_back(s.times.selection_ms);
         checks.push_back(static_cast<double>(s.reachability_checks));
         stats.views += plan.has_view;
+        if (plan.has_view) {
+            stats.routed += plan.waypoints_m.size() > 1;
+        } else {
+            ++stats.others[std::string(ToString(plan.status))];
+        }
     }
     stats.runs = static_cast<int>(total.size());
     stats.min_ms = *std::min_element(total.begin(), total.end());
@@ -77,15 +85,23 @@ Stats Measure(const PlanningInput& input, std::size_t candidates, int max_runs,
 void Header(const char* first) {
     std::printf(
         "| %s | runs | min ms | median ms | p90 ms | max ms | index | draw | gain | select | "
-        "checks | views |\n",
+        "checks | views | routed | no view |\n",
         first);
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void Row(const std::string& first, const Stats& s) {
-    std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %d |\n",
-                first.c_str(), s.runs, s.min_ms, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
-                s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks, s.views);
+    std::string others;
+    for (const auto& [status, count] : s.others) {
+        others += (others.empty() ? "" : ", ") + std::to_string(count) + " " + status;
+    }
+    std::printf(
+        "| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %d | %d | %s "
+        "|\n",
+        first.c_str(), s.runs, s.min_ms, s.median_ms, s.p90_ms, s.max_ms, s.phases.index_ms,
+        s.phases.sampling_ms, s.phases.gain_ms, s.phases.selection_ms, s.checks, s.views, s.routed,
+        others.c_str());
+    std::fflush(stdout);
 }
 
 void WriteCastlePlan(const PlanningInput& input, const std::filesystem::path& dir) {

@@ -72,6 +72,16 @@ TEST(Router, PassesTheDoorKeepingClearOfWalls) {
     EXPECT_LT(route.length_m, 1.25 * (goal - start).norm());
 }
 
+TEST(Router, ADoorWiderThanTheInflatedRobotIsPassed) {
+    for (const double door : {0.8, 0.85, 0.9}) {  // the robot is 0.7 m wide with its margins
+        const Scene scene(TwoRoomsWithDoor(door));
+        RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
+                         RouterConfig{});
+        const Route route = field.RouteTo({9.0, 4.0});
+        EXPECT_TRUE(route.found) << "door " << door << ": " << route.reason;
+    }
+}
+
 TEST(Router, ADoorNarrowerThanTheRobotIsNotPassed) {
     const Scene scene(TwoRoomsWithDoor(0.55));
     RouteField field(scene.polygons, scene.grid, {}, {1.0, 1.0}, RobotShapeConfig{},
