@@ -169,10 +169,16 @@ cv::Mat RenderPlan(const PlanningInput& input, const NextBestViewPlan& plan, std
     const SlicePlan& slice_plan = plan.slices[slice];
     Canvas canvas = MakeCanvas(input.slices[slice], input.T_map_robot, config);
     DrawMap(canvas, input.slices[slice]);
-    for (const auto& box : input.boxes) {
+    geometry::OrientedBox robot_range;
+    robot_range.z_max_m = config.robot.height_m;
+    for (const auto& box : input.boxes) {  // obstacles filled, boxes above the robot outlined
         std::vector<cv::Point> pts;
         for (const auto& c : geometry::FootprintCorners(box)) pts.push_back(canvas.Px(c));
-        cv::fillConvexPoly(canvas.image, pts, kBox, cv::LINE_AA);
+        if (geometry::VerticalOverlap(box, robot_range)) {
+            cv::fillConvexPoly(canvas.image, pts, kBox, cv::LINE_AA);
+        } else {
+            cv::polylines(canvas.image, pts, true, kBox, 1, cv::LINE_AA);
+        }
     }
     DrawCandidates(canvas, slice_plan);
     if (slice_plan.chosen) {

@@ -21,7 +21,8 @@ struct PlanImageConfig {
 };
 
 /// A picture of one slice's plan like the paper's figure 4, x right and y up: free area grey,
-/// seen edges black, unseen edges red (dashed), object boxes brown, the robot blue, candidates
+/// seen edges black, unseen edges red (dashed), obstacle boxes brown (outlined when above the
+/// robot), the robot blue, candidates
 /// as dots shaded by their bound score (grey crosses where the footprint does not fit, grey dots
 /// where the gain is too low, orange dots where the overlap is too small, red rings where
 /// unreachable), the chosen view green with its fan and the
