@@ -8,6 +8,7 @@
 // whose far sides are unseen, 4 tables and 2 cupboards (one a shelf above the robot). 164 edges,
 // 72 of them unseen. Robot at (3, 3) facing north.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -93,23 +94,27 @@ inline PlanningInput CastleHallLike() {
     return input;
 }
 
+/// Splits every edge of the ring into pieces_of(edge length) equal parts, keeping the labels.
+template <typename Pieces>
+void SplitEdges(geometry::LabeledRing& ring, Pieces pieces_of) {
+    geometry::LabeledRing out;
+    const std::size_t n = ring.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d a = ring.vertices[i], b = ring.vertices[(i + 1) % n];
+        const int pieces = std::max(1, pieces_of((b - a).norm()));
+        for (int k = 0; k < pieces; ++k) {
+            out.vertices.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+            out.labels.push_back(ring.labels[i]);
+        }
+    }
+    ring = std::move(out);
+}
+
 /// Every edge of every ring of the input's first slice split into `pieces` equal parts.
 inline PlanningInput Subdivided(PlanningInput input, int pieces) {
-    const auto split = [&](geometry::LabeledRing& ring) {
-        geometry::LabeledRing out;
-        const std::size_t n = ring.vertices.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            const Eigen::Vector2d a = ring.vertices[i], b = ring.vertices[(i + 1) % n];
-            for (int k = 0; k < pieces; ++k) {
-                out.vertices.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-                out.labels.push_back(ring.labels[i]);
-            }
-        }
-        ring = std::move(out);
-    };
     for (auto& polygon : input.slices.front().polygons) {
-        split(polygon.outer);
-        for (auto& hole : polygon.holes) split(hole);
+        SplitEdges(polygon.outer, [&](double) { return pieces; });
+        for (auto& hole : polygon.holes) SplitEdges(hole, [&](double) { return pieces; });
     }
     return input;
 }

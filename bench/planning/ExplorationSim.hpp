@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchMaps.hpp"
 #include "PlanningFixtures.hpp"
 #include "geometry/Angles.hpp"
 #include "planning/CandidateSampler.hpp"
@@ -36,25 +37,16 @@ struct World {
     geometry::Pose2 start;
 };
 
-/// Splits every edge into pieces of at most piece_m, all unseen.
-inline void SplitUnseen(geometry::LabeledRing& ring, double piece_m) {
-    geometry::LabeledRing out;
-    const std::size_t n = ring.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const Eigen::Vector2d a = ring.vertices[i], b = ring.vertices[(i + 1) % n];
-        const int pieces =
-            std::max(1, static_cast<int>(std::ceil((b - a).norm() / piece_m - 1e-9)));
-        for (int k = 0; k < pieces; ++k)
-            out.vertices.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
-    }
-    out.labels.assign(out.vertices.size(), geometry::EdgeLabel::kUnseen);
-    ring = std::move(out);
-}
-
+/// The world with every wall split into pieces of at most 0.25 m, all unseen.
 inline World Prepared(World world) {
+    const auto split = [](geometry::LabeledRing& ring) {
+        SplitEdges(ring,
+                   [](double length) { return static_cast<int>(std::ceil(length / 0.25 - 1e-9)); });
+        ring.labels.assign(ring.vertices.size(), geometry::EdgeLabel::kUnseen);
+    };
     for (auto& polygon : world.polygons) {
-        SplitUnseen(polygon.outer, 0.25);
-        for (auto& hole : polygon.holes) SplitUnseen(hole, 0.25);
+        split(polygon.outer);
+        for (auto& hole : polygon.holes) split(hole);
     }
     return world;
 }
