@@ -16,6 +16,10 @@ struct IcpState {
     double distance_m = 0.0;
     std::vector<Eigen::Vector3d> source_target;  // the source at T
     std::vector<Correspondence> matches;
+    // What `matches` was computed for: an association is reused when nothing changed.
+    const std::vector<Eigen::Vector3d>* associated_source = nullptr;
+    Eigen::Matrix4d associated_T = Eigen::Matrix4d::Zero();
+    double associated_distance_m = -1.0;
 };
 
 double KernelScale(const IcpConfig& config, double distance_m) {
@@ -24,6 +28,13 @@ double KernelScale(const IcpConfig& config, double distance_m) {
 
 void DataAssociation(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
                      IcpState& s) {
+    if (s.associated_source == &source && s.associated_distance_m == s.distance_m &&
+        s.associated_T == s.T.matrix()) {
+        return;  // e.g. the final analysis and statistics at an unchanged estimate
+    }
+    s.associated_source = &source;
+    s.associated_T = s.T.matrix();
+    s.associated_distance_m = s.distance_m;
     s.source_target.resize(source.size());
     for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source[i];
     target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
@@ -126,12 +137,29 @@ bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const Correspondenc
     return true;
 }
 
+/// Step control at the final distance, where the association changes little and ICP converges
+/// linearly. A step reversing the previous one is the discrete association toggling between two
+/// states (a limit cycle): it is halved, so the cycle contracts. A step continuing the previous
+/// one (cosine > 0.95) with ratio rho = |step| / |previous| < 0.95 is extrapolated along the
+/// geometric series to step / (1 - rho), at most 4 times (Besl and McKay's accelerated ICP, in
+/// this simpler form). An overshoot then reverses and is halved.
+Vector6d Accelerate(const Vector6d& raw, const Vector6d& previous_raw, bool at_final) {
+    if (!at_final || previous_raw.isZero()) return raw;
+    const double dot = raw.dot(previous_raw);
+    if (dot < 0.0) return 0.5 * raw;
+    const double norm = raw.norm(), previous_norm = previous_raw.norm();
+    if (norm == 0.0 || dot < 0.95 * norm * previous_norm) return raw;
+    const double rho = norm / previous_norm;
+    return rho < 0.95 ? std::min(1.0 / (1.0 - rho), 4.0) * raw : raw;
+}
+
 /// Steps 1-3; returns false (result filled) on failure.
 /// `looseness` multiplies the convergence thresholds (the coarse phase stops early).
 bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
              const Eigen::Isometry3d& guess, const IcpConfig& config,
              const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
              double looseness = 1.0) {
+    Vector6d previous_raw = Vector6d::Zero();
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, s);
         if (s.matches.size() < config.min_correspondences) {
@@ -139,7 +167,10 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
                         Format("only %.0f correspondences within %.3f m at iteration %.0f",
                                static_cast<double>(s.matches.size()), s.distance_m, k));
         }
-        const Vector6d delta = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
+        const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
+        const Vector6d delta =
+            Accelerate(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
+        previous_raw = raw;
         s.T = ApplyIncrement(s.T, delta);
         ++result.iterations;
         if (Diverged(guess, s.T, config)) {
@@ -150,8 +181,9 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
                        config.max_correction_rotation_rad * 180.0 / std::numbers::pi));
         }
         const bool at_final = s.distance_m <= config.final_max_distance_m;
-        if (at_final && delta.head<3>().norm() < looseness * config.convergence_translation_m &&
-            delta.tail<3>().norm() < looseness * config.convergence_rotation_rad) {
+        const Vector6d& moved = delta.norm() < raw.norm() ? delta : raw;  // extrapolation aside
+        if (at_final && moved.head<3>().norm() < looseness * config.convergence_translation_m &&
+            moved.tail<3>().norm() < looseness * config.convergence_rotation_rad) {
             result.status = IcpStatus::kConverged;
             return true;
         }

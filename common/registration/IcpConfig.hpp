@@ -29,15 +29,15 @@ struct IcpConfig {
     double initial_max_distance_m = 1.0;      ///< correspondence distance of the first iteration, m
     double final_max_distance_m = 0.1;        ///< ... which shrinks to this, m
     double distance_shrink_factor = 0.7;      ///< per-iteration factor of the shrinking (0, 1]
-    double convergence_translation_m = 5e-5;  ///< converged when a step moves less than this, m
-    double convergence_rotation_rad = 5e-5;   ///< ... and turns less than this, rad
+    double convergence_translation_m = 1e-4;  ///< converged when a step moves less than this, m
+    double convergence_rotation_rad = 1e-4;   ///< ... and turns less than this, rad
     int coarse_stride = 4;                 ///< coarse phase uses every n-th source point (1 = off)
     std::size_t coarse_min_points = 500;   ///< no coarse phase when it would have fewer points
     double coarse_looseness = 10.0;        ///< coarse phase stops at this times the thresholds
     RobustLoss loss = RobustLoss::kHuber;  ///< kernel in the IRLS steps and the Ceres refinement
     double loss_scale_m = 0.0;             ///< kernel scale, m; 0 = a third of the current distance
     bool ceres_refinement = true;          ///< refine the pose with Ceres after the iterations
-    int ceres_rounds = 2;                  ///< re-associate + Ceres solve, this many times
+    int ceres_rounds = 1;                  ///< re-associate + Ceres solve, this many times
     int ceres_max_iterations = 10;         ///< Levenberg-Marquardt iterations per round
     std::size_t min_source_points = 30;    ///< fewer source points: kTooFewPoints
     std::size_t min_correspondences = 30;  ///< fewer correspondences: kTooFewCorrespondences

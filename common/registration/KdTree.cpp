@@ -92,7 +92,7 @@ KdTree::Nearest KdTree::FindNearestWithin(const Eigen::Vector3d& q, double max_d
 }
 
 void KdTree::FindKnn(const Eigen::Vector3d& q, std::size_t k, std::vector<std::uint32_t>& indices,
-                     std::vector<float>& distances2) const {
+                     std::vector<float>& distances2, double max_distance2) const {
     k = std::min(k, impl_->cloud.points.size());
     indices.resize(k);
     distances2.resize(k);
@@ -100,6 +100,11 @@ void KdTree::FindKnn(const Eigen::Vector3d& q, std::size_t k, std::vector<std::u
     const Eigen::Vector3f qf = q.cast<float>();
     nanoflann::KNNResultSet<float, std::uint32_t> result(k);
     result.init(indices.data(), distances2.data());
+    // KNNResultSet's worst distance is its last slot: seeding it with the bound keeps farther
+    // points out and prunes the search from the start.
+    if (max_distance2 < static_cast<double>(std::numeric_limits<float>::max())) {
+        distances2[k - 1] = static_cast<float>(max_distance2);
+    }
     impl_->tree->findNeighbors(result, qf.data(), nanoflann::SearchParams());
     indices.resize(result.size());
     distances2.resize(result.size());

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -30,9 +31,11 @@ class KdTree {
     /// FindNearest because the bound prunes the search from the start.
     Nearest FindNearestWithin(const Eigen::Vector3d& q, double max_distance2) const;
 
-    /// The k nearest points to q, closest first (fewer when the tree is smaller).
+    /// The k nearest points to q within sqrt(max_distance2) (m), closest first (fewer when the
+    /// tree is smaller or fewer are that close; the bound also prunes the search).
     void FindKnn(const Eigen::Vector3d& q, std::size_t k, std::vector<std::uint32_t>& indices,
-                 std::vector<float>& distances2) const;
+                 std::vector<float>& distances2,
+                 double max_distance2 = std::numeric_limits<double>::infinity()) const;
 
     std::size_t size() const;
 

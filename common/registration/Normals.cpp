@@ -55,8 +55,8 @@ NormalEstimator::NormalEstimator(const std::vector<Eigen::Vector3d>& points, con
 
 Eigen::Vector3d NormalEstimator::operator()(std::size_t i) {
     const Eigen::Vector3d& p = points_[i];
-    tree_.FindKnn(p, static_cast<std::size_t>(config_.neighbours), indices_, distances2_);
     const double max_d2 = config_.max_radius_m * config_.max_radius_m;
+    tree_.FindKnn(p, static_cast<std::size_t>(config_.neighbours), indices_, distances2_, max_d2);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
     double n = 0.0;

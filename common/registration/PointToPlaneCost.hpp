@@ -1,38 +1,43 @@
 #pragma once
 
-#include <ceres/autodiff_cost_function.h>
-#include <ceres/rotation.h>
+#include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "registration/ConstraintAnalysis.hpp"
+#include "registration/RotationJacobian.hpp"
 
 namespace ariadne::registration {
 
-/// Ceres residual n . (R(omega) (q - c) + c + t - p) of one correspondence (m), with the
-/// increment [t; omega] = B z of the 6 refinement coordinates z (B maps the constraint
-/// eigenbasis to the increment coordinates, see IcpSteps.hpp). B is shared, not owned, and must
-/// outlive the solve.
-class PointToPlaneCost {
+/// Ceres residual r = n . (R(omega) (q - c) + c + t - p) of one correspondence (m), with the
+/// increment [t; omega] = B z of the 6 refinement coordinates z (B maps the constraint basis to
+/// the increment coordinates of IcpSteps.hpp). Analytic Jacobian:
+///   dr/dt = n^T,  dr/domega = -n^T R(omega) [v]x J_r(omega),  dr/dz = [dr/dt, dr/domega] B,
+/// with v = q - c and J_r the right Jacobian of SO(3). B is shared, not owned, and must outlive
+/// the solve.
+class PointToPlaneCost final : public ceres::SizedCostFunction<1 /* residual */, 6 /* z */> {
   public:
     static ceres::CostFunction* Create(const Eigen::Vector3d& q_target, const Eigen::Vector3d& c,
                                        const Eigen::Vector3d& p_target,
                                        const Eigen::Vector3d& n_target, const Matrix6d* B) {
-        return new ceres::AutoDiffCostFunction<PointToPlaneCost, 1 /* residual */, 6 /* z */>(
-            new PointToPlaneCost(q_target - c, c - p_target, n_target, B));
+        return new PointToPlaneCost(q_target - c, c - p_target, n_target, B);
     }
 
-    template <typename T>
-    bool operator()(const T* const z, T* residual) const {
-        const Eigen::Map<const Eigen::Matrix<T, 6, 1>> zv(z);
-        const Eigen::Matrix<T, 6, 1> x = B_->template cast<T>() * zv;
-        const T omega[3] = {x(3), x(4), x(5)};
-        const T v[3] = {T(v_.x()), T(v_.y()), T(v_.z())};
-        T rv[3];
-        ceres::AngleAxisRotatePoint(omega, v, rv);
-        residual[0] = T(n_.x()) * (rv[0] + x(0) + T(cp_.x())) +
-                      T(n_.y()) * (rv[1] + x(1) + T(cp_.y())) +
-                      T(n_.z()) * (rv[2] + x(2) + T(cp_.z()));
+    bool Evaluate(double const* const* parameters, double* residuals,
+                  double** jacobians) const override {
+        const Vector6d x = *B_ * Eigen::Map<const Vector6d>(parameters[0]);
+        const Eigen::Vector3d omega = x.tail<3>();
+        const Eigen::Matrix3d R = ExpSo3(omega);
+        const Eigen::Vector3d Rv = R * v_;
+        residuals[0] = n_.dot(Rv + x.head<3>() + cp_);
+        if (jacobians != nullptr && jacobians[0] != nullptr) {
+            Eigen::Matrix<double, 1, 6> dr_dx;
+            dr_dx.head<3>() = n_.transpose();
+            dr_dx.tail<3>() = -n_.transpose() * R * Skew(v_) * RightJacobianSo3(omega);
+            Eigen::Map<Eigen::Matrix<double, 1, 6>> jacobian(jacobians[0]);
+            jacobian = dr_dx * *B_;
+        }
         return true;
     }
 

@@ -1,33 +1,40 @@
 #pragma once
 
-#include <ceres/autodiff_cost_function.h>
-#include <ceres/rotation.h>
+#include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "registration/ConstraintAnalysis.hpp"
+#include "registration/RotationJacobian.hpp"
 
 namespace ariadne::registration {
 
-/// Ceres residual R(omega) (q - c) + c + t - p of one correspondence (3 components, m), with the
-/// increment [t; omega] = B z as in PointToPlaneCost. B is shared, not owned.
-class PointToPointCost {
+/// Ceres residual r = R(omega) (q - c) + c + t - p of one correspondence (3 components, m), with
+/// the increment [t; omega] = B z as in PointToPlaneCost. Analytic Jacobian:
+/// dr/dt = I, dr/domega = -R(omega) [v]x J_r(omega). B is shared, not owned.
+class PointToPointCost final : public ceres::SizedCostFunction<3 /* residuals */, 6 /* z */> {
   public:
     static ceres::CostFunction* Create(const Eigen::Vector3d& q_target, const Eigen::Vector3d& c,
                                        const Eigen::Vector3d& p_target, const Matrix6d* B) {
-        return new ceres::AutoDiffCostFunction<PointToPointCost, 3 /* residuals */, 6 /* z */>(
-            new PointToPointCost(q_target - c, c - p_target, B));
+        return new PointToPointCost(q_target - c, c - p_target, B);
     }
 
-    template <typename T>
-    bool operator()(const T* const z, T* residual) const {
-        const Eigen::Map<const Eigen::Matrix<T, 6, 1>> zv(z);
-        const Eigen::Matrix<T, 6, 1> x = B_->template cast<T>() * zv;
-        const T omega[3] = {x(3), x(4), x(5)};
-        const T v[3] = {T(v_.x()), T(v_.y()), T(v_.z())};
-        T rv[3];
-        ceres::AngleAxisRotatePoint(omega, v, rv);
-        for (int k = 0; k < 3; ++k) residual[k] = rv[k] + x(k) + T(cp_(k));
+    bool Evaluate(double const* const* parameters, double* residuals,
+                  double** jacobians) const override {
+        const Vector6d x = *B_ * Eigen::Map<const Vector6d>(parameters[0]);
+        const Eigen::Vector3d omega = x.tail<3>();
+        const Eigen::Matrix3d R = ExpSo3(omega);
+        Eigen::Map<Eigen::Vector3d> r(residuals);
+        r = R * v_ + x.head<3>() + cp_;
+        if (jacobians != nullptr && jacobians[0] != nullptr) {
+            Eigen::Matrix<double, 3, 6> dr_dx;
+            dr_dx.leftCols<3>().setIdentity();
+            dr_dx.rightCols<3>() = -R * Skew(v_) * RightJacobianSo3(omega);
+            Eigen::Map<Eigen::Matrix<double, 3, 6, Eigen::RowMajor>> jacobian(
+                jacobians[0]);  // Ceres: row-major
+            jacobian = dr_dx * *B_;
+        }
         return true;
     }
 

@@ -1,6 +1,7 @@
 #include "registration/ScanRegistrar.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/Transform3.hpp"
 #include "registration/Icp.hpp"
@@ -37,26 +38,24 @@ struct ScanRegistrar::Impl {
 
     bool KeepScans() const { return config.graph_mode != PoseGraphMode::kOff; }
 
-    /// Adds the points the map accepts; normals only for those, unless given for all.
+    /// Adds the points the map accepts; their normals are computed on demand (only for the
+    /// points kept) unless given for all.
     std::size_t Insert(const std::vector<Eigen::Vector3d>& points_robot,
                        const std::vector<Eigen::Vector3d>* normals_robot,
                        const Eigen::Isometry3d& T_map_robot) {
-        std::unique_ptr<KdTree> tree;
-        std::unique_ptr<NormalEstimator> estimate;
-        if (normals_robot == nullptr) {
-            tree = std::make_unique<KdTree>(points_robot);
-            estimate = std::make_unique<NormalEstimator>(points_robot, *tree, config.normals,
-                                                         config.viewpoint_robot);
+        std::vector<Eigen::Vector3d> points_map(points_robot.size());
+        for (std::size_t i = 0; i < points_robot.size(); ++i)
+            points_map[i] = T_map_robot * points_robot[i];
+        const Eigen::Matrix3d R = T_map_robot.linear();
+        if (normals_robot != nullptr) {
+            return map.AddPoints(points_map, [&](std::size_t i) {
+                return Eigen::Vector3d(R * (*normals_robot)[i]);
+            });
         }
-        std::vector<Eigen::Vector3d> points_map, normals_map;
-        for (std::size_t i = 0; i < points_robot.size(); ++i) {
-            const Eigen::Vector3d p_map = T_map_robot * points_robot[i];
-            if (!map.WouldAccept(p_map)) continue;
-            const Eigen::Vector3d n_robot = normals_robot ? (*normals_robot)[i] : (*estimate)(i);
-            points_map.push_back(p_map);
-            normals_map.push_back(T_map_robot.linear() * n_robot);
-        }
-        return map.AddPoints(points_map, normals_map);
+        const KdTree tree(points_robot);
+        NormalEstimator estimate(points_robot, tree, config.normals, config.viewpoint_robot);
+        return map.AddPoints(points_map,
+                             [&](std::size_t i) { return Eigen::Vector3d(R * estimate(i)); });
     }
 
     void RebuildMap() {
@@ -119,6 +118,18 @@ struct ScanRegistrar::Impl {
         return result;
     }
 
+    /// The registration subset: source_voxel_m, or finer (surface samples grow as 1/voxel^2)
+    /// when that leaves fewer than source_min_points, e.g. in small rooms.
+    std::vector<Eigen::Vector3d> Source(const std::vector<Eigen::Vector3d>& points) const {
+        std::vector<Eigen::Vector3d> source = VoxelDownsample(points, config.source_voxel_m);
+        if (source.empty() || source.size() >= config.source_min_points) return source;
+        const double ratio =
+            static_cast<double>(source.size()) / static_cast<double>(config.source_min_points);
+        const double voxel =
+            std::max(config.insert_voxel_m, config.source_voxel_m * std::sqrt(ratio));
+        return voxel <= config.insert_voxel_m ? points : VoxelDownsample(points, voxel);
+    }
+
     void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source) {
         out.icp = AlignIcp(source, map, out.T_map_robot_guess, config.icp);
         out.registered = out.icp.converged;
@@ -144,7 +155,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
     }
     std::vector<Eigen::Vector3d> points =
         VoxelDownsample(cloud_robot.points, m.config.insert_voxel_m);
-    std::vector<Eigen::Vector3d> source = VoxelDownsample(points, m.config.source_voxel_m);
+    std::vector<Eigen::Vector3d> source = m.Source(points);
     out.source_points = source.size();
     out.first_scan = m.map.size() == 0;
     if (out.first_scan) {

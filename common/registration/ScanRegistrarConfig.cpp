@@ -55,10 +55,10 @@ std::vector<std::string> Validate(const ScanRegistrarConfig& c) {
     append(Validate(c.icp), "");
     append(Validate(c.graph), "");
     append(Validate(c.pair_icp), "pair ");
-    if (c.icp.final_max_distance_m * 2.0 > c.map.voxel_size_m + 1e-9) {
+    if (c.icp.final_max_distance_m > c.map.voxel_size_m + 1e-9) {
         errors.push_back(
-            "icp.final_max_distance_m must be at most half of map.voxel_size_m (the finest map "
-            "level's reach)");
+            "icp.final_max_distance_m must be at most map.voxel_size_m (the finest map level's "
+            "reach)");
     }
     return errors;
 }

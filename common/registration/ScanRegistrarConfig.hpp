@@ -22,8 +22,8 @@ enum class PoseGraphMode : std::uint8_t {
 /// "off", "after_each_scan", "at_end".
 std::string ToString(PoseGraphMode mode);
 
-/// ICP settings for a scan against the map: the correspondence distance starts at the coarsest
-/// map level's half edge (0.9 m for the default map) and shrinks to the finest level's (0.1 m).
+/// ICP settings for a scan against the map: the correspondence distance starts at 0.9 m (served
+/// by the coarsest level of the default map) and shrinks to 0.1 m (the finest level's spacing).
 IcpConfig ScanToMapIcpDefaults();
 
 /// ICP settings for the pose graph's pairwise edges between already registered scans.
@@ -31,8 +31,10 @@ IcpConfig PairEdgeIcpDefaults();
 
 /// Settings of ScanRegistrar. Distances in metres.
 struct ScanRegistrarConfig {
-    double insert_voxel_m = 0.067;  ///< scans are reduced to this for the map and graph edges, m
-    double source_voxel_m = 0.3;    ///< ... and to this for registration against the map, m
+    double insert_voxel_m = 0.1;  ///< scans are reduced to this for the map and graph edges, m
+    double source_voxel_m = 0.3;  ///< ... and to this for registration against the map, m
+    std::size_t source_min_points =
+        3000;  ///< below this, a finer source voxel is used (small rooms)
     Eigen::Vector3d viewpoint_robot = {
         0.15, 0.0, 0.85};  ///< sensor origin for orienting normals, robot frame, m
     NormalConfig normals = {20, 0.5, 0.3, 0.9, 87.0};

@@ -8,7 +8,7 @@ namespace ariadne::registration {
 std::vector<std::string> Validate(const VoxelMapConfig& config) {
     std::vector<std::string> errors;
     if (!(config.voxel_size_m > 0.0)) errors.push_back("map.voxel_size_m must be > 0");
-    if (config.levels < 1 || config.levels > 4) errors.push_back("map.levels must be in 1..4");
+    if (config.levels < 1 || config.levels > 6) errors.push_back("map.levels must be in 1..6");
     if (config.max_points_per_voxel < 1 || config.max_points_per_voxel > 32) {
         errors.push_back("map.max_points_per_voxel must be in 1..32");
     }
@@ -21,13 +21,16 @@ std::vector<std::string> Validate(const VoxelMapConfig& config) {
 VoxelHashMap::VoxelHashMap(const VoxelMapConfig& config)
     : config_(config),
       capacity_(static_cast<std::size_t>(std::max(1, config.max_points_per_voxel))) {
+    std::size_t capacity = capacity_;
     double edge = config.voxel_size_m;
-    for (int l = 0; l < std::max(1, config.levels); ++l, edge *= 3.0) {
+    for (int l = 0; l < std::max(1, config.levels); ++l, edge *= 2.0) {
         Level level;
         level.edge_m = edge;
         level.inv_edge = 1.0 / edge;
         const double spacing = config.spacing_fraction * edge;
         level.min_spacing2 = static_cast<float>(spacing * spacing);
+        level.capacity = capacity;
+        capacity = std::min<std::size_t>(32, 2 * capacity);  // coarser voxels hold more
         levels_.push_back(std::move(level));
     }
 }
@@ -36,9 +39,9 @@ bool VoxelHashMap::LevelAccepts(const Level& level, const Eigen::Vector3d& p) co
     const std::uint32_t v = level.table.Find(VoxelOf(p, level.inv_edge));
     if (v == VoxelHashTable::kAbsent) return true;
     const std::size_t count = level.counts[v];
-    if (count >= capacity_) return false;
+    if (count >= level.capacity) return false;
     const Eigen::Vector3f pf = p.cast<float>();
-    const MapPoint* slot = &level.slots[v * capacity_];
+    const MapPoint* slot = &level.slots[v * level.capacity];
     for (std::size_t i = 0; i < count; ++i) {
         if ((slot[i].p - pf).squaredNorm() < level.min_spacing2) return false;
     }
@@ -50,9 +53,9 @@ void VoxelHashMap::Insert(Level& level, const Eigen::Vector3d& p, const Eigen::V
                                                   static_cast<std::uint32_t>(level.counts.size()));
     if (inserted) {
         level.counts.push_back(0);
-        level.slots.resize(level.slots.size() + capacity_);
+        level.slots.resize(level.slots.size() + level.capacity);
     }
-    level.slots[v * capacity_ + level.counts[v]] = {p.cast<float>(), n.cast<float>()};
+    level.slots[v * level.capacity + level.counts[v]] = {p.cast<float>(), n.cast<float>()};
     ++level.counts[v];
     ++level.num_points;
 }
@@ -66,11 +69,23 @@ bool VoxelHashMap::WouldAccept(const Eigen::Vector3d& p) const {
 
 std::size_t VoxelHashMap::AddPoints(const std::vector<Eigen::Vector3d>& points,
                                     const std::vector<Eigen::Vector3d>& normals) {
+    return AddPoints(points, [&normals](std::size_t i) {
+        return i < normals.size() ? normals[i] : Eigen::Vector3d::Zero();
+    });
+}
+
+std::size_t VoxelHashMap::AddPoints(const std::vector<Eigen::Vector3d>& points,
+                                    const std::function<Eigen::Vector3d(std::size_t)>& normal_of) {
     std::size_t added = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector3d n = i < normals.size() ? normals[i] : Eigen::Vector3d::Zero();
+        bool have_normal = false;
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
         for (std::size_t l = 0; l < levels_.size(); ++l) {
             if (!LevelAccepts(levels_[l], points[i])) continue;
+            if (!have_normal) {  // computed once, and only for points some level keeps
+                n = normal_of(i);
+                have_normal = true;
+            }
             Insert(levels_[l], points[i], n);
             added += l == 0 ? 1 : 0;
         }
@@ -80,7 +95,7 @@ std::size_t VoxelHashMap::AddPoints(const std::vector<Eigen::Vector3d>& points,
 
 const VoxelHashMap::Level& VoxelHashMap::LevelFor(double max_distance_m) const {
     for (const Level& level : levels_) {
-        if (2.0 * max_distance_m <= level.edge_m + 1e-12) return level;
+        if (max_distance_m <= level.edge_m + 1e-12) return level;
     }
     return levels_.back();
 }
@@ -107,7 +122,7 @@ void VoxelHashMap::FindCorrespondences(const std::vector<Eigen::Vector3d>& queri
                 for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
                     const std::uint32_t v = level.table.Find(PackVoxel(x, y, z));
                     if (v == VoxelHashTable::kAbsent) continue;
-                    const MapPoint* slot = &level.slots[v * capacity_];
+                    const MapPoint* slot = &level.slots[v * level.capacity];
                     for (std::size_t i = 0, count = level.counts[v]; i < count; ++i) {
                         const float d2 = (slot[i].p - qf).squaredNorm();
                         if (d2 < best) {
@@ -135,7 +150,7 @@ std::vector<Eigen::Vector3d> VoxelHashMap::Points(int level) const {
     points.reserve(l.num_points);
     for (std::size_t v = 0; v < l.counts.size(); ++v) {
         for (std::size_t i = 0; i < l.counts[v]; ++i)
-            points.push_back(l.slots[v * capacity_ + i].p.cast<double>());
+            points.push_back(l.slots[v * l.capacity + i].p.cast<double>());
     }
     return points;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,28 +12,27 @@
 namespace ariadne::registration {
 
 /// The scan-to-map map: a multi-resolution voxel hash map (KISS-ICP style, plus coarser levels).
-/// Level l has voxels of edge voxel_size_m * 3^l and keeps at most max_points_per_voxel points
-/// (with their normals) per voxel, each at least spacing_fraction * edge from the others of its
-/// voxel; the first points to arrive stay (map points are never moved).
+/// Level l has voxels of edge voxel_size_m * 2^l and keeps at most max_points_per_voxel * 2^l
+/// points (with their normals) per voxel, each at least spacing_fraction * edge from the others
+/// of its voxel; the first points to arrive stay (map points are never moved).
 struct VoxelMapConfig {
-    double voxel_size_m = 0.2;     ///< finest voxel edge, m: queries up to half of it use level 0
-    int levels = 3;                ///< resolution levels, each 3 times coarser (1..4)
-    int max_points_per_voxel = 4;  ///< per voxel and level (1..32)
-    double spacing_fraction =
-        1.0 / 3.0;  ///< minimum point spacing in a voxel, as a fraction of its edge
+    double voxel_size_m = 0.2;      ///< finest voxel edge, m: queries up to it use level 0
+    int levels = 4;                 ///< resolution levels, each twice as coarse (1..6)
+    int max_points_per_voxel = 4;   ///< at the finest level (1..32); doubled per coarser level
+    double spacing_fraction = 0.5;  ///< minimum point spacing in a voxel, as a fraction of its edge
 };
 
 /// Checks a map configuration; one message per violated constraint.
 std::vector<std::string> Validate(const VoxelMapConfig& config);
 
 /// Complexity (n points added, m queries): AddPoints is O(n * levels) expected (one hash lookup
-/// and at most max_points_per_voxel distance tests per level; the hash tables grow by doubling,
-/// amortised O(1)); nothing is ever rebuilt. A query for max distance d uses the finest level
-/// whose voxel edge is at least 2d, visiting at most 2^3 = 8 voxels of at most
-/// max_points_per_voxel points: O(m * 8 * max_points_per_voxel), independent of the map's size.
-/// Queries beyond the coarsest level's half edge visit (1 + 2d/edge)^3 voxels on average.
-/// Memory: O(voxels * max_points_per_voxel) per level. Coordinates are stored as float (map
-/// frame, m).
+/// and at most a voxel's capacity of distance tests per level; the hash tables grow by
+/// doubling, amortised O(1)); nothing is ever rebuilt. A query for max distance d uses the
+/// finest level whose voxel edge e is at least d, so that the level's point spacing
+/// (spacing_fraction * e) is below d and the nearest neighbour within d is exact; it visits the
+/// (1 + 2d/e)^3 voxels the ball touches on average (8 to 27): O(m * 27 * capacity), independent
+/// of the map's size. Memory: O(voxels * capacity) per level. Coordinates are stored as float
+/// (map frame, m).
 class VoxelHashMap final : public CorrespondenceFinder {
   public:
     explicit VoxelHashMap(const VoxelMapConfig& config = {});
@@ -42,8 +42,13 @@ class VoxelHashMap final : public CorrespondenceFinder {
     std::size_t AddPoints(const std::vector<Eigen::Vector3d>& points_map,
                           const std::vector<Eigen::Vector3d>& normals_map);
 
-    /// True when some level would store the point now (used to compute normals only for points
-    /// that will be kept).
+    /// Adds points (map frame, m) whose normals are computed only for the points some level
+    /// keeps: normal_of(i) returns the unit normal of points_map[i] (map frame) on demand.
+    /// Returns how many were stored at the finest level.
+    std::size_t AddPoints(const std::vector<Eigen::Vector3d>& points_map,
+                          const std::function<Eigen::Vector3d(std::size_t)>& normal_of);
+
+    /// True when some level would store the point now.
     bool WouldAccept(const Eigen::Vector3d& p_map) const;
 
     /// Nearest stored point within max_distance_m at the level chosen for that distance.
@@ -68,6 +73,7 @@ class VoxelHashMap final : public CorrespondenceFinder {
     };
     struct Level {
         double edge_m = 0.0;
+        std::size_t capacity = 1;  // points per voxel at this level
         double inv_edge = 0.0;
         float min_spacing2 = 0.0f;
         VoxelHashTable table;              // voxel key -> voxel index

@@ -46,7 +46,8 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
         const Eigen::Isometry3d truth = pair.T_world_target.inverse() * pair.T_world_source;
         for (int k = 0; k < starts; ++k) {
             const Eigen::Isometry3d guess =
-                truth * test::RandomPerturbation(max_error_m, geometry::DegToRad(max_error_deg), rng);
+                truth *
+                test::RandomPerturbation(max_error_m, geometry::DegToRad(max_error_deg), rng);
             const PairRegistrationResult r = RegisterPair(source, target, guess, with_viewpoint);
             const geometry::PoseError e = geometry::ComparePoses(truth, r.icp.T_target_source);
             out.not_converged += r.icp.converged ? 0 : 1;

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 
 #include "geometry/Transform3.hpp"
 #include "registration/ConstraintAnalysis.hpp"
 #include "registration/IcpSteps.hpp"
+#include "registration/PointToPlaneCost.hpp"
+#include "registration/PointToPointCost.hpp"
 #include "support/PoseAssertions.hpp"
 
 namespace ariadne::registration {
@@ -120,6 +123,55 @@ TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
         EXPECT_NEAR(ProjectToConstrained(Vector6d::Constant(1.0), a)(0), 0.0, 1e-12);
         const Matrix6d B = a.Basis();
         EXPECT_TRUE((B.transpose() * B).isIdentity(1e-12));
+    }
+}
+
+/// Central differences of a cost's residuals with respect to z.
+Eigen::MatrixXd NumericJacobian(const ceres::CostFunction& cost, const Vector6d& z, int residuals) {
+    Eigen::MatrixXd J(residuals, 6);
+    for (int k = 0; k < 6; ++k) {
+        Vector6d zp = z, zm = z;
+        zp(k) += 1e-6;
+        zm(k) -= 1e-6;
+        Eigen::VectorXd rp(residuals), rm(residuals);
+        const double* pp[] = {zp.data()};
+        const double* pm[] = {zm.data()};
+        cost.Evaluate(pp, rp.data(), nullptr);
+        cost.Evaluate(pm, rm.data(), nullptr);
+        J.col(k) = (rp - rm) / 2e-6;
+    }
+    return J;
+}
+
+TEST(CeresCosts, AnalyticJacobiansMatchFiniteDifferences) {
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Matrix6d B;
+    for (int i = 0; i < 36; ++i) B(i / 6, i % 6) = u(rng);
+    for (int trial = 0; trial < 10; ++trial) {
+        const Eigen::Vector3d q(3 * u(rng), 3 * u(rng), u(rng)), c(u(rng), u(rng), 0.5),
+            p(3 * u(rng), u(rng), u(rng));
+        const Eigen::Vector3d n = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+        Vector6d z;
+        for (int i = 0; i < 6; ++i) z(i) = 0.2 * u(rng);
+        const double* params[] = {z.data()};
+        std::unique_ptr<ceres::CostFunction> plane(PointToPlaneCost::Create(q, c, p, n, &B));
+        double r = 0.0;
+        Eigen::Matrix<double, 1, 6> J_plane;
+        double* jac_plane[] = {J_plane.data()};
+        plane->Evaluate(params, &r, jac_plane);
+        EXPECT_LT((J_plane - NumericJacobian(*plane, z, 1)).norm(), 1e-6);
+        std::unique_ptr<ceres::CostFunction> point(PointToPointCost::Create(q, c, p, &B));
+        Eigen::Vector3d r3;
+        Eigen::Matrix<double, 3, 6, Eigen::RowMajor> J_point;
+        double* jac_point[] = {J_point.data()};
+        point->Evaluate(params, r3.data(), jac_point);
+        EXPECT_LT((Eigen::MatrixXd(J_point) - NumericJacobian(*point, z, 3)).norm(), 1e-6);
+        // At z = 0 the residual is the linearised one of the steps.
+        const Vector6d zero = Vector6d::Zero();
+        const double* at_zero[] = {zero.data()};
+        plane->Evaluate(at_zero, &r, nullptr);
+        EXPECT_NEAR(r, n.dot(q - p), 1e-12);
     }
 }
 

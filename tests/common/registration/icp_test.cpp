@@ -51,7 +51,7 @@ TEST_F(IcpTest, BothMethodsConvergeInARoom) {
         EXPECT_FALSE(r.kept_guess_in_degenerate_directions);
         EXPECT_GT(r.inlier_fraction, 0.6);
         EXPECT_LT(r.rmse_m, method == IcpMethod::kPointToPlane ? 0.015 : 0.06);
-        EXPECT_EQ(r.ceres_rounds, 2);
+        EXPECT_EQ(r.ceres_rounds, config.ceres_rounds);
         const double tol_m = method == IcpMethod::kPointToPlane ? 0.005 : 0.03;
         test::ExpectPoseNear(truth_, r.T_target_source,
                              geometry::DegToRad(method == IcpMethod::kPointToPlane ? 0.1 : 0.5),

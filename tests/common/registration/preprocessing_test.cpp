@@ -55,6 +55,14 @@ TEST(KdTree, MatchesBruteForce) {
         ASSERT_EQ(idx.size(), 5u);
         EXPECT_EQ(idx[0], best);
         EXPECT_LE(d2[0], d2[4]);
+        // With a bound: the same neighbours, cut at the bound.
+        const double bound2 = 0.5 * (static_cast<double>(d2[1]) + static_cast<double>(d2[2]));
+        std::vector<std::uint32_t> idx_bounded;
+        std::vector<float> d2_bounded;
+        tree.FindKnn(q, 5, idx_bounded, d2_bounded, bound2);
+        ASSERT_EQ(idx_bounded.size(), 2u);
+        EXPECT_EQ(idx_bounded[0], idx[0]);
+        EXPECT_EQ(idx_bounded[1], idx[1]);
     }
 }
 

@@ -109,7 +109,7 @@ TEST(ScanRegistrar, FailedRegistrationKeepsTheGuessAndIsNotMapped) {
 
 TEST(ScanRegistrar, InvalidConfigurationIsReportedPerScan) {
     ScanRegistrarConfig config;
-    config.icp.final_max_distance_m = 0.3;  // beyond the finest level's reach
+    config.icp.final_max_distance_m = 0.3;  // beyond the finest level's reach (0.2 m)
     EXPECT_FALSE(Validate(config).empty());
     ScanRegistrar registrar(config);
     std::mt19937 rng(1);
