@@ -137,22 +137,6 @@ bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const Correspondenc
     return true;
 }
 
-/// Step control at the final distance, where the association changes little and ICP converges
-/// linearly. A step reversing the previous one is the discrete association toggling between two
-/// states (a limit cycle): it is halved, so the cycle contracts. A step continuing the previous
-/// one (cosine > 0.95) with ratio rho = |step| / |previous| < 0.95 is extrapolated along the
-/// geometric series to step / (1 - rho), at most 4 times (Besl and McKay's accelerated ICP, in
-/// this simpler form). An overshoot then reverses and is halved.
-Vector6d Accelerate(const Vector6d& raw, const Vector6d& previous_raw, bool at_final) {
-    if (!at_final || previous_raw.isZero()) return raw;
-    const double dot = raw.dot(previous_raw);
-    if (dot < 0.0) return 0.5 * raw;
-    const double norm = raw.norm(), previous_norm = previous_raw.norm();
-    if (norm == 0.0 || dot < 0.95 * norm * previous_norm) return raw;
-    const double rho = norm / previous_norm;
-    return rho < 0.95 ? std::min(1.0 / (1.0 - rho), 4.0) * raw : raw;
-}
-
 /// Steps 1-3; returns false (result filled) on failure.
 /// `looseness` multiplies the convergence thresholds (the coarse phase stops early).
 bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
@@ -169,7 +153,7 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
         }
         const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
         const Vector6d delta =
-            Accelerate(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
+            ControlStep(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
         previous_raw = raw;
         s.T = ApplyIncrement(s.T, delta);
         ++result.iterations;

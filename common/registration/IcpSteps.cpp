@@ -1,6 +1,7 @@
 #include "registration/IcpSteps.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace ariadne::registration {
@@ -81,6 +82,16 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
     delta.linear() = svd.matrixU() * D * svd.matrixV().transpose();
     delta.translation() = mean_p - delta.linear() * mean_q;
     return delta;
+}
+
+Vector6d ControlStep(const Vector6d& raw, const Vector6d& previous_raw, bool at_final_distance) {
+    if (!at_final_distance || previous_raw.isZero()) return raw;
+    const double dot = raw.dot(previous_raw);
+    if (dot < 0.0) return 0.5 * raw;
+    const double norm = raw.norm(), previous_norm = previous_raw.norm();
+    if (norm == 0.0 || dot < 0.95 * norm * previous_norm) return raw;
+    const double rho = norm / previous_norm;
+    return rho < 0.95 ? std::min(1.0 / (1.0 - rho), 4.0) * raw : raw;
 }
 
 }  // namespace ariadne::registration

@@ -46,4 +46,13 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
                                     const std::vector<Correspondence>& matches, RobustLoss loss,
                                     double loss_scale_m);
 
+/// Step control at the final correspondence distance, where the association changes little and
+/// ICP converges linearly. A step reversing the previous one is the discrete association
+/// toggling between two states (a limit cycle): it is halved, so the cycle contracts. A step
+/// continuing the previous one (cosine > 0.95) with ratio rho = |step| / |previous| < 0.95 is
+/// extrapolated along the geometric series to step / (1 - rho), at most 4 times (Besl and
+/// McKay's accelerated ICP, in a simpler form); an overshoot then reverses and is halved.
+/// Returns `raw` unchanged when not at the final distance or without a previous step.
+Vector6d ControlStep(const Vector6d& raw, const Vector6d& previous_raw, bool at_final_distance);
+
 }  // namespace ariadne::registration

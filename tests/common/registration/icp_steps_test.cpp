@@ -89,6 +89,23 @@ TEST(IcpSteps, PointToPlaneGaussNewtonConvergesQuadratically) {
     test::ExpectPoseNear(truth, T, 1e-7, 1e-9);
 }
 
+TEST(IcpSteps, StepControlHalvesReversalsAndExtrapolatesLinearConvergence) {
+    Vector6d previous = Vector6d::Zero();
+    previous(0) = 1e-3;
+    Vector6d reversed = -0.8 * previous;
+    EXPECT_TRUE(ControlStep(reversed, previous, true).isApprox(0.5 * reversed));
+    const Vector6d continuing = 0.5 * previous;  // rho = 0.5: the series sums to 2 x the step
+    EXPECT_TRUE(ControlStep(continuing, previous, true).isApprox(2.0 * continuing));
+    EXPECT_TRUE(
+        ControlStep(0.9 * previous, previous, true).isApprox(4.0 * 0.9 * previous));  // capped
+    Vector6d sideways = Vector6d::Zero();
+    sideways(1) = 5e-4;
+    EXPECT_TRUE(ControlStep(sideways, previous, true).isApprox(sideways));  // not aligned
+    EXPECT_TRUE(
+        ControlStep(reversed, previous, false).isApprox(reversed));  // coarse distances: untouched
+    EXPECT_TRUE(ControlStep(continuing, Vector6d::Zero(), true).isApprox(continuing));
+}
+
 TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
     std::mt19937 rng(3);
     for (bool x_walls : {true, false}) {
