@@ -72,6 +72,16 @@ Eigen::Isometry3d ReadRowMajor(const fs::path& path) {
     return T;
 }
 
+/// SE(3) midpoint: mean translation, rotation half-way (slerp).
+Eigen::Isometry3d Midpoint(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(a.linear())
+                     .slerp(0.5, Eigen::Quaterniond(b.linear()))
+                     .toRotationMatrix();
+    T.translation() = 0.5 * (a.translation() + b.translation());
+    return T;
+}
+
 nlohmann::json Json(const Eigen::Isometry3d& T) {
     nlohmann::json rows = nlohmann::json::array();
     for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
@@ -99,11 +109,13 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
     const auto velodyne = dir / "koide3-velodyne-pair";
     const auto lpm = dir / "libpointmatcher-examples";
     const auto tk = dir / "3dtk-dat";
+    // Reference: the midpoint of fast_gicp's and small_gicp's (they differ by 0.23 deg / 1.9 cm).
     PairCase v{"velodyne",
                io::ReadPcd(velodyne / "251371071.pcd", zeros).cloud.points,
                io::ReadPcd(velodyne / "251370668.pcd", zeros).cloud.points,
                Eigen::Isometry3d::Identity(),
-               ReadRowMajor(velodyne / "relative.txt"),
+               Midpoint(ReadRowMajor(velodyne / "relative.txt"),
+                        ReadRowMajor(velodyne / "small_gicp_T_target_source.txt")),
                0.25,
                1.0,
                0.25};

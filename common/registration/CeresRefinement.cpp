@@ -62,7 +62,7 @@ CeresRefinementResult RefineWithCeres(const std::vector<Eigen::Vector3d>& source
         problem.SetManifold(z, new ceres::SubsetManifold(6, fixed));
     }
     ceres::Solver::Options options;
-    options.linear_solver_type = ceres::DENSE_QR;
+    options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 6 unknowns: J^T J is 6 x 6
     options.max_num_iterations = config.ceres_max_iterations;
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
