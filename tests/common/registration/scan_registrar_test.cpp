@@ -107,6 +107,15 @@ TEST(ScanRegistrar, FailedRegistrationKeepsTheGuessAndIsNotMapped) {
         lenient.AddScan(test::SimulateCloud(scene, g, pose, 0.01, rng), far_guess).added_to_map);
 }
 
+TEST(ScanRegistrar, DefaultConfigurationsAreValid) {
+    EXPECT_TRUE(Validate(ScanRegistrarConfig{}).empty());
+    EXPECT_TRUE(Validate(ScanToMapIcpDefaults()).empty());
+    EXPECT_TRUE(Validate(PairEdgeIcpDefaults()).empty());
+    EXPECT_TRUE(Validate(VoxelMapConfig{}).empty());
+    EXPECT_TRUE(Validate(PoseGraphConfig{}).empty());
+    EXPECT_EQ(ToString(PoseGraphMode::kAtEnd), "at_end");
+}
+
 TEST(ScanRegistrar, InvalidConfigurationIsReportedPerScan) {
     ScanRegistrarConfig config;
     config.icp.final_max_distance_m = 0.3;  // beyond the finest level's reach (0.2 m)
