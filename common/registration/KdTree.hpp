@@ -37,6 +37,7 @@ class KdTree {
                  std::vector<float>& distances2,
                  double max_distance2 = std::numeric_limits<double>::infinity()) const;
 
+    /// Number of points in the tree.
     std::size_t size() const;
 
   private:

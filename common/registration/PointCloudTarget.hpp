@@ -30,6 +30,8 @@ class PointCloudTarget final : public CorrespondenceFinder {
     bool HasNormals() const override { return !normals_.empty(); }
     std::size_t size() const override { return points_.size(); }
 
+    /// The points (target frame, m), their normals (zero = none; empty when not estimated) and
+    /// their tree, owned by this target.
     const std::vector<Eigen::Vector3d>& points() const { return points_; }
     const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
     const KdTree& tree() const { return tree_; }

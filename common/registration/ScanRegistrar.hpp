@@ -58,12 +58,15 @@ class ScanRegistrar {
     /// moved beyond the rebuild thresholds. With kOff, reports that no scans were kept.
     PoseGraphResult OptimizeGraph();
 
+    /// Scans added so far (registered or not).
     std::size_t NumScans() const;
     /// T_map_robot of every scan added, in order (the guess for scans that were not registered).
     std::vector<Eigen::Isometry3d> Poses() const;
+    /// The map (map frame), owned by the registrar.
     const VoxelHashMap& Map() const;
     /// The pose graph's edges so far (empty with kOff).
     const std::vector<PoseGraphEdge>& GraphEdges() const;
+    /// The configuration the registrar was built with.
     const ScanRegistrarConfig& config() const;
 
   private:

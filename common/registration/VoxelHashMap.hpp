@@ -64,6 +64,7 @@ class VoxelHashMap final : public CorrespondenceFinder {
     std::size_t NumVoxels(int level = 0) const;
     /// Removes everything (the configuration stays).
     void Clear();
+    /// The configuration the map was built with.
     const VoxelMapConfig& config() const { return config_; }
 
   private:

@@ -67,6 +67,7 @@ class VoxelHashTable {
         }
     }
 
+    /// Keys stored; clear() removes them all (capacity stays).
     std::size_t size() const { return size_; }
     void clear() {
         std::fill(keys_.begin(), keys_.end(), kEmptyVoxelKey);
