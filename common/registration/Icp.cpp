@@ -16,6 +16,10 @@ struct IcpState {
     double distance_m = 0.0;
     std::vector<Eigen::Vector3d> source_target;  // the source at T
     std::vector<Correspondence> matches;
+    // What `matches` was computed for: an association is reused when nothing changed.
+    const std::vector<Eigen::Vector3d>* associated_source = nullptr;
+    Eigen::Matrix4d associated_T = Eigen::Matrix4d::Zero();
+    double associated_distance_m = -1.0;
 };
 
 double KernelScale(const IcpConfig& config, double distance_m) {
@@ -24,6 +28,13 @@ double KernelScale(const IcpConfig& config, double distance_m) {
 
 void DataAssociation(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
                      IcpState& s) {
+    if (s.associated_source == &source && s.associated_distance_m == s.distance_m &&
+        s.associated_T == s.T.matrix()) {
+        return;  // e.g. the final analysis and statistics at an unchanged estimate
+    }
+    s.associated_source = &source;
+    s.associated_T = s.T.matrix();
+    s.associated_distance_m = s.distance_m;
     s.source_target.resize(source.size());
     for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source[i];
     target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
@@ -132,6 +143,7 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
              const Eigen::Isometry3d& guess, const IcpConfig& config,
              const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
              double looseness = 1.0) {
+    Vector6d previous_raw = Vector6d::Zero();
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, s);
         if (s.matches.size() < config.min_correspondences) {
@@ -139,7 +151,10 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
                         Format("only %.0f correspondences within %.3f m at iteration %.0f",
                                static_cast<double>(s.matches.size()), s.distance_m, k));
         }
-        const Vector6d delta = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
+        const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
+        const Vector6d delta =
+            ControlStep(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
+        previous_raw = raw;
         s.T = ApplyIncrement(s.T, delta);
         ++result.iterations;
         if (Diverged(guess, s.T, config)) {
@@ -150,8 +165,9 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
                        config.max_correction_rotation_rad * 180.0 / std::numbers::pi));
         }
         const bool at_final = s.distance_m <= config.final_max_distance_m;
-        if (at_final && delta.head<3>().norm() < looseness * config.convergence_translation_m &&
-            delta.tail<3>().norm() < looseness * config.convergence_rotation_rad) {
+        const Vector6d& moved = delta.norm() < raw.norm() ? delta : raw;  // extrapolation aside
+        if (at_final && moved.head<3>().norm() < looseness * config.convergence_translation_m &&
+            moved.tail<3>().norm() < looseness * config.convergence_rotation_rad) {
             result.status = IcpStatus::kConverged;
             return true;
         }
