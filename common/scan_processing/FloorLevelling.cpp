@@ -36,6 +36,42 @@ std::vector<Candidate> FloorCandidates(const std::vector<MergedSurface>& surface
     return out;
 }
 
+// The floor is often split by furniture standing on it: every candidate coplanar with the best
+// supported one joins it. Returns the joint moments; `members` receives the surfaces.
+PointMoments GatherFloor(const std::vector<MergedSurface>& surfaces,
+                         const std::vector<Candidate>& candidates, const LevellingConfig& config,
+                         std::vector<int>& members) {
+    const Candidate* seed = &candidates.front();
+    for (const Candidate& cand : candidates) {
+        if (surfaces[static_cast<std::size_t>(cand.surface)].moments.count >
+            surfaces[static_cast<std::size_t>(seed->surface)].moments.count) {
+            seed = &cand;
+        }
+    }
+    PointMoments joined;
+    const double cos_angle = std::cos(geometry::DegToRad(config.consistency_angle_deg));
+    for (const Candidate& cand : candidates) {
+        const bool parallel = cand.fit.normal.dot(seed->fit.normal) >= cos_angle;
+        const bool coplanar = std::abs(seed->fit.normal.dot(cand.fit.centroid) -
+                                       seed->fit.offset_m) <= config.consistency_distance_m;
+        if (!parallel || !coplanar) continue;
+        joined.Add(surfaces[static_cast<std::size_t>(cand.surface)].moments);
+        members.push_back(cand.surface);
+    }
+    return joined;
+}
+
+// Rotates the floor normal onto z (minimal rotation, no yaw), then shifts the floor to z = 0:
+// after the rotation the floor is the plane z = offset.
+Eigen::Isometry3d LevelOnto(const PlaneFit& floor) {
+    Eigen::Isometry3d T_level_robot = Eigen::Isometry3d::Identity();
+    T_level_robot.linear() =
+        Eigen::Quaterniond::FromTwoVectors(floor.normal, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    T_level_robot.translation() = Eigen::Vector3d(0.0, 0.0, -floor.offset_m);
+    return T_level_robot;
+}
+
 }  // namespace
 
 FloorEstimate EstimateFloor(const std::vector<MergedSurface>& surfaces,
@@ -47,25 +83,7 @@ FloorEstimate EstimateFloor(const std::vector<MergedSurface>& surfaces,
                      std::to_string(config.search_band_m) + " m of z = 0";
         return floor;
     }
-    const Candidate* seed = &candidates.front();
-    for (const Candidate& cand : candidates) {
-        if (surfaces[static_cast<std::size_t>(cand.surface)].moments.count >
-            surfaces[static_cast<std::size_t>(seed->surface)].moments.count) {
-            seed = &cand;
-        }
-    }
-    // The floor is often split by furniture standing on it: gather every piece coplanar with
-    // the best supported one and fit them together.
-    PointMoments joined;
-    const double cos_angle = std::cos(geometry::DegToRad(config.consistency_angle_deg));
-    for (const Candidate& cand : candidates) {
-        const bool parallel = cand.fit.normal.dot(seed->fit.normal) >= cos_angle;
-        const bool coplanar = std::abs(seed->fit.normal.dot(cand.fit.centroid) -
-                                       seed->fit.offset_m) <= config.consistency_distance_m;
-        if (!parallel || !coplanar) continue;
-        joined.Add(surfaces[static_cast<std::size_t>(cand.surface)].moments);
-        floor.surfaces.push_back(cand.surface);
-    }
+    const PointMoments joined = GatherFloor(surfaces, candidates, config, floor.surfaces);
     PlaneFit fit = FitPlane(joined);
     if (fit.normal.z() < 0.0) {
         fit.normal = -fit.normal;
@@ -87,13 +105,7 @@ FloorEstimate EstimateFloor(const std::vector<MergedSurface>& surfaces,
         floor.note = "levelling disabled: the robot frame is used as the level frame";
         return floor;
     }
-    // Rotate the floor normal onto z (minimal rotation, no yaw), then shift the floor to z = 0:
-    // after the rotation the floor is the plane z = offset.
-    const Eigen::Quaterniond rotation =
-        Eigen::Quaterniond::FromTwoVectors(fit.normal, Eigen::Vector3d::UnitZ());
-    floor.T_level_robot = Eigen::Isometry3d::Identity();
-    floor.T_level_robot.linear() = rotation.toRotationMatrix();
-    floor.T_level_robot.translation() = Eigen::Vector3d(0.0, 0.0, -fit.offset_m);
+    floor.T_level_robot = LevelOnto(fit);
     floor.applied = true;
     return floor;
 }

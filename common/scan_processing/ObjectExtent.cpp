@@ -177,68 +177,88 @@ void ExtendIntoUnobserved(std::vector<Cluster>& clusters, std::vector<int>& pare
     }
 }
 
-std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& clusters,
-                                              const SegmentationInput& in,
-                                              const SegmentationConfig& c) {
-    // Grounded clusters sharing a footprint cell stand on one footprint: one object.
+namespace {
+
+// Grounded clusters sharing a footprint cell stand on one footprint: one object. Returns the
+// union-find array over clusters.
+std::vector<int> GroupByFootprint(const std::vector<Cluster>& clusters, double cell_m) {
     std::vector<int> group(clusters.size());
     std::iota(group.begin(), group.end(), 0);
     std::unordered_map<std::uint64_t, int> owner;
     for (std::size_t k = 0; k < clusters.size(); ++k) {
         if (!clusters[k].grounded) continue;
-        for (std::uint64_t key : RasterCells(clusters[k], c.footprint_cell_m)) {
+        for (std::uint64_t key : RasterCells(clusters[k], cell_m)) {
             auto [it, inserted] = owner.try_emplace(key, static_cast<int>(k));
             if (inserted) continue;
             const int a = FindRoot(group, it->second), b = FindRoot(group, static_cast<int>(k));
             if (a != b) group[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
         }
     }
-    std::vector<SegmentedObject> objects;
-    std::vector<int> object_of_root(clusters.size(), -1);
-    std::vector<std::vector<Eigen::Vector2d>> footprints;
-    std::vector<std::pair<double, double>> z_ranges;
+    return group;
+}
+
+// An object being assembled from its clusters.
+struct ObjectBuild {
+    SegmentedObject object;
+    std::vector<Eigen::Vector2d> footprint;  // returns and extension points
+    double z_bottom_m = std::numeric_limits<double>::infinity();
+    double z_top_m = -std::numeric_limits<double>::infinity();
+};
+
+void AddCluster(ObjectBuild& build, const Cluster& cl) {
+    SegmentedObject& object = build.object;
+    object.grounded = object.grounded || cl.grounded;
+    object.num_points += static_cast<int>(cl.cells.size());
+    object.observed_z_min_m = std::min(object.observed_z_min_m, cl.z_min_m);
+    object.observed_z_max_m = std::max(object.observed_z_max_m, cl.z_max_m);
+    object.max_range_m = std::max(object.max_range_m, cl.max_range_m);
+    object.cells.insert(object.cells.end(), cl.cells.begin(), cl.cells.end());
+    build.footprint.insert(build.footprint.end(), cl.footprint.begin(), cl.footprint.end());
+    build.footprint.insert(build.footprint.end(), cl.returns_xy.begin(), cl.returns_xy.end());
+    build.z_bottom_m = std::min(build.z_bottom_m, cl.z_bottom_m);
+    build.z_top_m = std::max(build.z_top_m, cl.z_top_m);
+}
+
+SegmentedObject Finalise(ObjectBuild build, const SegmentationInput& in,
+                         const SegmentationConfig& c) {
+    SegmentedObject object = std::move(build.object);
+    const double z_min = object.grounded ? 0.0 : build.z_bottom_m - c.box_margin_m;
+    // The smallest box holding what was measured and what the object may occupy unseen.
+    object.box =
+        FitFootprintBox(build.footprint, z_min, build.z_top_m + c.box_margin_m, c.box_margin_m);
+    std::sort(object.cells.begin(), object.cells.end());
+    for (std::uint32_t cell : object.cells) {
+        const int line = in.cell_line[cell];
+        const int surface = line >= 0 ? in.lines[static_cast<std::size_t>(line)].surface : -1;
+        if (surface >= 0 && std::find(object.surfaces.begin(), object.surfaces.end(), surface) ==
+                                object.surfaces.end()) {
+            object.surfaces.push_back(surface);
+        }
+    }
+    return object;
+}
+
+}  // namespace
+
+std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& clusters,
+                                              const SegmentationInput& in,
+                                              const SegmentationConfig& c) {
+    std::vector<int> group = GroupByFootprint(clusters, c.footprint_cell_m);
+    std::vector<ObjectBuild> builds;
+    std::vector<int> build_of_root(clusters.size(), -1);
     for (std::size_t k = 0; k < clusters.size(); ++k) {
-        const Cluster& cl = clusters[k];
         const auto root = static_cast<std::size_t>(FindRoot(group, static_cast<int>(k)));
-        if (object_of_root[root] < 0) {
-            object_of_root[root] = static_cast<int>(objects.size());
-            SegmentedObject object;
-            object.observed_z_min_m = std::numeric_limits<double>::infinity();
-            object.observed_z_max_m = -std::numeric_limits<double>::infinity();
-            objects.push_back(std::move(object));
-            footprints.emplace_back();
-            z_ranges.emplace_back(std::numeric_limits<double>::infinity(),
-                                  -std::numeric_limits<double>::infinity());
+        if (build_of_root[root] < 0) {
+            build_of_root[root] = static_cast<int>(builds.size());
+            builds.emplace_back();
+            builds.back().object.observed_z_min_m = std::numeric_limits<double>::infinity();
+            builds.back().object.observed_z_max_m = -std::numeric_limits<double>::infinity();
         }
-        const auto o = static_cast<std::size_t>(object_of_root[root]);
-        SegmentedObject& object = objects[o];
-        object.grounded = object.grounded || cl.grounded;
-        object.num_points += static_cast<int>(cl.cells.size());
-        object.observed_z_min_m = std::min(object.observed_z_min_m, cl.z_min_m);
-        object.observed_z_max_m = std::max(object.observed_z_max_m, cl.z_max_m);
-        object.max_range_m = std::max(object.max_range_m, cl.max_range_m);
-        object.cells.insert(object.cells.end(), cl.cells.begin(), cl.cells.end());
-        footprints[o].insert(footprints[o].end(), cl.footprint.begin(), cl.footprint.end());
-        footprints[o].insert(footprints[o].end(), cl.returns_xy.begin(), cl.returns_xy.end());
-        z_ranges[o].first = std::min(z_ranges[o].first, cl.z_bottom_m);
-        z_ranges[o].second = std::max(z_ranges[o].second, cl.z_top_m);
+        AddCluster(builds[static_cast<std::size_t>(build_of_root[root])], clusters[k]);
     }
-    for (std::size_t o = 0; o < objects.size(); ++o) {
-        SegmentedObject& object = objects[o];
-        const double z_min = object.grounded ? 0.0 : z_ranges[o].first - c.box_margin_m;
-        // The smallest box holding what was measured and what the object may occupy unseen.
-        object.box = FitFootprintBox(footprints[o], z_min, z_ranges[o].second + c.box_margin_m,
-                                     c.box_margin_m);
-        std::sort(object.cells.begin(), object.cells.end());
-        for (std::uint32_t cell : object.cells) {
-            const int line = in.cell_line[cell];
-            const int surface = line >= 0 ? in.lines[static_cast<std::size_t>(line)].surface : -1;
-            if (surface >= 0 && std::find(object.surfaces.begin(), object.surfaces.end(),
-                                          surface) == object.surfaces.end()) {
-                object.surfaces.push_back(surface);
-            }
-        }
-    }
+    std::vector<SegmentedObject> objects;
+    objects.reserve(builds.size());
+    for (ObjectBuild& build : builds) objects.push_back(Finalise(std::move(build), in, c));
     return objects;
 }
 

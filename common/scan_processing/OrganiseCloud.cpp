@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "geometry/Angles.hpp"
 
@@ -14,17 +15,24 @@ struct RayCoordinates {
     double range_m = 0.0;
 };
 
-// Inverts d = (cos a cos p, sin a, cos a sin p) about the pitch-dependent ray origin.
-RayCoordinates ToRayCoordinates(const geometry::ScannerGeometry& g, const Eigen::Vector3d& p) {
-    RayCoordinates rc;
-    for (int iteration = 0; iteration < 3; ++iteration) {
-        const Eigen::Vector3d d = p - geometry::RayOriginInRobot(g, rc.pitch_rad);
-        rc.pitch_rad = std::atan2(d.z(), d.x());
-        rc.range_m = d.norm();
-        rc.azimuth_rad =
-            rc.range_m > 0.0 ? std::asin(std::clamp(d.y() / rc.range_m, -1.0, 1.0)) : 0.0;
-    }
-    return rc;
+// Inverts the ray model in closed form. With q = p - mount, the ray origin at pitch t is
+// mount + c (-sin t, 0, cos t) and the direction (cos a cos t, sin a, cos a sin t), so in the x-z
+// plane (q_x, q_z) is the vector (r cos a, c) turned by t: |.|^2 = (r cos a)^2 + c^2 gives
+// r cos a, the angle gives t; q_y = r sin a gives a. False when p lies behind the scanner's fan
+// or inside the circle the optical centre moves on.
+bool ToRayCoordinates(const geometry::ScannerGeometry& g, const Eigen::Vector3d& p,
+                      RayCoordinates& rc) {
+    const Eigen::Vector3d q = p - Eigen::Vector3d(g.mount_x_m, g.mount_y_m, g.mount_z_m);
+    const double c = g.optical_offset_z_m;
+    const double planar_sq = q.x() * q.x() + q.z() * q.z() - c * c;
+    if (planar_sq < 0.0) return false;
+    const double forward = std::sqrt(planar_sq);  // r cos a >= 0: the fan's half space
+    rc.pitch_rad = std::atan2(q.z(), q.x()) - std::atan2(c, forward);
+    rc.azimuth_rad = std::atan2(q.y(), forward);
+    rc.range_m = std::hypot(forward, q.y());
+    if (rc.pitch_rad > std::numbers::pi) rc.pitch_rad -= 2.0 * std::numbers::pi;
+    if (rc.pitch_rad <= -std::numbers::pi) rc.pitch_rad += 2.0 * std::numbers::pi;
+    return true;
 }
 
 }  // namespace
@@ -46,7 +54,11 @@ OrganisedCloud OrganiseCloud(const geometry::PointCloud& cloud,
             ++out.non_finite;
             continue;
         }
-        const RayCoordinates rc = ToRayCoordinates(g, p);
+        RayCoordinates rc;
+        if (!ToRayCoordinates(g, p, rc)) {
+            ++out.outside_field_of_view;
+            continue;
+        }
         const long slice = std::lround((rc.pitch_rad - pitch_min) / pitch_step);
         const long ray = std::lround((rc.azimuth_rad + 0.5 * fan) / azimuth_step);
         if (slice < 0 || slice >= g.slices || ray < 0 || ray >= g.points_per_slice ||

@@ -89,7 +89,7 @@ ReducedCloud Reduce(const std::vector<Point>& points, double voxel_size_m) {
         return out;
     }
     const double inv = 1.0 / voxel_size_m;
-    VoxelTable table(points.size() / 8);
+    VoxelTable table(points.size() / 2);  // typical scans: one voxel per two returns at 5 cm
     out.points.reserve(points.size() / 2);
     out.counts.reserve(points.size() / 2);
     out.sources.reserve(points.size() / 2);

@@ -99,6 +99,27 @@ void ScanProcessor::AddSlice(const geometry::Scan3D& scan, int slice) {
     last_slice_ = slice;
 }
 
+void ScanProcessor::BuildSurfaces(const geometry::Scan3D& scan, ScanProcessingResult& result) {
+    SurfaceMergeResult merged = merger_->Finish();
+    const Eigen::Vector3d viewpoint_robot = geometry::RayOriginInRobot(scan.geometry, 0.0);
+    result.floor = EstimateFloor(merged.surfaces, viewpoint_robot, config_.levelling);
+    if (!result.floor.note.empty()) result.warnings.push_back("floor: " + result.floor.note);
+    Level(result.floor.T_level_robot, merged.lines, merged.surfaces);
+    result.scanner_level = result.floor.T_level_robot * viewpoint_robot;
+    result.surfaces.reserve(merged.surfaces.size());
+    for (const MergedSurface& m : merged.surfaces) {
+        result.surfaces.push_back(DescribeSurface(m, merged.lines, result.scanner_level,
+                                                  config_.classification.vertical_tolerance_deg));
+    }
+    result.lines = std::move(merged.lines);
+    for (const SliceLine& line : result.lines) {
+        if (line.surface >= 0)
+            result.stats.surface_points += static_cast<std::size_t>(line.num_points);
+    }
+    result.classification =
+        ClassifySurfaces(result.surfaces, scan.geometry.slices, config_.classification);
+}
+
 ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {
     ScanProcessingResult result;
     if (!rays_ || scan.CellCount() != cell_points_.size()) {
@@ -113,27 +134,9 @@ ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {
             std::to_string(stats_.non_finite_returns) +
             " cells flagged valid held NaN or infinite values and were dropped");
     }
-    SurfaceMergeResult merged = merger_->Finish();
-    const Eigen::Vector3d viewpoint_robot = geometry::RayOriginInRobot(scan.geometry, 0.0);
-    result.floor = EstimateFloor(merged.surfaces, viewpoint_robot, config_.levelling);
-    if (!result.floor.note.empty()) result.warnings.push_back("floor: " + result.floor.note);
-    const Eigen::Isometry3d T = result.floor.T_level_robot;
-    Level(T, merged.lines, merged.surfaces);
-    result.scanner_level = T * viewpoint_robot;
-    result.surfaces.reserve(merged.surfaces.size());
-    for (const MergedSurface& m : merged.surfaces) {
-        result.surfaces.push_back(DescribeSurface(m, merged.lines, result.scanner_level,
-                                                  config_.classification.vertical_tolerance_deg));
-    }
-    result.lines = std::move(merged.lines);
-    for (const SliceLine& line : result.lines) {
-        if (line.surface >= 0)
-            result.stats.surface_points += static_cast<std::size_t>(line.num_points);
-    }
-    result.classification =
-        ClassifySurfaces(result.surfaces, scan.geometry.slices, config_.classification);
+    BuildSurfaces(scan, result);
     const SegmentationInput input{*rays_,
-                                  T,
+                                  result.floor.T_level_robot,
                                   cell_points_,
                                   cell_line_,
                                   result.lines,

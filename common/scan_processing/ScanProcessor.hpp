@@ -41,6 +41,9 @@ class ScanProcessor {
     ScanProcessingResult Finish(const geometry::Scan3D& scan);
 
   private:
+    // Merged surfaces, floor and levelling, descriptions and classes (Finish's first half).
+    void BuildSurfaces(const geometry::Scan3D& scan, ScanProcessingResult& result);
+
     ScanProcessingConfig config_;
     std::optional<RayModel> rays_;
     std::unique_ptr<SliceLineDetector> detector_;

@@ -136,11 +136,12 @@ void ClassifyHorizontal(std::vector<Surface>& surfaces, const ClassificationConf
 
 }  // namespace
 
-ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
-                                      const ClassificationConfig& config) {
-    ClassificationResult result;
-    ClassifyHorizontal(surfaces, config, result);
-    // Group coplanar vertical surfaces: a wall seen in pieces is judged as one.
+namespace {
+
+// Coplanar vertical surfaces, grouped (union-find over pairs): a wall seen in pieces is judged
+// as one. Returns the members of every group.
+std::vector<std::vector<int>> GroupCoplanarVertical(const std::vector<Surface>& surfaces,
+                                                    const ClassificationConfig& config) {
     std::vector<int> vertical;
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
         if (IsVertical(surfaces[i], config.vertical_tolerance_deg))
@@ -160,22 +161,30 @@ ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices
     std::vector<int> group_of_root(surfaces.size(), -1);
     std::vector<std::vector<int>> members;
     for (int i : vertical) {
-        const int root = Find(parent, i);
-        if (group_of_root[static_cast<std::size_t>(root)] < 0) {
-            group_of_root[static_cast<std::size_t>(root)] = static_cast<int>(members.size());
+        auto& group = group_of_root[static_cast<std::size_t>(Find(parent, i))];
+        if (group < 0) {
+            group = static_cast<int>(members.size());
             members.emplace_back();
         }
-        members[static_cast<std::size_t>(group_of_root[static_cast<std::size_t>(root)])].push_back(
-            i);
+        members[static_cast<std::size_t>(group)].push_back(i);
     }
-    for (auto& group_members : members) {
-        WallGroup group = DescribeGroup(surfaces, std::move(group_members));
+    return members;
+}
+
+}  // namespace
+
+ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
+                                      const ClassificationConfig& config) {
+    ClassificationResult result;
+    ClassifyHorizontal(surfaces, config, result);
+    for (auto& members : GroupCoplanarVertical(surfaces, config)) {
+        WallGroup group = DescribeGroup(surfaces, std::move(members));
         ApplyWallRules(group, result, slices, config);
         const int id = static_cast<int>(result.groups.size());
         for (int i : group.surfaces) {
-            surfaces[static_cast<std::size_t>(i)].wall_group = id;
-            if (group.is_wall)
-                surfaces[static_cast<std::size_t>(i)].surface_class = SurfaceClass::kWall;
+            Surface& s = surfaces[static_cast<std::size_t>(i)];
+            s.wall_group = id;
+            if (group.is_wall) s.surface_class = SurfaceClass::kWall;
         }
         result.groups.push_back(std::move(group));
     }

@@ -70,7 +70,7 @@ int SurfaceMerger::Root(int track) {
 }
 
 bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice,
-                            const Eigen::Vector3d& origin, double& rms) const {
+                            const Eigen::Vector3d& origin, double& score) const {
     // 1. Neighbourhood in the organised grid: a line of a recent slice sharing rays with this
     // one, and nearly parallel to it: neighbouring fans cut one plane in nearly parallel lines,
     // while two lines meeting at a corner (floor and wall) are coplanar but not parallel.
@@ -83,26 +83,33 @@ bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice
         gap_m = std::min(gap_m, SegmentDistance(line.start, line.end, ref.start, ref.end));
     }
     if (!std::isfinite(gap_m)) return false;
-    // 2. Coplanarity: the merged fit stays tight and the new line lies on it.
+    // 2. Coplanarity: the merged fit stays tight and the new line lies on it, and on the
+    // surface's own plane once it has one (so the plane cannot swing to take in a line behind).
     PointMoments joined = track.moments;
     joined.Add(line.moments);
     const PlaneFit fit = FitPlane(joined);
     const double bound = RmsBound(line.max_range_m);
-    if (!fit.valid || fit.rms_m > bound) return false;
-    const double endpoint_bound = config_.endpoint_distance_factor * bound;
-    if (std::abs(fit.normal.dot(line.start) - fit.offset_m) > endpoint_bound ||
-        std::abs(fit.normal.dot(line.end) - fit.offset_m) > endpoint_bound ||
-        std::sqrt(MeanSquaredDistance(line.moments, fit.normal, fit.offset_m)) > 2.0 * bound) {
+    if (!fit.valid || fit.rms_m > bound || !LiesOn(line, fit, bound) ||
+        (track.has_plane && !LiesOn(line, track.plane, bound))) {
         return false;
     }
     // 3. Proximity: slices k apart leave r * k * dpitch / sin(incidence) between their lines.
+    // Grazing incidence excuses a wide gap only when the surface has a plane of its own (two
+    // parallel lines always span some plane) and only between neighbouring slices (the rays of
+    // a skipped slice crossed that plane and saw something else: free space).
     const Eigen::Vector3d mid = 0.5 * (line.start + line.end);
     const Eigen::Vector3d ray = (mid - origin).normalized();
-    const double sin_incidence = std::max(std::abs(fit.normal.dot(ray)), sin_min_incidence_);
-    const double spacing = (mid - origin).norm() * pitch_step_rad_ *
-                           static_cast<double>(slice - track.ref_slice) / sin_incidence;
-    if (gap_m > config_.adjacency_m + config_.adjacency_spacing_factor * spacing) return false;
-    rms = fit.rms_m;
+    const int apart = slice - track.ref_slice;
+    const double sin_incidence =
+        track.has_plane && apart == 1
+            ? std::max(std::abs(track.plane.normal.dot(ray)), sin_min_incidence_)
+            : 1.0;
+    const double spacing =
+        (mid - origin).norm() * pitch_step_rad_ * static_cast<double>(apart) / sin_incidence;
+    const double allowed_gap = config_.adjacency_m + config_.adjacency_spacing_factor * spacing;
+    if (gap_m > allowed_gap) return false;
+    // A surface continues where its nearest line is; the fit breaks ties.
+    score = gap_m / allowed_gap + fit.rms_m / bound;
     return true;
 }
 
@@ -116,6 +123,22 @@ bool SurfaceMerger::CanJoin(const Track& a, const Track& b, double range_m) cons
            std::sqrt(MeanSquaredDistance(b.moments, fit.normal, fit.offset_m)) <= 2.0 * bound;
 }
 
+void SurfaceMerger::UpdatePlane(Track& track) {
+    // Lines spread 2 cm across their direction define the plane; fewer are one line's worth.
+    constexpr double kMinSpreadM = 0.02;
+    track.plane = FitPlane(track.moments);
+    track.has_plane =
+        track.has_plane || (track.lines.size() >= 2 && track.plane.minor_spread_m >= kMinSpreadM);
+}
+
+bool SurfaceMerger::LiesOn(const SliceLine& line, const PlaneFit& plane, double bound) const {
+    const double endpoint_bound = config_.endpoint_distance_factor * bound;
+    return std::abs(plane.normal.dot(line.start) - plane.offset_m) <= endpoint_bound &&
+           std::abs(plane.normal.dot(line.end) - plane.offset_m) <= endpoint_bound &&
+           std::sqrt(MeanSquaredDistance(line.moments, plane.normal, plane.offset_m)) <=
+               2.0 * bound;
+}
+
 void SurfaceMerger::Join(int from, int into) {
     Track& a = tracks_[static_cast<std::size_t>(from)];
     Track& b = tracks_[static_cast<std::size_t>(into)];
@@ -124,8 +147,49 @@ void SurfaceMerger::Join(int from, int into) {
     b.ref_lines.insert(b.ref_lines.end(), a.ref_lines.begin(), a.ref_lines.end());
     b.new_lines.insert(b.new_lines.end(), a.new_lines.begin(), a.new_lines.end());
     b.ref_slice = std::max(a.ref_slice, b.ref_slice);
+    UpdatePlane(b);
     a = Track{};
     a.parent = into;
+}
+
+void SurfaceMerger::Place(int id, int slice, const Eigen::Vector3d& origin) {
+    const SliceLine& line = lines_[static_cast<std::size_t>(id)];
+    std::vector<int> matches;
+    int best = -1;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int t : open_) {
+        double score = 0.0;
+        if (tracks_[static_cast<std::size_t>(t)].parent >= 0 ||
+            !Matches(line, tracks_[static_cast<std::size_t>(t)], slice, origin, score)) {
+            continue;
+        }
+        matches.push_back(t);
+        if (score < best_score) {
+            best_score = score;
+            best = t;
+        }
+    }
+    if (best < 0) {  // a new surface; it has no reference lines before the next slice
+        Track track;
+        track.moments = line.moments;
+        track.plane = FitPlane(line.moments);
+        track.lines = {id};
+        track.new_lines = {id};
+        track.ref_slice = slice;
+        tracks_.push_back(std::move(track));
+        open_.push_back(static_cast<int>(tracks_.size()) - 1);
+        return;
+    }
+    Track& target = tracks_[static_cast<std::size_t>(best)];
+    target.moments.Add(line.moments);
+    target.lines.push_back(id);
+    target.new_lines.push_back(id);
+    UpdatePlane(target);
+    // A line bridging two surfaces (e.g. a floor both sides of an occluder) joins them.
+    for (int t : matches) {
+        if (t == best || tracks_[static_cast<std::size_t>(t)].parent >= 0) continue;
+        if (CanJoin(tracks_[static_cast<std::size_t>(t)], target, line.max_range_m)) Join(t, best);
+    }
 }
 
 void SurfaceMerger::AddSlice(int slice, const std::vector<SliceLine>& lines,
@@ -134,46 +198,11 @@ void SurfaceMerger::AddSlice(int slice, const std::vector<SliceLine>& lines,
         const Track& track = tracks_[static_cast<std::size_t>(t)];
         return track.parent >= 0 || track.ref_slice < slice - 1 - config_.max_slice_gap;
     });
-    for (const SliceLine& input : lines) {
-        const int id = static_cast<int>(lines_.size());
-        lines_.push_back(input);
-        const SliceLine& line = lines_.back();
-        std::vector<int> matches;
-        int best = -1;
-        double best_rms = std::numeric_limits<double>::infinity();
-        for (int t : open_) {
-            if (tracks_[static_cast<std::size_t>(t)].parent >= 0) continue;
-            double rms = 0.0;
-            if (!Matches(line, tracks_[static_cast<std::size_t>(t)], slice, origin, rms)) continue;
-            matches.push_back(t);
-            if (rms < best_rms) {
-                best_rms = rms;
-                best = t;
-            }
-        }
-        if (best < 0) {
-            Track track;
-            track.moments = line.moments;
-            track.lines = {id};
-            track.new_lines = {id};
-            track.ref_slice = slice;  // no reference lines yet: ref_lines stays empty
-            tracks_.push_back(std::move(track));
-            open_.push_back(static_cast<int>(tracks_.size()) - 1);
-            continue;
-        }
-        Track& target = tracks_[static_cast<std::size_t>(best)];
-        target.moments.Add(line.moments);
-        target.lines.push_back(id);
-        target.new_lines.push_back(id);
-        // A line bridging two surfaces (e.g. a floor both sides of an occluder) joins them.
-        for (int t : matches) {
-            if (t == best || tracks_[static_cast<std::size_t>(t)].parent >= 0) continue;
-            if (CanJoin(tracks_[static_cast<std::size_t>(t)],
-                        tracks_[static_cast<std::size_t>(best)], line.max_range_m)) {
-                Join(t, best);
-            }
-        }
+    for (const SliceLine& line : lines) {
+        lines_.push_back(line);
+        Place(static_cast<int>(lines_.size()) - 1, slice, origin);
     }
+    // This slice's lines become the references for the next ones.
     for (int t : open_) {
         Track& track = tracks_[static_cast<std::size_t>(t)];
         if (track.parent >= 0 || track.new_lines.empty()) continue;

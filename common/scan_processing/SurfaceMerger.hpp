@@ -44,14 +44,19 @@ class SurfaceMerger {
         std::vector<int> ref_lines;  // lines of the latest slice before the current one
         std::vector<int> new_lines;  // lines of the current slice
         int ref_slice = -1;
-        int parent = -1;  // union-find; -1 at a root
+        int parent = -1;         // union-find; -1 at a root
+        bool has_plane = false;  // its lines span a plane of their own (not just one line)
+        PlaneFit plane;          // fit of its moments, kept current
     };
 
     int Root(int track);
+    void Place(int line, int slice, const Eigen::Vector3d& origin);
     bool Matches(const SliceLine& line, const Track& track, int slice,
-                 const Eigen::Vector3d& origin, double& rms) const;
+                 const Eigen::Vector3d& origin, double& score) const;
     bool CanJoin(const Track& a, const Track& b, double range_m) const;
     void Join(int from, int into);
+    static void UpdatePlane(Track& track);
+    bool LiesOn(const SliceLine& line, const PlaneFit& plane, double bound) const;
     double RmsBound(double range_m) const;
 
     SurfaceMergeConfig config_;

@@ -3,7 +3,11 @@ add_library(ariadne_scan_processing_fixtures STATIC SyntheticScene.cpp SceneEval
 target_link_libraries(ariadne_scan_processing_fixtures PUBLIC ariadne::scan_processing ariadne_test_support)
 ariadne_set_target_options(ariadne_scan_processing_fixtures)
 
-foreach(src segmentation_test.cpp)
+foreach(src
+    scan_processing_config_test.cpp slice_line_detector_test.cpp surface_merger_test.cpp
+    surface_classifier_test.cpp floor_levelling_test.cpp box_fitting_test.cpp
+    point_reduction_test.cpp organise_cloud_test.cpp bad_input_test.cpp export_test.cpp
+    segmentation_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne_scan_processing_fixtures)
 endforeach()
 ariadne_add_gtest(realdata_test.cpp LIBS ariadne_scan_processing_fixtures LABELS realdata)
