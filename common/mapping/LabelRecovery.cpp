@@ -153,12 +153,14 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
             (is_seen ? out.stats.seen_m : out.stats.unseen_m) += length;
             continue;
         }
-        for (const Piece& piece : Smooth(Pieces(length, seen, unseen), config.min_label_run_m)) {
+        const std::vector<Piece> pieces =
+            Smooth(Pieces(length, seen, unseen), config.min_label_run_m);
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            const Piece& piece = pieces[k];
             // Split points go onto the integer grid, so that merging again reproduces them; one
             // that lands on an end of the edge is no split at all.
-            const Eigen::Vector2d v =
-                piece.lo == 0.0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m);
-            if (piece.lo > 0.0 && (v == out.ring.vertices.back() || v == q)) {
+            const Eigen::Vector2d v = k == 0 ? p : OnGrid(p + piece.lo * u, config.scale_per_m);
+            if (k > 0 && (v == out.ring.vertices.back() || v == q)) {
                 if (v != q) out.ring.labels.back() = LabelOf(piece.cover);
             } else {
                 out.ring.vertices.push_back(v);

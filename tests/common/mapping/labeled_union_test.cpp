@@ -6,6 +6,8 @@
 #include <random>
 
 #include "SyntheticScene.hpp"
+#include "mapping/EdgeIndex.hpp"
+#include "mapping/LabelRecovery.hpp"
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/LineDetection.hpp"
 #include "mapping/RingCheck.hpp"
@@ -63,6 +65,35 @@ TEST(LabeledUnion, ReversedKeepsEveryLabelOnItsEdge) {
         }
         EXPECT_TRUE(found);
     }
+}
+
+/// Relabelling splits an edge where its cover changes; an input edge starting a hair after the
+/// result edge (1e-13 m, below the piece resolution) must not leave the first piece without its
+/// start vertex (a crash once).
+TEST(LabelRecovery, SplitsWhereTheCoverChanges) {
+    const UnionConfig config;
+    const EdgeIndex index({{{1e-13, 0}, {0.5, 0}, S},
+                           {{0.5, 0}, {1, 0}, U},
+                           {{1, 0}, {1, 1}, S},
+                           {{1, 1}, {0, 1}, U},
+                           {{0, 1}, {0, 0}, U}},
+                          config.label_tolerance_m);
+    const RelabeledRing r = RelabelRing({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, index, config);
+    ASSERT_EQ(r.ring.vertices.size(), 5u);
+    EXPECT_EQ(r.ring.vertices[0], Vector2d(0, 0));
+    EXPECT_EQ(r.ring.vertices[1], Vector2d(0.5, 0));
+    EXPECT_EQ(r.ring.labels, (std::vector<EdgeLabel>{S, U, S, U, U}));
+    EXPECT_NEAR(r.stats.seen_m, 1.5, 1e-9);
+    EXPECT_NEAR(r.stats.unseen_m, 2.5, 1e-9);
+    EXPECT_NEAR(r.stats.uncovered_m, 0.0, 1e-9);
+}
+
+TEST(LabelRecovery, PartsOnNoInputEdgeAreUnseenAndCounted) {
+    const UnionConfig config;
+    const EdgeIndex index({{{0, 0}, {0.4, 0}, S}}, config.label_tolerance_m);
+    const RelabeledRing r = RelabelRing({{0, 0}, {1, 0}, {1, 1}}, index, config);
+    EXPECT_NEAR(r.stats.seen_m, 0.4, 1e-9);
+    EXPECT_NEAR(r.stats.uncovered_m, 0.6 + 1.0 + std::sqrt(2.0), 1e-9);
 }
 
 TEST(LabeledUnion, EmptyInputGivesEmptyMap) {
