@@ -152,6 +152,7 @@ std::string WriteMapPng(const std::filesystem::path& path, const mapping::MapSna
 }  // namespace ariadne::mission
 
 #include "mapping/GeoJson.hpp"
+#include "planning/BoxesJson.hpp"
 
 namespace ariadne::mission {
 
@@ -165,7 +166,8 @@ std::vector<std::string> WriteFinalOutputs(const std::filesystem::path& dir,
                           WritePly(dir / "cloud.ply", cloud_map),
                           mapping::WriteGeoJsonFile(dir / "map.geojson", map),
                           WriteMapPng(dir / "map.png", map, record.trajectory, boxes),
-                          WriteTrajectoryCsv(dir / "trajectory.csv", record.trajectory)}) {
+                          WriteTrajectoryCsv(dir / "trajectory.csv", record.trajectory),
+                          planning::WriteBoxesJson(dir / "objects.json", boxes)}) {
         if (!e.empty()) errors.push_back(std::move(e));
     }
     return errors;

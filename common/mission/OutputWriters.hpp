@@ -48,7 +48,7 @@ std::string WriteMapPng(const std::filesystem::path& path, const mapping::MapSna
 namespace ariadne::mission {
 
 /// The end-of-mission files in dir: report.json, cloud.ply, map.geojson, map.png,
-/// trajectory.csv. Writes every one it can; returns one message per failure.
+/// trajectory.csv, objects.json (the object boxes, map frame, as `ariadne plan --boxes` reads). Writes every one it can; returns one message per failure.
 std::vector<std::string> WriteFinalOutputs(const std::filesystem::path& dir,
                                            const MissionRecord& record,
                                            const mapping::MapSnapshot& map,

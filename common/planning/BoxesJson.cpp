@@ -154,4 +154,29 @@ BoxesReadResult ReadBoxesJson(const std::filesystem::path& path) {
     return ParseBoxesJson(text.str(), path.string());
 }
 
+std::string BoxesToJson(const std::vector<geometry::OrientedBox>& boxes,
+                        const std::vector<std::string>& names) {
+    json list = json::array();
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const geometry::OrientedBox& b = boxes[i];
+        json box = {{"center", {b.center_xy.x(), b.center_xy.y(), 0.5 * (b.z_min_m + b.z_max_m)}},
+                    {"size", {2.0 * b.half_extent.x(), 2.0 * b.half_extent.y(), b.z_max_m - b.z_min_m}},
+                    {"yaw", geometry::RadToDeg(b.yaw_rad)}};
+        if (i < names.size() && !names[i].empty()) box["name"] = names[i];
+        list.push_back(std::move(box));
+    }
+    return json{{"format", "ariadne-boxes/1"}, {"boxes", std::move(list)}}.dump(1) + "\n";
+}
+
+std::string WriteBoxesJson(const std::filesystem::path& path,
+                           const std::vector<geometry::OrientedBox>& boxes,
+                           const std::vector<std::string>& names) {
+    std::ofstream out(path);
+    if (!out) return path.string() + ": cannot open for writing";
+    out << BoxesToJson(boxes, names);
+    out.close();
+    if (!out) return path.string() + ": write failed";
+    return {};
+}
+
 }  // namespace ariadne::planning

@@ -29,4 +29,16 @@ BoxesReadResult ParseBoxesJson(std::string_view text, const std::string& source_
 /// Reads and parses a boxes file.
 BoxesReadResult ReadBoxesJson(const std::filesystem::path& path);
 
+/// The boxes in the layout ParseBoxesJson reads ("ariadne-boxes/1"; names optional: an empty
+/// vector or "" leaves a box unnamed). Read back, every box equals the original to within
+/// floating-point rounding (yaw passes through degrees, z through centre and size).
+std::string BoxesToJson(const std::vector<geometry::OrientedBox>& boxes,
+                        const std::vector<std::string>& names = {});
+
+/// Writes BoxesToJson to path. Returns an empty string on success, otherwise what went wrong,
+/// naming the file.
+std::string WriteBoxesJson(const std::filesystem::path& path,
+                           const std::vector<geometry::OrientedBox>& boxes,
+                           const std::vector<std::string>& names = {});
+
 }  // namespace ariadne::planning

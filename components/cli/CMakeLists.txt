@@ -2,11 +2,14 @@
 add_executable(ariadne
   main.cpp
   ExploreCommand.cpp
+  PlanCommand.cpp
+  PoseArgument.cpp
   RegisterCommand.cpp
   ScanCommand.cpp)
 target_include_directories(ariadne PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ariadne PRIVATE ARIADNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ariadne PRIVATE ariadne::dds ariadne::mission ariadne::world ariadne::laser_sim
-  ariadne::registration ariadne::io nlohmann_json::nlohmann_json CLI11::CLI11)
+  ariadne::planning ariadne::control ariadne::mapping ariadne::registration ariadne::io
+  nlohmann_json::nlohmann_json CLI11::CLI11)
 ariadne_set_target_options(ariadne)
 install(TARGETS ariadne RUNTIME DESTINATION bin)

@@ -7,6 +7,7 @@
 
 #include "CliContext.hpp"
 #include "ExploreCommand.hpp"
+#include "PlanCommand.hpp"
 #include "RegisterCommand.hpp"
 #include "ScanCommand.hpp"
 #include "dds/DdsOptions.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     cli::RegisterExplore(app, context);
     ariadne::components::cli::RegisterRegister(app);
     cli::RegisterScan(app, context);
+    cli::RegisterPlan(app, context);
 
     try {
         app.parse(argc, argv);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <opencv2/imgcodecs.hpp>
 
 #include "PlanningFixtures.hpp"
@@ -90,6 +91,41 @@ TEST(BoxesJson, ReadsTheWorldFormatConventions) {
     EXPECT_DOUBLE_EQ(result.boxes[0].z_max_m, 0.76);
     EXPECT_NEAR(result.boxes[0].yaw_rad, std::numbers::pi / 2, 1e-15);
     EXPECT_DOUBLE_EQ(result.boxes[1].yaw_rad, 0.0);
+}
+
+TEST(BoxesJson, WrittenBoxesReadBackEqualWithAndWithoutNames) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-20.0, 20.0), s(0.05, 3.0), yaw(-3.1, 3.1);
+    std::vector<geometry::OrientedBox> boxes;
+    std::vector<std::string> names;
+    for (int i = 0; i < 50; ++i) {
+        geometry::OrientedBox b;
+        b.center_xy = {u(rng), u(rng)};
+        b.half_extent = {s(rng), s(rng)};
+        b.yaw_rad = yaw(rng);
+        b.z_min_m = 0.5 * s(rng) - 0.2;
+        b.z_max_m = b.z_min_m + s(rng);
+        boxes.push_back(b);
+        names.push_back(i % 3 == 0 ? "" : "object " + std::to_string(i) + " \"quoted\"");
+    }
+    for (const bool named : {true, false}) {
+        const BoxesReadResult back =
+            ParseBoxesJson(BoxesToJson(boxes, named ? names : std::vector<std::string>{}), "t");
+        ASSERT_TRUE(back.Ok()) << back.errors.front();
+        ASSERT_EQ(back.boxes.size(), boxes.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            const auto& a = boxes[i];
+            const auto& b = back.boxes[i];
+            EXPECT_NEAR((a.center_xy - b.center_xy).norm(), 0.0, 1e-12);
+            EXPECT_NEAR((a.half_extent - b.half_extent).norm(), 0.0, 1e-12);
+            EXPECT_NEAR(a.yaw_rad, b.yaw_rad, 1e-12);
+            EXPECT_NEAR(a.z_min_m, b.z_min_m, 1e-12);
+            EXPECT_NEAR(a.z_max_m, b.z_max_m, 1e-12);
+            EXPECT_EQ(back.names[i], named ? names[i] : "");
+        }
+    }
+    EXPECT_NE(WriteBoxesJson("/nonexistent-dir/boxes.json", boxes).find("/nonexistent-dir/boxes.json"),
+              std::string::npos);
 }
 
 TEST(BoxesJson, BadFilesSayWhatIsWrongAndWhere) {
