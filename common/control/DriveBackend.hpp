@@ -13,7 +13,7 @@ namespace ariadne::control {
 struct OdometryReading {
     double stamp_s = 0.0;  ///< drive time (simulated time for simulated drives), s
     geometry::Pose2 T_odom_robot;
-    VelocityCommand velocity;  ///< mean over the last Advance, robot frame
+    VelocityCommand velocity;  ///< mean over the last Advance (zero after Stop), robot frame
 };
 
 /// Why the drive refuses to move, if it does.

@@ -28,6 +28,11 @@ CorrectionResult DriveLoop::ApplyMapPose(double stamp_s, const geometry::Pose2& 
     return correction_.Apply(stamp_s, T_map_robot);
 }
 
+CorrectionResult DriveLoop::ApplyRegisteredPose(const geometry::Pose2& T_odom_robot,
+                                               const geometry::Pose2& T_map_robot) {
+    return correction_.ApplyRegistered(T_odom_robot, T_map_robot);
+}
+
 bool DriveLoop::SyncClock(double stamp_s) {
     if (executor_.Busy() || !(stamp_s > Now())) return false;
     backend_->Stop();

@@ -41,6 +41,10 @@ class DriveLoop {
 
     /// The mapper's registered pose of the robot at stamp_s (map frame).
     CorrectionResult ApplyMapPose(double stamp_s, const geometry::Pose2& T_map_robot);
+    /// The mapper's registration of a scan taken at odometry pose T_odom_robot (a PoseCorrection
+    /// names both): see MapOdomCorrection::ApplyRegistered.
+    CorrectionResult ApplyRegisteredPose(const geometry::Pose2& T_odom_robot,
+                                         const geometry::Pose2& T_map_robot);
 
     /// Sim time carried by messages: when idle, lets the drive's clock catch up with a newer
     /// stamp (the robot stands meanwhile). During a drive the drive's own clock leads and the

@@ -11,6 +11,9 @@ namespace ariadne::control {
 struct DriveGoal {
     std::uint64_t id = 0;
     geometry::Pose2 T_map_goal;
+    /// Speed limit of this goal, m/s; 0 = the drive's own limit. The limit scales the law's speed
+    /// only (VelocityLimiter), so a slower goal follows the same path, later.
+    double max_speed_mps = 0.0;
 };
 
 /// Life of a goal: kAccepted -> kActive -> one of kSucceeded, kAborted, kPreempted.

@@ -69,10 +69,31 @@ CorrectionResult MapOdomCorrection::Apply(double stamp_s, const geometry::Pose2&
                         std::to_string(history_.front().first) + " s)";
         return result;
     }
+    result = Set(*T_odom_robot, T_map_robot);
     result.held = stamp_s > history_.back().first;
-    const geometry::Pose2 before = ToMap(history_.back().second);
-    T_map_odom_ = geometry::Compose(T_map_robot, geometry::Inverse(*T_odom_robot));
-    const geometry::Pose2 after = ToMap(history_.back().second);
+    return result;
+}
+
+CorrectionResult MapOdomCorrection::ApplyRegistered(const geometry::Pose2& T_odom_robot,
+                                                    const geometry::Pose2& T_map_robot) {
+    if (!Finite(T_odom_robot) || !Finite(T_map_robot)) {
+        CorrectionResult result;
+        result.T_map_odom = T_map_odom_;
+        result.reason = "odometry or map pose is not finite";
+        return result;
+    }
+    return Set(T_odom_robot, T_map_robot);
+}
+
+CorrectionResult MapOdomCorrection::Set(const geometry::Pose2& T_odom_robot,
+                                        const geometry::Pose2& T_map_robot) {
+    // The jump is measured where the robot is now (the last reading), or at the pair's odometry
+    // before any reading.
+    const geometry::Pose2 now = history_.empty() ? T_odom_robot : history_.back().second;
+    const geometry::Pose2 before = ToMap(now);
+    T_map_odom_ = geometry::Compose(T_map_robot, geometry::Inverse(T_odom_robot));
+    const geometry::Pose2 after = ToMap(now);
+    CorrectionResult result;
     result.applied = true;
     result.T_map_odom = T_map_odom_;
     result.jump_m = std::hypot(after.x_m - before.x_m, after.y_m - before.y_m);

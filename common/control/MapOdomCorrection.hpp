@@ -44,6 +44,12 @@ class MapOdomCorrection {
     /// Applies the mapper's pose T_map_robot at stamp_s.
     CorrectionResult Apply(double stamp_s, const geometry::Pose2& T_map_robot);
 
+    /// Applies a registration that names the odometry it corrected: the mapper registered the
+    /// scan taken at odometry pose T_odom_robot to map pose T_map_robot, so
+    /// T_map_odom = T_map_robot * T_odom_robot^-1 exactly, without a look-up by stamp.
+    CorrectionResult ApplyRegistered(const geometry::Pose2& T_odom_robot,
+                                     const geometry::Pose2& T_map_robot);
+
     /// The odometry at stamp_s: interpolated within the history, the last reading after it.
     std::optional<geometry::Pose2> OdometryAt(double stamp_s) const;
 
@@ -52,6 +58,8 @@ class MapOdomCorrection {
     const geometry::Pose2& T_map_odom() const { return T_map_odom_; }
 
   private:
+    CorrectionResult Set(const geometry::Pose2& T_odom_robot, const geometry::Pose2& T_map_robot);
+
     MapCorrectionConfig config_;
     geometry::Pose2 T_map_odom_;
     std::deque<std::pair<double, geometry::Pose2>> history_;

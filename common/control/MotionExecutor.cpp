@@ -48,6 +48,8 @@ std::vector<GoalStatus> MotionExecutor::Accept(const DriveGoal& goal,
     std::optional<std::string> refusal;
     if (!Finite(goal.T_map_goal)) {
         refusal = "goal pose is not finite";
+    } else if (!(goal.max_speed_mps >= 0.0 && std::isfinite(goal.max_speed_mps))) {
+        refusal = "goal speed limit " + std::to_string(goal.max_speed_mps) + " m/s is not >= 0";
     } else if (reachability_) {
         refusal = reachability_(T_map_robot, goal.T_map_goal);
     }
@@ -61,11 +63,15 @@ std::vector<GoalStatus> MotionExecutor::Accept(const DriveGoal& goal,
                               "preempted by goal " + std::to_string(goal.id), now_s));
     }
     // The controller keeps its last command: the robot may be moving and the ramps apply.
+    controller_.SetSpeedLimit(goal.max_speed_mps);
     goal_ = goal;
     status_ = GoalStatus{goal.id, GoalState::kAccepted, GoalReason::kNone, "", now_s};
     accepted_s_ = now_s;
+    // timeout_per_m_s is meant for the drive's own top speed: a slower goal gets longer.
+    const double slowdown =
+        config_.controller.limits.max_speed_mps / controller_.Limits().max_speed_mps;
     deadline_s_ = now_s + config_.timeout_base_s +
-                  config_.timeout_per_m_s * Distance(T_map_robot, goal.T_map_goal);
+                  config_.timeout_per_m_s * slowdown * Distance(T_map_robot, goal.T_map_goal);
     window_start_s_ = now_s;
     window_commanded_m_ = 0.0;
     window_moved_m_ = 0.0;

@@ -60,7 +60,8 @@ class MotionExecutor {
 
     /// A new goal. Returns the transitions: the running goal's kPreempted (if any), then the new
     /// goal's kAccepted; or only the new goal's kAborted/kUnreachable (the running goal then
-    /// goes on).
+    /// goes on). The goal's speed limit (if any) holds until the next goal; its time bound grows
+    /// by the ratio of the drive's limit to the goal's.
     std::vector<GoalStatus> Accept(const DriveGoal& goal, const geometry::Pose2& T_map_robot,
                                    double now_s);
 

@@ -14,7 +14,11 @@ class SimDrive : public DriveBackend {
              CollisionQuery query = {}, double start_time_s = 0.0);
 
     void Command(const VelocityCommand& command) override { sim_.SetCommand(command); }
-    void Stop() override { sim_.Stop(); }
+    /// The simulated wheels stop at once, so the measured velocity is zero from now on.
+    void Stop() override {
+        sim_.Stop();
+        velocity_ = {};
+    }
     void Advance(double dt_s) override;
     double Now() const override { return sim_.Now(); }
     OdometryReading Odometry() const override;

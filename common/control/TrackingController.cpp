@@ -12,7 +12,7 @@ std::vector<std::string> Validate(const ControllerConfig& config) {
 }
 
 TrackingController::TrackingController(const ControllerConfig& config)
-    : config_(config), period_s_(1.0 / config.control_rate_hz) {}
+    : config_(config), limits_(config.limits), period_s_(1.0 / config.control_rate_hz) {}
 
 ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
                                        const geometry::Pose2& T_map_robot) {
@@ -26,11 +26,10 @@ ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
     LimitedCommand limited;
     switch (law.mode) {
         case ControlMode::kTrack:
-            limited =
-                LimitAlongPath(config_.limits, law.u_mps, law.curvature_1pm, last_, period_s_);
+            limited = LimitAlongPath(limits_, law.u_mps, law.curvature_1pm, last_, period_s_);
             break;
         case ControlMode::kAlign:
-            limited = LimitRotation(config_.limits, law.omega_radps, last_, period_s_);
+            limited = LimitRotation(limits_, law.omega_radps, last_, period_s_);
             break;
         case ControlMode::kReached:
             break;  // zero command: the robot stands at the goal
@@ -42,5 +41,12 @@ ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
 }
 
 void TrackingController::Reset(const VelocityCommand& current) { last_ = current; }
+
+void TrackingController::SetSpeedLimit(double max_speed_mps) {
+    limits_ = config_.limits;
+    if (max_speed_mps > 0.0 && max_speed_mps < limits_.max_speed_mps) {
+        limits_.max_speed_mps = max_speed_mps;
+    }
+}
 
 }  // namespace ariadne::control

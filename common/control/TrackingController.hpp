@@ -44,6 +44,12 @@ class TrackingController {
     /// Forgets the last command: the robot moves at `current` (zero after a stop).
     void Reset(const VelocityCommand& current = {});
 
+    /// Lowers the speed limit to min(max_speed_mps, the configured limit) from the next Step;
+    /// 0 (or anything not > 0) restores the configured limit. The path stays the same.
+    void SetSpeedLimit(double max_speed_mps);
+    /// The limits in force (the configured ones, with the speed limit of SetSpeedLimit).
+    const VelocityLimits& Limits() const { return limits_; }
+
     /// The command returned by the last Step (or set by Reset).
     const VelocityCommand& LastCommand() const { return last_; }
 
@@ -55,6 +61,7 @@ class TrackingController {
 
   private:
     ControllerConfig config_;
+    VelocityLimits limits_;
     double period_s_;
     VelocityCommand last_;
 };

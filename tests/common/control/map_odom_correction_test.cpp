@@ -59,6 +59,26 @@ TEST(MapOdomCorrection, StampsOutsideTheHistory) {
     EXPECT_FALSE(c.Apply(std::nan(""), {}).applied);
 }
 
+// A correction that names the odometry it registered (PoseCorrection) needs no history: the
+// pair is reproduced exactly and the jump is measured at the latest reading.
+TEST(MapOdomCorrection, RegisteredPairIsExactWithoutHistory) {
+    MapOdomCorrection c;
+    const Pose2 T_odom_scan{2.0, 1.0, 0.3}, T_map_scan{2.4, 0.8, 0.35};
+    const CorrectionResult r = c.ApplyRegistered(T_odom_scan, T_map_scan);
+    ASSERT_TRUE(r.applied) << r.reason;
+    ExpectPose(T_map_scan, c.ToMap(T_odom_scan), 1e-12);
+    // Later odometry moves rigidly with the corrected frame.
+    c.AddOdometry(5.0, {3.0, 1.0, 0.3});
+    const CorrectionResult again = c.ApplyRegistered(T_odom_scan, T_map_scan);
+    EXPECT_NEAR(again.jump_m, 0.0, 1e-12);  // same correction: nothing moves
+    const Pose2 moved = c.ToMap({3.0, 1.0, 0.3});
+    const Pose2 expected = geometry::Compose(
+        T_map_scan, geometry::Compose(geometry::Inverse(T_odom_scan), Pose2{3.0, 1.0, 0.3}));
+    ExpectPose(expected, moved, 1e-12);
+    EXPECT_FALSE(c.ApplyRegistered({std::nan(""), 0.0, 0.0}, {}).applied);
+    ExpectPose(T_map_scan, c.ToMap(T_odom_scan), 1e-12);  // a refused one changes nothing
+}
+
 // Closed loop: a badly calibrated drive misses the goal by decimetres on odometry alone; with
 // the mapper's poses (here the true pose, delivered 0.5 s late, every 2 s) it reaches it.
 TEST(MapOdomCorrection, CorrectionsDuringTheDriveBringTheRobotToTheTrueGoal) {

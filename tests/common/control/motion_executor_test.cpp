@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -100,6 +101,49 @@ TEST(MotionExecutor, StopActsAtOnceAndPreempts) {
     for (int i = 0; i < 50; ++i) EXPECT_TRUE(loop.Tick().updates.empty());
     EXPECT_EQ(Truth(loop).TruePose().x_m, stopped.x_m);
     EXPECT_TRUE(loop.Stop().empty());  // nothing left to stop
+}
+
+// A goal's speed limit slows the drive without changing its path (the limiter scales the
+// law's speed only): same end pose, |v| never above the limit, longer duration.
+TEST(MotionExecutor, GoalSpeedLimitSlowsTheDriveOnTheSamePath) {
+    const Pose2 target{4.0, 2.0, DegToRad(45.0)};
+    DriveLoop fast(ExecutorConfig{}, Ideal());
+    DriveLoop slow(ExecutorConfig{}, Ideal());
+    fast.Accept({1, target});
+    slow.Accept({1, target, 0.3});
+    ASSERT_EQ(RunToEnd(fast).back().state, GoalState::kSucceeded);
+    double max_v = 0.0;
+    std::vector<GoalStatus> seen;
+    while (slow.Executor().Busy()) {
+        const TickResult t = slow.Tick();
+        for (auto& u : t.updates) seen.push_back(u);
+        max_v = std::max(max_v, std::abs(t.odometry.velocity.v_mps));
+    }
+    ASSERT_EQ(seen.back().state, GoalState::kSucceeded) << seen.back().message;
+    EXPECT_LE(max_v, 0.3 + 1e-9);
+    EXPECT_GT(max_v, 0.29);
+    EXPECT_GT(slow.Now(), 1.5 * fast.Now());
+    const Pose2& a = Truth(fast).TruePose();
+    const Pose2& b = Truth(slow).TruePose();
+    EXPECT_LT(std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), 0.02);
+    EXPECT_NEAR(Truth(slow).TruePathLength(), Truth(fast).TruePathLength(), 0.02);
+    // The next goal without a limit drives at the drive's own limit again.
+    slow.Accept({2, {0.0, 0.0, 0.0}});
+    double max_v2 = 0.0;
+    while (slow.Executor().Busy()) max_v2 = std::max(max_v2, slow.Tick().odometry.velocity.v_mps);
+    EXPECT_GT(max_v2, 0.5);
+    // A nonsensical limit is refused.
+    EXPECT_EQ(slow.Accept({3, target, -1.0}).back().reason, GoalReason::kUnreachable);
+}
+
+TEST(MotionExecutor, StoppedDriveReportsZeroVelocityAtOnce) {
+    DriveLoop loop(ExecutorConfig{}, std::make_unique<SimDrive>(RobotSimConfig{}, Pose2{}));
+    loop.Accept({1, {8.0, 0.0, 0.0}});
+    for (int i = 0; i < 100; ++i) loop.Tick();
+    ASSERT_GT(loop.Backend().Odometry().velocity.v_mps, 0.3);
+    loop.Stop();
+    EXPECT_EQ(loop.Backend().Odometry().velocity.v_mps, 0.0);
+    EXPECT_EQ(loop.Backend().Odometry().velocity.omega_radps, 0.0);
 }
 
 // The watchdog test of the issue without DDS: the goal's writer sends a sign of life every 20 ms
