@@ -118,6 +118,7 @@ OdometryKind::Sample OdometryKind::Make(const ProbeParams&, std::uint64_t index)
     idl::Odometry o;
     o.sequence_number(index);
     o.odom_pose(PoseFor(index, 0.0));
+    o.map_pose(PoseFor(index, 1.0));
     o.linear_mps(0.8 * Unit(Mix(index)));
     o.angular_radps(Unit(Mix(index + 7)) - 0.5);
     for (std::size_t i = 0; i < 9; ++i) o.pose_covariance()[i] = (i % 4 == 0) ? 1e-4 * static_cast<double>(1 + index % 5) : 0.0;

@@ -86,7 +86,24 @@ SampleMeta ToMeta(const fdds::SampleInfo& info) {
     meta.source_time = ToTimePoint(info.source_timestamp);
     meta.reception_time = ToTimePoint(info.reception_timestamp);
     meta.writer_sequence = info.sample_identity.sequence_number().to64long();
+    // The same byte order as the InstanceHandle_t Fast DDS makes of a GUID (prefix, entity id),
+    // so a sample's writer compares equal to a liveliness event's last_publication_handle.
+    const auto& guid = info.sample_identity.writer_guid();
+    std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, meta.writer.begin());
+    std::copy(guid.entityId.value, guid.entityId.value + 4, meta.writer.begin() + 12);
     return meta;
+}
+
+LivelinessChange ToChange(const fdds::LivelinessChangedStatus& status) {
+    LivelinessChange change;
+    change.alive_writers = status.alive_count;
+    change.not_alive_writers = status.not_alive_count;
+    change.alive_change = status.alive_count_change;
+    change.not_alive_change = status.not_alive_count_change;
+    const eprosima::fastrtps::rtps::octet* handle = status.last_publication_handle.value;
+    std::copy(handle, handle + change.writer.size(), change.writer.begin());
+    change.wall_time = std::chrono::system_clock::now();
+    return change;
 }
 
 void LogReaderEvent(const std::string& topic, std::size_t occurrence, std::string_view what) {

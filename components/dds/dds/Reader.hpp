@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -24,11 +25,26 @@
 
 namespace ariadne::dds {
 
+/// Names one DataWriter (its RTPS GUID: 12 bytes of participant prefix, 4 of entity id), so a
+/// reader can tell which writer sent a sample and which one lost its liveliness.
+using WriterId = std::array<std::uint8_t, 16>;
+
 /// What DDS says about one received sample.
 struct SampleMeta {
     std::chrono::system_clock::time_point source_time;     ///< the writer's clock at write()
     std::chrono::system_clock::time_point reception_time;  ///< this host's clock on arrival
     std::int64_t writer_sequence = 0;                      ///< RTPS sequence number, from 1
+    WriterId writer{};                                     ///< the writer that sent it
+};
+
+/// One change of the liveliness of the writers matched to a reader (DDS LIVELINESS_CHANGED).
+struct LivelinessChange {
+    int alive_writers = 0;      ///< writers whose liveliness holds now
+    int not_alive_writers = 0;  ///< matched writers whose lease ran out
+    int alive_change = 0;       ///< change of alive_writers by this event (-1: one was lost)
+    int not_alive_change = 0;   ///< change of not_alive_writers by this event
+    WriterId writer{};          ///< the writer whose liveliness changed
+    std::chrono::system_clock::time_point wall_time;  ///< when this reader was told
 };
 
 /// A decoded value with its metadata.
@@ -62,6 +78,8 @@ struct ReaderOptions {
     /// Called when the number of alive matched writers changes (liveliness QoS), e.g. to stop
     /// the robot when the goal's writer is lost.
     std::function<void(int alive_writers)> on_liveliness_changed;
+    /// The same event in full: which writer changed, and when this reader heard of it.
+    std::function<void(const LivelinessChange& change)> on_liveliness_change;
     /// Called when the requested deadline passed without a sample.
     std::function<void()> on_deadline_missed;
 };
@@ -72,6 +90,7 @@ fdds::DataReader* CreateReader(ParticipantCore& core, fdds::Topic& topic, std::s
                                fdds::DataReaderListener* listener, bool data_in_listener);
 void DeleteReader(ParticipantCore& core, fdds::DataReader* reader);
 SampleMeta ToMeta(const fdds::SampleInfo& info);
+LivelinessChange ToChange(const fdds::LivelinessChangedStatus& status);
 /// Logs the first occurrence of a reader problem at warn level, the others at debug level.
 void LogReaderEvent(const std::string& topic, std::size_t occurrence, std::string_view what);
 
@@ -193,6 +212,9 @@ private:
             owner_.alive_writers_.store(status.alive_count);
             if (owner_.options_.on_liveliness_changed) {
                 owner_.options_.on_liveliness_changed(status.alive_count);
+            }
+            if (owner_.options_.on_liveliness_change) {
+                owner_.options_.on_liveliness_change(detail::ToChange(status));
             }
         }
         void on_requested_deadline_missed(fdds::DataReader*,

@@ -157,5 +157,53 @@ TEST(ReaderWriter, TopicTypeClashAndMissingProfileAreClearErrors) {
     }
 }
 
+// The motor's watchdog needs to know which writer sent its goal and which one's liveliness
+// changed: the sample's WriterId and the liveliness event's must agree. Deleting the writer (a
+// graceful exit, not a crash) must be reported as a loss of that writer too.
+TEST(ReaderWriter, LivelinessEventsNameTheWriterThatSentTheSample) {
+    test::DomainLease domain(test::CurrentTestName());
+    Participant reader_side(Config(domain));
+    Participant writer_side(Config(domain));
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<LivelinessChange> changes;
+    std::vector<WriterId> senders;
+    ReaderOptions<idl::MotionGoal, idl::MotionGoal> options;
+    options.on_value = [&](const idl::MotionGoal&, const SampleMeta& meta) {
+        std::lock_guard lock(mutex);
+        senders.push_back(meta.writer);
+        changed.notify_all();
+    };
+    options.on_liveliness_change = [&](const LivelinessChange& c) {
+        std::lock_guard lock(mutex);
+        changes.push_back(c);
+        changed.notify_all();
+    };
+    Reader<idl::MotionGoalPubSubType> reader(reader_side, topics::kMotionGoal, options);
+    auto writer = std::make_unique<Writer<idl::MotionGoalPubSubType>>(writer_side,
+                                                                      topics::kMotionGoal);
+    ASSERT_TRUE(writer->WaitForMatch(1, 5s));
+    ASSERT_TRUE(reader.WaitForMatch(1, 5s));
+    idl::MotionGoal goal;
+    goal.goal_id(1);
+    goal.max_speed_mps(0.5);
+    ASSERT_TRUE(writer->Write(goal));
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, 5s, [&] { return !senders.empty() && !changes.empty(); }));
+    EXPECT_EQ(changes.front().alive_change, 1);
+    EXPECT_EQ(changes.front().writer, senders.front());
+    EXPECT_NE(senders.front(), WriterId{});
+    lock.unlock();
+    const auto deleted = std::chrono::system_clock::now();
+    writer.reset();
+    lock.lock();
+    ASSERT_TRUE(changed.wait_for(lock, 5s, [&] { return changes.size() >= 2; }))
+        << "no liveliness event when the writer was deleted";
+    EXPECT_EQ(changes[1].alive_change, -1);
+    EXPECT_EQ(changes[1].alive_writers, 0);
+    EXPECT_EQ(changes[1].writer, senders.front());
+    EXPECT_GE(changes[1].wall_time, deleted);
+}
+
 }  // namespace
 }  // namespace ariadne::dds
