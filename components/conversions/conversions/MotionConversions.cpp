@@ -27,6 +27,7 @@ dds::Decoded<idl::Odometry> Validated(const idl::Odometry& o) {
     std::vector<std::string> errors;
     Add(errors, CheckStamp(o.stamp(), "stamp"));
     Add(errors, CheckFinite(o.odom_pose(), "odom_pose"));
+    Add(errors, CheckFinite(o.map_pose(), "map_pose"));
     if (!std::isfinite(o.linear_mps()) || !std::isfinite(o.angular_radps())) {
         errors.push_back("velocities are not finite");
     }

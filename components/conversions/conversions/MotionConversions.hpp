@@ -6,7 +6,7 @@
 namespace ariadne::conversions {
 
 /// Whole-message checks for the motor's topics; the value is the sample itself.
-/// Odometry: finite pose, velocities and covariance, stamp >= 0.
+/// Odometry: finite poses, velocities and covariance, stamp >= 0.
 dds::Decoded<idl::Odometry> Validated(const idl::Odometry& odometry);
 /// MotionGoal: id != 0, finite target and waypoints, 0 < max_speed_mps <= kMaxSpeedMps.
 dds::Decoded<idl::MotionGoal> Validated(const idl::MotionGoal& goal);
