@@ -1,9 +1,11 @@
 # ariadne: the command line (CLI11). One source file per subcommand; main.cpp registers each.
 add_executable(ariadne
   main.cpp
-  Explore.cpp)
+  Explore.cpp
+  DriveCommand.cpp)
 target_include_directories(ariadne PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ariadne PRIVATE ARIADNE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ariadne PRIVATE ariadne::dds CLI11::CLI11)
+target_link_libraries(ariadne PRIVATE ariadne::dds ariadne::motor_sim ariadne::control
+                      nlohmann_json::nlohmann_json CLI11::CLI11)
 ariadne_set_target_options(ariadne)
 install(TARGETS ariadne RUNTIME DESTINATION bin)

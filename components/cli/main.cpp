@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "CliContext.hpp"
+#include "DriveCommand.hpp"
 #include "Explore.hpp"
 #include "dds/DdsOptions.hpp"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    cli::RegisterDrive(app, context);
 
     try {
         app.parse(argc, argv);
