@@ -1,14 +1,15 @@
 // ariadne: the user's command line. Each subcommand lives in its own file and registers itself
 // with one line below (RegisterXxx(app, context)), so subcommands are added without conflicts.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "CliContext.hpp"
 #include "DriveCommand.hpp"
-#include "Explore.hpp"
+#include "ExploreCommand.hpp"
+#include "RegisterCommand.hpp"
+#include "ScanCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    ariadne::components::cli::RegisterRegister(app);
+    cli::RegisterScan(app, context);
     cli::RegisterDrive(app, context);
 
     try {
@@ -35,7 +38,8 @@ int main(int argc, char** argv) {
             for (const CLI::App* sub : app.get_subcommands({})) {
                 known += (known.empty() ? "" : ", ") + sub->get_name();
             }
-            std::fprintf(stderr, "ariadne: unknown subcommand '%s' (available: %s); see ariadne --help\n",
+            std::fprintf(stderr,
+                         "ariadne: unknown subcommand '%s' (available: %s); see ariadne --help\n",
                          extra.front().c_str(), known.c_str());
             return 2;
         }

@@ -4,12 +4,12 @@
 //   ariadne-dds-probe sub  --topic scan --points 721 --slices 256 --expect 10
 //   ariadne-dds-probe echo --topic scan
 // Exit status: 0 on success, 1 when samples were lost/mismatched, 2 on bad usage or DDS setup.
-#include <cstdio>
-#include <exception>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 
 #include "ProbeRoles.hpp"
 #include "dds/DdsOptions.hpp"
@@ -20,12 +20,16 @@ int main(int argc, char** argv) {
     namespace probe = ariadne::probe;
     // stdout carries the probe's protocol lines (READY, MATCHED, RESULT...): logs go to stderr.
     spdlog::set_default_logger(spdlog::stderr_color_mt("ariadne-dds-probe"));
-    CLI::App app{"Ariadne DDS probe: sends, receives and echoes checked samples", "ariadne-dds-probe"};
+    CLI::App app{"Ariadne DDS probe: sends, receives and echoes checked samples",
+                 "ariadne-dds-probe"};
     app.require_subcommand(1);
     app.fallthrough();  // --domain etc. may follow the subcommand
     dds::ParticipantConfig dds_config;
     dds_config.name = "ariadne-dds-probe";
     dds::AddDdsOptions(app, dds_config);
+    bool untuned = false;
+    app.add_flag("--untuned-allocator", untuned,
+                 "keep glibc's malloc thresholds (to measure what the tuning buys)");
     probe::ProbeOptions options;
     probe::AddProbeOptions(app, options);
     try {
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
+    dds_config.tune_allocator = !untuned;
     try {
         return probe::Run(options, dds_config);
     } catch (const std::exception& e) {

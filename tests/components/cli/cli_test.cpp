@@ -1,7 +1,7 @@
 // The `ariadne` command line as a user meets it: help, version, clear errors, exit codes.
-#include <chrono>
-
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
@@ -16,7 +16,8 @@ struct Outcome {
 };
 
 Outcome Ariadne(std::vector<std::string> args) {
-    Process p(ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
+    Process p(
+        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
     const auto status = p.WaitForExit(std::chrono::seconds(20));
     EXPECT_TRUE(status) << p.Describe();
     return {status.value_or(-1), p.Stdout(), p.Stderr()};
@@ -39,11 +40,25 @@ TEST(Cli, VersionIsTheProjectVersion) {
     EXPECT_EQ(o.out, "ariadne " ARIADNE_TEST_VERSION "\n");
 }
 
-TEST(Cli, ExploreSaysItIsNotAvailableYet) {
-    const Outcome o = Ariadne({"explore", "--world", "castle_hall"});
-    EXPECT_EQ(o.status, 69);
-    EXPECT_NE(o.err.find("not yet available"), std::string::npos) << o.err;
-    EXPECT_NE(o.err.find("issue 9"), std::string::npos) << o.err;
+TEST(Cli, ExploreRefusesBadInputClearly) {
+    Outcome o = Ariadne({"explore", "--world", "no_such_world", "--out", "/tmp/ariadne-cli-x"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("no_such_world"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("castle_hall"), std::string::npos) << o.err;  // lists the known worlds
+    o = Ariadne({"explore", "--world", "small_room", "--out", "/proc/ariadne-cannot-write"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("output folder /proc/ariadne-cannot-write"), std::string::npos) << o.err;
+    o = Ariadne({"explore", "--planner", "greedy"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("--planner: 'greedy' is not one of nbv, random, frontier"),
+              std::string::npos)
+        << o.err;
+    o = Ariadne({"explore", "--resolution", "100x100"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("--resolution"), std::string::npos) << o.err;
+    o = Ariadne({"explore", "--slices", "0.5,abc"});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("slice height 'abc'"), std::string::npos) << o.err;
 }
 
 TEST(Cli, ErrorsAreClearAndNonZero) {
@@ -52,7 +67,10 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     EXPECT_NE(o.err.find("subcommand is required"), std::string::npos) << o.err;
     o = Ariadne({"fly"});
     EXPECT_EQ(o.status, 2);
-    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: explore)"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: "), std::string::npos) << o.err;
+    for (const char* sub : {"explore", "register", "scan"}) {
+        EXPECT_NE(o.err.find(sub, o.err.find("available:")), std::string::npos) << sub << o.err;
+    }
     o = Ariadne({"--bogus", "explore"});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("--bogus"), std::string::npos) << o.err;

@@ -1,0 +1,20 @@
+add_library(ariadne_mapping_test_scene STATIC SyntheticScene.cpp)
+target_include_directories(ariadne_mapping_test_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ariadne_mapping_test_scene PUBLIC ariadne::mapping ariadne::geometry)
+ariadne_set_target_options(ariadne_mapping_test_scene)
+
+foreach(src
+    slice_test.cpp
+    line_detection_test.cpp
+    scan_polygon_test.cpp
+    edge_index_test.cpp
+    labeled_union_test.cpp
+    room_mapping_test.cpp
+    labeled_map_test.cpp
+    geojson_test.cpp
+    map_picture_test.cpp
+    mapping_config_test.cpp)
+  ariadne_add_gtest(${src} LIBS ariadne::mapping ariadne_mapping_test_scene)
+endforeach()
+ariadne_add_gtest(realdata_mapping_test.cpp LIBS ariadne::mapping ariadne_mapping_test_scene
+                  LABELS realdata)
