@@ -135,6 +135,17 @@ void MotorNode::Run() {
     Publish(loop_->Stop(GoalReason::kDriveFault, "ariadne-motor is shutting down"));
     PublishOdometry();
     (void)status_writer_.WaitForAcknowledgments(std::chrono::milliseconds(500));
+    LogStats();
+}
+
+void MotorNode::LogStats() const {
+    const std::size_t malformed = correction_reader_->Counters().rejected;
+    spdlog::info(
+        "SHUTDOWN goals={} accepted={} rejected={} duplicates={} stops={} corrections={} "
+        "corrections_ignored={} corrections_malformed={} writers_lost={} watchdog_stops={}",
+        stats_.goals, stats_.goals_accepted, stats_.goals_rejected, stats_.goals_duplicate,
+        stats_.stops, stats_.corrections_applied, stats_.corrections_ignored, malformed,
+        stats_.writers_lost, stats_.watchdog_stops);
 }
 
 void MotorNode::Tick() {
@@ -151,13 +162,16 @@ void MotorNode::SyncClock(double stamp_s) {
 
 void MotorNode::Handle(GoalEvent& e) {
     const std::uint64_t id = e.goal.goal_id();
+    ++stats_.goals;
     if (last_accepted_ && last_accepted_->first == e.writer && last_accepted_->second == id) {
+        ++stats_.goals_duplicate;
         spdlog::debug("goal {} received again from the same writer: ignored", id);
         return;
     }
     SyncClock(e.goal.stamp().sec());
     const auto decoded = conversions::FromIdl(e.goal);
     if (!decoded.ok()) {
+        ++stats_.goals_rejected;
         spdlog::warn("goal {} rejected: {}", id, decoded.error);
         Publish({{id, GoalState::kAborted, GoalReason::kUnreachable, decoded.error, loop_->Now()}});
         return;
@@ -166,6 +180,7 @@ void MotorNode::Handle(GoalEvent& e) {
     const std::optional<control::DriveGoal> before = loop_->Executor().Goal();
     const auto updates = loop_->Accept(*decoded.value);
     if (!updates.empty() && updates.back().state == GoalState::kAccepted) {
+        ++stats_.goals_accepted;
         previous_goal_ = before;
         active_writer_ = e.writer;
         last_accepted_ = {e.writer, id};
@@ -173,11 +188,14 @@ void MotorNode::Handle(GoalEvent& e) {
         if (!was_busy) pacer_.Anchor(loop_->Now(), PacerNow());
         spdlog::info("goal {} to {} (map) from writer {}", id, PoseText(decoded.value->T_map_goal),
                      WriterText(e.writer));
+    } else {
+        ++stats_.goals_rejected;  // refused by the executor (e.g. no collision-free trajectory)
     }
     Publish(updates);
 }
 
 void MotorNode::Handle(StopEvent& e) {
+    ++stats_.stops;
     const std::string why = e.stop.reason().empty() ? "stop requested" : e.stop.reason();
     const auto updates = loop_->Stop(GoalReason::kStopRequested, why);
     spdlog::info("stop ({}): {}", why,
@@ -194,15 +212,18 @@ void MotorNode::Handle(CorrectionEvent& e) {
             "pose correction for scan {} at {:.3f} s is older than the one in force "
             "({:.3f} s): ignored",
             c.scan_sequence, c.stamp_s, last_correction_stamp_s_);
+        ++stats_.corrections_ignored;
         return;
     }
     SyncClock(c.stamp_s);
     const control::CorrectionResult r = loop_->ApplyRegisteredPose(c.T_odom_robot, c.T_map_robot);
     if (!r.applied) {
         spdlog::warn("pose correction for scan {} not applied: {}", c.scan_sequence, r.reason);
+        ++stats_.corrections_ignored;
         return;
     }
     last_correction_stamp_s_ = c.stamp_s;
+    ++stats_.corrections_applied;
     spdlog::info(
         "pose correction for scan {} applied: T_map_odom {}, map pose moved {:.3f} m, "
         "{:.2f} deg",
@@ -217,10 +238,12 @@ void MotorNode::Handle(LivelinessEvent& e) {
         return;
     }
     if (c.alive_change == 0) return;  // e.g. a writer that was already not alive went away
+    ++stats_.writers_lost;
     const bool busy = loop_->Executor().Busy();
     // The active goal's writer, or (whatever the handle says) no goal writer alive at all.
     if (busy && active_writer_ && (*active_writer_ == c.writer || c.alive_writers == 0)) {
         const std::uint64_t id = loop_->Executor().Goal()->id;
+        ++stats_.watchdog_stops;
         const auto updates =
             loop_->Stop(GoalReason::kWriterLost,
                         "liveliness of the goal's writer lost (no sign of life within its lease)");

@@ -29,6 +29,20 @@ struct MotorConfig {
     double odometry_max_gap_s = 0.05;
 };
 
+/// What the node saw over its life, logged at shutdown (`SHUTDOWN goals=...`).
+struct MotorStats {
+    std::size_t goals = 0;                  ///< goal samples received (duplicates included)
+    std::size_t goals_accepted = 0;         ///< goals the drive started
+    std::size_t goals_rejected = 0;         ///< goals answered MOTION_REJECTED (malformed, refused)
+    std::size_t goals_duplicate = 0;        ///< the same id from the same writer again: ignored
+    std::size_t stops = 0;                  ///< Stop samples (never refused)
+    std::size_t corrections_applied = 0;    ///< pose corrections in force at some time
+    std::size_t corrections_ignored = 0;    ///< well-formed but older than the one in force
+    std::size_t corrections_malformed = 0;  ///< refused by the decoder (the reader counts them)
+    std::size_t writers_lost = 0;           ///< goal writers that lost liveliness
+    std::size_t watchdog_stops = 0;         ///< goals aborted because their writer was lost
+};
+
 /// The motor component: DriveLoop (common/control) behind DDS. Readers of goals, stops, pose
 /// corrections and the goal writers' liveliness only queue events (Fast DDS listener threads);
 /// Run() is the one thread that touches the drive: it applies the events at once, ticks the
@@ -77,10 +91,12 @@ class MotorNode {
     void SyncClock(double stamp_s);
     void Publish(const std::vector<control::GoalStatus>& updates);
     void PublishOdometry();
+    void LogStats() const;
     double DistanceRemainingM(std::uint64_t goal_id) const;
     double PacerNow() const;
 
     MotorConfig config_;
+    MotorStats stats_;
     const control::SimDrive* truth_;
     std::unique_ptr<control::DriveLoop> loop_;
     control::SimPacer pacer_;

@@ -27,3 +27,17 @@ ariadne_add_gtest(sensor_bad_input_test.cpp LIBS ariadne_process_harness LABELS 
 add_dependencies(test_integration_sensor_loopback_test ariadne-sensor ariadne)
 add_dependencies(test_integration_sensor_replay_test ariadne-sensor)
 add_dependencies(test_integration_sensor_bad_input_test ariadne-sensor)
+
+# The motor's loopback tests: the real ariadne-motor, a goal writer they can kill -9, and the test
+# process itself as observer (odometry, status, ground truth) and as writer of goals, stops and
+# corrections.
+add_executable(ariadne-test-goal-writer helpers/goal_writer.cpp)
+target_link_libraries(ariadne-test-goal-writer PRIVATE ariadne::dds ariadne::conversions
+                      ariadne::motor_sim CLI11::CLI11)
+ariadne_set_target_options(ariadne-test-goal-writer)
+set_target_properties(ariadne-test-goal-writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/tests)
+ariadne_add_gtest(motor_loopback_test.cpp
+                  LIBS ariadne_process_harness ariadne::dds ariadne::conversions
+                  LABELS loopback TIMEOUT 60)
+add_dependencies(test_integration_motor_loopback_test ariadne-motor ariadne-test-goal-writer)
