@@ -2,12 +2,13 @@
 
 namespace ariadne::control {
 
-/// Wall-clock watchdog on the writer of the active goal: armed when a goal is accepted, kicked
-/// on each sign of life of its writer (a heartbeat sample, or DDS liveliness), expired when no
-/// sign came for timeout_s. The motor component polls Expired() every poll period and then calls
+/// Wall-clock watchdog on the writer of the active goal, for links that only carry heartbeat
+/// samples: armed when a goal is accepted, kicked on each sign of life of its writer, expired when
+/// no sign came for timeout_s. Its owner polls Expired() every poll period and then calls
 /// DriveLoop::Stop(GoalReason::kWriterLost, ...): the robot stops at most timeout_s + poll period
-/// after the writer's last sign of life (e.g. 150 ms + 50 ms = the 200 ms budget). Safety runs on
-/// the wall clock, never on simulated time.
+/// after the writer's last sign of life (e.g. 150 ms + 50 ms = the 200 ms budget). ariadne-motor
+/// itself needs no polling: DDS reports the lease's expiry as an event (components/motor).
+/// Safety runs on the wall clock, never on simulated time.
 class Watchdog {
   public:
     /// timeout_s: longest silence of the writer tolerated, wall-clock s.
