@@ -1,4 +1,4 @@
-ariadne_add_gtest(cli_test.cpp LIBS ariadne_process_harness LABELS unit)
+ariadne_add_gtest(cli_test.cpp LIBS ariadne_process_harness nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_cli_cli_test ariadne)
 target_compile_definitions(test_cli_cli_test PRIVATE ARIADNE_TEST_VERSION="${PROJECT_VERSION}")
 ariadne_add_gtest(scan_command_test.cpp LIBS ariadne_process_harness ariadne::io ariadne::geometry
