@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <thread>
@@ -437,6 +438,22 @@ TEST(MotorLoopback, BadFlagsExitNonZeroWithAClearMessage) {
         ASSERT_TRUE(status) << p.Describe();
         EXPECT_EQ(*status, 2) << c.message;
         EXPECT_NE(p.Stderr().find(c.message), std::string::npos) << p.Describe();
+    }
+    // A world file that is not valid YAML: the message names the file, line and column.
+    const auto world_file = logs / "broken_world.yaml";
+    {
+        std::ofstream out(world_file);
+        out << "name: broken\nwalls:\n  - [0, 0]\n  - [1, 0\n";
+    }
+    {
+        Process bad_world(MotorSpec({"--world", world_file.string()}, domain, logs));
+        const auto status = bad_world.WaitForExit(20s);
+        ASSERT_TRUE(status) << bad_world.Describe();
+        EXPECT_EQ(*status, 2);
+        EXPECT_NE(bad_world.Stderr().find("--world " + world_file.string() + ": " +
+                                          world_file.string() + ":5:1: invalid YAML"),
+                  std::string::npos)
+            << bad_world.Describe();
     }
     Process p(ProcessSpec{
         "motor-233", BinaryDir() / "bin" / "ariadne-motor", {"--domain", "233"}, {}, logs});
