@@ -6,6 +6,7 @@
 #include <string>
 
 #include "CliContext.hpp"
+#include "DriveCommand.hpp"
 #include "ExploreCommand.hpp"
 #include "PlanCommand.hpp"
 #include "RegisterCommand.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     ariadne::components::cli::RegisterRegister(app);
     cli::RegisterScan(app, context);
     cli::RegisterPlan(app, context);
+    cli::RegisterDrive(app, context);
 
     try {
         app.parse(argc, argv);
