@@ -45,7 +45,10 @@ int main(int argc, char** argv) {
                          extra.front().c_str(), known.c_str());
             return 2;
         }
-        return app.exit(e);  // --help/--version: 0; unknown flag etc.: message, non-zero
+        // --help/--version: 0. Every usage error (unknown flag, bad value, missing option) prints
+        // CLI11's message and exits 2, like the subcommands' own usage errors.
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
     } catch (const cli::CommandExit& e) {
         return e.code;
     } catch (const std::exception& e) {
