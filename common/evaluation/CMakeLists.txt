@@ -1,0 +1,23 @@
+# Evaluation of a run against the world's ground truth (docs/algorithms.md, "Evaluation").
+ariadne_add_library(evaluation
+  SOURCES
+    EvaluationConfig.cpp
+    AreaCoverage.cpp
+    SurfaceCoverage.cpp
+    TrajectoryCsv.cpp
+    TrajectoryMetrics.cpp
+    RunFiles.cpp
+    Evaluation.cpp
+    ReportUpdate.cpp
+  DEPS
+    ariadne::geometry
+    ariadne::world
+    ariadne::mapping
+    ariadne::laser_sim
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+  PRIVATE_DEPS
+    ariadne::registration
+    ariadne::io
+    PkgConfig::POLYCLIPPING
+)

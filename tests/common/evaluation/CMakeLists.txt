@@ -1,0 +1,6 @@
+file(GLOB evaluation_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(SORT evaluation_tests)
+foreach(src IN LISTS evaluation_tests)
+  get_filename_component(name ${src} NAME)
+  ariadne_add_gtest(${name} LIBS ariadne::evaluation)
+endforeach()
