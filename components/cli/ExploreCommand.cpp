@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "FinalizeRun.hpp"
 #include "dds/Shutdown.hpp"
 #include "mission/MissionConfig.hpp"
 #include "mission/OutputWriters.hpp"
@@ -102,6 +103,10 @@ int Run(const ExploreOptions& o) {
         },
         &output_errors);
     for (const std::string& e : output_errors) std::fprintf(stderr, "ariadne explore: %s\n", e.c_str());
+    // Coverage, false free, ATE and collisions from the written files (common/evaluation).
+    if (output_errors.empty() && !FinalizeRun(*loaded.world, o.out)) {
+        output_errors.push_back("report.json could not be updated with the evaluation");
+    }
     std::printf("done scans=%zu terminated=%s collisions=%zu wall_s=%.1f sim_s=%.1f out=%s\n",
                 record.scans.size(), record.terminated.c_str(), record.collisions,
                 record.wall_time_s, record.sim_time_s, o.out.c_str());

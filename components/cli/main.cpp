@@ -6,6 +6,7 @@
 #include <string>
 
 #include "CliContext.hpp"
+#include "EvaluateCommand.hpp"
 #include "ExploreCommand.hpp"
 #include "RegisterCommand.hpp"
 #include "ScanCommand.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    cli::RegisterEvaluate(app, context);
     ariadne::components::cli::RegisterRegister(app);
     cli::RegisterScan(app, context);
 

@@ -4,3 +4,7 @@ target_compile_definitions(test_cli_cli_test PRIVATE ARIADNE_TEST_VERSION="${PRO
 ariadne_add_gtest(scan_command_test.cpp LIBS ariadne_process_harness ariadne::io ariadne::geometry
                   ${OpenCV_LIBS} LABELS unit TIMEOUT 180)
 add_dependencies(test_cli_scan_command_test ariadne)
+# ariadne explore --inprocess of small_room, then ariadne evaluate on its folder.
+ariadne_add_gtest(evaluate_command_test.cpp LIBS ariadne_process_harness nlohmann_json::nlohmann_json
+                  LABELS unit TIMEOUT 400)
+add_dependencies(test_cli_evaluate_command_test ariadne)
