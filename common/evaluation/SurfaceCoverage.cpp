@@ -55,6 +55,25 @@ bool InsideAny(const std::vector<geometry::LabeledPolygon>& polygons, const Eige
                        [&](const auto& polygon) { return geometry::PointInPolygon(polygon, p); });
 }
 
+// 1 for each visible sample with a cloud point within covered_distance_m.
+std::vector<std::uint8_t> CoveredSamples(const world::SurfaceSamples& samples,
+                                         const std::vector<std::uint8_t>& visible,
+                                         const std::vector<Eigen::Vector3d>& cloud_world,
+                                         const SurfaceConfig& c) {
+    std::vector<std::uint8_t> covered(samples.size(), 0);
+    if (cloud_world.empty()) return covered;
+    const registration::KdTree cloud(cloud_world);
+    const double near2 = c.covered_distance_m * c.covered_distance_m;
+    const int chunks = static_cast<int>((samples.size() + kChunk - 1) / kChunk);
+    laser_sim::ParallelFor(chunks, c.threads, [&](int chunk) {
+        const std::size_t end = std::min(samples.size(), (chunk + 1) * kChunk);
+        for (std::size_t i = chunk * kChunk; i < end; ++i) {
+            covered[i] = visible[i] && cloud.FindNearestWithin(samples.points[i], near2).index >= 0;
+        }
+    });
+    return covered;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> PlaceViewpoints(const world::CollisionChecker& checker,
@@ -142,14 +161,10 @@ SurfaceCoverageResult EvaluateSurfaceCoverage(const world::World& world,
     r.samples = samples.size();
     const std::vector<std::uint8_t> visible =
         VisibleSamples(world, *caster, samples, viewpoints, c);
-    const registration::KdTree cloud(cloud_world);
-    const double near2 = c.covered_distance_m * c.covered_distance_m;
+    const std::vector<std::uint8_t> covered = CoveredSamples(samples, visible, cloud_world, c);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        if (!visible[i]) continue;
-        ++r.visible_samples;
-        if (cloud.size() > 0 && cloud.FindNearestWithin(samples.points[i], near2).index >= 0) {
-            ++r.covered_samples;
-        }
+        r.visible_samples += visible[i];
+        r.covered_samples += covered[i];
     }
     const double cell = c.sample_spacing_m * c.sample_spacing_m;
     r.visible_m2 = static_cast<double>(r.visible_samples) * cell;
