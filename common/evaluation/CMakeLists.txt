@@ -3,6 +3,7 @@ ariadne_add_library(evaluation
   SOURCES
     EvaluationConfig.cpp
     AreaCoverage.cpp
+    ViewpointGrid.cpp
     SurfaceCoverage.cpp
     TrajectoryCsv.cpp
     TrajectoryMetrics.cpp

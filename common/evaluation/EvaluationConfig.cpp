@@ -34,6 +34,7 @@ std::vector<std::string> Validate(const EvaluationConfig& c) {
         errors.push_back("surface.occlusion_tolerance_m must be >= 0");
     }
     Positive(s.covered_distance_m, "surface.covered_distance_m", errors);
+    if (s.max_rays_per_sample < 1) errors.push_back("surface.max_rays_per_sample must be >= 1");
     if (s.threads < 0) errors.push_back("surface.threads must be >= 0");
     Positive(c.collision.body.length_m, "collision.body.length_m", errors);
     Positive(c.collision.body.width_m, "collision.body.width_m", errors);

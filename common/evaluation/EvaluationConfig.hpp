@@ -33,8 +33,11 @@ struct SurfaceConfig {
     double min_elevation_deg = geometry::ScannerGeometry{}.pitch_min_deg;  ///< lowest ray, deg
     double max_elevation_deg = geometry::ScannerGeometry{}.pitch_max_deg;  ///< highest ray, deg
     double occlusion_tolerance_m = 0.01;  ///< a hit this close before the sample does not occlude
-    double covered_distance_m = 0.05;     ///< a sample is covered within this of a point, m
-    int threads = 0;                      ///< ray-casting threads, 0 = all hardware threads
+    /// Rays cast per sample at most, to the nearest viewpoints that have it in view (range, face
+    /// side, elevation); a sample none of them sees counts as hidden.
+    int max_rays_per_sample = 256;
+    double covered_distance_m = 0.05;  ///< a sample is covered within this of a point, m
+    int threads = 0;                   ///< ray-casting threads, 0 = all hardware threads
 };
 
 /// How the true trajectory is checked for collisions.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "evaluation/ViewpointGrid.hpp"
 #include "geometry/Angles.hpp"
 #include "laser_sim/ParallelFor.hpp"
 #include "registration/KdTree.hpp"
@@ -12,42 +13,54 @@ namespace ariadne::evaluation {
 
 namespace {
 
-constexpr std::size_t kNearestFirst = 16;  // viewpoints tried before all others
-constexpr std::size_t kChunk = 2048;       // samples per parallel task
+constexpr std::size_t kChunk = 2048;  // samples per parallel task
 
-// What VisibleFrom needs about one sample.
+// What the visibility test needs about one sample.
 struct Target {
     Eigen::Vector3d point;
     Eigen::Vector3d normal;
     bool two_sided;
 };
 
-bool VisibleFrom(const laser_sim::RayCaster& caster, const Target& t, const Eigen::Vector3d& v,
-                 const SurfaceConfig& c, double sin_min, double sin_max) {
+// The viewing constraints of the scanner, precomputed.
+struct Limits {
+    double sin_min = 0.0;  ///< sine of the lowest elevation
+    double sin_max = 0.0;  ///< sine of the highest elevation
+    double tan_min = 0.0;  ///< tangent of -lowest elevation (looking down), inf at 90 deg
+    double tan_max = 0.0;  ///< tangent of the highest elevation, inf at 90 deg
+};
+
+// Range, face side and elevation of viewpoint v for the sample (no ray).
+bool InView(const Target& t, const Eigen::Vector3d& v, const SurfaceConfig& c, const Limits& l,
+            double* distance) {
     const Eigen::Vector3d d = t.point - v;
-    const double distance = d.norm();
-    if (!(distance > c.occlusion_tolerance_m) || distance > c.max_range_m) return false;
+    *distance = d.norm();
+    if (!(*distance > c.occlusion_tolerance_m) || *distance > c.max_range_m) return false;
     if (!t.two_sided && t.normal.dot(-d) <= 0.0) return false;  // the back of the face
-    const double sin_elevation = d.z() / distance;
-    if (sin_elevation < sin_min || sin_elevation > sin_max) return false;
-    return !caster.Cast(v, d / distance, distance - c.occlusion_tolerance_m).Hit();
+    const double sin_elevation = d.z() / *distance;
+    return sin_elevation >= l.sin_min && sin_elevation <= l.sin_max;
 }
 
-bool Visible(const laser_sim::RayCaster& caster, const registration::KdTree& tree,
-             const std::vector<Eigen::Vector3d>& viewpoints, const Target& t,
-             const SurfaceConfig& c, double sin_min, double sin_max) {
-    std::vector<std::uint32_t> nearest;
-    std::vector<float> distances2;
-    tree.FindKnn(t.point, kNearestFirst, nearest, distances2, c.max_range_m * c.max_range_m);
-    for (std::uint32_t i : nearest) {
-        if (VisibleFrom(caster, t, viewpoints[i], c, sin_min, sin_max)) return true;
-    }
-    if (nearest.size() < kNearestFirst) return false;  // no other viewpoint is in range
-    for (std::size_t i = 0; i < viewpoints.size(); ++i) {
-        if (std::find(nearest.begin(), nearest.end(), i) != nearest.end()) continue;
-        if (VisibleFrom(caster, t, viewpoints[i], c, sin_min, sin_max)) return true;
-    }
-    return false;
+// Viewpoints are visited ring by ring from the nearest horizontal distance the elevation limits
+// allow; at most max_rays_per_sample rays are cast (the nearest candidates in view).
+bool Visible(const laser_sim::RayCaster& caster, const ViewpointGrid& grid, const Target& t,
+             const SurfaceConfig& c, const Limits& l, double viewpoint_z) {
+    if (!t.two_sided && !grid.AnyInFront(t.point, t.normal)) return false;
+    const double dz = t.point.z() - viewpoint_z;
+    const double tan_limit = dz >= 0.0 ? l.tan_max : l.tan_min;
+    const double min_h = std::isinf(tan_limit) ? 0.0 : std::abs(dz) / tan_limit;
+    const double max_h2 = c.max_range_m * c.max_range_m - dz * dz;
+    if (max_h2 < 0.0) return false;
+    int rays = 0;
+    bool visible = false;
+    grid.VisitRings(t.point.head<2>(), min_h, std::sqrt(max_h2), [&](const Eigen::Vector3d& v) {
+        double distance = 0.0;
+        if (!InView(t, v, c, l, &distance)) return false;
+        const Eigen::Vector3d direction = (t.point - v) / distance;
+        visible = !caster.Cast(v, direction, distance - c.occlusion_tolerance_m).Hit();
+        return visible || ++rays >= c.max_rays_per_sample;
+    });
+    return visible;
 }
 
 bool InsideAny(const std::vector<geometry::LabeledPolygon>& polygons, const Eigen::Vector2d& p) {
@@ -115,16 +128,22 @@ std::vector<std::uint8_t> VisibleSamples(const world::World& world,
                                          const SurfaceConfig& c) {
     std::vector<std::uint8_t> visible(samples.size(), 0);
     if (viewpoints.empty() || samples.size() == 0) return visible;
-    const registration::KdTree tree(viewpoints);
-    const double sin_min = std::sin(geometry::DegToRad(c.min_elevation_deg));
-    const double sin_max = std::sin(geometry::DegToRad(c.max_elevation_deg));
+    const ViewpointGrid grid(viewpoints, std::max(c.viewpoint_spacing_m, 0.25));
+    const auto tan_of = [](double deg) {
+        return deg >= 90.0 ? std::numeric_limits<double>::infinity()
+                           : std::tan(geometry::DegToRad(deg));
+    };
+    const Limits limits{std::sin(geometry::DegToRad(c.min_elevation_deg)),
+                        std::sin(geometry::DegToRad(c.max_elevation_deg)),
+                        tan_of(-c.min_elevation_deg), tan_of(c.max_elevation_deg)};
+    const double viewpoint_z = viewpoints.front().z();
     const int chunks = static_cast<int>((samples.size() + kChunk - 1) / kChunk);
     laser_sim::ParallelFor(chunks, c.threads, [&](int chunk) {
         const std::size_t end = std::min(samples.size(), (chunk + 1) * kChunk);
         for (std::size_t i = chunk * kChunk; i < end; ++i) {
             const world::WorldObject& object = world.objects[samples.object_index[i]];
             const Target t{samples.points[i], samples.normals[i], object.surface_only};
-            visible[i] = Visible(caster, tree, viewpoints, t, c, sin_min, sin_max) ? 1 : 0;
+            visible[i] = Visible(caster, grid, t, c, limits, viewpoint_z) ? 1 : 0;
         }
     });
     return visible;

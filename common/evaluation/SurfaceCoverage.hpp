@@ -45,7 +45,9 @@ std::vector<Eigen::Vector3d> PlaceViewpoints(const world::CollisionChecker& chec
 /// 1 for each sample that some viewpoint sees: within max_range_m, in front of the sample's
 /// face (either side for mesh objects, whose orientation is the file's), inside the scanner's
 /// elevation range [min_elevation_deg, max_elevation_deg], and with nothing hit on the ray
-/// before distance - occlusion_tolerance_m. Nearest viewpoints are tried first.
+/// before distance - occlusion_tolerance_m. Viewpoints (all at one height, as PlaceViewpoints
+/// makes them) are tried nearest first from the horizontal distance the elevation range allows;
+/// after max_rays_per_sample blocked rays the sample counts as hidden.
 std::vector<std::uint8_t> VisibleSamples(const world::World& world,
                                          const laser_sim::RayCaster& caster,
                                          const world::SurfaceSamples& samples,

@@ -60,6 +60,10 @@ void RegisterEvaluate(CLI::App& app, CliContext& /*context*/) {
     cmd->add_option("--viewpoint-spacing", s.viewpoint_spacing_m, "viewpoint grid spacing, m")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    cmd->add_option("--max-rays", s.max_rays_per_sample,
+                    "rays per surface sample at most before it counts as hidden")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     cmd->add_option("--seed", s.seed, "seed of the surface samples")->capture_default_str();
     cmd->add_option("--threads", s.threads, "ray-casting threads (0: all)")
         ->check(CLI::NonNegativeNumber)
