@@ -7,6 +7,7 @@
 
 #include "CliContext.hpp"
 #include "DriveCommand.hpp"
+#include "EvaluateCommand.hpp"
 #include "ExploreCommand.hpp"
 #include "PlanCommand.hpp"
 #include "RegisterCommand.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
 
     // One line per subcommand.
     cli::RegisterExplore(app, context);
+    cli::RegisterEvaluate(app, context);
     ariadne::components::cli::RegisterRegister(app);
     cli::RegisterScan(app, context);
     cli::RegisterPlan(app, context);

@@ -7,3 +7,7 @@ add_dependencies(test_cli_scan_command_test ariadne)
 ariadne_add_gtest(plan_command_test.cpp LIBS ariadne_process_harness ariadne::mapping
                   ariadne::planning ${OpenCV_LIBS} LABELS unit TIMEOUT 120)
 add_dependencies(test_cli_plan_command_test ariadne)
+# ariadne explore --inprocess of small_room, then ariadne evaluate on its folder.
+ariadne_add_gtest(evaluate_command_test.cpp LIBS ariadne_process_harness nlohmann_json::nlohmann_json
+                  LABELS unit TIMEOUT 400)
+add_dependencies(test_cli_evaluate_command_test ariadne)
