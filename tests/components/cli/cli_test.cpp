@@ -73,7 +73,7 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
     o = Ariadne({"fly"});
     EXPECT_EQ(o.status, 2);
     EXPECT_NE(o.err.find("unknown subcommand 'fly' (available: "), std::string::npos) << o.err;
-    for (const char* sub : {"drive", "explore", "plan", "register", "scan"}) {
+    for (const char* sub : {"drive", "evaluate", "explore", "plan", "register", "scan"}) {
         EXPECT_NE(o.err.find(sub, o.err.find("available:")), std::string::npos) << sub << o.err;
     }
     o = Ariadne({"--bogus", "explore"});
