@@ -32,7 +32,10 @@ double Area(const SliceMap& map) {
 
 double LabeledLength(const SliceMap& map, geometry::EdgeLabel label) {
     double length = 0.0;
-    for (const auto& polygon : map.polygons) length += geometry::LabeledLength(polygon, label);
+    for (const auto& polygon : map.polygons) {
+        const LabelLengths lengths = MeasureLabels(polygon);
+        length += label == geometry::EdgeLabel::kSeen ? lengths.seen_m : lengths.unseen_m;
+    }
     return length;
 }
 
@@ -79,8 +82,11 @@ MergeStats LabeledMap::Merge(const geometry::LabeledPolygon& scan_polygon) {
         stats.merged = true;
     }
     stats.area_after_m2 = area_m2();
-    stats.seen_length_m = seen_length_m();
-    stats.unseen_length_m = unseen_length_m();
+    for (const auto& polygon : map_.polygons) {
+        const LabelLengths lengths = MeasureLabels(polygon);
+        stats.seen_length_m += lengths.seen_m;
+        stats.unseen_length_m += lengths.unseen_m;
+    }
     stats.polygons = map_.polygons.size();
     stats.edges = EdgeCount(map_);
     return stats;

@@ -208,6 +208,21 @@ std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionP
 
 }  // namespace
 
+LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
+    LabelLengths out;
+    const auto ring = [&](const LabeledRing& r) {
+        const std::size_t n = r.vertices.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const double length = (r.vertices[(i + 1) % n] - r.vertices[i]).norm();
+            const bool seen = i >= r.labels.size() || r.labels[i] == geometry::EdgeLabel::kSeen;
+            (seen ? out.seen_m : out.unseen_m) += length;
+        }
+    };
+    ring(polygon.outer);
+    for (const LabeledRing& hole : polygon.holes) ring(hole);
+    return out;
+}
+
 LabeledRing Reversed(const LabeledRing& ring) {
     // Edge j of the reversed ring runs v[n-1-j] -> v[n-2-j], the old edge n-2-j (mod n).
     LabeledRing out;
@@ -283,9 +298,10 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     assembler.PlaceHoles();
     result.local_clusters = plan.local.size();
     for (const LabeledPolygon& p : result.polygons) {
+        const LabelLengths lengths = MeasureLabels(p);
         result.area_m2 += geometry::Area(p);
-        result.seen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kSeen);
-        result.unseen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kUnseen);
+        result.seen_length_m += lengths.seen_m;
+        result.unseen_length_m += lengths.unseen_m;
     }
     return result;
 }

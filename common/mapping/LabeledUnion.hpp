@@ -31,6 +31,15 @@ struct UnionResult {
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
 
+/// Total lengths of the seen and the unseen edges of a polygon (outer ring and holes), m.
+struct LabelLengths {
+    double seen_m = 0.0;
+    double unseen_m = 0.0;
+};
+
+/// Measures both labels in one pass, without building the edge list.
+LabelLengths MeasureLabels(const geometry::LabeledPolygon& polygon);
+
 /// Reverses a labelled ring, keeping every label on its edge.
 geometry::LabeledRing Reversed(const geometry::LabeledRing& ring);
 

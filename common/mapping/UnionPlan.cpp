@@ -45,13 +45,65 @@ bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     return true;
 }
 
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+/// True when the closed segments a-b and c-d come within `d` of each other.
+bool SegmentsWithin(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& e, double d) {
+    // Box test first: almost every pair is far apart.
+    if (std::min(a.x(), b.x()) - d > std::max(c.x(), e.x()) ||
+        std::min(c.x(), e.x()) - d > std::max(a.x(), b.x()) ||
+        std::min(a.y(), b.y()) - d > std::max(c.y(), e.y()) ||
+        std::min(c.y(), e.y()) - d > std::max(a.y(), b.y())) {
+        return false;
+    }
+    const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, e - a);
+    const double d3 = Cross(e - c, a - c), d4 = Cross(e - c, b - c);
+    if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return true;  // they cross
+    return geometry::DistanceToSegment(a, c, e) <= d || geometry::DistanceToSegment(b, c, e) <= d ||
+           geometry::DistanceToSegment(c, a, b) <= d || geometry::DistanceToSegment(e, a, b) <= d;
+}
+
+}  // namespace
+
+bool SegmentNearRegion(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       const geometry::Ring2& ring, const Eigen::AlignedBox2d& box, double margin) {
+    if (box.contains(a) && geometry::PointInRing(ring, a)) return true;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (SegmentsWithin(a, b, ring[i], ring[(i + 1) % ring.size()], margin)) return true;
+    }
+    return false;
+}
+
+bool RegionsNear(const geometry::Ring2& p, const Eigen::AlignedBox2d& p_box,
+                 const geometry::Ring2& q, const Eigen::AlignedBox2d& q_box, double margin) {
+    if ((p_box.contains(q.front()) && geometry::PointInRing(p, q.front())) ||
+        (q_box.contains(p.front()) && geometry::PointInRing(q, p.front()))) {
+        return true;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (std::size_t j = 0; j < q.size(); ++j) {
+            if (SegmentsWithin(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()],
+                               2.0 * margin)) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+namespace {
+
 std::size_t Root(std::vector<std::size_t>& parent, std::size_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
 }
 
-/// Groups boxes that overlap (sweep over x), as union-find roots.
-std::vector<std::size_t> Overlaps(const std::vector<Eigen::AlignedBox2d>& boxes) {
+/// Groups items whose boxes overlap and that `near` accepts (sweep over x), as union-find roots.
+template <typename Near>
+std::vector<std::size_t> Overlaps(const std::vector<Eigen::AlignedBox2d>& boxes, Near&& near) {
     std::vector<std::size_t> parent(boxes.size());
     std::iota(parent.begin(), parent.end(), std::size_t{0});
     std::vector<std::size_t> order = parent;
@@ -63,7 +115,9 @@ std::vector<std::size_t> Overlaps(const std::vector<Eigen::AlignedBox2d>& boxes)
         std::erase_if(active,
                       [&](std::size_t j) { return boxes[j].max().x() < boxes[i].min().x(); });
         for (std::size_t j : active) {
-            if (boxes[i].intersects(boxes[j])) parent[Root(parent, i)] = Root(parent, j);
+            if (Root(parent, i) != Root(parent, j) && boxes[i].intersects(boxes[j]) && near(i, j)) {
+                parent[Root(parent, i)] = Root(parent, j);
+            }
         }
         active.push_back(i);
     }
@@ -95,29 +149,40 @@ UnionPlan PlanUnion(const std::vector<geometry::LabeledPolygon>& polygons, doubl
     std::vector<std::size_t> candidates;
     for (std::size_t h = 0; h < plan.holes.size(); ++h) {
         outer_index.InBox(hole_boxes[h], candidates);
+        const auto& ring = polygons[plan.holes[h].polygon].holes[plan.holes[h].hole].vertices;
         near_outer[h] = std::any_of(candidates.begin(), candidates.end(), [&](std::size_t e) {
             const auto& edge = outer_index.edges()[e];
-            return SegmentMeetsBox(edge.a, edge.b, hole_boxes[h]);
+            return SegmentMeetsBox(edge.a, edge.b, hole_boxes[h]) &&
+                   SegmentNearRegion(edge.a, edge.b, ring, hole_boxes[h], margin_m);
         });
     }
-    const std::vector<std::size_t> root = Overlaps(hole_boxes);
-    std::vector<std::vector<std::size_t>> groups(plan.holes.size());
-    for (std::size_t h = 0; h < plan.holes.size(); ++h) groups[root[h]].push_back(h);
-    for (auto& members : groups) {
-        if (members.empty()) continue;
+    const auto ring_of = [&](std::size_t h) -> const geometry::Ring2& {
+        return polygons[plan.holes[h].polygon].holes[plan.holes[h].hole].vertices;
+    };
+    const std::vector<std::size_t> root = Overlaps(hole_boxes, [&](std::size_t i, std::size_t j) {
+        return RegionsNear(ring_of(i), hole_boxes[i], ring_of(j), hole_boxes[j], margin_m);
+    });
+    std::vector<std::size_t> by_root(plan.holes.size());
+    std::iota(by_root.begin(), by_root.end(), std::size_t{0});
+    std::stable_sort(by_root.begin(), by_root.end(),
+                     [&](std::size_t a, std::size_t b) { return root[a] < root[b]; });
+    for (std::size_t begin = 0, end = 0; begin < by_root.size(); begin = end) {
+        while (end < by_root.size() && root[by_root[end]] == root[by_root[begin]]) ++end;
+        const std::vector<std::size_t> members(by_root.begin() + static_cast<std::ptrdiff_t>(begin),
+                                               by_root.begin() + static_cast<std::ptrdiff_t>(end));
         if (std::any_of(members.begin(), members.end(),
                         [&](std::size_t h) { return near_outer[h]; })) {
             plan.global_holes.insert(plan.global_holes.end(), members.begin(), members.end());
             continue;
         }
         HoleCluster cluster;
-        cluster.holes = members;
+        cluster.holes = members;  // ascending hole indices
         for (std::size_t h : members) cluster.owners.push_back(plan.holes[h].polygon);
         std::sort(cluster.owners.begin(), cluster.owners.end());
         cluster.owners.erase(std::unique(cluster.owners.begin(), cluster.owners.end()),
                              cluster.owners.end());
-        // No outer ring meets the (connected) union of the grown boxes, so each outer ring holds
-        // all of the cluster or none of it: one probe point decides.
+        // No outer ring meets the (connected) union of the grown hole regions, so each outer ring
+        // holds all of the cluster or none of it: one probe point decides.
         const HoleRef& first = plan.holes[members.front()];
         const Eigen::Vector2d probe = polygons[first.polygon].holes[first.hole].vertices.front();
         for (std::size_t p = 0; p < polygons.size() && !cluster.covered; ++p) {

@@ -9,6 +9,7 @@ foreach(src
     scan_polygon_test.cpp
     edge_index_test.cpp
     labeled_union_test.cpp
+    union_plan_test.cpp
     room_mapping_test.cpp
     labeled_map_test.cpp
     geojson_test.cpp
