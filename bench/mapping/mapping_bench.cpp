@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <polyclipping/clipper.hpp>
 #include <random>
 
 #include "SyntheticScene.hpp"
@@ -13,6 +14,17 @@
 #include "mapping/LineDetection.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mapping/ScanPolygon.hpp"
+
+// Under valgrind --tool=callgrind --instr-atstart=no, only the measured loops are instrumented
+// (the map set-up would otherwise take minutes): instructions per iteration = Ir / iterations.
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define ARIADNE_INSTRUMENT_START() CALLGRIND_START_INSTRUMENTATION
+#define ARIADNE_INSTRUMENT_STOP() CALLGRIND_STOP_INSTRUMENTATION
+#else
+#define ARIADNE_INSTRUMENT_START()
+#define ARIADNE_INSTRUMENT_STOP()
+#endif
 
 namespace {
 
@@ -137,18 +149,67 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     std::vector<geometry::LabeledPolygon> inputs = a.polygons();
     inputs.insert(inputs.end(), b.polygons().begin(), b.polygons().end());
     UnionResult r;
+    ARIADNE_INSTRUMENT_START();
     for (auto _ : state) {
         r = LabeledUnion(inputs, UnionConfig{});
         benchmark::DoNotOptimize(r);
     }
+    ARIADNE_INSTRUMENT_STOP();
     state.counters["edges_a"] = static_cast<double>(EdgeCount(a.data()));
     state.counters["edges_b"] = static_cast<double>(EdgeCount(b.data()));
     std::size_t out = 0;
     for (const auto& p : r.polygons) out += geometry::Edges(p).size();
     state.counters["edges_out"] = static_cast<double>(out);
     state.counters["area_m2"] = r.area_m2;
+    std::size_t holes_in = 0, outer_in = 0;
+    for (const auto& p : inputs) {
+        holes_in += p.holes.size();
+        outer_in += p.outer.vertices.size();
+    }
+    state.counters["polygons_in"] = static_cast<double>(inputs.size());
+    state.counters["outer_vertices_in"] = static_cast<double>(outer_in);
+    state.counters["holes_in"] = static_cast<double>(holes_in);
+    state.counters["local_clusters"] = static_cast<double>(r.local_clusters);
+    state.counters["global_holes"] = static_cast<double>(r.global_holes);
+    state.counters["strict_rerun"] = r.strictly_simple_pass;
 }
 BENCHMARK(BM_UnionOfTwoMaps)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+/// The floor under BM_UnionOfTwoMaps: Clipper's own Vatti sweep over every ring of the same
+/// inputs (integer conversion included, no labels, no local holes, no cleaning).
+void BM_ClipperUnionAlone(benchmark::State& state) {
+    const auto edges = static_cast<std::size_t>(state.range(0));
+    const LabeledMap a = HallMap(edges, 1), b = HallMap(edges, 2);
+    std::vector<geometry::LabeledPolygon> inputs = a.polygons();
+    inputs.insert(inputs.end(), b.polygons().begin(), b.polygons().end());
+    const double s = UnionConfig{}.scale_per_m;
+    const auto to_path = [s](const geometry::Ring2& ring) {
+        ClipperLib::Path path;
+        for (const Vector2d& v : ring) {
+            path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(v.x() * s)),
+                              static_cast<ClipperLib::cInt>(std::llround(v.y() * s)));
+        }
+        return path;
+    };
+    std::size_t out_rings = 0;
+    ARIADNE_INSTRUMENT_START();
+    for (auto _ : state) {
+        ClipperLib::Paths paths;
+        for (const auto& p : inputs) {
+            paths.push_back(to_path(p.outer.vertices));
+            for (const auto& h : p.holes) paths.push_back(to_path(h.vertices));
+        }
+        ClipperLib::Clipper clipper;
+        clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+        ClipperLib::PolyTree tree;
+        clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+        out_rings = static_cast<std::size_t>(tree.Total());
+        benchmark::DoNotOptimize(out_rings);
+    }
+    ARIADNE_INSTRUMENT_STOP();
+    state.counters["rings_out"] = static_cast<double>(out_rings);
+}
+BENCHMARK(BM_ClipperUnionAlone)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 /// The per-scan cost in practice: one scan polygon merged into a map of that many edges.
 void BM_MergeScanIntoMap(benchmark::State& state) {

@@ -264,8 +264,12 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
         global.push_back(ToPath(ring.vertices, s));
         AppendEdges(ring, edges);
     };
+    const auto add_global_hole = [&](const LabeledRing& ring) {
+        add_global(ring);
+        ++result.global_holes;
+    };
     for (const LabeledPolygon& p : polygons) add_global(p.outer);
-    for (std::size_t h : plan.global_holes) add_global(hole(h));
+    for (std::size_t h : plan.global_holes) add_global_hole(hole(h));
     std::vector<std::pair<cl::Paths, const LabeledRing*>> local_holes;
     for (const HoleCluster& cluster : plan.local) {
         if (cluster.covered) continue;
@@ -278,7 +282,7 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
             local_holes.push_back({std::move(*x), nullptr});
             for (std::size_t h : cluster.holes) AppendEdges(hole(h), edges);
         } else {
-            for (std::size_t h : cluster.holes) add_global(hole(h));
+            for (std::size_t h : cluster.holes) add_global_hole(hole(h));
         }
     }
 

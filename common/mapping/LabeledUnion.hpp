@@ -18,6 +18,7 @@ struct UnionResult {
     std::size_t slivers_removed = 0;    ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
     std::size_t local_clusters = 0;     ///< clusters of holes resolved locally (see UnionPlan.hpp)
+    std::size_t global_holes = 0;       ///< input holes that went through the global sweep
     std::size_t holes_unplaced = 0;     ///< local holes no result polygon held (never expected)
 };
 

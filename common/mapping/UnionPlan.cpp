@@ -83,12 +83,30 @@ bool RegionsNear(const geometry::Ring2& p, const Eigen::AlignedBox2d& p_box,
         (q_box.contains(p.front()) && geometry::PointInRing(q, p.front()))) {
         return true;
     }
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        for (std::size_t j = 0; j < q.size(); ++j) {
-            if (SegmentsWithin(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()],
-                               2.0 * margin)) {
+    // Only edges that reach the other ring's box (grown by 2 margin) can come that near it: most
+    // edges of two neighbouring rings are skipped by one box test instead of |p| |q| pair tests.
+    const double d = 2.0 * margin;
+    const auto reaches = [d](const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                             const Eigen::AlignedBox2d& box) {
+        return std::min(a.x(), b.x()) - d <= box.max().x() &&
+               std::max(a.x(), b.x()) + d >= box.min().x() &&
+               std::min(a.y(), b.y()) - d <= box.max().y() &&
+               std::max(a.y(), b.y()) + d >= box.min().y();
+    };
+    const auto reaching = [&](const geometry::Ring2& ring, const Eigen::AlignedBox2d& box) {
+        std::vector<std::size_t> out;
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            if (reaches(ring[i], ring[(i + 1) % ring.size()], box)) out.push_back(i);
+        }
+        return out;
+    };
+    const std::vector<std::size_t> p_edges = reaching(p, q_box);
+    if (p_edges.empty()) return false;
+    const std::vector<std::size_t> q_edges = reaching(q, p_box);
+    for (std::size_t i : p_edges) {
+        for (std::size_t j : q_edges) {
+            if (SegmentsWithin(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()], d))
                 return true;
-            }
         }
     }
     return false;
