@@ -208,6 +208,21 @@ std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionP
 
 }  // namespace
 
+LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
+    LabelLengths out;
+    const auto ring = [&](const LabeledRing& r) {
+        const std::size_t n = r.vertices.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const double length = (r.vertices[(i + 1) % n] - r.vertices[i]).norm();
+            const bool seen = i >= r.labels.size() || r.labels[i] == geometry::EdgeLabel::kSeen;
+            (seen ? out.seen_m : out.unseen_m) += length;
+        }
+    };
+    ring(polygon.outer);
+    for (const LabeledRing& hole : polygon.holes) ring(hole);
+    return out;
+}
+
 LabeledRing Reversed(const LabeledRing& ring) {
     // Edge j of the reversed ring runs v[n-1-j] -> v[n-2-j], the old edge n-2-j (mod n).
     LabeledRing out;
@@ -249,8 +264,12 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
         global.push_back(ToPath(ring.vertices, s));
         AppendEdges(ring, edges);
     };
+    const auto add_global_hole = [&](const LabeledRing& ring) {
+        add_global(ring);
+        ++result.global_holes;
+    };
     for (const LabeledPolygon& p : polygons) add_global(p.outer);
-    for (std::size_t h : plan.global_holes) add_global(hole(h));
+    for (std::size_t h : plan.global_holes) add_global_hole(hole(h));
     std::vector<std::pair<cl::Paths, const LabeledRing*>> local_holes;
     for (const HoleCluster& cluster : plan.local) {
         if (cluster.covered) continue;
@@ -263,7 +282,7 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
             local_holes.push_back({std::move(*x), nullptr});
             for (std::size_t h : cluster.holes) AppendEdges(hole(h), edges);
         } else {
-            for (std::size_t h : cluster.holes) add_global(hole(h));
+            for (std::size_t h : cluster.holes) add_global_hole(hole(h));
         }
     }
 
@@ -283,9 +302,10 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     assembler.PlaceHoles();
     result.local_clusters = plan.local.size();
     for (const LabeledPolygon& p : result.polygons) {
+        const LabelLengths lengths = MeasureLabels(p);
         result.area_m2 += geometry::Area(p);
-        result.seen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kSeen);
-        result.unseen_length_m += geometry::LabeledLength(p, geometry::EdgeLabel::kUnseen);
+        result.seen_length_m += lengths.seen_m;
+        result.unseen_length_m += lengths.unseen_m;
     }
     return result;
 }

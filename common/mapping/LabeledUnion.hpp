@@ -18,6 +18,7 @@ struct UnionResult {
     std::size_t slivers_removed = 0;    ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
     std::size_t local_clusters = 0;     ///< clusters of holes resolved locally (see UnionPlan.hpp)
+    std::size_t global_holes = 0;       ///< input holes that went through the global sweep
     std::size_t holes_unplaced = 0;     ///< local holes no result polygon held (never expected)
 };
 
@@ -30,6 +31,15 @@ struct UnionResult {
 /// same. Input rings may have either orientation; rings with fewer than three vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
+
+/// Total lengths of the seen and the unseen edges of a polygon (outer ring and holes), m.
+struct LabelLengths {
+    double seen_m = 0.0;
+    double unseen_m = 0.0;
+};
+
+/// Measures both labels in one pass, without building the edge list.
+LabelLengths MeasureLabels(const geometry::LabeledPolygon& polygon);
 
 /// Reverses a labelled ring, keeping every label on its edge.
 geometry::LabeledRing Reversed(const geometry::LabeledRing& ring);
