@@ -23,7 +23,7 @@ build_pkgs=(
   libcli11-dev libspdlog-dev nlohmann-json3-dev
   iproute2 procps
 )
-bench_pkgs=(python3 python3-numpy python3-open3d)
+bench_pkgs=(python3 python3-numpy python3-open3d valgrind)
 runtime_pkgs=(
   libfastrtps2.9 fastdds-tools libtinyxml2-9 libceres3 libopencv-imgcodecs406 libembree3-3 libassimp5
   libyaml-cpp0.7 libpolyclipping22 libspdlog1.10 iproute2
