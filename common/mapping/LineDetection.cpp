@@ -69,17 +69,30 @@ Indices Gather(const Workspace& ws, const LineFit& line, double tolerance) {
     return out;
 }
 
-/// Splits inliers into runs along the line wherever consecutive ones are more than max_gap apart.
+/// Consecutive inliers of a line belong to one run when they are at most max_gap_m apart along
+/// it, or when the gap subtends at most max_gap_angle_rad at the viewpoint (the origin of the
+/// workspace): far walls are sampled an angular step apart, not a fixed distance.
+bool Bridged(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double gap_m,
+             const LineDetectionConfig& c) {
+    if (gap_m <= c.max_gap_m) return true;
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    return std::atan2(std::abs(cross), a.dot(b)) <= c.max_gap_angle_rad;
+}
+
+/// Splits inliers into runs along the line wherever consecutive ones are not Bridged.
 std::vector<Indices> SplitRuns(const Workspace& ws, const LineFit& line, Indices inliers,
-                               double max_gap) {
+                               const LineDetectionConfig& c) {
     std::sort(inliers.begin(), inliers.end(), [&](std::size_t a, std::size_t b) {
         return line.Along(ws.points[a]) < line.Along(ws.points[b]);
     });
     std::vector<Indices> runs;
     for (std::size_t k = 0; k < inliers.size(); ++k) {
-        if (k == 0 ||
-            line.Along(ws.points[inliers[k]]) - line.Along(ws.points[inliers[k - 1]]) > max_gap) {
+        const Eigen::Vector2d& p = ws.points[inliers[k]];
+        if (k == 0) {
             runs.emplace_back();
+        } else {
+            const Eigen::Vector2d& q = ws.points[inliers[k - 1]];
+            if (!Bridged(q, p, line.Along(p) - line.Along(q), c)) runs.emplace_back();
         }
         runs.back().push_back(inliers[k]);
     }
@@ -104,7 +117,7 @@ std::optional<DetectedLine> GrowLine(Workspace& ws, Indices run, const LineDetec
     for (int iteration = 0; iteration < 4; ++iteration) {
         const LineFit fit = FitLine(ws.points, run);
         Indices next =
-            BestOverlap(SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c.max_gap_m), run);
+            BestOverlap(SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c), run);
         if (next.size() < static_cast<std::size_t>(c.min_line_points)) return std::nullopt;
         const bool stable = next.size() == run.size();
         run = std::move(next);
@@ -137,7 +150,7 @@ std::size_t HoughRound(Workspace& ws, const LineDetectionConfig& c,
         coarse.centroid = peak[1] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
         coarse.direction = Eigen::Vector2d(-std::sin(theta), std::cos(theta));
         for (Indices& run :
-             SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c.max_gap_m)) {
+             SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c)) {
             std::erase_if(run, [&](std::size_t i) { return ws.used[i] != 0; });
             if (run.size() < static_cast<std::size_t>(c.min_line_points)) continue;
             if (auto line = GrowLine(ws, std::move(run), c)) {

@@ -31,6 +31,11 @@ struct LineDetectionConfig {
     int max_rounds = 4;               ///< Hough rounds on the points still unexplained
     double inlier_distance_m = 0.04;  ///< points this near a line support it, m
     double max_gap_m = 0.30;          ///< a line splits where its inliers are further apart, m
+    /// ... unless the gap subtends at most this angle at the viewpoint: the scanner's returns
+    /// lie an angular step apart, so their spacing grows with range (1 deg is 0.44 m at 25 m)
+    /// and a far wall would otherwise fall apart into dropped points. 3 deg bridges two lost
+    /// returns of a 1 deg fan; a 0.9 m door stays open out to 17 m. 0 disables it, rad.
+    double max_gap_angle_rad = geometry::DegToRad(3.0);
     int min_line_points = 5;          ///< fewest inliers of a line of positive length
     double min_line_length_m = 0.20;  ///< shortest line of positive length, m
     double corner_snap_m = 0.15;      ///< ends this near two lines' crossing move onto it, m

@@ -75,6 +75,43 @@ TEST(LineDetection, DoorSplitsAWallIntoTwoCollinearLines) {
     EXPECT_LT(EndpointError(lines, {3, 0.45}, {3, 2}), 0.05);
 }
 
+/// A 181-ray fan (1 deg) sees a wall 25 m away with returns 0.44 m apart, more than max_gap_m,
+/// and a pitched scanner's thin slice band loses some of them. The wall is still one line (the
+/// gap test is angular at range), while a 0.9 m door 8.5 m away (4 deg) still splits its wall.
+TEST(LineDetection, FarWallSampledAtTheAngularStepIsOneLineAndNearDoorsStayOpen) {
+    test::Scene scene;
+    scene.walls.push_back({{25, -8}, {25, 5}});
+    scene.walls.push_back({{1, 6}, {5.55, 6}});
+    scene.walls.push_back({{6.45, 6}, {12, 6}});
+    std::mt19937 rng(9);
+    const Slice2D slice = test::SimulateSlice(scene, SliceViewpoint{}, 181, 0.01, rng);
+    // Every fifth return of the far wall is lost, as in a 0.1 m band at 25 m.
+    Slice2D thinned = slice;
+    thinned.points_m.clear();
+    thinned.bearing_rad.clear();
+    thinned.range_m.clear();
+    int far = 0;
+    for (std::size_t i = 0; i < slice.points_m.size(); ++i) {
+        if (slice.points_m[i].x() > 20.0 && (far++ % 5) == 4) continue;
+        thinned.points_m.push_back(slice.points_m[i]);
+        thinned.bearing_rad.push_back(slice.bearing_rad[i]);
+        thinned.range_m.push_back(slice.range_m[i]);
+    }
+    const auto lines = Positive(DetectLines(thinned, LineDetectionConfig{}));
+    int far_lines = 0;
+    for (const auto& l : lines) far_lines += l.a_m.x() > 20.0;
+    EXPECT_EQ(far_lines, 1);
+    EXPECT_LT(EndpointError(lines, {25, -8}, {25, 5}), 1.0);
+    EXPECT_LT(EndpointError(lines, {1, 6}, {5.55, 6}), 0.7);
+    EXPECT_LT(EndpointError(lines, {6.45, 6}, {12, 6}), 0.7);
+    // Gaps measured in metres alone (the behaviour before max_gap_angle_rad): the far wall is lost.
+    LineDetectionConfig metric_only;
+    metric_only.max_gap_angle_rad = 0.0;
+    int far_metric = 0;
+    for (const auto& l : Positive(DetectLines(thinned, metric_only))) far_metric += l.a_m.x() > 20.0;
+    EXPECT_EQ(far_metric, 0);
+}
+
 TEST(LineDetection, ThinPillarBecomesALineOfLengthZero) {
     test::Scene scene;
     test::AddLoop(scene, {{-1, -3}, {5, -3}, {5, 3}, {-1, 3}});
