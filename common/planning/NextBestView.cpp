@@ -120,7 +120,8 @@ NextBestViewPlan PlanNextBestView(const PlanningInput& input, const PlanningConf
         for (std::size_t s = 0; s < input.slices.size(); ++s) {
             models.push_back(std::make_unique<SliceModel>(input.slices[s], config));
             plan.slices.push_back(PlanSlice(*models.back(), obstacles, input.T_map_robot, config,
-                                            check, DeriveSeed(config.seed, s)));
+                                            check, DeriveSeed(config.seed, s),
+                                            input.scan_positions_m));
         }
         CombineSlices(plan, models, config.score);
         Conclude(plan);

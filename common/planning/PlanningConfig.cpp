@@ -83,6 +83,13 @@ std::vector<std::string> Validate(const PlanningConfig& config) {
     RequireNonNegative(config.score.c2_per_rad, "score.c2_per_rad", errors);
     ValidateRouter(config.router, errors);
     RequireNonNegative(config.min_gain_deg, "min_gain_deg", errors);
+    if (!(config.laser.overlap_max_range_m > 0.0)) {
+        errors.push_back("laser.overlap_max_range_m must be > 0");
+    }
+    if (!(config.max_view_step_m > 0.0)) errors.push_back("max_view_step_m must be > 0");
+    if (!(config.object_hole_max_area_m2 >= 0.0)) {
+        errors.push_back("object_hole_max_area_m2 must be >= 0");
+    }
     if (!(config.min_overlap_fraction >= 0.0 && config.min_overlap_fraction <= 1.0)) {
         errors.push_back("min_overlap_fraction must lie in [0, 1]");
     }
@@ -95,9 +102,11 @@ std::vector<std::string> Validate(const PlanningConfig& config) {
 
 RangeLimits RangeForHeight(const PlanningConfig& config, double height_m) {
     for (const SliceRangeConfig& r : config.slice_ranges) {
-        if (std::abs(r.height_m - height_m) <= 0.01) return {r.min_range_m, r.max_range_m};
+        if (std::abs(r.height_m - height_m) <= 0.01) {
+            return {r.min_range_m, r.max_range_m, config.laser.overlap_max_range_m};
+        }
     }
-    return {config.laser.min_range_m, config.laser.max_range_m};
+    return {config.laser.min_range_m, config.laser.max_range_m, config.laser.overlap_max_range_m};
 }
 
 int RaysPerTurn(const LaserConfig& laser) {

@@ -13,6 +13,10 @@ struct LaserConfig {
     double angular_step_deg = 1.0;  ///< angle between neighbouring rays, deg; must divide 180
     double min_range_m = 0.5;       ///< hits nearer than this are not measured, m
     double max_range_m = 15.0;      ///< hits farther than this are not measured, m
+    /// Seen edges up to this range count as overlap for registration (not as gain): the real
+    /// scanner measures to 32 m and the registration uses the map to 30 m, so in a large hall
+    /// the walls 15-30 m away are what registers the next scan. m
+    double overlap_max_range_m = 30.0;
 };
 
 /// Range limits for the slice cut at one height; overrides LaserConfig's limits there.
@@ -63,6 +67,18 @@ struct PlanningConfig {
     double min_gain_deg = 3.0;  ///< a view must see unseen edges over at least this fan angle, deg
     /// Share of the fan's rays that must hit seen edges, so the scan can be registered.
     double min_overlap_fraction = 0.2;
+    /// A view must lie within this distance of an earlier scan position (PlanningInput::
+    /// scan_positions_m), so that the scan-to-map registration finds its surroundings densely
+    /// sampled and its odometry guess close: a 181 x 256 scan from 0.85 m samples the floor
+    /// at <= 0.3 m (the registration's source voxel) only out to about 5.6 m, and the odometry
+    /// drifts about 2 % of the distance driven. Without it the first castle_hall step went
+    /// 18 m and failed to register (docs/mission.md). m
+    double max_view_step_m = 6.0;
+    /// Holes of the free space up to this area count as objects: all their edges are taken as
+    /// seen. Such a hole is what the scans around a thin or small object left (a cluster's
+    /// shadows intersect there); its unseen edges can never turn seen, and without this the
+    /// robot kept circling a 0.2 m^2 one in small_room for 56 scans at 95.8 %. m^2
+    double object_hole_max_area_m2 = 0.5;
     /// A view must leave the robot room to turn on the spot (the disc swept by the inflated
     /// footprint free), so that it can take the scan's heading and leave again; false: the
     /// footprint at the view's heading only has to fit.
@@ -76,8 +92,9 @@ std::vector<std::string> Validate(const PlanningConfig& config);
 
 /// The laser's range limits for a slice at height_m: the matching override or the defaults.
 struct RangeLimits {
-    double min_m = 0.5;   ///< m
-    double max_m = 15.0;  ///< m
+    double min_m = 0.5;          ///< m
+    double max_m = 15.0;         ///< gain (unseen edges) up to here, m
+    double overlap_max_m = 0.0;  ///< overlap (seen edges) up to here; below max_m: max_m, m
 };
 RangeLimits RangeForHeight(const PlanningConfig& config, double height_m);
 

@@ -67,6 +67,11 @@ std::string FindInputError(const PlanningInput& input) {
         const std::string e = SliceError(input.slices[i], "slices[" + std::to_string(i) + "]");
         if (!e.empty()) return e;
     }
+    for (std::size_t i = 0; i < input.scan_positions_m.size(); ++i) {
+        if (!input.scan_positions_m[i].allFinite()) {
+            return "scan_positions_m[" + std::to_string(i) + "] is not finite";
+        }
+    }
     for (std::size_t i = 0; i < input.boxes.size(); ++i) {
         const std::string e = BoxError(input.boxes[i], "boxes[" + std::to_string(i) + "]");
         if (!e.empty()) return e;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct PlanningInput {
     std::vector<geometry::OrientedBox> boxes;  ///< segmented objects, map frame; those overlapping
                                                ///< the robot's height are obstacles
     geometry::Pose2 T_map_robot;               ///< the robot's current pose
+    /// Where the scans of the map were taken (map frame, m), the current one included. Views
+    /// farther than PlanningConfig::max_view_step_m from all of them are refused (the map is
+    /// too sparse there to register a scan against); empty: no such limit.
+    std::vector<Eigen::Vector2d> scan_positions_m;
 };
 
 /// The first problem found in the input (a NaN, a ring whose labels do not match its vertices,

@@ -10,7 +10,8 @@
 
 namespace ariadne::planning {
 
-/// One slice prepared for a planning step: its edge grid, its laser range and a rater. Refers
+/// One slice prepared for a planning step: its edge grid (where the edges of holes up to
+/// PlanningConfig::object_hole_max_area_m2 count as seen), its laser range and a rater. Refers
 /// to the slice (which must outlive it); not copyable or movable because the rater refers to
 /// the grid.
 class SliceModel {

@@ -1,7 +1,9 @@
 #include "planning/SlicePlanner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "planning/CandidateSampler.hpp"
@@ -70,16 +72,24 @@ void DrawCandidates(SlicePlan& plan, const SliceModel& model,
     }
 }
 
+// Distance from p to the nearest scan position (+inf without any), m.
+double StepFromScans(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& scans_m) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& s : scans_m) best = std::min(best, (p - s).norm());
+    return best;
+}
+
 void RateCandidates(SlicePlan& plan, SliceModel& model,
                     const std::vector<geometry::OrientedBox>& obstacles,
-                    const geometry::Pose2& robot, const PlanningConfig& config) {
+                    const geometry::Pose2& robot, const PlanningConfig& config,
+                    const std::vector<Eigen::Vector2d>& scan_positions_m) {
     const int min_gain = MinGainRays(config);
     const int window = model.Rater().Fan().window_rays;
     const int min_overlap =
         static_cast<int>(std::ceil(config.min_overlap_fraction * window - 1e-9));
     for (Candidate& c : plan.candidates) {
         if (c.status != CandidateStatus::kNotChecked) continue;
-        const ViewRating rating = model.Rater().Rate(c.T_map_view.Translation());
+        const ViewRating rating = model.Rater().Rate(c.T_map_view.Translation(), min_overlap);
         c.T_map_view.yaw_rad = rating.heading_rad;
         c.gain_rays = rating.gain_rays;
         c.overlap_rays = rating.overlap_rays;
@@ -100,6 +110,11 @@ void RateCandidates(SlicePlan& plan, SliceModel& model,
             Reject(c, CandidateStatus::kOverlapTooSmall,
                    std::to_string(c.overlap_rays) + " rays on seen edges, need " +
                        std::to_string(min_overlap) + " to register");
+        } else if (const double step = StepFromScans(c.T_map_view.Translation(), scan_positions_m);
+                   !scan_positions_m.empty() && step > config.max_view_step_m) {
+            Reject(c, CandidateStatus::kOverlapTooSmall,
+                   FormatNumber(step) + " m from the nearest scan, more than " +
+                       FormatNumber(config.max_view_step_m) + " m: too far to register");
         } else {
             c.bound_score = BoundScore(c.gain_rays, robot, c.T_map_view, config.score);
         }
@@ -137,7 +152,8 @@ bool NoViableView(SlicePlan& plan, int min_gain) {
 
 SlicePlan PlanSlice(SliceModel& model, const std::vector<geometry::OrientedBox>& obstacles,
                     const geometry::Pose2& T_map_robot, const PlanningConfig& config,
-                    const ReachabilityCheck& check, std::uint64_t seed) {
+                    const ReachabilityCheck& check, std::uint64_t seed,
+                    const std::vector<Eigen::Vector2d>& scan_positions_m) {
     SlicePlan plan;
     plan.height_m = model.Slice().height_m;
     plan.num_edges = model.Grid().Edges().size();
@@ -150,7 +166,7 @@ SlicePlan PlanSlice(SliceModel& model, const std::vector<geometry::OrientedBox>&
     DrawCandidates(plan, model, obstacles, config, seed);
     plan.times.sampling_ms = MsSince(start);
     start = Clock::now();
-    RateCandidates(plan, model, obstacles, T_map_robot, config);
+    RateCandidates(plan, model, obstacles, T_map_robot, config, scan_positions_m);
     plan.times.gain_ms = MsSince(start);
     if (NoViableView(plan, MinGainRays(config))) return plan;
 

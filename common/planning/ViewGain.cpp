@@ -135,11 +135,13 @@ ViewRater::ViewRater(const EdgeGrid& grid, const LaserConfig& laser, RangeLimits
     : grid_(grid), fan_(MakeRayFan(laser)), range_(range) {}
 
 void ViewRater::Classify(const Eigen::Vector2d& p) {
-    CastFullTurn(grid_, fan_, p, range_.max_m, hits_);
+    // Cast to the overlap range: seen edges count there, unseen ones only within max_m.
+    CastFullTurn(grid_, fan_, p, std::max(range_.max_m, range_.overlap_max_m), hits_);
     class_.assign(fan_.num_rays, kNothing);
     for (int k = 0; k < fan_.num_rays; ++k) {
         if (hits_.edge[k] < 0 || hits_.range_m[k] < range_.min_m) continue;
         const bool unseen = grid_.Edges()[hits_.edge[k]].label == geometry::EdgeLabel::kUnseen;
+        if (unseen && hits_.range_m[k] > range_.max_m) continue;
         class_[k] = unseen ? kUnseen : kSeen;
     }
 }
@@ -152,15 +154,26 @@ int ViewRater::CountInWindow(int start, std::uint8_t ray_class) const {
     return count;
 }
 
-ViewRating ViewRater::Rate(const Eigen::Vector2d& p) {
+ViewRating ViewRater::Rate(const Eigen::Vector2d& p, int min_overlap_rays) {
     Classify(p);
     const int n = fan_.num_rays, w = fan_.window_rays;
     // Eq. V(p): sliding window sums over the circular ray results, O(n).
     window_gain_.resize(n);
-    int sum = CountInWindow(0, kUnseen);
+    window_overlap_.resize(n);
+    int sum = CountInWindow(0, kUnseen), seen = CountInWindow(0, kSeen);
+    bool any_overlaps = false;
     for (int k = 0; k < n; ++k) {
         window_gain_[k] = sum;
+        window_overlap_[k] = seen;
+        any_overlaps |= seen >= min_overlap_rays;
         sum += (class_[(k + w) % n] == kUnseen) - (class_[k] == kUnseen);
+        seen += (class_[(k + w) % n] == kSeen) - (class_[k] == kSeen);
+    }
+    // Windows that cannot register do not compete (unless none can): V(p) = max over the rest.
+    if (any_overlaps) {
+        for (int k = 0; k < n; ++k) {
+            if (window_overlap_[k] < min_overlap_rays) window_gain_[k] = -1;
+        }
     }
     const int best = *std::max_element(window_gain_.begin(), window_gain_.end());
     const auto [run_start, run_len] = LongestBestRun(window_gain_, best);

@@ -38,7 +38,8 @@ void CastFullTurn(const EdgeGrid& grid, const RayFan& fan, const Eigen::Vector2d
 /// The rating of one position.
 struct ViewRating {
     int gain_rays = 0;       ///< V(p), or the gain of the requested window
-    int overlap_rays = 0;    ///< rays of the chosen window whose first hit is a seen edge in range
+    int overlap_rays = 0;    ///< rays of the chosen window whose first hit is a seen edge within
+                             ///< [min_m, max(max_m, overlap_max_m)]
     int window_start = 0;    ///< k of the chosen window's first ray
     double heading_rad = 0;  ///< theta = phi_max + pi/2, wrapped to (-pi, pi]
 };
@@ -53,7 +54,10 @@ class ViewRater {
     /// unseen edge at a range in [min, max] (paper, section 3). Among equal maxima the centre of
     /// the longest run of best windows is taken (so the unseen part sits mid-fan, with seen
     /// edges on both sides for registration); phi_max may then fall half a step between rays.
-    ViewRating Rate(const Eigen::Vector2d& p);
+    /// Only windows with at least min_overlap_rays on seen edges compete (the scan must still
+    /// register); when none has that many, the best window of all is returned (its overlap
+    /// tells the caller it falls short).
+    ViewRating Rate(const Eigen::Vector2d& p, int min_overlap_rays = 0);
 
     /// Gain and overlap of the fixed window starting at ray window_start, seen from p.
     ViewRating RateWindow(const Eigen::Vector2d& p, int window_start);
@@ -71,6 +75,7 @@ class ViewRater {
     RayHits hits_;
     std::vector<std::uint8_t> class_;  // 0 nothing measured, 1 seen edge, 2 unseen edge
     std::vector<int> window_gain_;
+    std::vector<int> window_overlap_;
 };
 
 }  // namespace ariadne::planning

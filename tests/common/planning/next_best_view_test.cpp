@@ -250,6 +250,58 @@ TEST(NextBestView, TooLittleOverlapIsReported) {
               PlanStatus::kOk);
 }
 
+// A 30 m x 6 m gallery whose only unseen edge is its far end (x = 30): only views beyond
+// x = 15 see it within the laser's 15 m. Views farther than max_view_step_m from every scan
+// position are refused (the map there is too sparse to register a scan against).
+TEST(NextBestView, ViewsStayWithinTheStepLimitOfTheScans) {
+    geometry::LabeledPolygon gallery;
+    gallery.outer.vertices = {{0, 0}, {30, 0}, {30, 6}, {0, 6}};
+    gallery.outer.labels = {EdgeLabel::kSeen, EdgeLabel::kUnseen, EdgeLabel::kSeen,
+                            EdgeLabel::kSeen};
+    PlanningInput input = test::OneSlice({gallery}, {2, 3, 0});
+    PlanningConfig config;
+    config.min_overlap_fraction = 0.0;
+    const auto check = test::StraightSegmentCheck::For(input);
+    // No scan positions: no limit, the view lies far beyond the step.
+    const auto free = PlanNextBestView(input, config, check);
+    ASSERT_TRUE(free.has_view) << free.reason;
+    EXPECT_GT(free.T_map_view.x_m - 2.0, config.max_view_step_m);
+    // Scanned only at the start: nothing registrable sees the far end.
+    input.scan_positions_m = {{2, 3}};
+    const auto near = PlanNextBestView(input, config, check);
+    EXPECT_FALSE(near.has_view);
+    EXPECT_EQ(near.status, PlanStatus::kInsufficientOverlap) << near.reason;
+    // A scan at x = 14 makes views up to x = 20 registrable, and those see the far end.
+    input.scan_positions_m.push_back({14, 3});
+    const auto relay = PlanNextBestView(input, config, check);
+    ASSERT_TRUE(relay.has_view) << relay.reason;
+    EXPECT_LE((relay.T_map_view.Translation() - Eigen::Vector2d(14, 3)).norm(),
+              config.max_view_step_m);
+    EXPECT_GT(relay.T_map_view.x_m, 15.0);
+}
+
+// A room seen all around but for a 0.4 m x 0.4 m hole whose edges are all unseen: the shadows
+// of a thin object the scans surrounded. No view can make them seen, so exploration is complete;
+// counting them unseen (object_hole_max_area_m2 = 0) keeps planning views of it forever.
+TEST(NextBestView, SmallUnseenHolesAreObjectsNotUnexploredSpace) {
+    geometry::LabeledPolygon room{test::Rectangle(0, 0, 10, 8), {}};
+    room.holes.push_back(test::Rectangle(4.8, 3.8, 5.2, 4.2, true, EdgeLabel::kUnseen));
+    const PlanningInput input = test::OneSlice({room}, {2, 2, 0});
+    const auto check = test::StraightSegmentCheck::For(input);
+    const auto plan = PlanNextBestView(input, PlanningConfig{}, check);
+    EXPECT_FALSE(plan.has_view);
+    EXPECT_EQ(plan.status, PlanStatus::kNoUnseenEdges) << plan.reason;
+    PlanningConfig literal;
+    literal.object_hole_max_area_m2 = 0.0;
+    const auto chasing = PlanNextBestView(input, literal, check);
+    EXPECT_TRUE(chasing.has_view) << chasing.reason;
+    // A larger unexplored hole (2 m x 2 m) stays unexplored space.
+    room.holes.back() = test::Rectangle(4, 3, 6, 5, true, EdgeLabel::kUnseen);
+    const PlanningInput big = test::OneSlice({room}, {2, 2, 0});
+    EXPECT_TRUE(PlanNextBestView(big, PlanningConfig{}, test::StraightSegmentCheck::For(big))
+                    .has_view);
+}
+
 TEST(NextBestView, BadInputGivesAClearResultNeverACrash) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const auto expect = [](const PlanningInput& in, PlanStatus status, const std::string& words,

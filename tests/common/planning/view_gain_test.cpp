@@ -87,6 +87,52 @@ TEST(ViewGain, RangeLimitsDropFarHits) {
     EXPECT_EQ(far_only.Rate(p).gain_rays, RaysBetween(lo, hi, 1.0) - RaysBetween(from, to, 1.0));
 }
 
+// Overlap (rays on seen edges) counts out to the overlap range, gain only to max_m: from
+// (4, 2) the window facing south sees walls 2 to 6.3 m away; with a 5 m laser but a 15 m
+// overlap range all 181 rays overlap, while the gain (the gap, 8 m away) is the same.
+TEST(ViewGain, OverlapCountsSeenEdgesBeyondTheGainRange) {
+    const auto grid = GridOf({test::RoomWithUnseenGap()});
+    const Eigen::Vector2d p(4.0, 2.0);
+    ViewRater gain_range_only(grid, LaserConfig{}, {0.5, 5.0});
+    ViewRater with_overlap(grid, LaserConfig{}, {0.5, 5.0, 15.0});
+    const ViewRating a = gain_range_only.RateWindow(p, 180);
+    const ViewRating b = with_overlap.RateWindow(p, 180);
+    EXPECT_EQ(b.overlap_rays, RaysPerWindow(LaserConfig{}));
+    EXPECT_LT(a.overlap_rays, b.overlap_rays);
+    EXPECT_EQ(a.gain_rays, b.gain_rays);
+    // The gap 8 m away is beyond the 5 m gain range either way.
+    EXPECT_EQ(with_overlap.Rate(p).gain_rays, 0);
+    EXPECT_EQ(RangeForHeight(PlanningConfig{}, 0.5).overlap_max_m, 30.0);
+}
+
+// Right behind a first scan's fan the best half turn sees nearly only unseen edges: the
+// window must turn until enough of it lands on seen walls to register, giving up some gain,
+// instead of the view being refused for its best window's overlap.
+TEST(ViewGain, TheBestWindowThatStillOverlapsIsChosen) {
+    // 10 x 10 room, its left wall unseen; from (1, 5) the left-facing window is almost all gap.
+    geometry::LabeledPolygon room;
+    room.outer = test::Rectangle(0, 0, 10, 10);
+    room.outer.labels[3] = EdgeLabel::kUnseen;  // (0, 10) -> (0, 0)
+    const auto grid = GridOf({room});
+    ViewRater rater(grid, LaserConfig{}, {0.5, 15.0});
+    const Eigen::Vector2d p(1.0, 5.0);
+    const ViewRating free = rater.Rate(p);
+    const ViewRating needs_overlap = rater.Rate(p, 60);
+    EXPECT_LT(free.overlap_rays, 60);
+    EXPECT_GE(needs_overlap.overlap_rays, 60);
+    EXPECT_LT(needs_overlap.gain_rays, free.gain_rays);
+    EXPECT_GT(needs_overlap.gain_rays, 0);
+    // The gain is then the best of the windows with enough overlap.
+    int best = 0;
+    for (int k = 0; k < rater.Fan().num_rays; ++k) {
+        const ViewRating r = rater.RateWindow(p, k);
+        if (r.overlap_rays >= 60) best = std::max(best, r.gain_rays);
+    }
+    EXPECT_EQ(needs_overlap.gain_rays, best);
+    // No window with 400 rays exists: the unconstrained best comes back.
+    EXPECT_EQ(rater.Rate(p, 400).gain_rays, free.gain_rays);
+}
+
 TEST(ViewGain, PillarShadowsPartOfTheGap) {
     auto room = test::RoomWithUnseenGap();
     // A 1 m pillar centred straight above p: it hides directions 90 +- atan(0.5 / 2.5) deg.
