@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "control/CollisionScene.hpp"
 #include "control/Rollout.hpp"
@@ -42,6 +43,24 @@ std::vector<geometry::OrientedBox> BoxesInMap(const scan_processing::ScanProcess
         out.push_back(b);
     }
     return out;
+}
+
+// The disc swept by the footprint turning about the robot origin, grown by margin_m, as a CCW
+// 16-gon (circumscribing the disc) with unseen edges.
+geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
+                                     const geometry::Pose2& T_map_robot, double margin_m) {
+    const double fx = std::abs(f.offset_x_m) + 0.5 * f.length_m;
+    const double fy = std::abs(f.offset_y_m) + 0.5 * f.width_m;
+    constexpr int kSides = 16;
+    const double r = (std::hypot(fx, fy) + margin_m) / std::cos(std::numbers::pi / kSides);
+    geometry::LabeledPolygon polygon;
+    for (int k = 0; k < kSides; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / kSides;
+        polygon.outer.vertices.push_back(
+            geometry::TransformPoint(T_map_robot, Eigen::Vector2d(r * std::cos(a), r * std::sin(a))));
+    }
+    polygon.outer.labels.assign(kSides, geometry::EdgeLabel::kUnseen);
+    return polygon;
 }
 
 // The footprint of the standing robot (grown by margin_m) as a CCW polygon with unseen edges.
@@ -150,9 +169,12 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
         result.cloud_map, mapping::MakeViewpoint(result.registration.T_map_robot, scan.geometry),
         config_.mapping);
     if (config_.standing_footprint_margin_m >= 0.0) {
+        const auto& f = config_.rollout.footprint;
+        const double margin = config_.standing_footprint_margin_m;
         AddStandingFootprint(slices,
-                             StandingFootprint(config_.rollout.footprint, result.T_map_robot,
-                                               config_.standing_footprint_margin_m),
+                             config_.standing_turning_disc
+                                 ? TurningDisc(f, result.T_map_robot, margin)
+                                 : StandingFootprint(f, result.T_map_robot, margin),
                              config_.mapping.merge);
     }
     result.merges = map_.MergeScan(slices);
@@ -185,6 +207,9 @@ void Explorer::Plan(ScanCycleResult& result) const {
     }
     if (config_.objects_as_obstacles) input.boxes = objects_.Boxes();
     input.T_map_robot = result.T_map_robot;
+    for (const Eigen::Isometry3d& T : registrar_.Poses()) {
+        input.scan_positions_m.push_back(T.translation().head<2>());
+    }
     planning::PlanningConfig planning = config_.planning;
     planning.seed = planning::DeriveSeed(config_.seed, scans_);
     const planning::ReachabilityCheck check = MakeCheck(result.T_map_robot);

@@ -52,6 +52,13 @@ struct MissionConfig {
     /// the body behind the 180 deg fan lies outside the first scan's polygon and the rollout
     /// could not start. Negative disables it, m.
     double standing_footprint_margin_m = 0.05;
+    /// The region united with each scan's polygon is the disc the robot sweeps turning on the
+    /// spot (grown by the margin), not just its footprint: the robot stands there and can turn
+    /// there (views are only chosen where it can). With the bare footprint the first scan, whose
+    /// 180 deg fan starts at the scanner, leaves the robot's rear in a 5 cm pocket, and every
+    /// view that needs a turn at the start collides with the pocket at once (office_floor: 32
+    /// of 32 checks).
+    bool standing_turning_disc = true;
 };
 
 /// Checks every part; one message per problem, naming the field.
