@@ -21,3 +21,8 @@ ariadne_set_target_options(ariadne_dds)
 configure_file(${PROJECT_SOURCE_DIR}/deploy/dds/ariadne_profiles.xml
                ${PROJECT_BINARY_DIR}/share/ariadne/dds/ariadne_profiles.xml COPYONLY)
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/dds/ariadne_profiles.xml DESTINATION share/ariadne/dds)
+# make-profiles.sh writes the unicast / Discovery Server variants of that file on a robot host
+# (docs/deployment.md); it reads the ariadne_profiles.xml beside it.
+configure_file(${PROJECT_SOURCE_DIR}/deploy/dds/make-profiles.sh
+               ${PROJECT_BINARY_DIR}/share/ariadne/dds/make-profiles.sh COPYONLY)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/dds/make-profiles.sh DESTINATION share/ariadne/dds)
