@@ -97,6 +97,16 @@ fdds::Topic& ParticipantCore::GetTopic(std::string_view name, fdds::TypeSupport 
     }
     const std::string type_name = type.get_type_name();
     if (participant_->find_type(type_name).empty()) {
+        // Fast DDS 2.9.1's Discovery Server (fast-discovery-server, Debian 12) dies with SIGSEGV
+        // in TypeObjectFactory::build_dynamic_type on the type objects of our odometry and goal
+        // readers (measured, docs/deployment.md): clients of a server do not send type objects.
+        // Type names and type information still go out, so matching is unchanged.
+        const auto protocol = participant_->get_qos().wire_protocol().builtin.discovery_config
+                                  .discoveryProtocol;
+        if (protocol == eprosima::fastrtps::rtps::DiscoveryProtocol::CLIENT ||
+            protocol == eprosima::fastrtps::rtps::DiscoveryProtocol::SUPER_CLIENT) {
+            type->auto_fill_type_object(false);
+        }
         ThrowUnlessOk(type.register_type(participant_), "registering DDS type " + type_name);
     }
     fdds::Topic* topic =
