@@ -3,7 +3,7 @@
 # The process harness (support/): real executables as separate processes, captured output,
 # waits with timeouts, guaranteed teardown, a unique DDS domain per test. Declared here, not in
 # support/CMakeLists.txt, because tests/CMakeLists.txt globs the CMakeLists below this folder.
-add_library(ariadne_process_harness STATIC support/Process.cpp)
+add_library(ariadne_process_harness STATIC support/Process.cpp support/Netns.cpp)
 target_include_directories(ariadne_process_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ariadne_process_harness PUBLIC ariadne_test_support GTest::gtest
                       PRIVATE ariadne::dds)
@@ -27,3 +27,19 @@ ariadne_add_gtest(sensor_bad_input_test.cpp LIBS ariadne_process_harness LABELS 
 add_dependencies(test_integration_sensor_loopback_test ariadne-sensor ariadne)
 add_dependencies(test_integration_sensor_replay_test ariadne-sensor)
 add_dependencies(test_integration_sensor_bad_input_test ariadne-sensor)
+
+# Three hosts in network namespaces (support/Netns.hpp), once per discovery mode; root only
+# (the tests skip with the reason otherwise). docs/deployment.md.
+ariadne_add_gtest(netns_discovery_test.cpp LIBS ariadne_process_harness ariadne::dds
+                  ariadne::conversions ariadne::laser_sim ariadne::world LABELS netns TIMEOUT 120)
+add_dependencies(test_integration_netns_discovery_test ariadne-sensor ariadne-dds-probe)
+# The whole mission across the three namespaces; skips until ariadne-mapper and ariadne-motor
+# exist (branches mapper, motor).
+ariadne_add_gtest(netns_exploration_test.cpp LIBS ariadne_process_harness
+                  nlohmann_json::nlohmann_json LABELS netns TIMEOUT 300)
+add_dependencies(test_integration_netns_exploration_test ariadne-sensor)
+foreach(component ariadne-mapper ariadne-motor)
+  if(TARGET ${component})
+    add_dependencies(test_integration_netns_exploration_test ${component})
+  endif()
+endforeach()

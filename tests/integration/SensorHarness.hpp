@@ -45,10 +45,14 @@ inline std::unique_ptr<Process> StartSensor(std::vector<std::string> args,
 /// Motor + mapper as seen by the sensor.
 class SensorTestSide {
   public:
-    explicit SensorTestSide(const DomainLease& domain)
-        : participant_(dds::ParticipantConfig{
-              domain.id(), "default",
-              (SourceDir() / "deploy" / "dds" / "ariadne_profiles.xml").string(), "sensor-test"}),
+    /// On the lease's domain with a participant profile of a profiles file (default: the
+    /// repository's, shared memory + UDP).
+    explicit SensorTestSide(
+        const DomainLease& domain, const std::string& profile = "default",
+        const std::string& profiles_file =
+            (SourceDir() / "deploy" / "dds" / "ariadne_profiles.xml").string())
+        : participant_(
+              dds::ParticipantConfig{domain.id(), profile, profiles_file, "sensor-test"}),
           truth_(participant_, dds::topics::kGroundTruthPose),
           odometry_(participant_, dds::topics::kOdometry),
           requests_(participant_, dds::topics::kScanRequest),
