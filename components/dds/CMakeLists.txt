@@ -26,3 +26,15 @@ install(FILES ${PROJECT_SOURCE_DIR}/deploy/dds/ariadne_profiles.xml DESTINATION 
 configure_file(${PROJECT_SOURCE_DIR}/deploy/dds/make-profiles.sh
                ${PROJECT_BINARY_DIR}/share/ariadne/dds/make-profiles.sh COPYONLY)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/dds/make-profiles.sh DESTINATION share/ariadne/dds)
+
+# The hosts' launch scripts and systemd unit templates (deploy/<host>/, docs/deployment.md):
+# <prefix>/share/ariadne/ariadne-host.sh and <prefix>/share/ariadne/<host>/.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/ariadne-host.sh ${PROJECT_SOURCE_DIR}/deploy/install-host.sh
+        DESTINATION share/ariadne)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/ariadne.env.example DESTINATION share/ariadne)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/sysctl DESTINATION share/ariadne)
+foreach(host robot-pc pc104 offboard)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/${host} DESTINATION share/ariadne
+          USE_SOURCE_PERMISSIONS)
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/docs/deployment.md DESTINATION share/doc/ariadne OPTIONAL)
