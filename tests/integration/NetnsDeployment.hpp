@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -103,6 +104,43 @@ class NetnsDeployment {
     std::unique_ptr<Process> Start(const std::string& host, const std::string& name,
                                    const std::string& executable, std::vector<std::string> args) {
         return std::make_unique<Process>(lab_.In(host, HostSpec(name, executable, std::move(args))));
+    }
+
+    /// A host's launch script (deploy/<script>) on `host`, exactly as its systemd unit runs it:
+    /// with an environment file this writes like a user would (deploy/ariadne.env.example), the
+    /// component's flags in `args_variable` (e.g. ARIADNE_SENSOR_ARGS).
+    std::unique_ptr<Process> StartLaunchScript(const std::string& host, const std::string& script,
+                                               const std::string& args_variable,
+                                               const std::string& args) {
+        const auto dir = BinaryDir() / "test-data" / CurrentTestName();
+        std::filesystem::create_directories(dir / "run");
+        const auto env_file = dir / (host + ".env");
+        std::ofstream env(env_file);
+        env << "ARIADNE_DOMAIN_ID=" << domain_id_ << "\n";
+        switch (mode_) {
+            case Discovery::kMulticast:
+                env << "ARIADNE_DISCOVERY=multicast\nARIADNE_DDS_PROFILE=udp\n";
+                break;
+            case Discovery::kUnicast: {
+                env << "ARIADNE_DISCOVERY=unicast\nARIADNE_HOSTS=\"";
+                for (const auto& a : lab_.Addresses()) env << a << " ";
+                env << "\"\n";
+                break;
+            }
+            case Discovery::kDiscoveryServer:
+                env << "ARIADNE_DISCOVERY=discovery-server\nARIADNE_DISCOVERY_SERVER=\""
+                    << lab_.Address("offboard") << ":" << kDiscoveryServerPort << "\"\n";
+                break;
+        }
+        env << args_variable << "=\"" << args << "\"\n";
+        env.close();
+        return std::make_unique<Process>(lab_.In(
+            host, ProcessSpec{host + "-launch",
+                              SourceDir() / "deploy" / script,
+                              {env_file.string()},
+                              {{"ARIADNE_PREFIX", BinaryDir().string()},
+                               {"RUNTIME_DIRECTORY", (dir / "run").string()}},
+                              log_dir_}));
     }
 
     /// The same, on the machine's own network (outside every lab namespace).

@@ -77,13 +77,17 @@ class NetnsDiscovery : public ::testing::TestWithParam<Discovery> {
     std::unique_ptr<NetnsDeployment> deployment_;
 };
 
-// The real ariadne-sensor on the robot PC; this test process plays motor and mapper from the
-// offboard namespace: a 181x256 scan request, the full scan back, bit for bit.
+// The real ariadne-sensor on the robot PC, started by the robot PC's launch script from an
+// environment file (as its systemd unit does); this test process plays motor and mapper from
+// the offboard namespace: a 181x256 scan request, the full scan back, bit for bit.
 TEST_P(NetnsDiscovery, FullScanCrossesFromTheRobotToTheOffboardHost) {
-    auto sensor = deployment_->Start(
-        "robot", "sensor", "ariadne-sensor",
-        {"--backend", "sim", "--world", "small_room", "--time-scale", "0", "--seed", "9"});
+    auto sensor = deployment_->StartLaunchScript(
+        "robot", "robot-pc/ariadne-robot-pc.sh", "ARIADNE_SENSOR_ARGS",
+        "--backend sim --world small_room --time-scale 0 --seed 9");
     ASSERT_TRUE(sensor->WaitForLine("READY", 60s)) << sensor->Describe();
+    EXPECT_NE(sensor->Stdout().find("profile " + deployment_->profile() + " of"),
+              std::string::npos)
+        << sensor->Describe();
 
     ScopedNetns offboard(deployment_->lab().Namespace("offboard"));
     SensorTestSide side(*domain_, deployment_->profile(), deployment_->profiles_file().string());
