@@ -1,5 +1,6 @@
 #include "scan_processing/ResidualMarking.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -153,7 +154,10 @@ void GrowFloor(const SegmentationInput& in, const SegmentationConfig& c, Segment
     const auto accept = [&](std::size_t from, std::size_t to) {
         const Eigen::Vector3d& p = st.level_points[from];
         const Eigen::Vector3d& q = st.level_points[to];
-        const double rise = std::abs(q.z() - p.z()), run = (q - p).head<2>().norm();
+        // Over a long run the allowance would let the floor jump onto a flat low top seen
+        // past a depth jump (a 0.2 m box far away); a real floor rises little over any run.
+        const double rise = std::abs(q.z() - p.z());
+        const double run = std::min((q - p).head<2>().norm(), c.floor_max_grow_run_m);
         return q.z() <= c.floor_max_grow_z_m && rise <= c.floor_step_m + slope * run;
     };
     const auto join = [&](std::size_t, std::size_t to) { st.floor[to] = 1; };

@@ -77,6 +77,8 @@ void CheckClassification(const ClassificationConfig& c, Checker& check) {
     check.Positive(c.wall_min_height_tall_m, "classification.wall_min_height_tall_m");
     check.Positive(c.wall_min_length_m, "classification.wall_min_length_m");
     check.Positive(c.wall_long_min_top_m, "classification.wall_long_min_top_m");
+    check.Positive(c.wall_min_width_m, "classification.wall_min_width_m");
+    check.Positive(c.wall_long_ceiling_gap_m, "classification.wall_long_ceiling_gap_m");
     check.Positive(c.wall_fov_min_top_m, "classification.wall_fov_min_top_m");
     check.AtLeast(c.fov_top_slices, 1, "classification.fov_top_slices");
 }
@@ -86,6 +88,7 @@ void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.Angle(c.floor_max_slope_deg, 45.0, "segmentation.floor_max_slope_deg");
     check.NonNegative(c.floor_step_m, "segmentation.floor_step_m");
     check.NonNegative(c.floor_max_grow_z_m, "segmentation.floor_max_grow_z_m");
+    check.Positive(c.floor_max_grow_run_m, "segmentation.floor_max_grow_run_m");
     check.NonNegative(c.ceiling_band_m, "segmentation.ceiling_band_m");
     check.NonNegative(c.wall_band_front_m, "segmentation.wall_band_front_m");
     check.NonNegative(c.wall_band_back_m, "segmentation.wall_band_back_m");

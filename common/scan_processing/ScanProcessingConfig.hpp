@@ -57,6 +57,8 @@ struct ClassificationConfig {
     double wall_min_height_tall_m = 1.0;  ///< rule 2: and is at least this tall, m
     double wall_min_length_m = 2.5;       ///< rule 3: at least this long ...
     double wall_long_min_top_m = 1.8;     ///< rule 3: ... and reaching this high, m
+    double wall_long_ceiling_gap_m = 0.8;  ///< rule 3, ceiling seen: and within this of it, m
+    double wall_min_width_m = 0.6;  ///< walls are at least this long (pillar facets are not), m
     double wall_fov_min_top_m =
         1.8;                 ///< rule 4: cut off by the top of the field of view this high, m
     int fov_top_slices = 3;  ///< rule 4: lines within this many slices of the last one
@@ -68,9 +70,10 @@ struct SegmentationConfig {
     double floor_max_slope_deg = 5.0;  ///< the floor grows over neighbours this flat ...
     double floor_step_m = 0.02;        ///< ... plus this much height difference (noise), m
     double floor_max_grow_z_m = 0.30;  ///< and never above this height, m
+    double floor_max_grow_run_m = 0.5;  ///< the slope allowance grows over at most this run, m
     double ceiling_band_m = 0.05;      ///< points this close below the ceiling are ceiling, m
     double wall_band_front_m = 0.05;   ///< points this far in front of a wall are wall, m
-    double wall_band_back_m = 0.30;    ///< and this far behind it (thickness, reveals), m
+    double wall_band_back_m = 0.65;    ///< and this far behind it (thickness, reveals), m
     double wall_band_margin_m = 0.20;  ///< the wall's length grows by this for the band, m
     double link_distance_m = 0.10;     ///< neighbouring cells closer than this link, m
     double link_spacing_factor = 2.5;  ///< or closer than this many ray spacings at their range

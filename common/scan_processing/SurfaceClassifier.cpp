@@ -65,14 +65,21 @@ WallGroup DescribeGroup(const std::vector<Surface>& surfaces, std::vector<int> m
 
 void ApplyWallRules(WallGroup& g, const ClassificationResult& r, int slices,
                     const ClassificationConfig& c) {
-    if (r.ceiling_found && g.z_max_m >= r.ceiling_z_m - c.wall_ceiling_gap_m &&
-        g.Height() >= c.wall_min_height_m) {
+    if (g.Length() < c.wall_min_width_m) {
+        // A pillar up to the ceiling is an obstacle, not a wall: the facets its curved surface
+        // yields are far shorter than a wall (a flat face of a square pillar is short too).
+        g.reason = "too narrow for a wall";
+    } else if (r.ceiling_found && g.z_max_m >= r.ceiling_z_m - c.wall_ceiling_gap_m &&
+               g.Height() >= c.wall_min_height_m) {
         g.is_wall = true;
         g.reason = "reaches the ceiling";
     } else if (g.z_max_m >= c.wall_min_top_m && g.Height() >= c.wall_min_height_tall_m) {
         g.is_wall = true;
         g.reason = "taller than furniture";
-    } else if (g.Length() >= c.wall_min_length_m && g.z_max_m >= c.wall_long_min_top_m) {
+    } else if (g.Length() >= c.wall_min_length_m && g.z_max_m >= c.wall_long_min_top_m &&
+               (!r.ceiling_found || g.z_max_m >= r.ceiling_z_m - c.wall_long_ceiling_gap_m)) {
+        // Under a seen ceiling, a long shelf row far below it is furniture (it must get a box);
+        // a wall whose top is hidden (cupboards, the field of view) still comes close to it.
         g.is_wall = true;
         g.reason = "long and high";
     } else if (g.last_slice >= slices - c.fov_top_slices && g.z_max_m >= c.wall_fov_min_top_m &&

@@ -10,4 +10,10 @@ foreach(src
     segmentation_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne_scan_processing_fixtures)
 endforeach()
+# Simulated scans of the shipped worlds (laser_sim, Embree) with exact per-cell ground truth.
+add_library(ariadne_scan_processing_sim_fixtures STATIC SimulatedWorldEvaluation.cpp)
+target_link_libraries(ariadne_scan_processing_sim_fixtures
+  PUBLIC ariadne::scan_processing ariadne::laser_sim ariadne::world ariadne_test_support)
+ariadne_set_target_options(ariadne_scan_processing_sim_fixtures)
+ariadne_add_gtest(simulated_worlds_test.cpp LIBS ariadne_scan_processing_sim_fixtures)
 ariadne_add_gtest(realdata_test.cpp LIBS ariadne_scan_processing_fixtures LABELS realdata)

@@ -102,6 +102,13 @@ TEST_P(RealScans, FindsFloorCeilingWallsAndSaneObjects) {
     // Walls: both sides of the corridor.
     EXPECT_TRUE(HasMatchingWall(r, ref.right_wall, 3.0, 0.05)) << "right corridor wall not found";
     EXPECT_TRUE(HasMatchingWall(r, ref.left_wall, 3.0, 0.10)) << "left corridor wall not found";
+    if (::testing::Test::HasFailure()) {
+        for (const WallGroup& g : r.classification.groups) {
+            std::printf("[ group    ] n (%.3f %.3f) offset %.3f m, length %.2f m, z %.2f..%.2f m: %s (%s)\n",
+                        g.normal.x(), g.normal.y(), g.offset_m, g.Length(), g.z_min_m, g.z_max_m,
+                        g.is_wall ? "wall" : "other", g.reason.c_str());
+        }
+    }
 
     // Sanity of everything else.
     const double valid = static_cast<double>(r.stats.valid_returns);

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "geometry/Pose2.hpp"
+#include "geometry/Scan3D.hpp"
+#include "laser_sim/LaserSimulator.hpp"
+#include "scan_processing/ScanProcessingResult.hpp"
+#include "world/World.hpp"
+
+namespace ariadne::scan_processing::test {
+
+/// Dense visible samples seen at a shallower grazing angle do not count as measurable (as for
+/// the synthetic scenes: a laser spot there is smeared over more than 11 times its width).
+inline constexpr double kSimMinGrazingDeg = 5.0;
+
+/// How well the boxes of one result cover one world object.
+struct WorldObjectCoverage {
+    int index = -1;  ///< World::objects index
+    std::string name;
+    world::ObjectKind kind = world::ObjectKind::kBox;
+    int scan_returns = 0;        ///< valid returns of the simulated scan on this object
+    int scan_covered = 0;        ///< of them inside some box
+    int dense_samples = 0;       ///< dense visible samples (rays 5x finer), grazing >= 5 deg
+    int dense_covered = 0;       ///< of them inside some box
+    double nearest_m = 0.0;      ///< nearest dense visible sample from the scanner, m (inf: none)
+    bool footprint_in_one_box = false;  ///< bounding_box corners at z = 0 and its top in one box
+    // Tables: dense samples on the top (within 6 cm of its height) and how many of them have
+    // their whole column, from the floor up to the sample, inside one box.
+    int top_samples = 0;
+    int top_columns_covered = 0;
+    bool top_fully_visible = false;  ///< visible top samples within 10 cm of all four corners
+
+    double TopColumnFraction() const {
+        return top_samples ? double(top_columns_covered) / top_samples : 1.0;
+    }
+
+    double ScanFraction() const { return scan_returns ? double(scan_covered) / scan_returns : 1.0; }
+    double DenseFraction() const {
+        return dense_samples ? double(dense_covered) / dense_samples : 1.0;
+    }
+};
+
+/// How one box relates to the world.
+struct WorldBoxVerdict {
+    int majority_object = -1;         ///< World::objects index most of its cells hit (-1: none)
+    bool majority_is_structure = false;  ///< that object is walls, floor or ceiling
+    double structure_fraction = 0.0;  ///< fraction of its cells on walls, floor or ceiling
+    double area_ratio = 0.0;  ///< box footprint area / summed bounding-box areas of its objects
+    double excess_m = 0.0;    ///< farthest box corner from those objects' footprints, m
+    std::vector<int> objects;  ///< objects with >= 10 % of their dense samples inside the box
+};
+
+struct WorldEvaluation {
+    std::vector<WorldObjectCoverage> objects;  ///< every object but walls, floor and ceiling
+    std::vector<WorldBoxVerdict> boxes;        ///< one per result.objects entry
+};
+
+/// True for the kinds that are structure (walls, floor, ceiling), never objects.
+bool IsStructure(world::ObjectKind kind);
+
+/// Evaluates `result` of the simulated scan `sim` (cells labelled with World::objects indices).
+/// Dense samples: rays of the scanner's geometry with `dense_factor` times more rays per slice
+/// and slices, cast with the simulator's own ray caster from the true pose (noise-free).
+WorldEvaluation EvaluateWorld(const world::World& world, const laser_sim::LaserSimulator& sim,
+                              const laser_sim::SimulatedScan& scan,
+                              const ScanProcessingResult& result, int dense_factor);
+
+}  // namespace ariadne::scan_processing::test
