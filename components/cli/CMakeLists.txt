@@ -9,4 +9,6 @@ target_compile_definitions(ariadne PRIVATE ARIADNE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ariadne PRIVATE ariadne::dds ariadne::mission ariadne::world ariadne::laser_sim
   ariadne::registration ariadne::io nlohmann_json::nlohmann_json CLI11::CLI11)
 ariadne_set_target_options(ariadne)
+target_sources(ariadne PRIVATE SegmentCommand.cpp)
+target_link_libraries(ariadne PRIVATE ariadne::scan_processing)
 install(TARGETS ariadne RUNTIME DESTINATION bin)

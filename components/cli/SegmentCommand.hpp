@@ -6,10 +6,15 @@ class App;
 
 namespace ariadne::components::cli {
 
-/// Adds `ariadne segment SCAN_FILE [--out DIR]`: reads one scan (PLY or 3DTK uos), runs the
-/// scan processing chain (lines, surfaces, floor/ceiling/walls, object boxes) and writes
-/// DIR/segment.json and DIR/segment.png. Exit code 0 when processed and written, 1 when the
-/// input was rejected or the files could not be written, 2 when the file could not be read.
+/// Adds `ariadne segment SCAN_FILE [--out DIR]`: reads one scan, runs the scan processing chain
+/// (lines, surfaces, floor/ceiling/walls, object boxes) and writes DIR/segment.json and
+/// DIR/segment.png. Inputs: a uos `.3d` file with its `.pose` as `ariadne scan --uos` writes it
+/// (a "W x H" header, points in the robot frame: the cells of Ariadne's scanner, whose geometry
+/// --config may give); a uos file without header (a 3DTK recording: the grid is inferred, the
+/// rays start at the recording origin, --origin-height above the floor); or a PLY cloud of one
+/// scan (robot frame, or world frame with --pose). Exit code 0 when processed and written, 1
+/// when the scan was rejected or the files could not be written, 2 when the input could not be
+/// read or an option is wrong.
 void RegisterSegment(CLI::App& app);
 
 }  // namespace ariadne::components::cli

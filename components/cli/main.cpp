@@ -9,6 +9,7 @@
 #include "ExploreCommand.hpp"
 #include "RegisterCommand.hpp"
 #include "ScanCommand.hpp"
+#include "SegmentCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     cli::RegisterExplore(app, context);
     ariadne::components::cli::RegisterRegister(app);
     cli::RegisterScan(app, context);
+    ariadne::components::cli::RegisterSegment(app);
 
     try {
         app.parse(argc, argv);

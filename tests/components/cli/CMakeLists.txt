@@ -4,3 +4,6 @@ target_compile_definitions(test_cli_cli_test PRIVATE ARIADNE_TEST_VERSION="${PRO
 ariadne_add_gtest(scan_command_test.cpp LIBS ariadne_process_harness ariadne::io ariadne::geometry
                   ${OpenCV_LIBS} LABELS unit TIMEOUT 180)
 add_dependencies(test_cli_scan_command_test ariadne)
+ariadne_add_gtest(segment_command_test.cpp LIBS ariadne_process_harness ariadne::geometry
+                  nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS unit TIMEOUT 180)
+add_dependencies(test_cli_segment_command_test ariadne)

@@ -1,0 +1,156 @@
+// `ariadne segment`: `ariadne scan` of small_room written as uos, then segmented; the JSON
+// holds the floor, the ceiling, and boxes around the standing table (its whole top, from the
+// floor up) and the cabinet, none around a wall; bad input gets a clear message, non-zero.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "geometry/OrientedBox.hpp"
+#include "geometry/Pose2.hpp"
+#include "support/Process.hpp"
+#include "support/TestPaths.hpp"
+
+namespace ariadne::test {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::HasSubstr;
+
+struct Outcome {
+    int status;
+    std::string out;
+    std::string err;
+};
+
+std::filesystem::path OutputDir() {
+    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+Outcome Ariadne(std::vector<std::string> args) {
+    Process p(
+        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
+    const auto status = p.WaitForExit(120s);
+    EXPECT_TRUE(status) << p.Describe();
+    return {status.value_or(-1), p.Stdout(), p.Stderr()};
+}
+
+std::vector<geometry::OrientedBox> Boxes(const nlohmann::json& j) {
+    std::vector<geometry::OrientedBox> boxes;
+    for (const auto& o : j.at("objects")) {
+        const auto& b = o.at("box");
+        geometry::OrientedBox box;
+        box.center_xy = {b.at("center_xy_m")[0].get<double>(), b.at("center_xy_m")[1].get<double>()};
+        box.half_extent = {b.at("half_extent_m")[0].get<double>(),
+                           b.at("half_extent_m")[1].get<double>()};
+        box.yaw_rad = b.at("yaw_rad").get<double>();
+        box.z_min_m = b.at("z_min_m").get<double>();
+        box.z_max_m = b.at("z_max_m").get<double>();
+        boxes.push_back(box);
+    }
+    return boxes;
+}
+
+// The level frame of the result is the robot frame levelled onto the floor: on small_room's
+// flat floor it equals the robot frame to within the floor fit (sub-cm).
+Eigen::Vector3d WorldToRobot(const geometry::Pose2& T_world_robot, double x, double y, double z) {
+    const Eigen::Vector3d p = geometry::ToIsometry3(T_world_robot).inverse() * Eigen::Vector3d(x, y, z);
+    return p;
+}
+
+TEST(SegmentCommand, SegmentsAScanOfSmallRoom) {
+    const auto dir = OutputDir();
+    const Outcome scan = Ariadne({"scan", "--world", "small_room", "--resolution", "181x256",
+                                  "--seed", "5", "--uos", (dir / "uos").string()});
+    ASSERT_EQ(scan.status, 0) << scan.err;
+    const Outcome o = Ariadne(
+        {"segment", (dir / "uos" / "scan000.3d").string(), "--out", (dir / "seg").string()});
+    ASSERT_EQ(o.status, 0) << o.out << o.err;
+    EXPECT_THAT(o.out, HasSubstr("floor: "));
+    EXPECT_THAT(o.out, HasSubstr("wrote " + (dir / "seg" / "segment.json").string()));
+
+    std::ifstream in(dir / "seg" / "segment.json");
+    ASSERT_TRUE(in) << "no segment.json";
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("format"), "ariadne.segment/1");
+    EXPECT_TRUE(j.at("ok").get<bool>());
+    EXPECT_TRUE(j.at("floor").at("found").get<bool>());
+    EXPECT_NEAR(j.at("floor").at("height_at_origin_m").get<double>(), 0.0, 0.01);
+    ASSERT_TRUE(j.at("ceiling").at("found").get<bool>());
+    EXPECT_NEAR(j.at("ceiling").at("z_m").get<double>(), 2.6, 0.03);
+    int walls = 0;
+    for (const auto& g : j.at("vertical_groups")) walls += g.at("is_wall").get<bool>() ? 1 : 0;
+    EXPECT_GE(walls, 3);  // the robot at (1.2, 1.5) facing east sees the south, east, north walls
+
+    const geometry::Pose2 start{1.2, 1.5, 0.0};  // small_room's robot start
+    const std::vector<geometry::OrientedBox> boxes = Boxes(j);
+    ASSERT_FALSE(boxes.empty());
+    // The standing table (centre (4.0, 1.5), 0.7 x 0.7 m top, yaw 15 deg, 1.10 m high): one box
+    // holds the corners of its top at the floor and at the top.
+    bool table_in_one_box = false;
+    for (const auto& box : boxes) {
+        bool all = true;
+        for (double cx : {-0.35, 0.35}) {
+            for (double cy : {-0.35, 0.35}) {
+                const double c = std::cos(15.0 * M_PI / 180.0), s = std::sin(15.0 * M_PI / 180.0);
+                for (double z : {0.02, 1.08}) {
+                    all = all && geometry::Contains(box, WorldToRobot(start, 4.0 + c * cx - s * cy,
+                                                                      1.5 + s * cx + c * cy, z),
+                                                    0.02);
+                }
+            }
+        }
+        table_in_one_box = table_in_one_box || all;
+    }
+    EXPECT_TRUE(table_in_one_box) << o.out;
+    // The cabinet (centre (5.5, 4.55), 1.8 m high) is inside a box.
+    EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [&](const auto& box) {
+        return geometry::Contains(box, WorldToRobot(start, 5.5, 4.4, 0.8));
+    }));
+    // No box is a wall: every box's centre lies inside the room or the closet, and none is
+    // longer than the largest object (the desk, 1.4 m) plus the extensions into unseen space.
+    for (const auto& box : boxes) {
+        const Eigen::Vector2d c = geometry::TransformPoint(start, box.center_xy);
+        const bool in_room = c.x() > 0.1 && c.x() < 5.9 && c.y() > 0.1 && c.y() < 4.9;
+        const bool in_closet = c.x() > 6.1 && c.x() < 7.7 && c.y() > 0.1 && c.y() < 2.3;
+        EXPECT_TRUE(in_room || in_closet) << c.transpose();
+        EXPECT_LT(2.0 * box.half_extent.maxCoeff(), 2.5) << c.transpose();
+    }
+    const cv::Mat png = cv::imread((dir / "seg" / "segment.png").string(), cv::IMREAD_COLOR);
+    EXPECT_FALSE(png.empty());
+}
+
+TEST(SegmentCommand, BadInputIsExplained) {
+    const auto dir = OutputDir();
+    const std::string missing = (dir / "nothing_here.3d").string();
+    Outcome o = Ariadne({"segment", missing, "--out", (dir / "seg").string()});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_THAT(o.err, HasSubstr("ariadne segment: error: SCAN_FILE '" + missing +
+                                 "' does not exist"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "seg" / "segment.json"));
+
+    const auto garbage = dir / "garbage.3d";
+    std::ofstream(garbage) << "1 2 3\n4 five 6\n";
+    o = Ariadne({"segment", garbage.string(), "--out", (dir / "seg").string()});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_THAT(o.err, HasSubstr(garbage.string() + ":2"));
+
+    const auto short_grid = dir / "short.3d";
+    std::ofstream(short_grid) << "181 x 256\n100 0 0\n";
+    o = Ariadne({"segment", short_grid.string(), "--out", (dir / "seg").string()});
+    EXPECT_EQ(o.status, 2);
+    EXPECT_THAT(o.err, HasSubstr("1 points do not fill its 181 x 256 header grid"));
+
+    o = Ariadne({"segment"});
+    EXPECT_NE(o.status, 0);
+    EXPECT_THAT(o.err, HasSubstr("SCAN_FILE"));
+}
+
+}  // namespace
+}  // namespace ariadne::test
