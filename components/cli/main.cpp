@@ -12,6 +12,7 @@
 #include "PlanCommand.hpp"
 #include "RegisterCommand.hpp"
 #include "ScanCommand.hpp"
+#include "SegmentCommand.hpp"
 #include "dds/DdsOptions.hpp"
 
 int main(int argc, char** argv) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     cli::RegisterScan(app, context);
     cli::RegisterPlan(app, context);
     cli::RegisterDrive(app, context);
+    ariadne::components::cli::RegisterSegment(app);
 
     try {
         app.parse(argc, argv);

@@ -11,3 +11,6 @@ add_dependencies(test_cli_plan_command_test ariadne)
 ariadne_add_gtest(evaluate_command_test.cpp LIBS ariadne_process_harness nlohmann_json::nlohmann_json
                   LABELS unit TIMEOUT 400)
 add_dependencies(test_cli_evaluate_command_test ariadne)
+ariadne_add_gtest(segment_command_test.cpp LIBS ariadne_process_harness ariadne::geometry
+                  nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS unit TIMEOUT 180)
+add_dependencies(test_cli_segment_command_test ariadne)
