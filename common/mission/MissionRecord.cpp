@@ -40,6 +40,21 @@ nlohmann::json OptionalNumber(const std::optional<double>& v) {
 
 }  // namespace
 
+MissionRecord MakeMissionRecord(const std::string& world, const MissionConfig& config,
+                                int points_per_slice, int slices) {
+    MissionRecord record;
+    record.world = world;
+    record.planner = std::string(ToString(config.planner));
+    record.seed = config.seed;
+    record.resolution = std::to_string(points_per_slice) + "x" + std::to_string(slices);
+    for (const auto& s : config.mapping.slice.slices) record.slice_heights_m.push_back(s.height_m);
+    record.coverage_note =
+        "coverage_area/coverage_surface come from common/evaluation (ariadne evaluate), which "
+        "this build does not have; see summary.map_free_area_coverage for the map's share of "
+        "the true free space at the first slice";
+    return record;
+}
+
 ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, double stamp_end_s) {
     ScanRecord row;
     row.index = cycle.scan_index;

@@ -75,6 +75,11 @@ struct MissionRecord {
     std::optional<double> map_free_area_coverage;
 };
 
+/// An empty record of a run: world label, planner, seed, resolution "<points>x<slices>", slice
+/// heights and the note on the coverage fields. Shared by the in-process mission and the mapper.
+MissionRecord MakeMissionRecord(const std::string& world, const MissionConfig& config,
+                                int points_per_slice, int slices);
+
 /// A row from a cycle's result (drive and ground truth filled in later by the runner).
 ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, double stamp_end_s);
 

@@ -155,6 +155,21 @@ std::string WriteMapPng(const std::filesystem::path& path, const mapping::MapSna
 
 namespace ariadne::mission {
 
+std::vector<std::string> WriteScanOutputs(const std::filesystem::path& dir, std::size_t index,
+                                          const geometry::Scan3D& scan,
+                                          const geometry::Pose2& T_odom_robot,
+                                          const geometry::Pose2& T_map_robot) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "scan%03zu.png", index);
+    std::vector<std::string> errors;
+    for (std::string e : {WriteUosScan(dir / "scans", index, geometry::ToRobotCloud(scan),
+                                       T_odom_robot, T_map_robot),
+                          WriteReflectancePng(dir / "images" / name, scan)}) {
+        if (!e.empty()) errors.push_back(std::move(e));
+    }
+    return errors;
+}
+
 std::vector<std::string> WriteFinalOutputs(const std::filesystem::path& dir,
                                            const MissionRecord& record,
                                            const mapping::MapSnapshot& map,

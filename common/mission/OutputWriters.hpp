@@ -47,6 +47,14 @@ std::string WriteMapPng(const std::filesystem::path& path, const mapping::MapSna
 
 namespace ariadne::mission {
 
+/// The per-scan files of scan `index` in dir (prepared with PrepareOutputDir): scans/scanNNN.*
+/// (WriteUosScan of the scan's robot-frame cloud) and images/scanNNN.png (WriteReflectancePng).
+/// Shared by the in-process mission and ariadne-mapper; returns one message per failure.
+std::vector<std::string> WriteScanOutputs(const std::filesystem::path& dir, std::size_t index,
+                                          const geometry::Scan3D& scan,
+                                          const geometry::Pose2& T_odom_robot,
+                                          const geometry::Pose2& T_map_robot);
+
 /// The end-of-mission files in dir: report.json, cloud.ply, map.geojson, map.png,
 /// trajectory.csv. Writes every one it can; returns one message per failure.
 std::vector<std::string> WriteFinalOutputs(const std::filesystem::path& dir,

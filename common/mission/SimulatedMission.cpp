@@ -1,7 +1,6 @@
 #include "mission/SimulatedMission.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <memory>
 #include <thread>
 
@@ -126,18 +125,9 @@ MissionRecord RunSimulatedMission(const world::World& world, const SimulatedMiss
                                   const std::function<void(const MissionProgress&)>& progress,
                                   std::vector<std::string>* output_errors) {
     const auto wall0 = Clock::now();
-    MissionRecord record;
-    record.world = world.name;
-    record.planner = std::string(ToString(config.mission.planner));
-    record.seed = config.mission.seed;
-    record.resolution = std::to_string(config.laser.geometry.points_per_slice) + "x" +
-                        std::to_string(config.laser.geometry.slices);
-    for (const auto& s : config.mission.mapping.slice.slices)
-        record.slice_heights_m.push_back(s.height_m);
-    record.coverage_note =
-        "coverage_area/coverage_surface come from common/evaluation (ariadne evaluate), which "
-        "this build does not have; see summary.map_free_area_coverage for the map's share of "
-        "the true free space at the first slice";
+    MissionRecord record =
+        MakeMissionRecord(world.name, config.mission, config.laser.geometry.points_per_slice,
+                          config.laser.geometry.slices);
 
     auto laser = laser_sim::LaserSimulator::Create(world, config.laser);
     if (!laser.simulator) {
@@ -202,14 +192,9 @@ MissionRecord RunSimulatedMission(const world::World& world, const SimulatedMiss
                                      cycle.cloud_map.reflectance.begin(),
                                      cycle.cloud_map.reflectance.end());
         if (!out_dir.empty()) {
-            char name[32];
-            std::snprintf(name, sizeof(name), "scan%03zu.png", cycle.scan_index);
-            for (std::string e :
-                 {WriteUosScan(out_dir / "scans", cycle.scan_index,
-                               geometry::ToRobotCloud(shot.scan), cycle.T_odom_robot,
-                               cycle.T_map_robot),
-                  WriteReflectancePng(out_dir / "images" / name, shot.scan)}) {
-                if (!e.empty() && output_errors) output_errors->push_back(std::move(e));
+            for (std::string& e : WriteScanOutputs(out_dir, cycle.scan_index, shot.scan,
+                                                   cycle.T_odom_robot, cycle.T_map_robot)) {
+                if (output_errors) output_errors->push_back(std::move(e));
             }
         }
         if (cycle.finished) {

@@ -2,6 +2,7 @@
 add_executable(ariadne
   main.cpp
   DriveCommand.cpp
+  ChildProcess.cpp
   ExploreCommand.cpp
   RegisterCommand.cpp
   ScanCommand.cpp)

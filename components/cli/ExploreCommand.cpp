@@ -1,14 +1,31 @@
 // ariadne explore: runs the mission and relays its progress.
 //
-// Today the mission runs in this process (mission::RunSimulatedMission: the laser simulator as
-// the sensor, the DriveLoop over the simulated drive as the motor, the Explorer as the mapper's
-// core). The three-process DDS mode needs ariadne-sensor, ariadne-motor and ariadne-mapper,
-// which have not landed; explore says so when it is asked for them (see docs/mission.md).
+// Default: three processes on a private DDS domain (ariadne-sensor and ariadne-motor with the
+// simulated backends in the world, ariadne-mapper with the mission's core), started from the
+// folder of this executable; the mapper's progress lines are relayed to the terminal, the
+// components' logs go to <out>/logs/. --inprocess: the same mission in this process
+// (mission::RunSimulatedMission). Both paths end in FinalizeRun, which adds what needs the world
+// (the map's share of the true free space) to report.json and decides the exit status
+// (docs/mission.md).
 #include "ExploreCommand.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "ChildProcess.hpp"
+#include "mapping/GeoJson.hpp"
+#include "world/FreeSpace.hpp"
 
 #include "dds/Shutdown.hpp"
 #include "mission/MissionConfig.hpp"
@@ -77,7 +94,198 @@ mission::SimulatedMissionConfig MakeConfig(const ExploreOptions& o) {
     return config;
 }
 
-int Run(const ExploreOptions& o) {
+// What a run leaves for FinalizeRun besides its output folder.
+struct RunOutcome {
+    std::vector<std::string> errors;  ///< output problems, components that failed
+};
+
+void PrintProgress(const mission::MissionProgress& p) {
+    std::printf("progress scan=%zu free_area_m2=%.1f path_m=%.1f sim_s=%.1f doing=%s\n", p.scan,
+                p.free_area_m2, p.path_length_m, p.sim_time_s, p.doing.c_str());
+    std::fflush(stdout);
+}
+
+RunOutcome RunInProcess(const world::World& world, const mission::SimulatedMissionConfig& config,
+                        const ExploreOptions& o) {
+    RunOutcome run;
+    const mission::MissionRecord record = mission::RunSimulatedMission(
+        world, config, o.out, [] { return dds::ShutdownRequested(); }, PrintProgress, &run.errors);
+    if (!std::filesystem::exists(std::filesystem::path(o.out) / "report.json")) {
+        run.errors.push_back(record.terminated);  // e.g. the laser simulator could not start
+    }
+    return run;
+}
+
+std::filesystem::path ExecutableDir() {
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::current_path() : self.parent_path();
+}
+
+std::string Number(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+std::string LogTail(const std::filesystem::path& log) {
+    std::ifstream in(log);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::string tail;
+    for (std::size_t i = lines.size() > 5 ? lines.size() - 5 : 0; i < lines.size(); ++i) {
+        tail += "\n    " + lines[i];
+    }
+    return tail;
+}
+
+// Sensor, motor and mapper on one private domain; waits for the mapper, relaying its progress.
+// Ctrl-C goes to the mapper first (it stops the robot and writes everything), then the
+// components are shut down; a component that dies is reported (the mapper notices it by itself
+// within about 2 s; after 15 s it is told to stop).
+RunOutcome RunThreeProcesses(const std::filesystem::path& world_file, const std::string& world_name,
+                             const ExploreOptions& o, const dds::ParticipantConfig& dds_config,
+                             bool explicit_domain) {
+    RunOutcome run;
+    std::optional<DomainReservation> reservation;
+    if (!explicit_domain) reservation.emplace();
+    const int domain = explicit_domain ? dds_config.domain_id : reservation->id();
+    std::vector<std::string> dds_args = {"--domain", std::to_string(domain)};
+    if (dds_config.profile != "default") dds_args.insert(dds_args.end(), {"--dds-profile", dds_config.profile});
+    if (!dds_config.profiles_file.empty()) {
+        dds_args.insert(dds_args.end(), {"--dds-profiles-file", dds_config.profiles_file});
+    }
+    const std::filesystem::path bin = ExecutableDir(), logs = std::filesystem::path(o.out) / "logs";
+    std::filesystem::create_directories(logs);
+    const std::string seed = std::to_string(o.seed), scale = Number(o.time_scale);
+    auto with_dds = [&](std::vector<std::string> args) {
+        args.insert(args.end(), dds_args.begin(), dds_args.end());
+        return args;
+    };
+    std::printf("explore: three processes on DDS domain %d (logs in %s)\n", domain, logs.c_str());
+    ChildProcess sensor("ariadne-sensor", bin / "ariadne-sensor",
+                        with_dds({"--backend", "sim", "--world", world_file.string(), "--seed", seed,
+                                  "--time-scale", scale}),
+                        logs / "sensor.log");
+    ChildProcess motor("ariadne-motor", bin / "ariadne-motor",
+                       with_dds({"--backend", "sim", "--world", world_file.string(), "--seed", seed,
+                                 "--time-scale", scale}),
+                       logs / "motor.log");
+    ChildProcess mapper("ariadne-mapper", bin / "ariadne-mapper",
+                        with_dds({"--out", o.out, "--max-scans", std::to_string(o.max_scans),
+                                  "--seed", seed, "--planner", o.planner, "--resolution",
+                                  o.resolution, "--slices", o.slices, "--world-name", world_name}),
+                        logs / "mapper.log", /*pipe_stdout=*/true);
+    bool interrupted = false;
+    std::optional<std::chrono::steady_clock::time_point> component_died;
+    std::optional<int> mapper_status;
+    while (!mapper_status) {
+        for (const std::string& line : mapper.ReadLines()) {
+            if (line.rfind("progress ", 0) == 0) std::printf("%s\n", line.c_str());
+        }
+        std::fflush(stdout);
+        if (dds::ShutdownRequested() && !interrupted) {
+            interrupted = true;
+            mapper.Signal(SIGINT);
+        }
+        for (ChildProcess* c : {&sensor, &motor}) {
+            if (c->Poll() && !component_died) {
+                component_died = std::chrono::steady_clock::now();
+                run.errors.push_back(c->name() + " exited with status " + std::to_string(*c->Poll()) +
+                                     " during the run; its log " + c->log().string() + ":" +
+                                     LogTail(c->log()));
+            }
+        }
+        if (component_died && std::chrono::steady_clock::now() - *component_died > std::chrono::seconds(15)) {
+            mapper.Signal(SIGTERM);
+            component_died.reset();
+        }
+        mapper_status = mapper.Poll();
+        if (!mapper_status) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    for (const std::string& line : mapper.ReadLines()) {
+        if (line.rfind("progress ", 0) == 0) std::printf("%s\n", line.c_str());
+    }
+    sensor.Terminate(std::chrono::seconds(5));
+    motor.Terminate(std::chrono::seconds(5));
+    if (*mapper_status == 2 || *mapper_status >= 128) {
+        run.errors.push_back("ariadne-mapper exited with status " + std::to_string(*mapper_status) +
+                             "; its log " + mapper.log().string() + ":" + LogTail(mapper.log()));
+    }
+    return run;
+}
+
+// The map's share of the true free space at the first slice, from map.geojson and the world.
+std::optional<double> MapCoverage(const world::World& world, const mission::MissionConfig& config,
+                                  const std::filesystem::path& out, std::string* error) {
+    const mapping::GeoJsonReadResult map = mapping::ReadGeoJsonFile(out / "map.geojson");
+    if (!map.ok) {
+        *error = map.error;
+        return std::nullopt;
+    }
+    world::FreeSpaceConfig band;
+    if (!config.mapping.slice.slices.empty()) {
+        const mapping::SliceSpec& spec = config.mapping.slice.slices.front();
+        band.z_min_m = spec.height_m - spec.half_thickness_m;
+        band.z_max_m = spec.height_m + spec.half_thickness_m;
+    }
+    const world::FreeSpaceResult truth = world::ComputeFreeSpace(world, band);
+    if (!truth.error.empty()) {
+        *error = "true free space: " + truth.error;
+        return std::nullopt;
+    }
+    if (map.map.slices.empty()) return 0.0;
+    return mission::FreeAreaCoverage(map.map.slices.front().polygons, truth.free);
+}
+
+bool IsFailure(const std::string& terminated) {
+    for (const char* kind : {"scan_failed", "laser simulator", "startup_failed", "sensor_lost",
+                             "motor_lost", "scan_timeout", "motor_timeout", "drive_timeout"}) {
+        if (terminated.rfind(kind, 0) == 0) return true;
+    }
+    return false;
+}
+
+// Where both paths end: completes report.json with what needs the world, prints the summary
+// line and returns the exit status (0 finished, 130 interrupted, 1 failure or output errors).
+int FinalizeRun(const world::World& world, const mission::MissionConfig& config,
+                const ExploreOptions& o, RunOutcome run) {
+    const std::filesystem::path report_path = std::filesystem::path(o.out) / "report.json";
+    nlohmann::json report;
+    {
+        std::ifstream in(report_path);
+        report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    }
+    if (report.is_discarded() || !report.contains("summary")) {
+        run.errors.push_back("no readable " + report_path.string() + " was written");
+    } else if (report["summary"].value("map_free_area_coverage", nlohmann::json()).is_null()) {
+        std::string error;
+        if (const auto coverage = MapCoverage(world, config, o.out, &error)) {
+            report["summary"]["map_free_area_coverage"] = *coverage;
+            std::ofstream out(report_path);
+            if (!(out << report.dump(1) << "\n")) run.errors.push_back("cannot write " + report_path.string());
+        } else {
+            std::fprintf(stderr, "ariadne explore: map coverage not computed: %s\n", error.c_str());
+        }
+    }
+    for (const std::string& e : run.errors) std::fprintf(stderr, "ariadne explore: %s\n", e.c_str());
+    if (report.is_discarded() || !report.contains("summary")) return 1;
+    const nlohmann::json& s = report["summary"];
+    const std::string terminated = s.value("terminated", std::string("unknown"));
+    const nlohmann::json coverage = s.value("map_free_area_coverage", nlohmann::json());
+    std::printf("done scans=%d terminated=%s collisions=%d map_free_area_coverage=%s wall_s=%.1f "
+                "sim_s=%.1f out=%s\n",
+                s.value("scans", 0), terminated.c_str(), s.value("collisions", 0),
+                coverage.is_number() ? Number(coverage.get<double>()).c_str() : "null",
+                s.value("wall_time_s", 0.0), s.value("sim_time_s", 0.0), o.out.c_str());
+    std::fflush(stdout);
+    if (IsFailure(terminated)) std::fprintf(stderr, "ariadne explore: %s\n", terminated.c_str());
+    if (!run.errors.empty() || IsFailure(terminated)) return 1;
+    if (terminated == "interrupted") return 130;
+    return 0;
+}
+
+int Run(const ExploreOptions& o, const dds::ParticipantConfig& dds_config, bool explicit_domain) {
     const mission::SimulatedMissionConfig config = MakeConfig(o);
     const world::WorldLocation where = world::FindWorld(o.world);
     if (!where.ok()) Fail(where.error);
@@ -85,38 +293,24 @@ int Run(const ExploreOptions& o) {
     if (!loaded.ok()) Fail(loaded.ErrorText());
     const std::string prepared = mission::PrepareOutputDir(o.out);
     if (!prepared.empty()) Fail(prepared);
-    if (!o.inprocess) {
-        std::fprintf(stderr,
-                     "ariadne explore: note: the three-process DDS mode needs ariadne-sensor, "
-                     "ariadne-motor and ariadne-mapper, which are not built yet; running the "
-                     "mission in this process (as --inprocess)\n");
-    }
     dds::InstallShutdownHandlers();
-    std::vector<std::string> output_errors;
-    const mission::MissionRecord record = mission::RunSimulatedMission(
-        *loaded.world, config, o.out, [] { return dds::ShutdownRequested(); },
-        [](const mission::MissionProgress& p) {
-            std::printf("progress scan=%zu free_area_m2=%.1f path_m=%.1f sim_s=%.1f doing=%s\n",
-                        p.scan, p.free_area_m2, p.path_length_m, p.sim_time_s, p.doing.c_str());
-            std::fflush(stdout);
-        },
-        &output_errors);
-    for (const std::string& e : output_errors) std::fprintf(stderr, "ariadne explore: %s\n", e.c_str());
-    std::printf("done scans=%zu terminated=%s collisions=%zu wall_s=%.1f sim_s=%.1f out=%s\n",
-                record.scans.size(), record.terminated.c_str(), record.collisions,
-                record.wall_time_s, record.sim_time_s, o.out.c_str());
-    if (!output_errors.empty()) return 1;
-    if (record.terminated == "interrupted") return 130;
-    if (record.terminated.rfind("scan_failed", 0) == 0 ||
-        record.terminated.rfind("laser simulator", 0) == 0) {
-        return 1;
+    RunOutcome run;
+    if (o.inprocess) {
+        run = RunInProcess(*loaded.world, config, o);
+    } else {
+        try {
+            run = RunThreeProcesses(std::filesystem::absolute(where.file), loaded.world->name, o,
+                                    dds_config, explicit_domain);
+        } catch (const std::exception& e) {
+            Fail(e.what(), 1);
+        }
     }
-    return 0;
+    return FinalizeRun(*loaded.world, config.mission, o, std::move(run));
 }
 
 }  // namespace
 
-void RegisterExplore(CLI::App& app, CliContext& /*context*/) {
+void RegisterExplore(CLI::App& app, CliContext& context) {
     auto options = std::make_shared<ExploreOptions>();
     CLI::App* explore = app.add_subcommand(
         "explore", "explore and digitalise an environment by itself (stop, scan, plan, go)");
@@ -137,8 +331,15 @@ void RegisterExplore(CLI::App& app, CliContext& /*context*/) {
                         "sim seconds per wall second (0: as fast as possible)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    explore->add_flag("--inprocess", options->inprocess, "run the mission in this process");
-    explore->callback([options] { throw CommandExit{Run(*options)}; });
+    explore->add_flag("--inprocess", options->inprocess,
+                      "run the mission in this process instead of ariadne-sensor, ariadne-motor "
+                      "and ariadne-mapper on a private DDS domain");
+    explore->callback([options, &app, &context] {
+        // A domain given by flag or environment is used as is; otherwise a free one is picked.
+        const bool explicit_domain =
+            app.get_option("--domain")->count() > 0 || std::getenv("ARIADNE_DOMAIN_ID") != nullptr;
+        throw CommandExit{Run(*options, context.dds, explicit_domain)};
+    });
 }
 
 }  // namespace ariadne::cli

@@ -126,13 +126,21 @@
       </qos>
     </data_reader>
 
-    <!-- Scan status: every state change must arrive in order; a late reader sees recent ones. -->
+    <!-- Scan status: every state change must arrive in order; a late reader sees recent ones.
+         A 1 s liveliness lease tells the mapper that the sensor died (a scan takes seconds, the
+         robot stands meanwhile: a longer lease than the motor's 150 ms costs no safety and is
+         robust against a starved scheduler while the sensor computes a scan). -->
     <data_writer profile_name="ariadne/scan_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>0</sec><nanosec>300000000</nanosec></announcement_period>
+        </liveliness>
       </qos>
     </data_writer>
     <data_reader profile_name="ariadne/scan_status">
@@ -141,6 +149,10 @@
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
       </qos>
     </data_reader>
 

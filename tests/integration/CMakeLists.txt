@@ -27,3 +27,12 @@ ariadne_add_gtest(sensor_bad_input_test.cpp LIBS ariadne_process_harness LABELS 
 add_dependencies(test_integration_sensor_loopback_test ariadne-sensor ariadne)
 add_dependencies(test_integration_sensor_replay_test ariadne-sensor)
 add_dependencies(test_integration_sensor_bad_input_test ariadne-sensor)
+
+# The mission over DDS: ariadne explore (three processes), and sensor/motor killed mid-run.
+ariadne_add_gtest(mission_loopback_test.cpp LIBS ariadne_process_harness ariadne::mission
+                  nlohmann_json::nlohmann_json LABELS loopback TIMEOUT 240)
+add_dependencies(test_integration_mission_loopback_test ariadne ariadne-sensor ariadne-motor
+                 ariadne-mapper)
+ariadne_add_gtest(mapper_bad_input_test.cpp LIBS ariadne_process_harness
+                  nlohmann_json::nlohmann_json LABELS unit TIMEOUT 120)
+add_dependencies(test_integration_mapper_bad_input_test ariadne-mapper)

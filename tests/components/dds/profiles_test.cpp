@@ -51,7 +51,7 @@ const ExpectedQos kTable[] = {
     {"ariadne/scan_request", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 1,
      0, 0},
     {"ariadne/scan_status", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 20,
-     0, 0},
+     0, 1.0},
     {"ariadne/scan", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_ALL_HISTORY_QOS, 4, 0, 0},
     {"ariadne/odometry", fdds::TRANSIENT_LOCAL_DURABILITY_QOS, fdds::KEEP_LAST_HISTORY_QOS, 100,
      0.2, 0},

@@ -1,0 +1,9 @@
+# ariadne-mapper: the offboard PC's component. A thin adapter around mission::Explorer: the DDS
+# side (MapperNode), the cycle (MapperMission, as mission::RunSimulatedMission runs it in one
+# process) and the outgoing messages (MapperConversions).
+add_executable(ariadne-mapper main.cpp MapperNode.cpp MapperMission.cpp MapperConversions.cpp)
+target_include_directories(ariadne-mapper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ariadne-mapper PRIVATE ariadne::mission ariadne::conversions ariadne::dds
+                      CLI11::CLI11 spdlog::spdlog)
+ariadne_set_target_options(ariadne-mapper)
+install(TARGETS ariadne-mapper RUNTIME DESTINATION bin)
