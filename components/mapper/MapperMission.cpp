@@ -135,6 +135,11 @@ mission::MissionRecord RunMapperMission(
             record.scans.push_back(std::move(row));
             break;
         }
+        if (dds::ShutdownRequested()) {  // do not start a drive that would be stopped at once
+            record.terminated = "interrupted";
+            record.scans.push_back(std::move(row));
+            break;
+        }
         report("driving");
         std::string failure;
         row.drive = Drive(node, cycle.choice, &failure);
@@ -143,11 +148,10 @@ mission::MissionRecord RunMapperMission(
         record.scans.push_back(std::move(row));
         if (!failure.empty()) record.terminated = failure;
     }
-    if (record.terminated != "interrupted" && !IsFailure(record.terminated)) {
-        node.Stop("mission ended: " + record.terminated);
-    } else {
-        node.Stop(record.terminated);  // the robot stands still whatever happened
-    }
+    // The robot stands still whatever happened (after a failure the Stop names it).
+    node.Stop(IsFailure(record.terminated) || record.terminated == "interrupted"
+                  ? record.terminated
+                  : "mission ended: " + record.terminated);
     record.trajectory = node.Trajectory(config.trajectory_period_s);
     record.sim_time_s = node.Now();
     record.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();

@@ -199,15 +199,18 @@ std::string MapperNode::Lost() const {
 }
 
 template <class Done>
-std::string MapperNode::WaitUntil(Done done, double timeout_s) {
+std::string MapperNode::WaitUntil(Done done, double timeout_s, bool watch_faults) {
     const auto deadline = Clock::now() + Ms(timeout_s);
     while (true) {
-        if (dds::ShutdownRequested()) return "interrupted";
+        if (watch_faults && dds::ShutdownRequested()) return "interrupted";
         const std::size_t sensor_writers = scan_status_reader_->MatchedWriters();
         const std::size_t motor_writers = goal_status_reader_->MatchedWriters();
         std::unique_lock lock(mutex_);
         if (done()) return {};
-        if (std::string lost = LostLocked(sensor_writers, motor_writers); !lost.empty()) return lost;
+        if (std::string lost = LostLocked(sensor_writers, motor_writers);
+            watch_faults && !lost.empty()) {
+            return lost;
+        }
         if (Clock::now() >= deadline) return "timeout";
         changed_.wait_for(lock, 50ms);
         if (done()) return {};
@@ -349,7 +352,7 @@ GoalOutcome MapperNode::DriveTo(const geometry::Pose2& T_map_goal) {
         Stop(out.failure);
         if (out.failure == "interrupted") {
             // Record how the goal ended (preempted by the stop), if the motor says so in time.
-            WaitUntil([&] { return last_of(true).has_value(); }, 2.0);
+            WaitUntil([&] { return last_of(true).has_value(); }, 2.0, /*watch_faults=*/false);
             std::lock_guard lock(mutex_);
             if (auto s = last_of(true)) out.status = s;
         }

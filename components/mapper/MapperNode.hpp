@@ -114,9 +114,10 @@ class MapperNode {
     std::string LostLocked(std::size_t sensor_writers, std::size_t motor_writers) const;
     void Advance(double stamp_s);  ///< clock_ = max(clock_, stamp); caller holds mutex_
     /// Waits until done() (called with mutex_ held) or the deadline; "" when done, else the
-    /// failure (interrupted, a lost component) or "timeout".
+    /// failure (interrupted, a lost component) or "timeout". Without watch_faults only the
+    /// timeout ends the wait (used to see a goal end after a stop).
     template <class Done>
-    std::string WaitUntil(Done done, double timeout_s);
+    std::string WaitUntil(Done done, double timeout_s, bool watch_faults = true);
 
     MapperTimeouts timeouts_;
     std::uint64_t next_request_id_;
