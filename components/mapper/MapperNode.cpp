@@ -116,6 +116,7 @@ MapperNode::MapperNode(dds::Participant& participant, const MapperTimeouts& time
                                              const dds::SampleMeta&) {
         wake([&] {
             Advance(o.reading.stamp_s);
+            last_odometry_wall_ = Clock::now();
             // The motor repeats its last state while the clock stands: keep one per stamp.
             if (odometry_.empty() || o.reading.stamp_s > odometry_.back().reading.stamp_s) {
                 odometry_.push_back(o);
@@ -188,7 +189,16 @@ std::string MapperNode::LostLocked(std::size_t sensor_writers, std::size_t motor
         return {};
     };
     std::string lost = check(sensor_, sensor_matched_, sensor_writers, "sensor_lost");
-    return lost.empty() ? check(motor_, motor_matched_, motor_writers, "motor_lost") : lost;
+    if (lost.empty()) lost = check(motor_, motor_matched_, motor_writers, "motor_lost");
+    const double silent_s =
+        std::chrono::duration<double>(Clock::now() - last_odometry_wall_).count();
+    if (lost.empty() && motor_matched_ && silent_s > timeouts_.lost_grace_s + 0.5) {
+        char text[64];
+        std::snprintf(text, sizeof(text), "%.1f", silent_s);
+        lost = "motor_lost: ariadne-motor is gone (no sample on ariadne/odometry for " +
+               std::string(text) + " s)";
+    }
+    return lost;
 }
 
 std::string MapperNode::Lost() const {

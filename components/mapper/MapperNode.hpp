@@ -135,6 +135,10 @@ class MapperNode {
     Liveness sensor_{"ariadne-sensor", "ariadne/scan_status", 0, false, std::nullopt};
     Liveness motor_{"ariadne-motor", "ariadne/motion_status", 0, false, std::nullopt};
     bool sensor_matched_ = false, motor_matched_ = false;
+    /// Wall time of the latest odometry sample: the motor repeats its state every 50 ms, so a
+    /// silence longer than lost_grace_s + 0.5 s means it is gone (also before its status writer
+    /// was ever seen alive).
+    std::chrono::steady_clock::time_point last_odometry_wall_{};
 
     dds::Writer<idl::ScanRequestPubSubType> request_writer_;
     dds::Writer<idl::MotionGoalPubSubType> goal_writer_;
