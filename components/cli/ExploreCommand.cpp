@@ -208,7 +208,8 @@ RunOutcome RunThreeProcesses(const std::filesystem::path& world_file, const std:
     }
     sensor.Terminate(std::chrono::seconds(5));
     motor.Terminate(std::chrono::seconds(5));
-    if (*mapper_status == 2 || *mapper_status >= 128) {
+    // 2: bad arguments; 128 + signal: killed (130 is its own exit after Ctrl-C).
+    if (*mapper_status == 2 || (*mapper_status >= 128 && *mapper_status != 130)) {
         run.errors.push_back("ariadne-mapper exited with status " + std::to_string(*mapper_status) +
                              "; its log " + mapper.log().string() + ":" + LogTail(mapper.log()));
     }
