@@ -1,6 +1,7 @@
 # ariadne: the command line (CLI11). One source file per subcommand; main.cpp registers each.
 add_executable(ariadne
   main.cpp
+  ChildProcess.cpp
   DriveCommand.cpp
   EvaluateCommand.cpp
   ExploreCommand.cpp
