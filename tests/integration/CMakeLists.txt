@@ -47,16 +47,11 @@ add_dependencies(test_integration_motor_loopback_test ariadne-motor ariadne-test
 ariadne_add_gtest(netns_discovery_test.cpp LIBS ariadne_process_harness ariadne::dds
                   ariadne::conversions ariadne::laser_sim ariadne::world LABELS netns TIMEOUT 120)
 add_dependencies(test_integration_netns_discovery_test ariadne-sensor ariadne-dds-probe)
-# The whole mission across the three namespaces; skips until ariadne-mapper and ariadne-motor
-# exist (branches mapper, motor).
+# The whole mission across the three namespaces, then `ariadne evaluate` of the run.
 ariadne_add_gtest(netns_exploration_test.cpp LIBS ariadne_process_harness
                   nlohmann_json::nlohmann_json LABELS netns TIMEOUT 300)
-add_dependencies(test_integration_netns_exploration_test ariadne-sensor)
-foreach(component ariadne-mapper ariadne-motor)
-  if(TARGET ${component})
-    add_dependencies(test_integration_netns_exploration_test ${component})
-  endif()
-endforeach()
+add_dependencies(test_integration_netns_exploration_test ariadne-sensor ariadne-motor
+                 ariadne-mapper ariadne)
 ariadne_add_gtest(netns_harness_test.cpp LIBS ariadne_process_harness LABELS netns TIMEOUT 60)
 add_dependencies(test_integration_netns_harness_test ariadne-dds-probe)
 

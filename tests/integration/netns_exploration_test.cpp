@@ -1,7 +1,6 @@
 // The whole mission across three hosts: ariadne-sensor in `robot`, ariadne-motor in `pc104`,
 // ariadne-mapper in `offboard` (network namespaces, support/Netns.hpp), small_room at 181x128,
-// once per discovery mode. Flags as components/mapper/README.md and the motor's main.cpp give
-// them (branches mapper, motor). Skips until both executables are built.
+// once per discovery mode, then `ariadne evaluate` of the run against the world.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -45,9 +44,20 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     const nlohmann::json& s = report["summary"];
     ASSERT_GE(s["scans"].get<std::size_t>(), 2u) << s.dump();
     EXPECT_EQ(s["collisions"].get<int>(), 0) << s.dump();
-    // The standard of the loopback run of the same mission (MissionLoopback, docs/mission.md).
-    ASSERT_TRUE(s["map_free_area_coverage"].is_number()) << s.dump();
-    EXPECT_GE(s["map_free_area_coverage"].get<double>(), 0.90) << s.dump();
+    // The mapper never reads the world: the run is measured against it afterwards, as
+    // `ariadne explore` does at its end, by `ariadne evaluate` on the written folder. The
+    // standard of the loopback run of the same mission (MissionLoopback, docs/mission.md).
+    Process evaluate(ProcessSpec{"evaluate",
+                                 bin / "ariadne",
+                                 {"evaluate", "--world", "small_room", "--run", out.string()},
+                                 {},
+                                 TestLogDir()});
+    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
+    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
+    ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
+    ASSERT_TRUE(e["coverage_area"].is_number()) << e.dump();
+    EXPECT_GE(e["coverage_area"].get<double>(), 0.90) << e.dump();
+    EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();
     for (std::size_t i = 0; i < report["scans"].size(); ++i) {
         EXPECT_TRUE(report["scans"][i]["true_pose"].is_object()) << i;  // truth crossed pc104->robot
     }
