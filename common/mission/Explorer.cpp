@@ -117,18 +117,24 @@ Explorer::Explorer(const MissionConfig& config)
 Explorer::~Explorer() = default;
 
 planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
+    const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
+    return MakeRolloutCheck(first, config_.objects_as_obstacles ? objects_.Boxes()
+                                                                : std::vector<geometry::OrientedBox>{},
+                            T_map_robot, config_.rollout, config_.scene);
+}
+
+planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slice,
+                                             std::vector<geometry::OrientedBox> boxes,
+                                             const geometry::Pose2& T_map_robot,
+                                             const control::RolloutConfig& rollout,
+                                             const control::SceneConfig& scene_config) {
     std::optional<geometry::LabeledPolygon> free_space;
-    if (!map_.slices().empty()) {
-        if (const auto* p = PolygonAt(map_.slices().front().data(), T_map_robot.Translation())) {
-            free_space = *p;
-        }
+    if (first_slice != nullptr) {
+        if (const auto* p = PolygonAt(*first_slice, T_map_robot.Translation())) free_space = *p;
     }
-    std::vector<geometry::OrientedBox> boxes;
-    if (config_.objects_as_obstacles) boxes = objects_.Boxes();
-    auto scene = std::make_shared<const control::CollisionScene>(boxes, std::move(free_space),
-                                                                 std::vector<geometry::LabeledSegment>{},
-                                                                 config_.scene);
-    const control::RolloutConfig rollout = config_.rollout;
+    auto scene = std::make_shared<const control::CollisionScene>(
+        std::move(boxes), std::move(free_space), std::vector<geometry::LabeledSegment>{},
+        scene_config);
     return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
         const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
         return planning::Reachability{r.collision_free, r.reason, r.path_length_m,

@@ -93,6 +93,16 @@ class Explorer {
     std::size_t scans_ = 0;
 };
 
+/// The mission's reachability check from T_map_robot: the motor's controller rolled out
+/// (control::Rollout) over `boxes` inside the polygon of `first_slice` that holds the robot
+/// (no slice or no such polygon: nothing constrains containment). Map frame. The check owns
+/// copies of what it needs.
+planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slice,
+                                             std::vector<geometry::OrientedBox> boxes,
+                                             const geometry::Pose2& T_map_robot,
+                                             const control::RolloutConfig& rollout,
+                                             const control::SceneConfig& scene);
+
 /// The polygon of the map slice that contains p (map frame), if any.
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p);
 

@@ -7,7 +7,6 @@ add_executable(ariadne
   ExploreCommand.cpp
   FinalizeRun.cpp
   PlanCommand.cpp
-  PoseArgument.cpp
   RegisterCommand.cpp
   ScanCommand.cpp
   SegmentCommand.cpp)

@@ -6,11 +6,10 @@
 #include <optional>
 #include <string>
 
-#include "PoseArgument.hpp"
-#include "control/CollisionScene.hpp"
-#include "control/Rollout.hpp"
+#include "SimSetup.hpp"
 #include "mapping/GeoJson.hpp"
 #include "mission/Explorer.hpp"
+#include "mission/MissionConfig.hpp"
 #include "planning/BoxesJson.hpp"
 #include "planning/NextBestView.hpp"
 #include "planning/PlanImage.hpp"
@@ -51,30 +50,19 @@ planning::PlanningInput ReadInput(const PlanOptions& o) {
         if (!boxes.Ok()) Fail(boxes.errors.front());
         input.boxes = std::move(boxes.boxes);
     }
-    const std::optional<geometry::Pose2> pose = ParsePoseArgument(o.pose);
-    if (!pose) Fail("--pose '" + o.pose + "' is not " + kPoseArgumentForm);
+    const std::optional<geometry::Pose2> pose = components::motor::ParsePose(o.pose);
+    if (!pose) Fail("--pose '" + o.pose + "' is not X,Y,YAW_DEG (m, m, deg), e.g. 1.2,1.5,90");
     input.T_map_robot = *pose;
     return input;
 }
 
-/// The mission's reachability check: the motor's controller rolled out over the obstacle boxes
-/// inside the polygon of the first slice that holds the robot (mission::Explorer::MakeCheck).
+/// The mission's reachability check (mission::MakeRolloutCheck with the mission's defaults).
 planning::ReachabilityCheck MakeCheck(const planning::PlanningInput& input) {
-    std::optional<geometry::LabeledPolygon> free_space;
-    if (!input.slices.empty()) {
-        mapping::SliceMap first;
-        first.polygons = input.slices.front().polygons;
-        if (const auto* p = mission::PolygonAt(first, input.T_map_robot.Translation())) {
-            free_space = *p;
-        }
-    }
-    auto scene = std::make_shared<const control::CollisionScene>(input.boxes, std::move(free_space));
-    const control::RolloutConfig rollout;
-    return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
-        const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
-        return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
-                                      r.total_rotation_rad};
-    };
+    mapping::SliceMap first;
+    if (!input.slices.empty()) first.polygons = input.slices.front().polygons;
+    const mission::MissionConfig mission;
+    return mission::MakeRolloutCheck(input.slices.empty() ? nullptr : &first, input.boxes,
+                                     input.T_map_robot, mission.rollout, mission.scene);
 }
 
 void WritePicture(const PlanOptions& o, const planning::PlanningInput& input,

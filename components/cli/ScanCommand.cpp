@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "SimSetup.hpp"
 #include "geometry/Angles.hpp"
 #include "io/PlyWriter.hpp"
 #include "io/ScanImages.hpp"
@@ -38,22 +39,13 @@ struct ScanOptions {
     throw CommandExit{2};
 }
 
-bool ParseNumber(std::string_view text, double& value) {
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
-    return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(value);
-}
-
 geometry::Pose2 ParsePose(const std::string& text) {
-    const std::size_t a = text.find(','), b = text.find(',', a == std::string::npos ? a : a + 1);
-    double x = 0, y = 0, yaw_deg = 0;
-    if (a == std::string::npos || b == std::string::npos ||
-        !ParseNumber(std::string_view(text).substr(0, a), x) ||
-        !ParseNumber(std::string_view(text).substr(a + 1, b - a - 1), y) ||
-        !ParseNumber(std::string_view(text).substr(b + 1), yaw_deg)) {
+    const std::optional<geometry::Pose2> pose = components::motor::ParsePose(text);
+    if (!pose) {
         Fail("--pose: '" + text +
              "' is not X,Y,YAW_DEG (metres, metres, degrees), e.g. 1.2,1.5,90");
     }
-    return {x, y, geometry::WrapToPi(geometry::DegToRad(yaw_deg))};
+    return *pose;
 }
 
 std::pair<int, int> ParseResolution(const std::string& text) {
