@@ -7,6 +7,7 @@ ariadne_add_library(scan_processing
     SurfaceMerger.cpp
     Surface.cpp
     FloorLevelling.cpp
+    FieldOfView.cpp
     SurfaceClassifier.cpp
     BoxFitting.cpp
     ObjectSegmenter.cpp

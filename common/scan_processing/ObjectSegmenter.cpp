@@ -77,6 +77,7 @@ void DropWallClusters(std::vector<Cluster>& clusters, const std::vector<Eigen::V
                       const SegmentationInput& in, const SegmentationConfig& c,
                       SegmentationStats& stats) {
     const int rays = in.rays.PointsPerSlice();
+    const FieldOfViewTop fov = MakeFieldOfViewTop(in.rays, in.T_level_robot);
     std::erase_if(clusters, [&](Cluster& cluster) {
         std::vector<Eigen::Vector3d> points;
         int last_slice = 0;
@@ -87,7 +88,7 @@ void DropWallClusters(std::vector<Cluster>& clusters, const std::vector<Eigen::V
         auto group =
             VerticalPlaneGroup(points, last_slice, c.wall_cluster_rms_m, in.classification_config);
         if (!group) return false;
-        ApplyWallRules(*group, in.classification, in.rays.Slices(), in.classification_config);
+        ApplyWallRules(*group, in.classification, fov, in.classification_config);
         if (!group->is_wall) return false;
         ++stats.wall_clusters;
         stats.wall_band += static_cast<int>(cluster.cells.size());

@@ -81,6 +81,7 @@ void CheckClassification(const ClassificationConfig& c, Checker& check) {
     check.Positive(c.wall_long_ceiling_gap_m, "classification.wall_long_ceiling_gap_m");
     check.Positive(c.wall_fov_min_top_m, "classification.wall_fov_min_top_m");
     check.AtLeast(c.fov_top_slices, 1, "classification.fov_top_slices");
+    check.Positive(c.wall_fov_top_gap_m, "classification.wall_fov_top_gap_m");
 }
 
 void CheckSegmentation(const SegmentationConfig& c, Checker& check) {

@@ -62,6 +62,8 @@ struct ClassificationConfig {
     double wall_fov_min_top_m =
         1.8;                 ///< rule 4: cut off by the top of the field of view this high, m
     int fov_top_slices = 3;  ///< rule 4: lines within this many slices of the last one
+    double wall_fov_top_gap_m =
+        0.15;  ///< rule 4: and its top within this of the field of view's top over its extent, m
 };
 
 /// Grouping the unexplained points into objects and fitting their boxes (level frame).

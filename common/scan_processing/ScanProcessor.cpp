@@ -116,8 +116,9 @@ void ScanProcessor::BuildSurfaces(const geometry::Scan3D& scan, ScanProcessingRe
         if (line.surface >= 0)
             result.stats.surface_points += static_cast<std::size_t>(line.num_points);
     }
-    result.classification =
-        ClassifySurfaces(result.surfaces, scan.geometry.slices, config_.classification);
+    result.classification = ClassifySurfaces(
+        result.surfaces, MakeFieldOfViewTop(*rays_, result.floor.T_level_robot),
+        config_.classification);
 }
 
 ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {

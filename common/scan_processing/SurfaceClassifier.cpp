@@ -63,7 +63,16 @@ WallGroup DescribeGroup(const std::vector<Surface>& surfaces, std::vector<int> m
 
 }  // namespace
 
-void ApplyWallRules(WallGroup& g, const ClassificationResult& r, int slices,
+double FieldOfViewGapAbove(const WallGroup& g, const FieldOfViewTop& fov) {
+    // The fan's top meets a vertical plane along a straight line, so over the extent it is
+    // highest at one of the two ends.
+    double top = -std::numeric_limits<double>::infinity();
+    for (double u : {g.u_min_m, g.u_max_m})
+        top = std::max(top, FieldOfViewTopZ(fov, (g.origin_m + u * g.axis).head<2>()));
+    return top - g.z_max_m;
+}
+
+void ApplyWallRules(WallGroup& g, const ClassificationResult& r, const FieldOfViewTop& fov,
                     const ClassificationConfig& c) {
     if (g.Length() < c.wall_min_width_m) {
         // A pillar up to the ceiling is an obstacle, not a wall: the facets its curved surface
@@ -82,8 +91,13 @@ void ApplyWallRules(WallGroup& g, const ClassificationResult& r, int slices,
         // a wall whose top is hidden (cupboards, the field of view) still comes close to it.
         g.is_wall = true;
         g.reason = "long and high";
-    } else if (g.last_slice >= slices - c.fov_top_slices && g.z_max_m >= c.wall_fov_min_top_m &&
-               g.Height() >= c.wall_min_height_tall_m) {
+    } else if (g.last_slice >= fov.slices - c.fov_top_slices &&
+               g.z_max_m >= c.wall_fov_min_top_m && g.Height() >= c.wall_min_height_tall_m &&
+               FieldOfViewGapAbove(g, fov) <= c.wall_fov_top_gap_m) {
+        // Reaching the last slices is not enough: beside the scanner the sideways rays of every
+        // slice hit a cupboard low down. A wall is cut off where the fan's top meets it; where
+        // the fan reached well above the top of what it saw (a shelf's top edge, the wall
+        // behind it above), the surface ends there.
         g.is_wall = true;
         g.reason = "continues above the field of view";
     } else {
@@ -180,13 +194,13 @@ std::vector<std::vector<int>> GroupCoplanarVertical(const std::vector<Surface>& 
 
 }  // namespace
 
-ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
+ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, const FieldOfViewTop& fov,
                                       const ClassificationConfig& config) {
     ClassificationResult result;
     ClassifyHorizontal(surfaces, config, result);
     for (auto& members : GroupCoplanarVertical(surfaces, config)) {
         WallGroup group = DescribeGroup(surfaces, std::move(members));
-        ApplyWallRules(group, result, slices, config);
+        ApplyWallRules(group, result, fov, config);
         const int id = static_cast<int>(result.groups.size());
         for (int i : group.surfaces) {
             Surface& s = surfaces[static_cast<std::size_t>(i)];

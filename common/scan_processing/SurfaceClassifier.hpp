@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "scan_processing/FieldOfView.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
 #include "scan_processing/Surface.hpp"
 
@@ -41,17 +42,21 @@ struct ClassificationResult {
 /// wall: member of a coplanar vertical group that (1) reaches within wall_ceiling_gap_m of the
 /// ceiling and is at least wall_min_height_m tall, or (2) reaches above wall_min_top_m and is at
 /// least wall_min_height_tall_m tall, or (3) is at least wall_min_length_m long and reaches above
-/// wall_long_min_top_m, or (4) is cut off by the top of the field of view (its lines reach
-/// the last fov_top_slices of the `slices` slices) above wall_fov_min_top_m and is at least
-/// wall_min_height_tall_m tall (a wall beside the scanner, seen by its sideways rays only);
-/// everything else: other.
-ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, int slices,
+/// wall_long_min_top_m, or (4) is cut off by the top of the field of view `fov` (its lines reach
+/// the last fov_top_slices slices and its top lies within wall_fov_top_gap_m of the field of
+/// view's top over its extent) above wall_fov_min_top_m and is at least wall_min_height_tall_m
+/// tall (a wall beside the scanner, seen by its sideways rays only); everything else: other.
+ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, const FieldOfViewTop& fov,
                                       const ClassificationConfig& config);
 
 /// Applies the wall rules (1)-(4) of ClassifySurfaces to one group, given what classification
-/// found (the ceiling) and the scan's slice count; sets is_wall and reason.
-void ApplyWallRules(WallGroup& group, const ClassificationResult& found, int slices,
-                    const ClassificationConfig& config);
+/// found (the ceiling) and the scan's field of view; sets is_wall and reason.
+void ApplyWallRules(WallGroup& group, const ClassificationResult& found,
+                    const FieldOfViewTop& fov, const ClassificationConfig& config);
+
+/// How far the field of view reaches above the group's top over its extent (level frame, m):
+/// about 0 for a wall cut off by it, the height the rays passed over it for a top that was seen.
+double FieldOfViewGapAbove(const WallGroup& group, const FieldOfViewTop& fov);
 
 /// The vertical group of a point set (level frame) that one vertical plane explains within
 /// max_rms_m, with its extent; nullopt when no vertical plane does. last_slice: the highest

@@ -1,14 +1,21 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "geometry/Angles.hpp"
+#include "scan_processing/SliceProfile.hpp"
 #include "scan_processing/SurfaceClassifier.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
 
 constexpr int kSlices = 256;
+
+// The field of view of the default scanner (pitch -60..60 deg, 256 slices), level frame = robot.
+FieldOfViewTop Fov() {
+    return MakeFieldOfViewTop(RayModel(geometry::ScannerGeometry{}), Eigen::Isometry3d::Identity());
+}
 
 // A planar rectangle centre +- half_u * u +- half_v * v sampled by lines along u (one per
 // 5 cm of v), described as a surface seen from `viewpoint`. Lines are appended to `lines`.
@@ -54,7 +61,7 @@ TEST(SurfaceClassifier, FloorCeilingWallAndCupboard) {
         Front(6.0, 0.0, 6.0, 0.0, 2.7, lines),                   // a 6 m wall
         Front(4.0, 1.0, 1.0, 0.0, 2.0, lines),                   // a 2 m cupboard
         Rectangle({3.0, -1.0, 0.75}, kX, kY, 0.6, 0.4, lines)};  // a table top
-    const ClassificationResult r = ClassifySurfaces(surfaces, kSlices, ClassificationConfig{});
+    const ClassificationResult r = ClassifySurfaces(surfaces, Fov(), ClassificationConfig{});
     EXPECT_EQ(surfaces[0].surface_class, SurfaceClass::kFloor);
     EXPECT_EQ(surfaces[1].surface_class, SurfaceClass::kCeiling);
     ASSERT_TRUE(r.ceiling_found);
@@ -72,7 +79,7 @@ TEST(SurfaceClassifier, WallSeenInPiecesIsOneWall) {
     std::vector<Surface> surfaces = {
         Ceiling(lines), Rectangle({5.0, 0.0, 2.45}, kY, tilted, 2.0, 0.25, lines),
         Front(5.02, -1.5, 0.8, 0.0, 0.9, lines), Front(4.99, 1.6, 0.6, 0.2, 1.2, lines)};
-    ClassifySurfaces(surfaces, kSlices, ClassificationConfig{});
+    ClassifySurfaces(surfaces, Fov(), ClassificationConfig{});
     for (std::size_t i = 1; i < surfaces.size(); ++i) {
         EXPECT_EQ(surfaces[i].surface_class, SurfaceClass::kWall) << "piece " << i;
         EXPECT_EQ(surfaces[i].wall_group, surfaces[1].wall_group);
@@ -84,16 +91,35 @@ TEST(SurfaceClassifier, RulesWithoutCeiling) {
     std::vector<Surface> surfaces = {
         Front(5.0, 0.0, 1.0, 0.0, 2.5, lines),               // rule 2: taller than furniture
         Front(6.0, -3.0, 3.0, 0.0, 1.9, lines),              // rule 3: long and high
-        Front(7.0, 3.0, 1.2, 0.0, 2.0, lines, kSlices - 1),  // rule 4: cut off by the field of view
-        Front(8.0, 0.0, 1.2, 0.0, 2.0, lines)};              // none: a cupboard
-    const ClassificationResult r = ClassifySurfaces(surfaces, kSlices, ClassificationConfig{});
+        Front(8.0, 0.0, 1.2, 0.0, 2.0, lines),               // none: a cupboard
+        // Rule 4: a wall 1 m to the left, seen from x = -0.4 to 0.8 m by the sideways rays up
+        // to where the last slice's fan meets it (z = 0.825 + tan 60 deg * (x - 0.107) = 2.03 m
+        // at x = 0.8 m).
+        Rectangle({0.2, 1.0, 1.0}, kX, kZ, 0.6, 1.0, lines, kSlices - 1),
+        // Not rule 4: a 2 m shelf 1 m to the right, seen up to x = 1.0 m, where the fan reaches
+        // 2.37 m: the rays passed 0.37 m over its top edge.
+        Rectangle({0.3, -1.0, 1.0}, kX, kZ, 0.7, 1.0, lines, kSlices - 1)};
+    const ClassificationResult r = ClassifySurfaces(surfaces, Fov(), ClassificationConfig{});
     EXPECT_FALSE(r.ceiling_found);
     EXPECT_EQ(surfaces[0].surface_class, SurfaceClass::kWall);
     EXPECT_EQ(surfaces[1].surface_class, SurfaceClass::kWall);
-    EXPECT_EQ(surfaces[2].surface_class, SurfaceClass::kWall);
-    EXPECT_EQ(surfaces[3].surface_class, SurfaceClass::kOther);
-    EXPECT_EQ(r.groups[static_cast<std::size_t>(surfaces[2].wall_group)].reason,
+    EXPECT_EQ(surfaces[2].surface_class, SurfaceClass::kOther);
+    EXPECT_EQ(surfaces[3].surface_class, SurfaceClass::kWall);
+    EXPECT_EQ(r.groups[static_cast<std::size_t>(surfaces[3].wall_group)].reason,
               "continues above the field of view");
+    EXPECT_EQ(surfaces[4].surface_class, SurfaceClass::kOther) << "a shelf whose top was seen";
+    EXPECT_NEAR(FieldOfViewGapAbove(r.groups[static_cast<std::size_t>(surfaces[4].wall_group)],
+                                    Fov()),
+                0.37, 0.01);
+}
+
+TEST(SurfaceClassifier, FieldOfViewTopFollowsTheLastFan) {
+    const FieldOfViewTop fov = Fov();
+    // Origin of the last slice (pitch 60 deg): mount (0.15, 0, 0.80) + 5 cm optical offset.
+    const double x0 = 0.15 - std::sin(geometry::DegToRad(60.0)) * 0.05;
+    const double z0 = 0.80 + std::cos(geometry::DegToRad(60.0)) * 0.05;
+    EXPECT_NEAR(FieldOfViewTopZ(fov, {2.0, 3.0}), z0 + std::sqrt(3.0) * (2.0 - x0), 1e-9);
+    EXPECT_FALSE(std::isfinite(FieldOfViewTopZ(fov, {-0.5, 1.0}))) << "behind the scanner";
 }
 
 TEST(SurfaceClassifier, DescribeSurfaceMeasuresExtent) {
