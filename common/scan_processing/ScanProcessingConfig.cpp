@@ -24,6 +24,10 @@ class Checker {
                               ") deg");
         }
     }
+    void Fraction(double value, const char* field) {
+        if (!(std::isfinite(value) && value >= 0.0 && value <= 1.0))
+            errors_.push_back(std::string(field) + " must be in [0, 1]");
+    }
     void AtLeast(int value, int min, const char* field) {
         if (value < min)
             errors_.push_back(std::string(field) + " must be >= " + std::to_string(min));
@@ -100,6 +104,8 @@ void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.Positive(c.link_max_distance_m, "segmentation.link_max_distance_m");
     check.AtLeast(c.min_object_points, 1, "segmentation.min_object_points");
     check.Positive(c.wall_cluster_rms_m, "segmentation.wall_cluster_rms_m");
+    check.Positive(c.occluder_step_m, "segmentation.occluder_step_m");
+    check.Fraction(c.wall_max_own_edge_fraction, "segmentation.wall_max_own_edge_fraction");
     check.NonNegative(c.extend_to_floor_below_m, "segmentation.extend_to_floor_below_m");
     check.Positive(c.footprint_cell_m, "segmentation.footprint_cell_m");
     check.NonNegative(c.max_shadow_extension_m, "segmentation.max_shadow_extension_m");

@@ -83,6 +83,9 @@ struct SegmentationConfig {
     double link_max_distance_m = 1.0;  ///< ... and closer than this, m
     int min_object_points = 5;         ///< smaller clusters are dropped as clutter
     double wall_cluster_rms_m = 0.05;  ///< clusters this planar and vertical face the wall rules, m
+    double occluder_step_m = 0.10;     ///< a neighbouring return this much nearer hides an edge, m
+    double wall_max_own_edge_fraction =
+        0.05;  ///< such clusters with at most this fraction of their boundary seen are wall
     double extend_to_floor_below_m = 1.0;  ///< objects reaching below this get boxes from z = 0, m
     double footprint_cell_m = 0.10;        ///< cell of the footprint raster that merges objects, m
     double max_shadow_extension_m = 1.0;   ///< longest extension into unobserved shadow, m
