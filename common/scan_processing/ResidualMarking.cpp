@@ -143,24 +143,36 @@ void GrowWalls(const SegmentationInput& in, const SegmentationConfig& c, Segment
 // Step 1c: a real floor is not exactly the fitted plane (calibration, slight curvature), so
 // far away its returns rise above the floor band. Grow the floor over grid neighbours while the
 // slope between them stays below floor_max_slope_deg (range-image ground labelling in the
-// spirit of Bogoslavskyi & Stachniss): the foot of an object rises steeply.
+// spirit of Bogoslavskyi & Stachniss): the foot of an object rises steeply. The slope also
+// holds from the floor-band return the region grew from: step by step, floor_step_m of noise
+// each time would let the floor climb a vertical face whose rows lie less than that apart (a
+// 0.2 m box seen by rays 60 deg to the side, where the slices rise 2 cm apart on its face).
 void GrowFloor(const SegmentationInput& in, const SegmentationConfig& c, SegmentationStats& stats,
                CellStates& st) {
     std::vector<int> seeds;
+    std::vector<int> seed_of(st.floor.size(), -1);
     for (std::size_t i = 0; i < st.floor.size(); ++i) {
-        if (st.floor[i]) seeds.push_back(static_cast<int>(i));
+        if (!st.floor[i]) continue;
+        seeds.push_back(static_cast<int>(i));
+        seed_of[i] = static_cast<int>(i);
     }
     const double slope = std::tan(geometry::DegToRad(c.floor_max_slope_deg));
-    const auto accept = [&](std::size_t from, std::size_t to) {
-        const Eigen::Vector3d& p = st.level_points[from];
-        const Eigen::Vector3d& q = st.level_points[to];
+    const auto flat_enough = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
         // Over a long run the allowance would let the floor jump onto a flat low top seen
         // past a depth jump (a 0.2 m box far away); a real floor rises little over any run.
-        const double rise = std::abs(q.z() - p.z());
         const double run = std::min((q - p).head<2>().norm(), c.floor_max_grow_run_m);
-        return q.z() <= c.floor_max_grow_z_m && rise <= c.floor_step_m + slope * run;
+        return std::abs(q.z() - p.z()) <= c.floor_step_m + slope * run;
     };
-    const auto join = [&](std::size_t, std::size_t to) { st.floor[to] = 1; };
+    const auto accept = [&](std::size_t from, std::size_t to) {
+        const Eigen::Vector3d& q = st.level_points[to];
+        const Eigen::Vector3d& seed = st.level_points[static_cast<std::size_t>(seed_of[from])];
+        return q.z() <= c.floor_max_grow_z_m && flat_enough(st.level_points[from], q) &&
+               q.z() - seed.z() <= c.floor_step_m + slope * (q - seed).head<2>().norm();
+    };
+    const auto join = [&](std::size_t from, std::size_t to) {
+        st.floor[to] = 1;
+        seed_of[to] = seed_of[from];
+    };
     const int joined = Grow(in, std::move(seeds), st, accept, join);
     stats.residual -= joined;
     stats.floor_band += joined;
