@@ -79,8 +79,9 @@ struct SegmentationConfig {
     double wall_band_margin_m = 0.20;  ///< the wall's length grows by this for the band, m
     double link_distance_m = 0.10;     ///< neighbouring cells closer than this link, m
     double link_spacing_factor = 2.5;  ///< or closer than this many ray spacings at their range
-    double link_min_angle_deg = 10.0;  ///< or seen on one surface steeper than this (no depth jump)
-    double link_max_distance_m = 1.0;  ///< ... and closer than this, m
+    double link_min_angle_deg = 5.0;   ///< or seen on one surface steeper than this (no depth jump)
+    double link_max_distance_m = 2.0;  ///< ... and closer than this (rays 1 deg apart meet a face at
+                                       ///< 5 deg incidence 1.6 m apart at 8 m), m
     int min_object_points = 5;         ///< smaller clusters are dropped as clutter
     double wall_cluster_rms_m = 0.05;  ///< clusters this planar and vertical face the wall rules, m
     double occluder_step_m = 0.10;     ///< a neighbouring return this much nearer hides an edge, m
