@@ -100,13 +100,16 @@ void ExtendCell(Cluster& cluster, std::uint32_t cell, std::vector<int>& parent,
         const Eigen::Vector3f& hit = in.cell_points_robot[static_cast<std::size_t>(n)];
         const double hit_range = hit.allFinite() ? (hit.cast<double>() - in.rays.Origin(ns)).norm()
                                                  : std::numeric_limits<double>::infinity();
+        const Eigen::Vector3d beside = origin + range * dir;
         if (o[0] == 0) {
+            // The unseen edge lies in the wedge between the two rays: its near corner (the
+            // neighbouring ray at the cell's range) and its far end both bound the footprint.
             const Eigen::Vector3d hit_level = in.T_level_robot * hit.cast<double>();
+            cluster.footprint.push_back(beside.head<2>());
             cluster.footprint.push_back(BesideEdge(point, range, origin, dir, hit_level, hit_range,
                                                    in.cell_line[cell], in, c));
             continue;
         }
-        const Eigen::Vector3d beside = origin + range * dir;
         cluster.footprint.push_back(beside.head<2>());
         cluster.z_top_m = std::max(cluster.z_top_m, beside.z());
         cluster.z_bottom_m = std::min(cluster.z_bottom_m, beside.z());
