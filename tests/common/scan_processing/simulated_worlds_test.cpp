@@ -203,30 +203,40 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 // Poses: each world's start pose (0) and the first seeded random poses where the robot fits.
 INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
                          ::testing::Values(Case{"castle_hall", 3}, Case{"small_room", 0},
-                                           Case{"small_room", 1}, Case{"small_room", 2}),
+                                           Case{"small_room", 1}, Case{"small_room", 2},
+                                           Case{"cluttered_hall", 3},
+                                           Case{"cluttered_hall", 4, 721}),
                          CaseName);
 
 // NOT YET: these views of the same seeded sequence fail today; they are kept (run them with
-// --gtest_also_run_disabled_tests) until the segmentation handles them. Defects found:
-// - cluttered_hall 0, 4: low_box (0.6 x 0.6 x 0.2 m, 6.9-7.3 m away): dense samples not all in
-//   boxes (pose 4: returns too).
-// - cluttered_hall 0: table_1 at 7.8 m (24 returns): dense samples and top columns < 98 %;
-//   box_small_2's box exceeds the size bound.
-// - cluttered_hall 0, 1, 2: the box of hanging_sign (1.5 x 0.05 m, not required) has area ratio
-//   7-9.6 (> 6).
-// - cluttered_hall 1: counter_n (4 x 0.5 x 1 m against the north wall): dense samples < 98 %.
-// - cluttered_hall 2, 3: shelf_w (3 x 0.3 x 2 m against the west wall, 0.8-1.3 m from the
-//   robot) is taken for a wall by rule 4 ("continues above the field of view"): the last
-//   slices' sideways rays still hit it low down.
-// - cluttered_hall 2, castle_hall 0, 1, 2, 4: pieces of walls seen through doors and windows
-//   become boxes (hall_walls, outer_walls, hall_north_wall, vestibule_salon_wall); castle_hall 2:
-//   chair_2_back's box exceeds the size bound.
-// - castle_hall 0, 2: a standing table's top columns below 98 % in one box.
+// --gtest_also_run_disabled_tests) until the segmentation handles them. Fixed so far: shelf_w
+// beside the robot taken for a wall by rule 4 (cluttered_hall 2, 3), low_box climbed by the
+// floor growth (cluttered_hall 4) and missing a corner (cluttered_hall 0), counter_n split at
+// grazing incidence (cluttered_hall 1), wall strips seen through openings between occluders
+// (cluttered_hall 2, castle_hall 0), standing tables' top corners beside a leg (castle_hall 0,
+// 2). Defects left:
+// - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
+//   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
+//   leg, so top and far leg stay apart (dense samples and top columns < 98 %).
+// - Area ratio > 6 of objects that are small or thin for their range: hanging_sign (1.5 x
+//   0.05 m, cluttered_hall 0, 1, 2: 9.9-13), box_small_2 at 9.9 m (cluttered_hall 0: 7.8),
+//   box_small_1 at 9.5 m (cluttered_hall 2: 6.5), chair_2_back (castle_hall 2: 6.0). A box
+//   cannot be narrower than the object + 2 box margins + the unobserved gap to the neighbouring
+//   ray on each side (0.17 m at 9.5 m with 1 deg rays): for a 0.4 m box at 9.5 m that alone is
+//   a ratio of 3.7, for a 5 cm thin sign about 5, before any extension towards the neighbouring
+//   ray's farther hit (up to max_edge_extension_m). The bound is unreasonable for them; it is
+//   kept as it is until it is restated in terms of the ray spacing (none of these is required:
+//   the excess bound, 1.2 m, holds for all of them).
+// - castle_hall 0, 1, 4: pieces of walls that still become boxes: the vestibule_salon_wall strip
+//   at 17 m through a door is linked to 5 returns of armchair_1 in front (no longer one plane),
+//   the outer_walls piece in pose 1 holds an object's returns too, the hall_north_wall strip
+//   23 m to the side (pose 4) has 22 % of its boundary where the neighbouring return lies
+//   farther and off its plane (taken for an edge of its own), and a column of nearly identical
+//   returns of the sideways rays (pose 4, 28 m) fits no plane.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
     ::testing::Values(Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
-                      Case{"cluttered_hall", 2}, Case{"cluttered_hall", 3},
-                      Case{"cluttered_hall", 4, 721}, Case{"castle_hall", 0},
+                      Case{"cluttered_hall", 2}, Case{"castle_hall", 0},
                       Case{"castle_hall", 1}, Case{"castle_hall", 2},
                       Case{"castle_hall", 4, 721}),
     CaseName);
