@@ -148,5 +148,42 @@ INSTANTIATE_TEST_SUITE_P(
                std::to_string(info.param.points_per_slice);
     });
 
+// A strip of the back wall seen through a 0.25 m slot in a partition 6 m ahead: three rays wide
+// at 12 m, too few returns per slice for lines, and as a cluster narrower than any wall (0.5 m).
+// It has no edge of its own (the slot's jambs, the ceiling beyond the partition and the floor in
+// front of its foot are all nearer), so it is wall, not an object; the box in the room stays.
+TEST(Segmentation, WallStripSeenThroughASlotIsNoObject) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 12.0, -3.0, 3.0, 2.5);
+    scene.AddWall({6.0, -1.5625}, 2.875, 0.1, geometry::DegToRad(90.0), 0.0, 2.5);
+    scene.AddWall({6.0, 1.5625}, 2.875, 0.1, geometry::DegToRad(90.0), 0.0, 2.5);
+    const int crate = scene.AddBox("crate", {3.0, 1.5}, {0.6, 0.6}, 0.0, 0.0, 0.6);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 11u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    int back_wall_returns = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p = geometry::CellPointInRobot(
+            scan, static_cast<int>(c) / geometry.points_per_slice,
+            static_cast<int>(c) % geometry.points_per_slice);
+        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 11.0) ++back_wall_returns;
+    }
+    EXPECT_GT(back_wall_returns, 50) << "the slot shows the back wall";
+    bool crate_boxed = false;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_crate = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_crate += labels[cell] == crate ? 1 : 0;
+        }
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        crate_boxed = crate_boxed || on_crate > 0;
+    }
+    EXPECT_TRUE(crate_boxed);
+}
+
 }  // namespace
 }  // namespace ariadne::scan_processing::test
