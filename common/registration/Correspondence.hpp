@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +16,16 @@ struct Correspondence {
     double distance2 = 0.0;                                   ///< squared point distance, m^2
 };
 
+/// The facing rule for one pair: true when the oriented normals agree, n_query . n_target >=
+/// min_cos_angle, or when either is unknown (zero: nothing to refute the pair with). Normals are
+/// oriented towards the scanner that saw their point: a surface a scanner sees faces it, so the
+/// two faces of a wall, seen from its two sides, have opposite normals and never pair.
+inline bool Faces(const Eigen::Vector3d& n_query, const Eigen::Vector3d& n_target,
+                  double min_cos_angle) {
+    if (n_query.squaredNorm() < 0.5 || n_target.squaredNorm() < 0.5) return true;
+    return n_query.dot(n_target) >= min_cos_angle;
+}
+
 /// What ICP registers against: anything that finds, for query points in its own (target)
 /// frame, the nearest stored point within a distance. Implemented by PointCloudTarget (k-d tree
 /// over one cloud) and VoxelHashMap (the incrementally grown scan-to-map map).
@@ -28,6 +39,16 @@ class CorrespondenceFinder {
                                      double max_distance_m,
                                      std::vector<Correspondence>& out) const = 0;
 
+    /// FindCorrespondences with the facing rule (IcpConfig::facing_rule): the correspondence of
+    /// queries_target[i] is its nearest stored point within max_distance_m that Faces() its
+    /// oriented normal query_normals_target[i] (unit, target frame, zero = unknown; same size as
+    /// the queries) at min_cos_angle. This default drops the nearest point when it faces away;
+    /// PointCloudTarget and VoxelHashMap look further for the nearest point that faces the query.
+    virtual void FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
+                                           const std::vector<Eigen::Vector3d>& query_normals_target,
+                                           double max_distance_m, double min_cos_angle,
+                                           std::vector<Correspondence>& out) const;
+
     /// True when correspondences carry normals (needed for point-to-plane and the constraint
     /// analysis).
     virtual bool HasNormals() const = 0;
@@ -35,5 +56,15 @@ class CorrespondenceFinder {
     /// Number of stored points.
     virtual std::size_t size() const = 0;
 };
+
+inline void CorrespondenceFinder::FindFacingCorrespondences(
+    const std::vector<Eigen::Vector3d>& queries_target,
+    const std::vector<Eigen::Vector3d>& query_normals_target, double max_distance_m,
+    double min_cos_angle, std::vector<Correspondence>& out) const {
+    FindCorrespondences(queries_target, max_distance_m, out);
+    std::erase_if(out, [&](const Correspondence& c) {
+        return !Faces(query_normals_target[c.source_index], c.target_normal, min_cos_angle);
+    });
+}
 
 }  // namespace ariadne::registration

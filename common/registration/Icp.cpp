@@ -11,10 +11,19 @@
 namespace ariadne::registration {
 namespace {
 
+/// The source: points (source frame, m) and their oriented unit normals (source frame; empty when
+/// unknown, zero vectors for points without one).
+struct SourceView {
+    const std::vector<Eigen::Vector3d>& points;
+    const std::vector<Eigen::Vector3d>& normals;
+    std::size_t size() const { return points.size(); }
+};
+
 struct IcpState {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     double distance_m = 0.0;
     std::vector<Eigen::Vector3d> source_target;  // the source at T
+    std::vector<Eigen::Vector3d> normals_target;  // its normals at T (facing rule only)
     std::vector<Correspondence> matches;
     // What `matches` was computed for: an association is reused when nothing changed.
     const std::vector<Eigen::Vector3d>* associated_source = nullptr;
@@ -26,18 +35,34 @@ double KernelScale(const IcpConfig& config, double distance_m) {
     return config.loss_scale_m > 0.0 ? config.loss_scale_m : distance_m / 3.0;
 }
 
-void DataAssociation(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
-                     IcpState& s) {
-    if (s.associated_source == &source && s.associated_distance_m == s.distance_m &&
+/// True when the facing rule applies: on, with source and target normals.
+bool FacingApplies(const SourceView& source, const CorrespondenceFinder& target,
+                   const IcpConfig& config) {
+    return config.facing_rule && !source.normals.empty() && target.HasNormals();
+}
+
+/// Step 1: nearest neighbours within d_k; with the facing rule, the nearest target point whose
+/// oriented normal n_t satisfies (R n_s) . n_t >= cos(max_facing_angle) (Faces()).
+void DataAssociation(const SourceView& source, const CorrespondenceFinder& target,
+                     const IcpConfig& config, IcpState& s) {
+    if (s.associated_source == &source.points && s.associated_distance_m == s.distance_m &&
         s.associated_T == s.T.matrix()) {
         return;  // e.g. the final analysis and statistics at an unchanged estimate
     }
-    s.associated_source = &source;
+    s.associated_source = &source.points;
     s.associated_T = s.T.matrix();
     s.associated_distance_m = s.distance_m;
     s.source_target.resize(source.size());
-    for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source[i];
-    target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
+    for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source.points[i];
+    if (!FacingApplies(source, target, config)) {
+        target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
+        return;
+    }
+    const Eigen::Matrix3d R = s.T.linear();
+    s.normals_target.resize(source.size());
+    for (std::size_t i = 0; i < source.size(); ++i) s.normals_target[i] = R * source.normals[i];
+    target.FindFacingCorrespondences(s.source_target, s.normals_target, s.distance_m,
+                                     std::cos(config.max_facing_angle_rad), s.matches);
 }
 
 ConstraintAnalysis Analyze(const LinearSystem& system, const IcpConfig& config) {
@@ -78,13 +103,13 @@ std::string Format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 }
 
 /// Fills the final statistics (step 5) from an association at the final distance.
-void FinalStatistics(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+void FinalStatistics(const SourceView& source, const CorrespondenceFinder& target,
                      const IcpConfig& config, IcpState& s, IcpResult& result) {
     s.distance_m = config.final_max_distance_m;
-    DataAssociation(source, target, s);
+    DataAssociation(source, target, config, s);
     result.num_inliers = s.matches.size();
     result.inlier_fraction =
-        source.empty() ? 0.0
+        source.size() == 0 ? 0.0
                        : static_cast<double>(s.matches.size()) / static_cast<double>(source.size());
     double sum2 = 0.0;
     for (const Correspondence& m : s.matches) {
@@ -119,7 +144,7 @@ bool Fail(IcpResult& result, IcpStatus status, std::string message) {
     return false;
 }
 
-bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+bool CheckInputs(const SourceView& source, const CorrespondenceFinder& target,
                  const IcpConfig& config, IcpResult& result) {
     const std::vector<std::string> errors = Validate(config);
     if (!errors.empty())
@@ -139,13 +164,13 @@ bool CheckInputs(const std::vector<Eigen::Vector3d>& source, const Correspondenc
 
 /// Steps 1-3; returns false (result filled) on failure.
 /// `looseness` multiplies the convergence thresholds (the coarse phase stops early).
-bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
              const Eigen::Isometry3d& guess, const IcpConfig& config,
              const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
              double looseness = 1.0) {
     Vector6d previous_raw = Vector6d::Zero();
     for (int k = 0; k < config.max_iterations; ++k) {
-        DataAssociation(source, target, s);
+        DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) {
             return Fail(result, IcpStatus::kTooFewCorrespondences,
                         Format("only %.0f correspondences within %.3f m at iteration %.0f",
@@ -181,25 +206,29 @@ bool Iterate(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFin
 /// Coarse phase: every coarse_stride-th source point until the steps are below
 /// coarse_looseness times the thresholds at the final distance. Most iterations of a far start
 /// are spent here, at a fraction of the cost; the full cloud then takes a few steps.
-bool CoarsePhase(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+bool CoarsePhase(const SourceView& source, const CorrespondenceFinder& target,
                  const Eigen::Isometry3d& guess, const IcpConfig& config, IcpState& s,
                  IcpResult& result) {
     const std::size_t stride = static_cast<std::size_t>(std::max(1, config.coarse_stride));
     if (stride == 1 || source.size() / stride < config.coarse_min_points) return true;
-    std::vector<Eigen::Vector3d> coarse;
+    std::vector<Eigen::Vector3d> coarse, coarse_normals;
     coarse.reserve(source.size() / stride + 1);
-    for (std::size_t i = 0; i < source.size(); i += stride) coarse.push_back(source[i]);
-    return Iterate(coarse, target, guess, config, nullptr, s, result, config.coarse_looseness);
+    for (std::size_t i = 0; i < source.size(); i += stride) {
+        coarse.push_back(source.points[i]);
+        if (!source.normals.empty()) coarse_normals.push_back(source.normals[i]);
+    }
+    return Iterate(SourceView{coarse, coarse_normals}, target, guess, config, nullptr, s, result,
+                   config.coarse_looseness);
 }
 
 /// The constraint analysis of the current estimate at the final distance (unavailable without
 /// normals or with degeneracy handling off).
-ConstraintAnalysis FinalAnalysis(const std::vector<Eigen::Vector3d>& source,
+ConstraintAnalysis FinalAnalysis(const SourceView& source,
                                  const CorrespondenceFinder& target, const IcpConfig& config,
                                  IcpState& s) {
     if (!target.HasNormals() || !config.handle_degeneracy) return {};
     s.distance_m = config.final_max_distance_m;
-    DataAssociation(source, target, s);
+    DataAssociation(source, target, config, s);
     const LinearSystem system =
         BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
                                 KernelScale(config, s.distance_m));
@@ -210,7 +239,7 @@ ConstraintAnalysis FinalAnalysis(const std::vector<Eigen::Vector3d>& source,
 /// drifted during the coarse iterations (wrong matches, poor normals), so the correction
 /// T * guess^-1 loses its components along them and the fine iterations re-converge with them
 /// locked. The estimate then keeps the guess along the unconstrained directions.
-bool RemapTotalCorrection(const std::vector<Eigen::Vector3d>& source,
+bool RemapTotalCorrection(const SourceView& source,
                           const CorrespondenceFinder& target, const Eigen::Isometry3d& guess,
                           const IcpConfig& config, ConstraintAnalysis& locked, IcpState& s,
                           IcpResult& result) {
@@ -222,12 +251,12 @@ bool RemapTotalCorrection(const std::vector<Eigen::Vector3d>& source,
     return Iterate(source, target, guess, config, &locked, s, result);
 }
 
-void Refine(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
+void Refine(const SourceView& source, const CorrespondenceFinder& target,
             const IcpConfig& config, const ConstraintAnalysis& locked, IcpState& s,
             IcpResult& result) {
     s.distance_m = config.final_max_distance_m;
     for (int round = 0; round < config.ceres_rounds; ++round) {
-        DataAssociation(source, target, s);
+        DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) return;
         const CeresRefinementResult refined = RefineWithCeres(
             s.source_target, s.matches, s.T, locked, config, KernelScale(config, s.distance_m));
@@ -269,9 +298,21 @@ std::string ToString(IcpStatus status) {
     return "unknown";
 }
 
-IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source, const CorrespondenceFinder& target,
-                   const Eigen::Isometry3d& guess, const IcpConfig& config) {
+IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points,
+                   const CorrespondenceFinder& target, const Eigen::Isometry3d& guess,
+                   const IcpConfig& config) {
+    return AlignIcp(source_points, {}, target, guess, config);
+}
+
+IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points,
+                   const std::vector<Eigen::Vector3d>& source_normals,
+                   const CorrespondenceFinder& target, const Eigen::Isometry3d& guess,
+                   const IcpConfig& config) {
+    const std::vector<Eigen::Vector3d> none;
+    const SourceView source{source_points,
+                            source_normals.size() == source_points.size() ? source_normals : none};
     IcpResult result;
+    result.facing_applied = FacingApplies(source, target, config);
     result.T_target_source = guess;
     result.num_source_points = source.size();
     if (!CheckInputs(source, target, config, result)) return result;
@@ -298,6 +339,11 @@ IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source, const Corresponde
                     config.min_inlier_fraction));
     }
     if (result.message.empty()) result.message = Describe(result);
+    if (config.facing_rule && !result.facing_applied) {
+        result.message += source.normals.empty()
+                              ? "; facing rule not applied: no source normals"
+                              : "; facing rule not applied: no target normals";
+    }
     return result;
 }
 

@@ -1,6 +1,7 @@
 #include "registration/IcpConfig.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace ariadne::registration {
 
@@ -46,6 +47,8 @@ std::vector<std::string> Validate(const IcpConfig& c) {
     require(c.max_correction_rotation_rad > 0.0, "icp.max_correction_rotation_rad must be > 0");
     require(c.degeneracy_threshold >= 0.0, "icp.degeneracy_threshold must be >= 0");
     require(c.min_residual_sigma_m > 0.0, "icp.min_residual_sigma_m must be > 0");
+    require(c.max_facing_angle_rad > 0.0 && c.max_facing_angle_rad <= std::numbers::pi,
+            "icp.max_facing_angle_rad must be in (0, pi] rad");
     return errors;
 }
 

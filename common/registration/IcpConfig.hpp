@@ -48,6 +48,13 @@ struct IcpConfig {
     double degeneracy_threshold = 0.02;         ///< normalised eigenvalue below which a direction
                                                 ///< is unconstrained (see ConstraintAnalysis)
     double min_residual_sigma_m = 0.005;        ///< floor of the residual sigma in `information`, m
+    /// Facing rule: a source point pairs only with a target point whose normal is within
+    /// max_facing_angle_rad of its own, both oriented towards the scanner that saw them (a
+    /// surface a scanner sees faces it: the two faces of a wall never pair). Needs source normals
+    /// (the AlignIcp overload taking them) and target normals; pairs where either normal is
+    /// unknown are kept.
+    bool facing_rule = true;
+    double max_facing_angle_rad = 1.0471975511965976;  ///< 60 degrees, rad, in (0, pi]
 };
 
 /// Checks an ICP configuration; one message per violated constraint (empty when valid).

@@ -40,6 +40,9 @@ struct IcpResult {
     /// True when the final analysis found degenerate directions (and handle_degeneracy is on):
     /// the steps then kept the initial guess along them.
     bool kept_guess_in_degenerate_directions = false;
+    /// True when the correspondences obeyed the facing rule (IcpConfig::facing_rule on, source
+    /// and target normals given); false when the rule could not be applied.
+    bool facing_applied = false;
     /// Information (inverse covariance) of T_target_source for a right perturbation
     /// T_target_source * Exp([dt; dtheta]) (dt in m in the source frame, dtheta in rad):
     /// the weighted Gauss-Newton Hessian over sigma^2, sigma = max(rmse, min_residual_sigma_m).

@@ -53,8 +53,9 @@ NormalEstimator::NormalEstimator(const std::vector<Eigen::Vector3d>& points, con
                                  const NormalConfig& config, const Eigen::Vector3d& viewpoint)
     : points_(points), tree_(tree), config_(config), viewpoint_(viewpoint) {}
 
-Eigen::Vector3d NormalEstimator::operator()(std::size_t i) {
-    const Eigen::Vector3d& p = points_[i];
+Eigen::Vector3d NormalEstimator::operator()(std::size_t i) { return At(points_[i]); }
+
+Eigen::Vector3d NormalEstimator::At(const Eigen::Vector3d& p) {
     const double max_d2 = config_.max_radius_m * config_.max_radius_m;
     tree_.FindKnn(p, static_cast<std::size_t>(config_.neighbours), indices_, distances2_, max_d2);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -69,6 +70,16 @@ Eigen::Vector3d NormalEstimator::operator()(std::size_t i) {
         n += 1.0;
     }
     return NormalFromMoments(sum, outer, n, Eigen::Vector3d::Zero(), viewpoint_ - p, config_);
+}
+
+std::vector<Eigen::Vector3d> EstimateNormalsAt(const std::vector<Eigen::Vector3d>& queries,
+                                               const std::vector<Eigen::Vector3d>& points,
+                                               const KdTree& tree, const NormalConfig& config,
+                                               const Eigen::Vector3d& viewpoint) {
+    std::vector<Eigen::Vector3d> normals(queries.size());
+    NormalEstimator estimate(points, tree, config, viewpoint);
+    for (std::size_t i = 0; i < queries.size(); ++i) normals[i] = estimate.At(queries[i]);
+    return normals;
 }
 
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points,

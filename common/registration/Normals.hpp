@@ -35,6 +35,14 @@ std::vector<Eigen::Vector3d> EstimateNormals(
     const std::vector<Eigen::Vector3d>& points, const KdTree& tree, const NormalConfig& config,
     const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
 
+/// Normals at `queries` (e.g. the voxel centroids of a registration source) from their
+/// neighbourhoods among `points` (a denser cloud of the same scan, same frame; `tree` built over
+/// them), with the rule and orientation of EstimateNormals.
+std::vector<Eigen::Vector3d> EstimateNormalsAt(
+    const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>& points,
+    const KdTree& tree, const NormalConfig& config,
+    const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
+
 /// Estimates normals one point at a time (for callers that need only some of them), with the
 /// same rule as EstimateNormals. Holds references to the points and the tree, and scratch buffers.
 class NormalEstimator {
@@ -44,6 +52,9 @@ class NormalEstimator {
                     const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
     /// The normal of points[i] (zero when it has none).
     Eigen::Vector3d operator()(std::size_t i);
+    /// The normal at any position p (same frame): of the neighbourhood of p among the points,
+    /// oriented towards the viewpoint and checked as for the points themselves.
+    Eigen::Vector3d At(const Eigen::Vector3d& p);
 
   private:
     const std::vector<Eigen::Vector3d>& points_;

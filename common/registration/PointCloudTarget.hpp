@@ -27,7 +27,16 @@ class PointCloudTarget final : public CorrespondenceFinder {
     void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
                              double max_distance_m,
                              std::vector<Correspondence>& out) const override;
+    /// The nearest point within max_distance_m that faces the query (see Faces()): the nearest
+    /// point, or, when it faces away, the nearest facing one among the kFacingCandidates nearest.
+    void FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
+                                   const std::vector<Eigen::Vector3d>& query_normals_target,
+                                   double max_distance_m, double min_cos_angle,
+                                   std::vector<Correspondence>& out) const override;
     bool HasNormals() const override { return !normals_.empty(); }
+
+    /// How many nearest points FindFacingCorrespondences examines when the nearest faces away.
+    static constexpr std::size_t kFacingCandidates = 16;
     std::size_t size() const override { return points_.size(); }
 
     /// The points (target frame, m), their normals (zero = none; empty when not estimated) and

@@ -10,6 +10,7 @@ std::vector<std::string> Validate(const PairRegistrationConfig& config) {
     std::vector<std::string> errors;
     if (!(config.voxel_m >= 0.0)) errors.push_back("voxel_m must be >= 0 (0 = no downsampling)");
     if (!config.target_viewpoint.allFinite()) errors.push_back("target_viewpoint must be finite");
+    if (!config.source_viewpoint.allFinite()) errors.push_back("source_viewpoint must be finite");
     for (auto& e : Validate(config.normals)) errors.push_back(std::move(e));
     for (auto& e : Validate(config.icp)) errors.push_back(std::move(e));
     return errors;
@@ -27,7 +28,16 @@ PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
                                     config.target_viewpoint);
     result.source_points = source_points.size();
     result.target_points = prepared.size();
-    result.icp = AlignIcp(source_points, prepared, T_target_source_guess, config.icp);
+    // Source normals for the facing rule, oriented towards the source's sensor: also for
+    // point-to-point ICP, which otherwise could pair the two faces of a wall.
+    std::vector<Eigen::Vector3d> source_normals;
+    if (config.icp.facing_rule) {
+        const KdTree tree(source_points);
+        source_normals =
+            EstimateNormals(source_points, tree, config.normals, config.source_viewpoint);
+    }
+    result.icp =
+        AlignIcp(source_points, source_normals, prepared, T_target_source_guess, config.icp);
     return result;
 }
 

@@ -12,7 +12,7 @@
 namespace ariadne::registration {
 
 /// Pairwise registration of two clouds: voxel downsampling of both, target normals and k-d tree,
-/// then AlignIcp.
+/// source normals (when the facing rule is on), then AlignIcp.
 struct PairRegistrationConfig {
     double voxel_m = 0.1;  ///< voxel of the centroid filter for source and target, m (0 = none)
     NormalConfig normals;  ///< target normals
@@ -20,6 +20,10 @@ struct PairRegistrationConfig {
     /// when seen edge-on from it (NormalConfig::max_incidence_deg). Zero for clouds in sensor
     /// frame.
     Eigen::Vector3d target_viewpoint = Eigen::Vector3d::Zero();
+    /// The sensor's origin in the source frame, m: the source's normals (estimated like the
+    /// target's, for the facing rule IcpConfig::facing_rule) are oriented towards it. Zero for
+    /// clouds in sensor frame.
+    Eigen::Vector3d source_viewpoint = Eigen::Vector3d::Zero();
     IcpConfig icp;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "geometry/Transform3.hpp"
 #include "registration/Icp.hpp"
@@ -18,6 +19,7 @@ struct KeptScan {
     std::vector<Eigen::Vector3d> points_robot;   // reduced to insert_voxel_m
     std::vector<Eigen::Vector3d> normals_robot;  // one per point (zero = none)
     std::vector<Eigen::Vector3d> source_robot;   // reduced to source_voxel_m
+    std::vector<Eigen::Vector3d> source_normals_robot;  // oriented to the scanner (facing rule)
     std::unique_ptr<PointCloudTarget> target;    // built on first use as a graph pair target
     bool in_map = false;
     bool registered = false;
@@ -42,7 +44,7 @@ struct ScanRegistrar::Impl {
     /// points kept) unless given for all.
     std::size_t Insert(const std::vector<Eigen::Vector3d>& points_robot,
                        const std::vector<Eigen::Vector3d>* normals_robot,
-                       const Eigen::Isometry3d& T_map_robot) {
+                       const Eigen::Isometry3d& T_map_robot, const KdTree* tree_robot = nullptr) {
         std::vector<Eigen::Vector3d> points_map(points_robot.size());
         for (std::size_t i = 0; i < points_robot.size(); ++i)
             points_map[i] = T_map_robot * points_robot[i];
@@ -52,8 +54,12 @@ struct ScanRegistrar::Impl {
                 return Eigen::Vector3d(R * (*normals_robot)[i]);
             });
         }
-        const KdTree tree(points_robot);
-        NormalEstimator estimate(points_robot, tree, config.normals, config.viewpoint_robot);
+        // Normals oriented towards this scan's scanner: the map keeps that orientation, so each
+        // map point faces the viewpoint it was seen from (the facing rule relies on it).
+        std::optional<KdTree> own;
+        if (tree_robot == nullptr) tree_robot = &own.emplace(points_robot);
+        NormalEstimator estimate(points_robot, *tree_robot, config.normals,
+                                 config.viewpoint_robot);
         return map.AddPoints(points_map,
                              [&](std::size_t i) { return Eigen::Vector3d(R * estimate(i)); });
     }
@@ -85,7 +91,8 @@ struct ScanRegistrar::Impl {
             std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
         std::size_t added = 0;
         for (const auto& [distance, i] : candidates) {
-            const IcpResult r = AlignIcp(scans[j].source_robot, TargetOf(scans[i]),
+            const IcpResult r = AlignIcp(scans[j].source_robot, scans[j].source_normals_robot,
+                                         TargetOf(scans[i]),
                                          poses[i].inverse() * poses[j], config.pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
@@ -130,8 +137,18 @@ struct ScanRegistrar::Impl {
         return voxel <= config.insert_voxel_m ? points : VoxelDownsample(points, voxel);
     }
 
-    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source) {
-        out.icp = AlignIcp(source, map, out.T_map_robot_guess, config.icp);
+    /// Normals of the registration source from the denser inserted points, oriented towards the
+    /// scanner (the facing rule); empty when the rule is off.
+    std::vector<Eigen::Vector3d> SourceNormals(const std::vector<Eigen::Vector3d>& source,
+                                               const std::vector<Eigen::Vector3d>& points,
+                                               const KdTree& tree) const {
+        if (!config.icp.facing_rule && !(KeepScans() && config.pair_icp.facing_rule)) return {};
+        return EstimateNormalsAt(source, points, tree, config.normals, config.viewpoint_robot);
+    }
+
+    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source,
+                  const std::vector<Eigen::Vector3d>& source_normals) {
+        out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
@@ -158,21 +175,24 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
     std::vector<Eigen::Vector3d> source = m.Source(points);
     out.source_points = source.size();
     out.first_scan = m.map.size() == 0;
+    const KdTree tree(points);  // shared by the source normals and the map's normals
+    std::vector<Eigen::Vector3d> source_normals =
+        out.first_scan ? std::vector<Eigen::Vector3d>{} : m.SourceNormals(source, points, tree);
     if (out.first_scan) {
         out.registered = !points.empty();
         out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
     } else {
-        m.Register(out, source);
+        m.Register(out, source, source_normals);
     }
     const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);
     m.poses.push_back(out.T_map_robot);
     if (m.KeepScans()) {
         KeptScan kept;
-        const KdTree tree(points);
         kept.normals_robot =
             EstimateNormals(points, tree, m.config.normals, m.config.viewpoint_robot);
         kept.points_robot = std::move(points);
         kept.source_robot = std::move(source);
+        kept.source_normals_robot = std::move(source_normals);
         kept.in_map = insert;
         kept.registered = out.registered;
         m.scans.push_back(std::move(kept));
@@ -187,7 +207,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
             out.T_map_robot = m.poses.back();
         }
     } else if (insert) {
-        out.map_points_added = m.Insert(points, nullptr, out.T_map_robot);
+        out.map_points_added = m.Insert(points, nullptr, out.T_map_robot, &tree);
     }
     out.added_to_map = insert;
     out.map_points = m.map.size();

@@ -100,47 +100,77 @@ const VoxelHashMap::Level& VoxelHashMap::LevelFor(double max_distance_m) const {
     return levels_.back();
 }
 
-void VoxelHashMap::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries,
-                                       double max_distance_m,
-                                       std::vector<Correspondence>& out) const {
-    out.clear();
-    const Level& level = LevelFor(max_distance_m);
-    const float max_d2 = static_cast<float>(max_distance_m * max_distance_m);
-    for (std::size_t qi = 0; qi < queries.size(); ++qi) {
-        const Eigen::Vector3d& q = queries[qi];
-        const Eigen::Vector3f qf = q.cast<float>();
-        // Every voxel the ball of radius d around q touches: [floor((q - d)/e), floor((q + d)/e)].
-        std::int64_t lo[3], hi[3];
-        for (int a = 0; a < 3; ++a) {
-            lo[a] = VoxelCoord(q(a) - max_distance_m, level.inv_edge);
-            hi[a] = VoxelCoord(q(a) + max_distance_m, level.inv_edge);
-        }
-        float best = max_d2;
-        const MapPoint* best_point = nullptr;
-        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
-            for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
-                for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
-                    const std::uint32_t v = level.table.Find(PackVoxel(x, y, z));
-                    if (v == VoxelHashTable::kAbsent) continue;
-                    const MapPoint* slot = &level.slots[v * level.capacity];
-                    for (std::size_t i = 0, count = level.counts[v]; i < count; ++i) {
-                        const float d2 = (slot[i].p - qf).squaredNorm();
-                        if (d2 < best) {
-                            best = d2;
-                            best_point = &slot[i];
-                        }
+const VoxelHashMap::MapPoint* VoxelHashMap::Nearest(const Level& level, const Eigen::Vector3d& q,
+                                                    double max_distance_m,
+                                                    const Eigen::Vector3f* n_q,
+                                                    float min_cos_angle, float& d2) const {
+    const Eigen::Vector3f qf = q.cast<float>();
+    // Every voxel the ball of radius d around q touches: [floor((q - d)/e), floor((q + d)/e)].
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = VoxelCoord(q(a) - max_distance_m, level.inv_edge);
+        hi[a] = VoxelCoord(q(a) + max_distance_m, level.inv_edge);
+    }
+    float best = static_cast<float>(max_distance_m * max_distance_m);
+    const MapPoint* best_point = nullptr;
+    for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
+        for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+            for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+                const std::uint32_t v = level.table.Find(PackVoxel(x, y, z));
+                if (v == VoxelHashTable::kAbsent) continue;
+                const MapPoint* slot = &level.slots[v * level.capacity];
+                for (std::size_t i = 0, count = level.counts[v]; i < count; ++i) {
+                    const float d = (slot[i].p - qf).squaredNorm();
+                    if (d >= best) continue;
+                    // Facing rule (Faces()): a known map normal must agree with the query's.
+                    if (n_q != nullptr && slot[i].n.squaredNorm() > 0.5f &&
+                        n_q->dot(slot[i].n) < min_cos_angle) {
+                        continue;
                     }
+                    best = d;
+                    best_point = &slot[i];
                 }
             }
         }
-        if (best_point == nullptr) continue;
+    }
+    d2 = best;
+    return best_point;
+}
+
+void VoxelHashMap::Find(const std::vector<Eigen::Vector3d>& queries,
+                        const std::vector<Eigen::Vector3d>* normals, double max_distance_m,
+                        double min_cos_angle, std::vector<Correspondence>& out) const {
+    out.clear();
+    const Level& level = LevelFor(max_distance_m);
+    const float min_cos = static_cast<float>(min_cos_angle);
+    for (std::size_t qi = 0; qi < queries.size(); ++qi) {
+        Eigen::Vector3f n_q = Eigen::Vector3f::Zero();
+        if (normals != nullptr) n_q = (*normals)[qi].cast<float>();
+        const bool facing = n_q.squaredNorm() > 0.5f;  // unknown query normal: any point
+        float d2 = 0.0f;
+        const MapPoint* best =
+            Nearest(level, queries[qi], max_distance_m, facing ? &n_q : nullptr, min_cos, d2);
+        if (best == nullptr) continue;
         Correspondence c;
         c.source_index = static_cast<std::uint32_t>(qi);
-        c.target_point = best_point->p.cast<double>();
-        c.target_normal = best_point->n.cast<double>();
-        c.distance2 = static_cast<double>(best);
+        c.target_point = best->p.cast<double>();
+        c.target_normal = best->n.cast<double>();
+        c.distance2 = static_cast<double>(d2);
         out.push_back(c);
     }
+}
+
+void VoxelHashMap::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries,
+                                       double max_distance_m,
+                                       std::vector<Correspondence>& out) const {
+    Find(queries, nullptr, max_distance_m, -1.0, out);
+}
+
+void VoxelHashMap::FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries,
+                                             const std::vector<Eigen::Vector3d>& normals,
+                                             double max_distance_m, double min_cos_angle,
+                                             std::vector<Correspondence>& out) const {
+    Find(queries, &normals, max_distance_m, min_cos_angle, out);
 }
 
 std::vector<Eigen::Vector3d> VoxelHashMap::Points(int level) const {

@@ -54,6 +54,13 @@ class VoxelHashMap final : public CorrespondenceFinder {
     /// Nearest stored point within max_distance_m at the level chosen for that distance.
     void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_map, double max_distance_m,
                              std::vector<Correspondence>& out) const override;
+    /// The nearest stored point within max_distance_m that faces the query (see Faces()), at the
+    /// level chosen for that distance: map points keep the normals they were added with,
+    /// oriented towards the scanner of the scan that contributed them.
+    void FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries_map,
+                                   const std::vector<Eigen::Vector3d>& query_normals_map,
+                                   double max_distance_m, double min_cos_angle,
+                                   std::vector<Correspondence>& out) const override;
     bool HasNormals() const override { return true; }
     /// Points at the finest level.
     std::size_t size() const override { return levels_.empty() ? 0 : levels_.front().num_points; }
@@ -86,6 +93,12 @@ class VoxelHashMap final : public CorrespondenceFinder {
     bool LevelAccepts(const Level& level, const Eigen::Vector3d& p) const;
     void Insert(Level& level, const Eigen::Vector3d& p, const Eigen::Vector3d& n);
     const Level& LevelFor(double max_distance_m) const;
+    /// Nearest point of `level` within max_distance_m of q facing n_q (any point when n_q is
+    /// null); nullptr when there is none. d2 receives its squared distance.
+    const MapPoint* Nearest(const Level& level, const Eigen::Vector3d& q, double max_distance_m,
+                            const Eigen::Vector3f* n_q, float min_cos_angle, float& d2) const;
+    void Find(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>* normals,
+              double max_distance_m, double min_cos_angle, std::vector<Correspondence>& out) const;
 
     VoxelMapConfig config_;
     std::size_t capacity_ = 0;

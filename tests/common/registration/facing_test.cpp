@@ -1,0 +1,246 @@
+// The facing rule: correspondences respect which way a surface faces. The case of castle_hall's
+// scan 10 (docs/mission.md): a scan from the far side of a 0.4 m thick wall, started with the
+// wall's far face lying on its near face already in the map, converges 0.4 m off without the rule
+// and to the truth with it.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "SyntheticScene.hpp"
+#include "geometry/Angles.hpp"
+#include "geometry/Transform3.hpp"
+#include "registration/Icp.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
+#include "registration/PointCloudTarget.hpp"
+#include "registration/ScanRegistrar.hpp"
+#include "registration/VoxelDownsample.hpp"
+#include "support/PoseAssertions.hpp"
+
+namespace ariadne::registration {
+namespace {
+
+const double kCos60 = std::cos(std::numbers::pi / 3.0);
+
+/// Two parallel 1 x 1 m plates 0.2 m apart (x = 0 facing -x, x = 0.2 facing +x), sampled at
+/// 10 cm (fewer than PointCloudTarget::kFacingCandidates points of one plate are nearer to the
+/// queries below than the other plate).
+void TwoFacedPlate(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals) {
+    for (double y = -0.5; y <= 0.51; y += 0.1) {
+        for (double z = -0.5; z <= 0.51; z += 0.1) {
+            points.emplace_back(0.0, y, z);
+            normals.emplace_back(-1.0, 0.0, 0.0);
+            points.emplace_back(0.2, y, z);
+            normals.emplace_back(1.0, 0.0, 0.0);
+        }
+    }
+}
+
+TEST(Faces, AgreesWithinTheAngleAndKeepsUnknownNormals) {
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    EXPECT_TRUE(Faces(x, x, kCos60));
+    EXPECT_FALSE(Faces(x, -x, kCos60));
+    EXPECT_TRUE(Faces(x, Eigen::Vector3d(1.0, 1.5, 0.0).normalized(), kCos60));   // 56 deg
+    EXPECT_FALSE(Faces(x, Eigen::Vector3d(1.0, 1.8, 0.0).normalized(), kCos60));  // 61 deg
+    EXPECT_TRUE(Faces(Eigen::Vector3d::Zero(), -x, kCos60));
+    EXPECT_TRUE(Faces(x, Eigen::Vector3d::Zero(), kCos60));
+}
+
+TEST(Faces, ConfigurationValidatesTheAngle) {
+    IcpConfig config;
+    EXPECT_TRUE(Validate(config).empty());
+    EXPECT_NEAR(config.max_facing_angle_rad, geometry::DegToRad(60.0), 1e-12);
+    config.max_facing_angle_rad = 0.0;
+    ASSERT_EQ(Validate(config).size(), 1u);
+    EXPECT_NE(Validate(config).front().find("max_facing_angle_rad"), std::string::npos);
+    config.max_facing_angle_rad = 3.2;
+    EXPECT_EQ(Validate(config).size(), 1u);
+}
+
+/// Both finders return the nearest point that faces the query, not merely the nearest one.
+TEST(Faces, FindersSkipTheOtherFaceOfAThinWall) {
+    std::vector<Eigen::Vector3d> points, normals;
+    TwoFacedPlate(points, normals);
+    const PointCloudTarget cloud(points, normals);
+    VoxelHashMap map(VoxelMapConfig{0.2, 3, 16, 0.1});
+    map.AddPoints(points, normals);
+    // Queries just in front of the -x face (x = 0.05), one facing -x and one facing +x.
+    const std::vector<Eigen::Vector3d> queries = {{0.05, 0.02, 0.03}, {0.07, 0.02, 0.03}};
+    const std::vector<Eigen::Vector3d> query_normals = {-Eigen::Vector3d::UnitX(),
+                                                        Eigen::Vector3d::UnitX()};
+    for (const CorrespondenceFinder* finder :
+         {static_cast<const CorrespondenceFinder*>(&cloud),
+          static_cast<const CorrespondenceFinder*>(&map)}) {
+        std::vector<Correspondence> plain, facing;
+        finder->FindCorrespondences(queries, 0.4, plain);
+        finder->FindFacingCorrespondences(queries, query_normals, 0.4, kCos60, facing);
+        ASSERT_EQ(plain.size(), 2u);
+        ASSERT_EQ(facing.size(), 2u);
+        EXPECT_NEAR(plain[1].target_point.x(), 0.0, 1e-6);   // nearest: the -x face
+        EXPECT_NEAR(facing[0].target_point.x(), 0.0, 1e-6);  // -x query: the -x face
+        EXPECT_NEAR(facing[1].target_point.x(), 0.2, 1e-6);  // +x query: the +x face behind
+        EXPECT_GT(facing[1].target_normal.x(), 0.9);
+        // Within 0.1 m only the -x face is near: the +x query gets no pair at all.
+        finder->FindFacingCorrespondences(queries, query_normals, 0.1, kCos60, facing);
+        ASSERT_EQ(facing.size(), 1u);
+        EXPECT_EQ(facing[0].source_index, 0u);
+    }
+}
+
+/// The castle_hall door case on the analytic two-room scene: a map from the near room (two scans
+/// into ScanRegistrar) and a scan from the far room, facing the door.
+class TwoRoomsTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        std::mt19937 rng(5);
+        const geometry::ScannerGeometry g;
+        poses_ = scene_.T_world_robot_poses;
+        for (std::size_t k = 0; k + 1 < poses_.size(); ++k) {
+            const ScanRegistration r = registrar_.AddScan(
+                test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
+            ASSERT_TRUE(r.registered && r.added_to_map) << k << ": " << r.message;
+            AddAtTruth(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
+        }
+        truth_ = poses_.back();
+        far_ = test::SimulateCloud(scene_, g, truth_, 0.01, rng);
+        // The source as ScanRegistrar prepares it: 0.1 m for normals, 0.3 m (or finer) to register.
+        const ScanRegistrarConfig& c = registrar_.config();
+        const std::vector<Eigen::Vector3d> points = VoxelDownsample(far_.points, c.insert_voxel_m);
+        source_ = VoxelDownsample(points, c.source_voxel_m);
+        if (source_.size() < c.source_min_points) {  // finer, as ScanRegistrar does
+            const double ratio = static_cast<double>(source_.size()) /
+                                 static_cast<double>(c.source_min_points);
+            source_ = VoxelDownsample(
+                points, std::max(c.insert_voxel_m, c.source_voxel_m * std::sqrt(ratio)));
+        }
+        const KdTree tree(points);
+        source_normals_ = EstimateNormalsAt(source_, points, tree, c.normals, c.viewpoint_robot);
+    }
+
+    /// The far face on the near face: the truth shifted by the wall's thickness towards the near
+    /// room (-x in the map, +x in the far robot's frame, which faces the door), then perturbed by
+    /// `perturbation_robot` (a motion in that robot frame).
+    Eigen::Isometry3d WallOnWallGuess(const Eigen::Isometry3d& perturbation_robot) const {
+        Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+        shift.translation().x() = -test::kTwoRoomsWallThickness_m;
+        return shift * truth_ * perturbation_robot;
+    }
+
+    /// Adds a near-room scan to exact_map_ at its true pose, as ScanRegistrar inserts scans
+    /// (0.1 m points, normals oriented towards its scanner).
+    void AddAtTruth(const geometry::PointCloud& cloud, const Eigen::Isometry3d& T_map_robot) {
+        const ScanRegistrarConfig& c = registrar_.config();
+        const std::vector<Eigen::Vector3d> points = VoxelDownsample(cloud.points, c.insert_voxel_m);
+        const KdTree tree(points);
+        std::vector<Eigen::Vector3d> normals =
+            EstimateNormals(points, tree, c.normals, c.viewpoint_robot);
+        std::vector<Eigen::Vector3d> points_map(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            points_map[i] = T_map_robot * points[i];
+            normals[i] = T_map_robot.linear() * normals[i];
+        }
+        exact_map_.AddPoints(points_map, normals);
+    }
+
+    /// The far scan against the map of the near room at its true poses, from `guess`.
+    IcpResult Align(const Eigen::Isometry3d& guess, bool facing_rule) const {
+        IcpConfig config = registrar_.config().icp;
+        config.facing_rule = facing_rule;
+        return AlignIcp(source_, source_normals_, exact_map_, guess, config);
+    }
+
+    const test::Scene scene_ = test::TwoRoomsScene();
+    std::vector<Eigen::Isometry3d> poses_;  // the near-room scans, then the far one
+    Eigen::Isometry3d truth_ = Eigen::Isometry3d::Identity();  // the far scan's T_map_robot
+    ScanRegistrar registrar_;
+    VoxelHashMap exact_map_{registrar_.config().map};
+    geometry::PointCloud far_;
+    std::vector<Eigen::Vector3d> source_, source_normals_;
+};
+
+/// The metascan keeps each point's normal oriented towards the scanner that saw it: every map
+/// normal here faces one of the two near-room viewpoints, in particular the wall's (near) face.
+TEST_F(TwoRoomsTest, MapNormalsFaceTheViewpointsTheyWereSeenFrom) {
+    const std::vector<Eigen::Vector3d> points = registrar_.Map().Points(0);
+    std::vector<Correspondence> self;
+    registrar_.Map().FindCorrespondences(points, 1e-3, self);
+    ASSERT_EQ(self.size(), points.size());
+    std::size_t with_normal = 0, on_wall = 0;
+    for (const Correspondence& c : self) {
+        if (c.target_normal.squaredNorm() < 0.5) continue;
+        ++with_normal;
+        bool faces_a_viewpoint = false;
+        for (std::size_t k = 0; k + 1 < poses_.size(); ++k) {
+            const Eigen::Vector3d eye = poses_[k] * registrar_.config().viewpoint_robot;
+            faces_a_viewpoint |= c.target_normal.dot(eye - c.target_point) > 0.0;
+        }
+        EXPECT_TRUE(faces_a_viewpoint) << c.target_point.transpose();
+        const Eigen::Vector3d& p = c.target_point;
+        if (std::abs(p.x()) < 0.02 && std::abs(p.y()) > 0.9 && std::abs(p.y()) < 4.7 &&
+            p.z() > 0.3 && p.z() < 2.1) {  // the near face, away from its edges
+            ++on_wall;
+            EXPECT_LT(c.target_normal.x(), -0.9);  // the near face faces the near room
+        }
+    }
+    EXPECT_GT(with_normal, points.size() / 2);
+    EXPECT_GT(on_wall, 20u);
+}
+
+/// The documented failure: without the rule, the far face stays on the near face.
+TEST_F(TwoRoomsTest, WithoutTheRuleTheFarFaceStaysOnTheNearFace) {
+    const IcpResult r = Align(WallOnWallGuess(Eigen::Isometry3d::Identity()), false);
+    EXPECT_FALSE(r.facing_applied);
+    const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
+    EXPECT_GT(e.translation_m, 0.3) << r.message;
+}
+
+TEST_F(TwoRoomsTest, WithTheRuleTheWallOnWallStartConvergesToTheTruth) {
+    const IcpResult r = Align(WallOnWallGuess(Eigen::Isometry3d::Identity()), true);
+    EXPECT_TRUE(r.facing_applied);
+    EXPECT_TRUE(r.converged) << r.message;
+    test::ExpectPoseNear(truth_, r.T_target_source, geometry::DegToRad(0.1), 0.01);
+}
+
+/// The same through ScanRegistrar::AddScan, the mapper's path (default configuration).
+TEST_F(TwoRoomsTest, ScanRegistrarRegistersTheScanThroughTheDoor) {
+    const ScanRegistration r =
+        registrar_.AddScan(far_, WallOnWallGuess(Eigen::Isometry3d::Identity()));
+    EXPECT_TRUE(r.registered) << r.message;
+    EXPECT_TRUE(r.icp.facing_applied);
+    test::ExpectPoseNear(truth_, r.T_map_robot, geometry::DegToRad(0.1), 0.01);
+}
+
+/// Seeded starts up to 0.5 m / 3 deg from the truth, each with the far face within 0.1 m of the
+/// near face (a 0.3-0.5 m error across the wall, the rest random, the rotation about a random
+/// axis through the robot's origin). Measured: with the rule 21 of 24 converge to the truth
+/// (18 of 24 at 5 deg, 9 of 16 at 10 deg: through a 1.4 m door the scan overlaps the map in a
+/// narrow cone, and rotation errors move its far points beyond the correspondence distance);
+/// without it none does.
+TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> across(-0.1, 0.1);
+    int good_with = 0, good_without = 0;
+    const int starts = 24;
+    const auto good = [this](const IcpResult& r) {
+        const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
+        return r.converged && e.translation_m <= 0.01 && e.rotation_rad <= geometry::DegToRad(0.1);
+    };
+    for (int k = 0; k < starts; ++k) {
+        const double dx = across(rng);
+        const double along_max = std::sqrt(0.25 - std::pow(0.4 + std::abs(dx), 2));
+        Eigen::Isometry3d perturbation =
+            test::RandomPerturbation(along_max, geometry::DegToRad(3.0), rng);
+        perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
+        const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
+        good_with += good(Align(guess, true)) ? 1 : 0;
+        good_without += good(Align(guess, false)) ? 1 : 0;
+    }
+    std::printf("facing rule on: %d of %d starts converged to the truth; off: %d\n", good_with,
+                starts, good_without);
+    EXPECT_GE(good_with, 20);
+    EXPECT_LE(good_without, 2);
+}
+
+}  // namespace
+}  // namespace ariadne::registration
