@@ -23,6 +23,8 @@
 #include "io/UosReader.hpp"
 #include "io/VtkReader.hpp"
 #include "registration/Icp.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/ScanRegistrar.hpp"
 #include "registration/VoxelDownsample.hpp"
@@ -177,6 +179,16 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | %zu source / %zu target points | |\n",
                     c.name.c_str(), "k-d tree + normals (k=20, r=1 m)", prep.cpu_ms, prep.wall_ms,
                     c.source.size(), c.target.size());
+        // Source normals for the facing rule (oriented towards the sensor at the source origin):
+        // the rule needs them; Open3D's point-to-plane ICP has no such rule and needs none.
+        std::vector<Eigen::Vector3d> source_normals;
+        const Timing source_prep = Measure(repeat, [&] {
+            const KdTree tree(c.source);
+            source_normals = EstimateNormals(c.source, tree, NormalConfig{});
+        });
+        std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | facing rule: source normals | |\n",
+                    c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
+                    source_prep.wall_ms);
         struct Variant {
             const char* label;
             IcpMethod method;
@@ -196,8 +208,9 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             config.final_max_distance_m = v.fixed_distance ? c.max_distance_m : c.final_distance_m;
             config.ceres_refinement = v.ceres;
             IcpResult r;
-            const Timing t =
-                Measure(repeat, [&] { r = AlignIcp(c.source, *target, c.guess, config); });
+            const Timing t = Measure(repeat, [&] {
+                r = AlignIcp(c.source, source_normals, *target, c.guess, config);
+            });
             PrintRow(c.name.c_str(), v.label, t, r, c.reference);
         }
         if (export_dir.empty()) continue;
