@@ -172,10 +172,16 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     std::printf(
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
+    // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
+    // max_linearity, PAIR_CONV convergence thresholds, PAIR_FACING 0/1, PAIR_COARSE stride,
+    // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
+    NormalConfig normals;
+    if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
+    if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
     for (const PairCase& c : LoadPairs(dir)) {
         std::unique_ptr<PointCloudTarget> target;
         const Timing prep = Measure(
-            repeat, [&] { target = std::make_unique<PointCloudTarget>(c.target, NormalConfig{}); });
+            repeat, [&] { target = std::make_unique<PointCloudTarget>(c.target, normals); });
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | %zu source / %zu target points | |\n",
                     c.name.c_str(), "k-d tree + normals (k=20, r=1 m)", prep.cpu_ms, prep.wall_ms,
                     c.source.size(), c.target.size());
@@ -184,7 +190,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         std::vector<Eigen::Vector3d> source_normals;
         const Timing source_prep = Measure(repeat, [&] {
             const KdTree tree(c.source);
-            source_normals = EstimateNormals(c.source, tree, NormalConfig{});
+            source_normals = EstimateNormals(c.source, tree, normals);
         });
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | facing rule: source normals | |\n",
                     c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
@@ -207,6 +213,14 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             config.initial_max_distance_m = c.max_distance_m;
             config.final_max_distance_m = v.fixed_distance ? c.max_distance_m : c.final_distance_m;
             config.ceres_refinement = v.ceres;
+            if (const char* e = std::getenv("PAIR_CONV")) {
+                config.convergence_translation_m = config.convergence_rotation_rad = std::atof(e);
+            }
+            if (const char* e = std::getenv("PAIR_FACING")) config.facing_rule = std::atoi(e) != 0;
+            if (const char* e = std::getenv("PAIR_COARSE")) config.coarse_stride = std::atoi(e);
+            if (const char* e = std::getenv("PAIR_LOSS"))  // 0 none, 1 Huber, 2 Cauchy
+                config.loss = static_cast<RobustLoss>(std::atoi(e));
+            if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
             IcpResult r;
             const Timing t = Measure(repeat, [&] {
                 r = AlignIcp(c.source, source_normals, *target, c.guess, config);
