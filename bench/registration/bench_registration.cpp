@@ -173,7 +173,8 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
     // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
-    // max_linearity, PAIR_CONV convergence thresholds, PAIR_FACING 0/1, PAIR_COARSE stride,
+    // max_linearity, PAIR_CONV convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its
+    // angle, PAIR_COARSE stride,
     // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
@@ -217,14 +218,15 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                 config.convergence_translation_m = config.convergence_rotation_rad = std::atof(e);
             }
             if (const char* e = std::getenv("PAIR_FACING")) config.facing_rule = std::atoi(e) != 0;
+            if (const char* e = std::getenv("PAIR_FACING_DEG"))
+                config.max_facing_angle_rad = geometry::DegToRad(std::atof(e));
             if (const char* e = std::getenv("PAIR_COARSE")) config.coarse_stride = std::atoi(e);
             if (const char* e = std::getenv("PAIR_LOSS"))  // 0 none, 1 Huber, 2 Cauchy
                 config.loss = static_cast<RobustLoss>(std::atoi(e));
             if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
             IcpResult r;
-            const Timing t = Measure(repeat, [&] {
-                r = AlignIcp(c.source, source_normals, *target, c.guess, config);
-            });
+            const Timing t = Measure(
+                repeat, [&] { r = AlignIcp(c.source, source_normals, *target, c.guess, config); });
             PrintRow(c.name.c_str(), v.label, t, r, c.reference);
         }
         if (export_dir.empty()) continue;

@@ -22,7 +22,7 @@ struct SourceView {
 struct IcpState {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     double distance_m = 0.0;
-    std::vector<Eigen::Vector3d> source_target;  // the source at T
+    std::vector<Eigen::Vector3d> source_target;   // the source at T
     std::vector<Eigen::Vector3d> normals_target;  // its normals at T (facing rule only)
     std::vector<Correspondence> matches;
     // What `matches` was computed for: an association is reused when nothing changed.
@@ -108,9 +108,9 @@ void FinalStatistics(const SourceView& source, const CorrespondenceFinder& targe
     s.distance_m = config.final_max_distance_m;
     DataAssociation(source, target, config, s);
     result.num_inliers = s.matches.size();
-    result.inlier_fraction =
-        source.size() == 0 ? 0.0
-                       : static_cast<double>(s.matches.size()) / static_cast<double>(source.size());
+    result.inlier_fraction = source.size() == 0 ? 0.0
+                                                : static_cast<double>(s.matches.size()) /
+                                                      static_cast<double>(source.size());
     double sum2 = 0.0;
     for (const Correspondence& m : s.matches) {
         const bool plane =
@@ -223,9 +223,8 @@ bool CoarsePhase(const SourceView& source, const CorrespondenceFinder& target,
 
 /// The constraint analysis of the current estimate at the final distance (unavailable without
 /// normals or with degeneracy handling off).
-ConstraintAnalysis FinalAnalysis(const SourceView& source,
-                                 const CorrespondenceFinder& target, const IcpConfig& config,
-                                 IcpState& s) {
+ConstraintAnalysis FinalAnalysis(const SourceView& source, const CorrespondenceFinder& target,
+                                 const IcpConfig& config, IcpState& s) {
     if (!target.HasNormals() || !config.handle_degeneracy) return {};
     s.distance_m = config.final_max_distance_m;
     DataAssociation(source, target, config, s);
@@ -239,10 +238,9 @@ ConstraintAnalysis FinalAnalysis(const SourceView& source,
 /// drifted during the coarse iterations (wrong matches, poor normals), so the correction
 /// T * guess^-1 loses its components along them and the fine iterations re-converge with them
 /// locked. The estimate then keeps the guess along the unconstrained directions.
-bool RemapTotalCorrection(const SourceView& source,
-                          const CorrespondenceFinder& target, const Eigen::Isometry3d& guess,
-                          const IcpConfig& config, ConstraintAnalysis& locked, IcpState& s,
-                          IcpResult& result) {
+bool RemapTotalCorrection(const SourceView& source, const CorrespondenceFinder& target,
+                          const Eigen::Isometry3d& guess, const IcpConfig& config,
+                          ConstraintAnalysis& locked, IcpState& s, IcpResult& result) {
     locked = FinalAnalysis(source, target, config, s);
     if (!locked.available || locked.num_degenerate == 0) return true;
     const Vector6d correction = IncrementOf(s.T * guess.inverse(), guess.translation());
@@ -251,9 +249,8 @@ bool RemapTotalCorrection(const SourceView& source,
     return Iterate(source, target, guess, config, &locked, s, result);
 }
 
-void Refine(const SourceView& source, const CorrespondenceFinder& target,
-            const IcpConfig& config, const ConstraintAnalysis& locked, IcpState& s,
-            IcpResult& result) {
+void Refine(const SourceView& source, const CorrespondenceFinder& target, const IcpConfig& config,
+            const ConstraintAnalysis& locked, IcpState& s, IcpResult& result) {
     s.distance_m = config.final_max_distance_m;
     for (int round = 0; round < config.ceres_rounds; ++round) {
         DataAssociation(source, target, config, s);
@@ -340,9 +337,8 @@ IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points,
     }
     if (result.message.empty()) result.message = Describe(result);
     if (config.facing_rule && !result.facing_applied) {
-        result.message += source.normals.empty()
-                              ? "; facing rule not applied: no source normals"
-                              : "; facing rule not applied: no target normals";
+        result.message += source.normals.empty() ? "; facing rule not applied: no source normals"
+                                                 : "; facing rule not applied: no target normals";
     }
     return result;
 }

@@ -16,11 +16,11 @@ namespace {
 
 /// A scan kept for the pose graph and map rebuilds (robot frame, m).
 struct KeptScan {
-    std::vector<Eigen::Vector3d> points_robot;   // reduced to insert_voxel_m
-    std::vector<Eigen::Vector3d> normals_robot;  // one per point (zero = none)
-    std::vector<Eigen::Vector3d> source_robot;   // reduced to source_voxel_m
+    std::vector<Eigen::Vector3d> points_robot;          // reduced to insert_voxel_m
+    std::vector<Eigen::Vector3d> normals_robot;         // one per point (zero = none)
+    std::vector<Eigen::Vector3d> source_robot;          // reduced to source_voxel_m
     std::vector<Eigen::Vector3d> source_normals_robot;  // oriented to the scanner (facing rule)
-    std::unique_ptr<PointCloudTarget> target;    // built on first use as a graph pair target
+    std::unique_ptr<PointCloudTarget> target;           // built on first use as a graph pair target
     bool in_map = false;
     bool registered = false;
 };
@@ -58,8 +58,7 @@ struct ScanRegistrar::Impl {
         // map point faces the viewpoint it was seen from (the facing rule relies on it).
         std::optional<KdTree> own;
         if (tree_robot == nullptr) tree_robot = &own.emplace(points_robot);
-        NormalEstimator estimate(points_robot, *tree_robot, config.normals,
-                                 config.viewpoint_robot);
+        NormalEstimator estimate(points_robot, *tree_robot, config.normals, config.viewpoint_robot);
         return map.AddPoints(points_map,
                              [&](std::size_t i) { return Eigen::Vector3d(R * estimate(i)); });
     }
@@ -91,9 +90,9 @@ struct ScanRegistrar::Impl {
             std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
         std::size_t added = 0;
         for (const auto& [distance, i] : candidates) {
-            const IcpResult r = AlignIcp(scans[j].source_robot, scans[j].source_normals_robot,
-                                         TargetOf(scans[i]),
-                                         poses[i].inverse() * poses[j], config.pair_icp);
+            const IcpResult r =
+                AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, TargetOf(scans[i]),
+                         poses[i].inverse() * poses[j], config.pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;

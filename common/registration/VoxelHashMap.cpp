@@ -102,8 +102,8 @@ const VoxelHashMap::Level& VoxelHashMap::LevelFor(double max_distance_m) const {
 
 const VoxelHashMap::MapPoint* VoxelHashMap::Nearest(const Level& level, const Eigen::Vector3d& q,
                                                     double max_distance_m,
-                                                    const Eigen::Vector3f* n_q,
-                                                    float min_cos_angle, float& d2) const {
+                                                    const Eigen::Vector3f* n_q, float min_cos_angle,
+                                                    float& d2) const {
     const Eigen::Vector3f qf = q.cast<float>();
     // Every voxel the ball of radius d around q touches: [floor((q - d)/e), floor((q + d)/e)].
     std::int64_t lo[3], hi[3];

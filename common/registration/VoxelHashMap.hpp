@@ -97,8 +97,9 @@ class VoxelHashMap final : public CorrespondenceFinder {
     /// null); nullptr when there is none. d2 receives its squared distance.
     const MapPoint* Nearest(const Level& level, const Eigen::Vector3d& q, double max_distance_m,
                             const Eigen::Vector3f* n_q, float min_cos_angle, float& d2) const;
-    void Find(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>* normals,
-              double max_distance_m, double min_cos_angle, std::vector<Correspondence>& out) const;
+    void Find(const std::vector<Eigen::Vector3d>& queries,
+              const std::vector<Eigen::Vector3d>* normals, double max_distance_m,
+              double min_cos_angle, std::vector<Correspondence>& out) const;
 
     VoxelMapConfig config_;
     std::size_t capacity_ = 0;

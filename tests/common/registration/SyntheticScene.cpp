@@ -97,14 +97,14 @@ Scene TwoRoomsScene() {
     const double w = kTwoRoomsWallThickness_m;
     Scene s;
     s.name = "two_rooms";
-    s.room = Box(w / 2.0, 0, 10.0 + w, 10, 0, 3);  // x in [-5, 5 + w], y in [-5, 5]
-    s.solids = {Box(w / 2.0, -2.85, w, 4.3, 0, 3),          // wall, y in [-5, -0.7]
-                Box(w / 2.0, 2.85, w, 4.3, 0, 3),           // wall, y in [0.7, 5]
-                Box(w / 2.0, 0, w, 1.4, 2.1, 3),            // lintel above the door
-                Box(-3.0, 1.5, 0.4, 0.4, 0, 3),             // near room: pillar
-                Box(-2.5, -1.8, 0.8, 0.6, 0, 0.9, 0.3),     // ... crate
-                Box(-4.0, -3.5, 1.2, 0.8, 0, 1.5, -0.2),    // ... shelf
-                Box(3.2 + w, -2.5, 0.5, 0.5, 0, 3),         // far room: pillar
+    s.room = Box(w / 2.0, 0, 10.0 + w, 10, 0, 3);            // x in [-5, 5 + w], y in [-5, 5]
+    s.solids = {Box(w / 2.0, -2.85, w, 4.3, 0, 3),           // wall, y in [-5, -0.7]
+                Box(w / 2.0, 2.85, w, 4.3, 0, 3),            // wall, y in [0.7, 5]
+                Box(w / 2.0, 0, w, 1.4, 2.1, 3),             // lintel above the door
+                Box(-3.0, 1.5, 0.4, 0.4, 0, 3),              // near room: pillar
+                Box(-2.5, -1.8, 0.8, 0.6, 0, 0.9, 0.3),      // ... crate
+                Box(-4.0, -3.5, 1.2, 0.8, 0, 1.5, -0.2),     // ... shelf
+                Box(3.2 + w, -2.5, 0.5, 0.5, 0, 3),          // far room: pillar
                 Box(3.0 + w, 2.9, 1.0, 0.6, 0, 1.2, -0.4)};  // ... crate
     // Near room: three scans turning from the door to the room; far room: one facing the wall
     // from 2.5 m, which sees the wall's far face (30 m^2) and, through the door, the near room.

@@ -33,9 +33,10 @@ Scene HallScene();
 Scene CorridorScene();
 
 /// Two 5 x 10 x 3 m rooms separated by a 0.4 m thick wall (x in [0, 0.4] m) with a 1.4 x 2.1 m
-/// door at y in [-0.7, 0.7] m (castle_hall's library door): the near room is x < 0, the far room x > 0.4; each has
-/// furniture. The two faces of the wall are 0.4 m apart and face opposite rooms. Poses: three in
-/// the near room (turning from the door to the room), the last in the far room facing the door.
+/// door at y in [-0.7, 0.7] m (castle_hall's library door): the near room is x < 0, the far room x
+/// > 0.4; each has furniture. The two faces of the wall are 0.4 m apart and face opposite rooms.
+/// Poses: three in the near room (turning from the door to the room), the last in the far room
+/// facing the door.
 Scene TwoRoomsScene();
 
 /// The wall of TwoRoomsScene: its near face (facing the near room) at x = 0, its far face at

@@ -69,9 +69,8 @@ TEST(Faces, FindersSkipTheOtherFaceOfAThinWall) {
     const std::vector<Eigen::Vector3d> queries = {{0.05, 0.02, 0.03}, {0.07, 0.02, 0.03}};
     const std::vector<Eigen::Vector3d> query_normals = {-Eigen::Vector3d::UnitX(),
                                                         Eigen::Vector3d::UnitX()};
-    for (const CorrespondenceFinder* finder :
-         {static_cast<const CorrespondenceFinder*>(&cloud),
-          static_cast<const CorrespondenceFinder*>(&map)}) {
+    for (const CorrespondenceFinder* finder : {static_cast<const CorrespondenceFinder*>(&cloud),
+                                               static_cast<const CorrespondenceFinder*>(&map)}) {
         std::vector<Correspondence> plain, facing;
         finder->FindCorrespondences(queries, 0.4, plain);
         finder->FindFacingCorrespondences(queries, query_normals, 0.4, kCos60, facing);
@@ -97,8 +96,8 @@ class TwoRoomsTest : public ::testing::Test {
         const geometry::ScannerGeometry g;
         poses_ = scene_.T_world_robot_poses;
         for (std::size_t k = 0; k + 1 < poses_.size(); ++k) {
-            const ScanRegistration r = registrar_.AddScan(
-                test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
+            const ScanRegistration r =
+                registrar_.AddScan(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
             ASSERT_TRUE(r.registered && r.added_to_map) << k << ": " << r.message;
             AddAtTruth(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
         }
@@ -109,8 +108,8 @@ class TwoRoomsTest : public ::testing::Test {
         const std::vector<Eigen::Vector3d> points = VoxelDownsample(far_.points, c.insert_voxel_m);
         source_ = VoxelDownsample(points, c.source_voxel_m);
         if (source_.size() < c.source_min_points) {  // finer, as ScanRegistrar does
-            const double ratio = static_cast<double>(source_.size()) /
-                                 static_cast<double>(c.source_min_points);
+            const double ratio =
+                static_cast<double>(source_.size()) / static_cast<double>(c.source_min_points);
             source_ = VoxelDownsample(
                 points, std::max(c.insert_voxel_m, c.source_voxel_m * std::sqrt(ratio)));
         }
