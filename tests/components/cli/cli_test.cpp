@@ -7,46 +7,35 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "support/Process.hpp"
-#include "support/TestPaths.hpp"
+#include "CliRun.hpp"
 
 namespace ariadne::test {
 namespace {
 
-struct Outcome {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-Outcome Ariadne(std::vector<std::string> args) {
-    Process p(
-        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
-    const auto status = p.WaitForExit(std::chrono::seconds(20));
-    EXPECT_TRUE(status) << p.Describe();
-    return {status.value_or(-1), p.Stdout(), p.Stderr()};
+CliOutcome Ariadne(std::vector<std::string> args) {
+    return RunAriadne(std::move(args), std::chrono::seconds(20));
 }
 
 TEST(Cli, HelpListsSubcommandsAndDdsOptions) {
-    const Outcome o = Ariadne({"--help"});
+    const CliOutcome o = Ariadne({"--help"});
     EXPECT_EQ(o.status, 0);
     EXPECT_NE(o.out.find("explore"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("drive"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("--domain"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("ARIADNE_DOMAIN_ID"), std::string::npos) << o.out;
-    const Outcome sub = Ariadne({"explore", "--help"});
+    const CliOutcome sub = Ariadne({"explore", "--help"});
     EXPECT_EQ(sub.status, 0);
     EXPECT_NE(sub.out.find("Usage: ariadne explore"), std::string::npos) << sub.out;
 }
 
 TEST(Cli, VersionIsTheProjectVersion) {
-    const Outcome o = Ariadne({"--version"});
+    const CliOutcome o = Ariadne({"--version"});
     EXPECT_EQ(o.status, 0);
     EXPECT_EQ(o.out, "ariadne " ARIADNE_TEST_VERSION "\n");
 }
 
 TEST(Cli, ExploreRefusesBadInputClearly) {
-    Outcome o = Ariadne({"explore", "--world", "no_such_world", "--out", "/tmp/ariadne-cli-x"});
+    CliOutcome o = Ariadne({"explore", "--world", "no_such_world", "--out", "/tmp/ariadne-cli-x"});
     EXPECT_EQ(o.status, 2);
     EXPECT_NE(o.err.find("no_such_world"), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("castle_hall"), std::string::npos) << o.err;  // lists the known worlds
@@ -67,7 +56,7 @@ TEST(Cli, ExploreRefusesBadInputClearly) {
 }
 
 TEST(Cli, ErrorsAreClearAndNonZero) {
-    Outcome o = Ariadne({});
+    CliOutcome o = Ariadne({});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("subcommand is required"), std::string::npos) << o.err;
     o = Ariadne({"fly"});
@@ -87,7 +76,7 @@ TEST(Cli, ErrorsAreClearAndNonZero) {
 // `ariadne drive`: one simulated drive in a shipped world, JSON out. small_room (deploy/worlds):
 // the robot starts at (1.2, 1.5, 0); a standing table stands at (4.0, 1.5), the desk at (1.2, 4.3).
 TEST(CliDrive, ReachedDriveReportsErrorsPathAndRotation) {
-    const Outcome o =
+    const CliOutcome o =
         Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0", "--to", "2.8,2.6,90"});
     ASSERT_EQ(o.status, 0) << o.err << o.out;
     const auto j = nlohmann::json::parse(o.out);
@@ -102,14 +91,14 @@ TEST(CliDrive, ReachedDriveReportsErrorsPathAndRotation) {
     EXPECT_GE(j["rotation_deg"].get<double>(), 89.0);
     EXPECT_EQ(j["num_collisions"], 0);
     EXPECT_GT(j["odometry_error"]["position_m"].get<double>(), 0.0) << "sim: odometry drifts";
-    const Outcome ideal = Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0", "--to",
+    const CliOutcome ideal = Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0", "--to",
                                    "2.8,2.6,90", "--backend", "ideal"});
     ASSERT_EQ(ideal.status, 0) << ideal.err;
     EXPECT_EQ(nlohmann::json::parse(ideal.out)["odometry_error"]["position_m"].get<double>(), 0.0);
 }
 
 TEST(CliDrive, DriveIntoATableStopsThereAndNamesIt) {
-    const Outcome o =
+    const CliOutcome o =
         Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0", "--to", "4.5,3.0,90"});
     EXPECT_EQ(o.status, 1) << "not reached";
     const auto j = nlohmann::json::parse(o.out);
@@ -121,7 +110,7 @@ TEST(CliDrive, DriveIntoATableStopsThereAndNamesIt) {
 }
 
 TEST(CliDrive, BadInputIsRefusedWithAClearMessage) {
-    Outcome o = Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0"});
+    CliOutcome o = Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5,0"});
     EXPECT_NE(o.status, 0);
     EXPECT_NE(o.err.find("--to is required"), std::string::npos) << o.err;
     o = Ariadne({"drive", "--world", "small_room", "--from", "1.2,1.5", "--to", "2,2,0"});

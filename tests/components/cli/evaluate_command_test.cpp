@@ -7,8 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "support/Process.hpp"
-#include "support/TestPaths.hpp"
+#include "CliRun.hpp"
 
 namespace ariadne::test {
 namespace {
@@ -16,30 +15,9 @@ namespace {
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
-struct Outcome {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-Outcome Ariadne(std::vector<std::string> args, std::chrono::seconds timeout) {
-    Process p(
-        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
-    const auto status = p.WaitForExit(timeout);
-    EXPECT_TRUE(status) << p.Describe();
-    return {status.value_or(-1), p.Stdout(), p.Stderr()};
-}
-
-std::filesystem::path OutputDir() {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 TEST(EvaluateCommand, AgreesWithTheSummaryExploreWrote) {
-    const auto run = OutputDir() / "run";
-    const Outcome explore = Ariadne({"explore", "--inprocess", "--world", "small_room", "--out",
+    const auto run = FreshOutputDir() / "run";
+    const CliOutcome explore = RunAriadne({"explore", "--inprocess", "--world", "small_room", "--out",
                                      run.string(), "--resolution", "181x128", "--seed", "3"},
                                     240s);
     ASSERT_EQ(explore.status, 0) << explore.err;
@@ -50,7 +28,7 @@ TEST(EvaluateCommand, AgreesWithTheSummaryExploreWrote) {
     ASSERT_TRUE(summary.at("coverage_surface").is_number()) << summary.dump(1);
     EXPECT_FALSE(summary.contains("coverage_note"));
 
-    const Outcome o = Ariadne({"evaluate", "--world", "small_room", "--run", run.string()}, 120s);
+    const CliOutcome o = RunAriadne({"evaluate", "--world", "small_room", "--run", run.string()}, 120s);
     ASSERT_EQ(o.status, 0) << o.err;
     const nlohmann::json j = nlohmann::json::parse(o.out);
     EXPECT_EQ(j.at("format"), "ariadne-evaluation/1");
@@ -77,21 +55,21 @@ TEST(EvaluateCommand, AgreesWithTheSummaryExploreWrote) {
 }
 
 TEST(EvaluateCommand, RefusesMissingAndMalformedFilesNamingThem) {
-    const auto dir = OutputDir();
-    Outcome o =
-        Ariadne({"evaluate", "--world", "small_room", "--run", (dir / "none").string()}, 30s);
+    const auto dir = FreshOutputDir();
+    CliOutcome o =
+        RunAriadne({"evaluate", "--world", "small_room", "--run", (dir / "none").string()}, 30s);
     EXPECT_EQ(o.status, 2);
     EXPECT_THAT(o.err, HasSubstr("none: not a folder"));
     std::ofstream(dir / "report.json") << "{\"summary\": {}, \"scans\": [\n}";
     std::ofstream(dir / "trajectory.csv") << "stamp_s\n";
-    o = Ariadne({"evaluate", "--world", "small_room", "--run", dir.string()}, 30s);
+    o = RunAriadne({"evaluate", "--world", "small_room", "--run", dir.string()}, 30s);
     EXPECT_EQ(o.status, 2);
     EXPECT_THAT(o.err, HasSubstr("report.json: not valid JSON"));
     EXPECT_THAT(o.err, HasSubstr("line 2"));
     EXPECT_THAT(o.err, HasSubstr("map.geojson: cannot open"));
     EXPECT_THAT(o.err, HasSubstr("cloud.ply"));
     EXPECT_THAT(o.err, HasSubstr("trajectory.csv:1: header"));
-    o = Ariadne({"evaluate", "--world", "no_such_world", "--run", dir.string()}, 30s);
+    o = RunAriadne({"evaluate", "--world", "no_such_world", "--run", dir.string()}, 30s);
     EXPECT_EQ(o.status, 2);
     EXPECT_THAT(o.err, HasSubstr("no_such_world"));
 }

@@ -11,8 +11,7 @@
 
 #include "mapping/GeoJson.hpp"
 #include "planning/BoxesJson.hpp"
-#include "support/Process.hpp"
-#include "support/TestPaths.hpp"
+#include "CliRun.hpp"
 
 namespace ariadne::test {
 namespace {
@@ -21,26 +20,9 @@ using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 using geometry::EdgeLabel;
 
-struct Outcome {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-std::filesystem::path OutputDir() {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-Outcome Plan(std::vector<std::string> args) {
+CliOutcome Plan(std::vector<std::string> args) {
     args.insert(args.begin(), "plan");
-    Process p(
-        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
-    const auto status = p.WaitForExit(60s);
-    EXPECT_TRUE(status) << p.Describe();
-    return {status.value_or(-1), p.Stdout(), p.Stderr()};
+    return RunAriadne(std::move(args), std::chrono::seconds(60));
 }
 
 // A 8 x 5 m room seen from (2, 2.5) whose east wall (x = 8) is still unseen: the only
@@ -60,7 +42,7 @@ std::filesystem::path WriteRoomMap(const std::filesystem::path& dir) {
 }
 
 TEST(PlanCommand, PlansAViewTowardsTheUnseenEdgeOutsideTheBoxes) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     const auto map = WriteRoomMap(dir);
     geometry::OrientedBox table;  // a 2 x 5 m block over the west half of the east part
     table.center_xy = {5.0, 1.0};
@@ -68,7 +50,7 @@ TEST(PlanCommand, PlansAViewTowardsTheUnseenEdgeOutsideTheBoxes) {
     table.z_min_m = 0.0;
     table.z_max_m = 0.75;
     ASSERT_EQ(planning::WriteBoxesJson(dir / "boxes.json", {table}, {"table"}), "");
-    const Outcome o = Plan({"--map", map.string(), "--pose", "2,2.5,0", "--boxes",
+    const CliOutcome o = Plan({"--map", map.string(), "--pose", "2,2.5,0", "--boxes",
                             (dir / "boxes.json").string(), "--picture", (dir / "plan.png").string(),
                             "--out", (dir / "plan.json").string()});
     ASSERT_EQ(o.status, 0) << o.err;
@@ -92,11 +74,11 @@ TEST(PlanCommand, PlansAViewTowardsTheUnseenEdgeOutsideTheBoxes) {
 }
 
 TEST(PlanCommand, SameSeedSamePlanOtherSeedOtherCandidates) {
-    const auto map = WriteRoomMap(OutputDir());
+    const auto map = WriteRoomMap(FreshOutputDir());
     const std::vector<std::string> base = {"--map", map.string(), "--pose", "2,2.5,0", "--brief"};
     auto with = [&](std::vector<std::string> extra) {
         extra.insert(extra.begin(), base.begin(), base.end());
-        const Outcome o = Plan(extra);
+        const CliOutcome o = Plan(extra);
         EXPECT_EQ(o.status, 0) << o.err;
         auto j = nlohmann::json::parse(o.out);
         j.erase("planning_time_ms");
@@ -111,9 +93,9 @@ TEST(PlanCommand, SameSeedSamePlanOtherSeedOtherCandidates) {
 }
 
 TEST(PlanCommand, NoNextViewIsAnAnswerWithItsReason) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     const auto map = WriteRoomMap(dir);
-    const Outcome outside = Plan({"--map", map.string(), "--pose", "20,20,0", "--brief"});
+    const CliOutcome outside = Plan({"--map", map.string(), "--pose", "20,20,0", "--brief"});
     EXPECT_EQ(outside.status, 0) << outside.err;
     EXPECT_EQ(nlohmann::json::parse(outside.out)["status"], "pose_outside_map");
 
@@ -124,7 +106,7 @@ TEST(PlanCommand, NoNextViewIsAnAnswerWithItsReason) {
     room.outer.labels.assign(4, EdgeLabel::kSeen);
     closed.slices[0].polygons.push_back(room);
     ASSERT_EQ(mapping::WriteGeoJsonFile(dir / "closed.geojson", closed), "");
-    const Outcome done =
+    const CliOutcome done =
         Plan({"--map", (dir / "closed.geojson").string(), "--pose", "2,2,0", "--brief"});
     EXPECT_EQ(done.status, 0) << done.err;
     const auto plan = nlohmann::json::parse(done.out);
@@ -133,9 +115,9 @@ TEST(PlanCommand, NoNextViewIsAnAnswerWithItsReason) {
 }
 
 TEST(PlanCommand, BadInputSaysWhatAndWhereAndExitsNonZero) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     const auto map = WriteRoomMap(dir);
-    Outcome o = Plan({"--map", (dir / "missing.geojson").string(), "--pose", "1,1,0"});
+    CliOutcome o = Plan({"--map", (dir / "missing.geojson").string(), "--pose", "1,1,0"});
     EXPECT_EQ(o.status, 2);
     EXPECT_THAT(o.err, HasSubstr("missing.geojson"));
     std::ofstream(dir / "broken.geojson") << "{\"type\": \"FeatureCollection\", \"features\": 3}";

@@ -9,8 +9,7 @@
 #include "io/PlyReader.hpp"
 #include "io/UosReader.hpp"
 #include "support/PoseAssertions.hpp"
-#include "support/Process.hpp"
-#include "support/TestPaths.hpp"
+#include "CliRun.hpp"
 
 namespace ariadne::test {
 namespace {
@@ -18,33 +17,15 @@ namespace {
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
-struct Outcome {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-// Where a test's files go: TestLogDir() is emptied by every process spec that names it.
-std::filesystem::path OutputDir() {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-Outcome Scan(std::vector<std::string> args) {
+CliOutcome Scan(std::vector<std::string> args) {
     args.insert(args.begin(), "scan");
-    Process p(
-        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
-    const auto status = p.WaitForExit(60s);
-    EXPECT_TRUE(status) << p.Describe();
-    return {status.value_or(-1), p.Stdout(), p.Stderr()};
+    return RunAriadne(std::move(args), std::chrono::seconds(60));
 }
 
 TEST(ScanCommand, WritesPlyUosAndImagesThatReadBack) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     const auto ply = dir / "scan.ply";
-    const Outcome o =
+    const CliOutcome o =
         Scan({"--world", "small_room", "--pose", "2.0,2.5,30", "--resolution", "181x128", "--seed",
               "4", "--out", ply.string(), "--uos", (dir / "uos").string(), "--range-image",
               (dir / "range.png").string(), "--reflectance-image", (dir / "refl.png").string()});
@@ -89,7 +70,7 @@ TEST(ScanCommand, WritesPlyUosAndImagesThatReadBack) {
 }
 
 TEST(ScanCommand, SameSeedSameScanAndDefaultPoseIsTheWorldStart) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     for (const char* name : {"a.ply", "b.ply"}) {
         ASSERT_EQ(Scan({"--world", "small_room", "--resolution", "181x128", "--seed", "3", "--out",
                         (dir / name).string()})
@@ -99,14 +80,14 @@ TEST(ScanCommand, SameSeedSameScanAndDefaultPoseIsTheWorldStart) {
     const auto a = io::ReadPly(dir / "a.ply"), b = io::ReadPly(dir / "b.ply");
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(a.cloud.points, b.cloud.points);
-    const Outcome o = Scan(
+    const CliOutcome o = Scan(
         {"--world", "small_room", "--resolution", "181x128", "--out", (dir / "c.ply").string()});
     EXPECT_THAT(o.out, HasSubstr("from (1.200, 1.500, 0.00 deg)"));
 }
 
 TEST(ScanCommand, BadInputIsExplained) {
-    const auto out = (OutputDir() / "x.ply").string();
-    Outcome o = Scan({"--world", "atlantis", "--out", out});
+    const auto out = (FreshOutputDir() / "x.ply").string();
+    CliOutcome o = Scan({"--world", "atlantis", "--out", out});
     EXPECT_NE(o.status, 0);
     EXPECT_THAT(o.err, HasSubstr("atlantis"));
     EXPECT_THAT(o.err, HasSubstr("small_room"));

@@ -11,8 +11,7 @@
 
 #include "geometry/OrientedBox.hpp"
 #include "geometry/Pose2.hpp"
-#include "support/Process.hpp"
-#include "support/TestPaths.hpp"
+#include "CliRun.hpp"
 
 namespace ariadne::test {
 namespace {
@@ -20,25 +19,8 @@ namespace {
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
-struct Outcome {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-std::filesystem::path OutputDir() {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-Outcome Ariadne(std::vector<std::string> args) {
-    Process p(
-        ProcessSpec{"ariadne", BinaryDir() / "bin" / "ariadne", std::move(args), {}, TestLogDir()});
-    const auto status = p.WaitForExit(120s);
-    EXPECT_TRUE(status) << p.Describe();
-    return {status.value_or(-1), p.Stdout(), p.Stderr()};
+CliOutcome Ariadne(std::vector<std::string> args) {
+    return RunAriadne(std::move(args), std::chrono::seconds(120));
 }
 
 std::vector<geometry::OrientedBox> Boxes(const nlohmann::json& j) {
@@ -65,11 +47,11 @@ Eigen::Vector3d WorldToRobot(const geometry::Pose2& T_world_robot, double x, dou
 }
 
 TEST(SegmentCommand, SegmentsAScanOfSmallRoom) {
-    const auto dir = OutputDir();
-    const Outcome scan = Ariadne({"scan", "--world", "small_room", "--resolution", "181x256",
+    const auto dir = FreshOutputDir();
+    const CliOutcome scan = Ariadne({"scan", "--world", "small_room", "--resolution", "181x256",
                                   "--seed", "5", "--uos", (dir / "uos").string()});
     ASSERT_EQ(scan.status, 0) << scan.err;
-    const Outcome o = Ariadne(
+    const CliOutcome o = Ariadne(
         {"segment", (dir / "uos" / "scan000.3d").string(), "--out", (dir / "seg").string()});
     ASSERT_EQ(o.status, 0) << o.out << o.err;
     EXPECT_THAT(o.out, HasSubstr("floor: "));
@@ -127,9 +109,9 @@ TEST(SegmentCommand, SegmentsAScanOfSmallRoom) {
 }
 
 TEST(SegmentCommand, BadInputIsExplained) {
-    const auto dir = OutputDir();
+    const auto dir = FreshOutputDir();
     const std::string missing = (dir / "nothing_here.3d").string();
-    Outcome o = Ariadne({"segment", missing, "--out", (dir / "seg").string()});
+    CliOutcome o = Ariadne({"segment", missing, "--out", (dir / "seg").string()});
     EXPECT_EQ(o.status, 2);
     EXPECT_THAT(o.err, HasSubstr("ariadne segment: error: SCAN_FILE '" + missing +
                                  "' does not exist"));
