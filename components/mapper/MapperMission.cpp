@@ -99,8 +99,9 @@ mission::MissionRecord RunMapperMission(
                       path_m, node.Now(), doing});
         }
     };
-    report("waiting for ariadne-sensor and ariadne-motor");
-    if (std::string e = node.WaitForComponents(); !e.empty()) {
+    report(config.map_only ? "waiting for ariadne-sensor"
+                           : "waiting for ariadne-sensor and ariadne-motor");
+    if (std::string e = node.WaitForComponents(!config.map_only); !e.empty()) {
         record.terminated = e == "interrupted" ? e : "startup_failed: " + e;
     }
     while (record.terminated.empty()) {
@@ -112,7 +113,7 @@ mission::MissionRecord RunMapperMission(
         const std::optional<geometry::Pose2> truth = node.LatestTruePose();  // it stands still
         ScanOutcome shot = node.RequestScan(config.points_per_slice, config.slices);
         if (!shot.scan) {
-            record.terminated = shot.failure;
+            record.terminated = shot.end_of_recording ? "end_of_recording" : shot.failure;
             break;
         }
         report("processing");
@@ -130,7 +131,8 @@ mission::MissionRecord RunMapperMission(
                                                         cycle.T_odom_robot, cycle.T_map_robot)) {
             if (output_errors) output_errors->push_back(std::move(e));
         }
-        if (cycle.finished) {
+        // Map-only: nothing drives the plan, so only the scan limit ends the run early.
+        if (cycle.finished && (!config.map_only || cycle.termination == "max_scans")) {
             record.terminated = cycle.termination;
             record.scans.push_back(std::move(row));
             break;
@@ -139,6 +141,10 @@ mission::MissionRecord RunMapperMission(
             record.terminated = "interrupted";
             record.scans.push_back(std::move(row));
             break;
+        }
+        if (config.map_only) {
+            record.scans.push_back(std::move(row));
+            continue;
         }
         report("driving");
         std::string failure;

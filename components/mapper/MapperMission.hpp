@@ -19,13 +19,21 @@ struct MapperMissionConfig {
     int slices = 256;
     std::string world_label = "unknown";  ///< report.json's "world" (a label: never opened)
     double trajectory_period_s = 0.1;     ///< trajectory.csv sample period, sim s
+    /// Map-only mode (--no-plan): no motor, no drive. Each scan is requested where the sensor
+    /// is (for the replay backend: the next recorded one), registered and merged into the map;
+    /// the run ends when the sensor says "end of recording" (end_of_recording) or at max_scans.
+    /// The Explorer still computes its plan (published on ariadne/plan); nothing drives it.
+    bool map_only = false;
 };
 
 /// The cycle of the paper over DDS, as mission::RunSimulatedMission runs it in one process:
 /// request a scan, Explorer::OnScan, publish the correction (to the motor), map, plan and
 /// objects, drive the chosen goals one by one (waypoints, then the view), repeat until the
-/// Explorer says finished. Any failure (a lost component, a refused scan, a timeout) stops the
-/// robot and ends the run with `terminated` = "<kind>: <message>". Writes scans/ and images/
+/// Explorer says finished (map-only: until the sensor's end of recording or max_scans). An
+/// outage (link cut, restarted component) is ridden out by MapperNode up to its reconnect
+/// timeout: a drive it interrupted ends the route, and the next scan is taken where the robot
+/// stands. Any failure (a component lost beyond that timeout, a refused scan, a timeout) stops
+/// the robot and ends the run with `terminated` = "<kind>: <message>". Writes scans/ and images/
 /// per scan and the final outputs into out_dir (prepared with PrepareOutputDir); output problems
 /// go to *output_errors. The summary's map_free_area_coverage stays empty: it needs the world,
 /// which only the simulation knows (`ariadne explore` adds it).

@@ -49,7 +49,8 @@ std::vector<std::string> Validate(const MapperTimeouts& t) {
     std::vector<std::string> errors;
     for (const auto& [name, v] : {std::pair{"startup timeout", t.startup_s}, {"scan timeout", t.scan_s},
                                   {"goal acknowledgment timeout", t.goal_ack_s},
-                                  {"drive timeout", t.drive_s}, {"lost grace", t.lost_grace_s}}) {
+                                  {"drive timeout", t.drive_s}, {"lost grace", t.lost_grace_s},
+                                  {"reconnect timeout", t.reconnect_s}}) {
         if (!(v > 0.0) || !std::isfinite(v)) errors.push_back(std::string(name) + " must be > 0 s");
     }
     return errors;
@@ -189,6 +190,7 @@ std::string MapperNode::LostLocked(std::size_t sensor_writers, std::size_t motor
         return {};
     };
     std::string lost = check(sensor_, sensor_matched_, sensor_writers, "sensor_lost");
+    if (!watch_motor_) return lost;
     if (lost.empty()) lost = check(motor_, motor_matched_, motor_writers, "motor_lost");
     const double silent_s =
         std::chrono::duration<double>(Clock::now() - last_odometry_wall_).count();
@@ -201,6 +203,59 @@ std::string MapperNode::LostLocked(std::size_t sensor_writers, std::size_t motor
     return lost;
 }
 
+bool MapperNode::BackLocked(std::size_t sensor_writers, std::size_t motor_writers) const {
+    if (sensor_writers == 0 || sensor_.alive == 0) return false;
+    if (!watch_motor_) return true;
+    // The motor repeats its state every 50 ms: odometry within the last 0.5 s means it flows.
+    const double silent_s =
+        std::chrono::duration<double>(Clock::now() - last_odometry_wall_).count();
+    return motor_writers > 0 && motor_.alive > 0 && silent_s < 0.5;
+}
+
+int MapperNode::Outages() const {
+    std::lock_guard lock(mutex_);
+    return outages_;
+}
+
+std::string MapperNode::RideOutLoss(const std::string& lost) {
+    const auto t0 = Clock::now();
+    spdlog::warn("OUTAGE {}; robot stopped, waiting up to {:.1f} s for it to come back", lost,
+                 timeouts_.reconnect_s);
+    // The motor's own watchdog has stopped a drive of ours already if the link is cut; this
+    // Stop covers a lost sensor (the robot must not drive on without its scanner) and reaches
+    // the motor as soon as the link is back (RELIABLE: it waits in the writer's history).
+    Stop(lost);
+    const auto deadline = t0 + Ms(timeouts_.reconnect_s);
+    while (true) {
+        if (dds::ShutdownRequested()) return "interrupted";
+        const std::size_t sensor_writers = scan_status_reader_->MatchedWriters();
+        const std::size_t motor_writers = goal_status_reader_->MatchedWriters();
+        std::unique_lock lock(mutex_);
+        if (BackLocked(sensor_writers, motor_writers)) break;
+        if (Clock::now() >= deadline) {
+            std::string still = LostLocked(sensor_writers, motor_writers);
+            if (still.empty()) still = lost;
+            char text[96];
+            std::snprintf(text, sizeof(text), "; not back within the reconnect timeout of %.1f s",
+                          timeouts_.reconnect_s);
+            return still + text;
+        }
+        changed_.wait_for(lock, 50ms);
+    }
+    // Topics are not ordered with each other: the Stop must have reached the motor before a
+    // later goal can, or it would preempt that goal. A Stop lost in the cut is repaired at the
+    // writer's next heartbeat (Fast DDS's 3 s period for the small topics): wait up to 5 s.
+    const bool stop_delivered = stop_writer_.WaitForAcknowledgments(5000ms);
+    {
+        std::lock_guard lock(mutex_);
+        ++outages_;
+    }
+    spdlog::info("RESUMED after {:.3f} s (stop {}acknowledged by ariadne-motor)",
+                 std::chrono::duration<double>(Clock::now() - t0).count(),
+                 stop_delivered ? "" : "NOT ");
+    return {};
+}
+
 std::string MapperNode::Lost() const {
     const std::size_t sensor_writers = scan_status_reader_->MatchedWriters();
     const std::size_t motor_writers = goal_status_reader_->MatchedWriters();
@@ -209,25 +264,32 @@ std::string MapperNode::Lost() const {
 }
 
 template <class Done>
-std::string MapperNode::WaitUntil(Done done, double timeout_s, bool watch_faults) {
-    const auto deadline = Clock::now() + Ms(timeout_s);
+std::string MapperNode::WaitUntil(Done done, double timeout_s, bool watch_faults,
+                                  const std::function<void()>& on_resume) {
+    auto deadline = Clock::now() + Ms(timeout_s);
     while (true) {
         if (watch_faults && dds::ShutdownRequested()) return "interrupted";
         const std::size_t sensor_writers = scan_status_reader_->MatchedWriters();
         const std::size_t motor_writers = goal_status_reader_->MatchedWriters();
-        std::unique_lock lock(mutex_);
-        if (done()) return {};
-        if (std::string lost = LostLocked(sensor_writers, motor_writers);
-            watch_faults && !lost.empty()) {
-            return lost;
+        std::string lost;
+        {
+            std::unique_lock lock(mutex_);
+            if (done()) return {};
+            if (watch_faults) lost = LostLocked(sensor_writers, motor_writers);
+            if (lost.empty()) {
+                if (Clock::now() >= deadline) return "timeout";
+                changed_.wait_for(lock, 50ms);
+                if (done()) return {};
+                continue;
+            }
         }
-        if (Clock::now() >= deadline) return "timeout";
-        changed_.wait_for(lock, 50ms);
-        if (done()) return {};
+        if (std::string failure = RideOutLoss(lost); !failure.empty()) return failure;
+        if (on_resume) on_resume();
+        deadline = Clock::now() + Ms(timeout_s);  // the interrupted wait starts again
     }
 }
 
-std::string MapperNode::WaitForComponents() {
+std::string MapperNode::WaitForComponents(bool need_motor) {
     struct Need {
         const char* component;
         const char* topic;
@@ -248,10 +310,15 @@ std::string MapperNode::WaitForComponents() {
              std::lock_guard lock(mutex_);
              return !odometry_.empty();
          }}};
+    {
+        std::lock_guard lock(mutex_);
+        watch_motor_ = need_motor;
+    }
     const auto deadline = Clock::now() + Ms(timeouts_.startup_s);
     while (true) {
         std::string missing;
         for (const Need& n : needs) {
+            if (!need_motor && std::string(n.component) == "ariadne-motor") continue;
             if (!n.ok()) missing += std::string(missing.empty() ? "" : ", ") + n.component + " on " + n.topic;
         }
         if (missing.empty()) break;
@@ -266,8 +333,10 @@ std::string MapperNode::WaitForComponents() {
     }
     {
         std::lock_guard lock(mutex_);
-        sensor_matched_ = motor_matched_ = true;
+        sensor_matched_ = true;
+        motor_matched_ = need_motor;
     }
+    if (!need_motor) return {};
     // The simulated motor publishes ground truth with every odometry sample; a real one none.
     const std::string truth =
         WaitUntil([&] { return !truth_.empty(); }, std::min(2.0, timeouts_.startup_s));
@@ -288,6 +357,14 @@ ScanOutcome MapperNode::RequestScan(int points_per_slice, int slices) {
     }
     ScanOutcome out;
     std::string refused;
+    // After an outage: the same request again. A sensor that served it ignores a repeated id;
+    // a restarted one (its TRANSIENT_LOCAL copy may not have reached it) serves it. The reply
+    // is matched by id below, so a scan is never taken twice.
+    const auto rewrite = [&] {
+        if (const dds::WriteResult w = request_writer_.Write(request); !w) {
+            spdlog::warn("rewriting request {} failed: {}", id, w.error);
+        }
+    };
     const std::string wait = WaitUntil(
         [&] {
             while (!scans_.empty()) {
@@ -304,12 +381,14 @@ ScanOutcome MapperNode::RequestScan(int points_per_slice, int slices) {
                     (s.state() == idl::SCAN_REJECTED || s.state() == idl::SCAN_FAILED)) {
                     refused = std::string("scan_failed: ariadne-sensor ") + ScanStateName(s.state()) +
                               " request " + std::to_string(id) + ": " + s.reason();
+                    out.end_of_recording = s.state() == idl::SCAN_REJECTED &&
+                                           s.reason().rfind("end of recording", 0) == 0;
                     return true;
                 }
             }
             return false;
         },
-        timeouts_.scan_s);
+        timeouts_.scan_s, true, rewrite);
     if (!refused.empty() && !out.scan) out.failure = refused;
     if (wait == "timeout") {
         out.failure = "scan_timeout: no scan for request " + std::to_string(id) +

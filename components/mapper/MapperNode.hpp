@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -27,17 +28,23 @@ struct MapperTimeouts {
     double scan_s = 60.0;       ///< from a request to its scan (the sensor waits <= 10 s for poses)
     double goal_ack_s = 3.0;    ///< from a goal to its first status; then resent (twice at most)
     double drive_s = 600.0;     ///< from a goal to its terminal status
-    double lost_grace_s = 1.0;  ///< a component whose liveliness stays lost this long is dead
+    double lost_grace_s = 1.0;  ///< a liveliness loss that lasts this long is an outage
+    /// An outage (link cut, component restarting): the robot is stopped and the mapper waits
+    /// this long for the writers to come back before it ends the run (sensor_lost/motor_lost).
+    double reconnect_s = 30.0;
 };
 
 /// Empty when usable; one message per problem.
 std::vector<std::string> Validate(const MapperTimeouts& timeouts);
 
 /// A scan the sensor delivered for a request, or why not ("<kind>: <message>", kind one of
-/// scan_failed, scan_timeout, sensor_lost, motor_lost, interrupted).
+/// scan_failed, scan_timeout, sensor_lost, motor_lost, interrupted). end_of_recording: the
+/// sensor (replay backend) refused the request because it has served every recorded scan
+/// (failure then holds its reason).
 struct ScanOutcome {
     std::optional<conversions::ScanMessage> scan;
     std::string failure;
+    bool end_of_recording = false;
 };
 
 /// The end of one goal: its terminal status, or why none came (motor_lost, sensor_lost,
@@ -57,8 +64,11 @@ struct TrueMotion {
 /// and objects; readers of scans, scan and goal statuses, odometry and ground truth. Readers
 /// run in callback mode and only store what arrives (under one mutex) and wake the waiting
 /// thread; every Wait* runs on the caller's thread, bounded by MapperTimeouts, and returns
-/// early on shutdown (dds::Shutdown) or when the sensor or motor is lost (liveliness of their
-/// status writers, or the writer unmatched). The sim clock is the largest stamp received.
+/// early on shutdown (dds::Shutdown). When the sensor or the motor is lost (liveliness of their
+/// status writers lost for lost_grace_s, the writer unmatched, no odometry) a wait becomes an
+/// outage: Stop is written (a cut link delivers it once back), the wait pauses until every
+/// writer is back (up to reconnect_s; then it returns the loss), the Stop's delivery is
+/// confirmed, and the interrupted wait starts again. The sim clock is the largest stamp received.
 class MapperNode {
   public:
     MapperNode(dds::Participant& participant, const MapperTimeouts& timeouts);
@@ -66,11 +76,14 @@ class MapperNode {
     MapperNode(const MapperNode&) = delete;
     MapperNode& operator=(const MapperNode&) = delete;
 
-    /// Waits until the sensor and the motor matched every topic and odometry arrived; "" or
-    /// which component did not come up and on which topics.
-    std::string WaitForComponents();
+    /// Waits until the sensor and (with need_motor) the motor matched every topic and odometry
+    /// arrived; "" or which component did not come up and on which topics. Without need_motor
+    /// (map-only mode) the motor is neither waited for nor watched.
+    std::string WaitForComponents(bool need_motor = true);
 
-    /// Requests one scan at points x slices and waits for it (statuses and losses handled).
+    /// Requests one scan at points x slices and waits for the scan of that request id (statuses
+    /// and outages handled; after an outage the same request is written again: a sensor that
+    /// served it ignores it, a restarted one serves it).
     ScanOutcome RequestScan(int points_per_slice, int slices);
 
     /// Sends one goal (map frame) and waits for its terminal status.
@@ -89,6 +102,8 @@ class MapperNode {
     double Now() const;
     /// "" while both components are alive, else "sensor_lost: ..." or "motor_lost: ...".
     std::string Lost() const;
+    /// Outages ridden out so far (each ended with every writer back).
+    int Outages() const;
     /// The latest true pose (simulation only; nothing on a real robot).
     std::optional<geometry::Pose2> LatestTruePose() const;
     /// Ground-truth distance and rotation within [t0_s, t1_s] of sim time.
@@ -112,12 +127,19 @@ class MapperNode {
 
     void OnLiveliness(Liveness& l, const dds::LivelinessChange& change);
     std::string LostLocked(std::size_t sensor_writers, std::size_t motor_writers) const;
+    /// True when every watched writer is matched and alive and odometry flows; caller holds mutex_.
+    bool BackLocked(std::size_t sensor_writers, std::size_t motor_writers) const;
+    /// The outage after `lost`: Stop, wait up to reconnect_s for BackLocked, confirm the Stop's
+    /// delivery. "" when everything is back, else the loss (or "interrupted").
+    std::string RideOutLoss(const std::string& lost);
     void Advance(double stamp_s);  ///< clock_ = max(clock_, stamp); caller holds mutex_
     /// Waits until done() (called with mutex_ held) or the deadline; "" when done, else the
-    /// failure (interrupted, a lost component) or "timeout". Without watch_faults only the
-    /// timeout ends the wait (used to see a goal end after a stop).
+    /// failure (interrupted, a component lost beyond reconnect_s) or "timeout". An outage is
+    /// ridden out (RideOutLoss), then on_resume runs and the timeout starts again. Without
+    /// watch_faults only the timeout ends the wait (used to see a goal end after a stop).
     template <class Done>
-    std::string WaitUntil(Done done, double timeout_s, bool watch_faults = true);
+    std::string WaitUntil(Done done, double timeout_s, bool watch_faults = true,
+                          const std::function<void()>& on_resume = {});
 
     MapperTimeouts timeouts_;
     std::uint64_t next_request_id_;
@@ -135,6 +157,8 @@ class MapperNode {
     Liveness sensor_{"ariadne-sensor", "ariadne/scan_status", 0, false, std::nullopt};
     Liveness motor_{"ariadne-motor", "ariadne/motion_status", 0, false, std::nullopt};
     bool sensor_matched_ = false, motor_matched_ = false;
+    bool watch_motor_ = true;  ///< false in map-only mode (no motor)
+    int outages_ = 0;
     /// Wall time of the latest odometry sample: the motor repeats its state every 50 ms, so a
     /// silence longer than lost_grace_s + 0.5 s means it is gone (also before its status writer
     /// was ever seen alive).

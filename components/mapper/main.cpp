@@ -32,6 +32,7 @@ struct Flags {
     std::string resolution = "181x256";
     std::string slices = "0.5";
     std::string world_name = "unknown";
+    bool no_plan = false;
     mapper::MapperTimeouts timeouts;
 };
 
@@ -55,6 +56,13 @@ void AddFlags(CLI::App& app, Flags& f) {
         ->capture_default_str();
     app.add_option("--drive-timeout-s", f.timeouts.drive_s, "wall s to wait for one goal to end")
         ->capture_default_str();
+    app.add_option("--reconnect-timeout-s", f.timeouts.reconnect_s,
+                   "wall s to wait, robot stopped, for a lost sensor/motor (link cut, restart) "
+                   "to come back before the run ends with sensor_lost/motor_lost")
+        ->capture_default_str();
+    app.add_flag("--no-plan", f.no_plan,
+                 "map-only: no motor, no drive; request scans until the sensor's end of "
+                 "recording (replay) or --max-scans, register and map them");
 }
 
 bool ParseResolution(const std::string& text, int* points, int* slices) {
@@ -77,6 +85,7 @@ std::string MakeConfig(const Flags& f, mapper::MapperMissionConfig* config) {
     config->mission.max_scans = f.max_scans;
     config->mission.seed = f.seed;
     config->world_label = f.world_name;
+    config->map_only = f.no_plan;
     if (!ParseResolution(f.resolution, &config->points_per_slice, &config->slices)) {
         return "--resolution: '" + f.resolution +
                "' is not <points>x<slices> with points 181/361/721 and slices 128/256";
@@ -120,8 +129,9 @@ int main(int argc, char** argv) {
         dds::InstallShutdownHandlers();
         dds::Participant participant(dds_config);
         mapper::MapperNode node(participant, flags.timeouts);
-        spdlog::info("ariadne-mapper: domain {}, planner {}, {}, out {}", dds_config.domain_id,
-                     flags.planner, flags.resolution, flags.out);
+        spdlog::info("ariadne-mapper: domain {}, planner {}, {}, out {}{}", dds_config.domain_id,
+                     flags.planner, flags.resolution, flags.out,
+                     flags.no_plan ? ", map-only (--no-plan)" : "");
         std::vector<std::string> output_errors;
         const mission::MissionRecord record = mapper::RunMapperMission(
             node, config, flags.out,

@@ -47,7 +47,8 @@ add_dependencies(test_integration_motor_loopback_test ariadne-motor ariadne-test
 ariadne_add_gtest(netns_discovery_test.cpp LIBS ariadne_process_harness ariadne::dds
                   ariadne::conversions ariadne::laser_sim ariadne::world LABELS netns TIMEOUT 120)
 add_dependencies(test_integration_netns_discovery_test ariadne-sensor ariadne-dds-probe)
-# The whole mission across the three namespaces, then `ariadne evaluate` of the run.
+# The whole mission across the three namespaces, then `ariadne evaluate` of the run; and the
+# same with the offboard link cut for 2 s while the robot drives.
 ariadne_add_gtest(netns_exploration_test.cpp LIBS ariadne_process_harness
                   nlohmann_json::nlohmann_json LABELS netns TIMEOUT 300)
 add_dependencies(test_integration_netns_exploration_test ariadne-sensor ariadne-motor
@@ -63,3 +64,14 @@ add_dependencies(test_integration_mission_loopback_test ariadne ariadne-sensor a
 ariadne_add_gtest(mapper_bad_input_test.cpp LIBS ariadne_process_harness
                   nlohmann_json::nlohmann_json LABELS unit TIMEOUT 120)
 add_dependencies(test_integration_mapper_bad_input_test ariadne-mapper)
+
+# Component swapping, no rebuild: replay backend -> map-only mapper, the ideal motor; and the
+# replay of 3DTK's real recording through the map-only mapper (docs/deployment.md).
+ariadne_add_gtest(component_swap_test.cpp LIBS ariadne_process_harness
+                  nlohmann_json::nlohmann_json LABELS loopback TIMEOUT 300)
+add_dependencies(test_integration_component_swap_test ariadne ariadne-sensor ariadne-motor
+                 ariadne-mapper)
+ariadne_add_gtest(mapper_realdata_replay_test.cpp LIBS ariadne_process_harness ariadne::io
+                  ariadne::geometry nlohmann_json::nlohmann_json LABELS "loopback;realdata"
+                  TIMEOUT 180)
+add_dependencies(test_integration_mapper_realdata_replay_test ariadne-sensor ariadne-mapper)

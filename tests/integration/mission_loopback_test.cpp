@@ -1,14 +1,19 @@
 // The mission as three real processes over DDS on loopback: ariadne-sensor, ariadne-motor and
 // ariadne-mapper on one test-leased domain, small_room at 181x128, time scale 0.
 //  - through `ariadne explore` (the user's path): coverage, zero collisions, report schema;
-//  - a component killed mid-run: the mapper stops the robot, writes what it has, exits 1 naming it.
+//  - a component killed mid-run and not restarted: the mapper stops the robot, waits its
+//    reconnect timeout, writes what it has, exits 1 naming it;
+//  - the sensor killed mid-scan and started again: the mission goes on, each scan once.
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <thread>
 
 #include "mission/MissionRecord.hpp"
 #include "support/Process.hpp"
@@ -28,6 +33,30 @@ std::filesystem::path FreshDir(const std::string& name) {
 nlohmann::json ReadReport(const std::filesystem::path& out) {
     std::ifstream in(out / "report.json");
     return nlohmann::json::parse(in, nullptr, false);
+}
+
+/// Waits until the process's stderr (the components' spdlog log) contains `text`.
+bool WaitForStderr(const Process& p, const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (p.Stderr().find(text) == std::string::npos) {
+        if (std::chrono::steady_clock::now() >= deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
+}
+
+/// Waits until a line of the process's stdout contains both `a` and `b`.
+bool WaitForStdoutLine(const Process& p, const std::string& a, const std::string& b,
+                       std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        std::istringstream in(p.Stdout());
+        for (std::string line; std::getline(in, line);) {
+            if (line.find(a) != std::string::npos && line.find(b) != std::string::npos) return true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
 }
 
 std::size_t CountLines(const std::filesystem::path& file) {
@@ -128,9 +157,10 @@ void KillMidRun(const std::string& victim, const std::string& lost_kind) {
                               args({"--backend", "sim", "--world", "small_room", "--time-scale",
                                     victim == "motor" ? "1" : "0"}),
                               {}, logs});
+    // A short reconnect timeout: the component does not come back.
     Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
                                args({"--out", out.string(), "--resolution", "181x128",
-                                     "--world-name", "small_room"}),
+                                     "--world-name", "small_room", "--reconnect-timeout-s", "3"}),
                                {}, logs});
     ASSERT_TRUE(mapper.WaitForLine("doing=driving", 60s)) << mapper.Describe();
     Process& dead = victim == "sensor" ? sensor : motor;
@@ -140,6 +170,9 @@ void KillMidRun(const std::string& victim, const std::string& lost_kind) {
     EXPECT_EQ(*status, 1) << mapper.Describe();
     EXPECT_NE(mapper.Stderr().find("ariadne-" + victim), std::string::npos) << mapper.Describe();
     EXPECT_NE(mapper.Stderr().find(lost_kind), std::string::npos) << mapper.Describe();
+    EXPECT_NE(mapper.Stderr().find("not back within the reconnect timeout of 3.0 s"),
+              std::string::npos)
+        << mapper.Describe();
     const nlohmann::json report = ReadReport(out);
     ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
     EXPECT_TRUE(mission::CheckReportSchema(report).empty());
@@ -160,6 +193,92 @@ TEST(MissionLoopback, MapperStopsTheRobotAndWritesItsRunWhenTheSensorDies) {
 
 TEST(MissionLoopback, MapperWritesItsRunAndFailsWhenTheMotorDies) {
     KillMidRun("motor", "motor_lost");
+}
+
+std::size_t CountIn(const std::string& text, const std::string& needle) {
+    std::size_t n = 0;
+    for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+    return n;
+}
+
+// The sensor is SIGKILLed while it takes the third scan and started again with the same
+// arguments once the mapper has declared the outage. The mapper stops the robot, waits, writes
+// the request again; the new sensor serves it (the request it never answered) and the mission
+// goes on to its normal end. Every scan the sensors served is registered once, or, had the old
+// one answered before dying, ignored by request id.
+TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
+    DomainLease domain(CurrentTestName());
+    const auto logs = TestLogDir();
+    const auto out = FreshDir("run");
+    const std::vector<std::string> dds = {"--domain", std::to_string(domain.id())};
+    auto args = [&](std::vector<std::string> a) {
+        a.insert(a.end(), dds.begin(), dds.end());
+        return a;
+    };
+    // The sensor at time scale 1: a 181x128 scan takes ~1.7 s of wall time, so the kill lands
+    // inside one.
+    const std::vector<std::string> sensor_args =
+        args({"--backend", "sim", "--world", "small_room", "--time-scale", "1"});
+    auto sensor = std::make_unique<Process>(
+        ProcessSpec{"sensor", BinaryDir() / "bin" / "ariadne-sensor", sensor_args, {}, logs});
+    Process motor(ProcessSpec{"motor", BinaryDir() / "bin" / "ariadne-motor",
+                              args({"--backend", "sim", "--world", "small_room", "--time-scale", "0"}),
+                              {}, logs});
+    Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
+                               args({"--out", out.string(), "--resolution", "181x128",
+                                     "--world-name", "small_room", "--max-scans", "15"}),
+                               {}, logs});
+    ASSERT_TRUE(WaitForStdoutLine(mapper, "progress scan=2 ", "doing=scanning", 120s))
+        << mapper.Describe();
+    std::this_thread::sleep_for(500ms);  // mid-scan
+    const std::size_t old_served = CountIn(sensor->Stdout(), "SCAN request=");
+    sensor->Kill();
+    const auto t_kill = std::chrono::steady_clock::now();
+    ASSERT_TRUE(WaitForStderr(mapper, "OUTAGE sensor_lost", 15s)) << mapper.Describe();
+    const double noticed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_kill).count();
+    Process restarted(
+        ProcessSpec{"sensor-restarted", BinaryDir() / "bin" / "ariadne-sensor", sensor_args, {}, logs});
+    const auto status = mapper.WaitForExit(180s);
+    ASSERT_TRUE(status) << mapper.Describe();
+    ASSERT_EQ(*status, 0) << mapper.Describe() << restarted.Describe();
+    EXPECT_EQ(CountIn(mapper.Stderr(), "RESUMED after "), 1u) << mapper.Describe();
+    EXPECT_TRUE(motor.WaitForLine("stop (sensor_lost", 5s)) << motor.Describe();
+
+    const nlohmann::json report = ReadReport(out);
+    ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
+    EXPECT_TRUE(mission::CheckReportSchema(report).empty());
+    const std::string terminated = report["summary"]["terminated"];
+    EXPECT_TRUE(terminated == "no_unseen_edges" || terminated == "gain_below_threshold" ||
+                terminated == "no_reachable_view" || terminated == "max_scans")
+        << terminated;
+    const nlohmann::json& scans = report["scans"];
+    const std::size_t new_served = CountIn(restarted.Stdout(), "SCAN request=");
+    const std::size_t ignored = CountIn(mapper.Stderr(), "ignored a scan for request");
+    std::printf("[ sensor restart ] outage noticed %.2f s after the kill; old sensor served %zu, "
+                "new %zu, registered %zu, ignored %zu; terminated %s\n",
+                noticed_s, old_served, new_served, scans.size(), ignored, terminated.c_str());
+    EXPECT_GT(scans.size(), 3u);
+    EXPECT_EQ(scans.size() + ignored, old_served + new_served);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        EXPECT_EQ(scans[i]["index"].get<std::size_t>(), i);
+        if (i > 0) {
+            EXPECT_GE(scans[i]["stamp_start_s"].get<double>(),
+                      scans[i - 1]["stamp_end_s"].get<double>() - 1e-9)
+                << i;
+        }
+    }
+    Process evaluate(ProcessSpec{"evaluate",
+                                 BinaryDir() / "bin" / "ariadne",
+                                 {"evaluate", "--world", "small_room", "--run", out.string()},
+                                 {},
+                                 logs});
+    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
+    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
+    ASSERT_TRUE(!e.is_discarded() && e["coverage_area"].is_number()) << evaluate.Describe();
+    std::printf("[ sensor restart ] coverage_area=%.3f\n", e["coverage_area"].get<double>());
+    EXPECT_GE(e["coverage_area"].get<double>(), kMinCoverage) << e.dump();
+    EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();
 }
 
 }  // namespace
