@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -58,7 +59,8 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
                                  bin / "ariadne",
                                  {"evaluate", "--world", "small_room", "--run", out.string()},
                                  {},
-                                 TestLogDir()});
+                                 out.parent_path() / "evaluate-logs"});  // TestLogDir() would
+                                                                         // empty the hosts' logs
     ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
     const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
     ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
@@ -90,6 +92,20 @@ double Field(const std::string& line, const std::string& key) {
     const auto at = line.find(key + "=");
     if (at == std::string::npos) return -1.0;
     return std::stod(line.substr(at + key.size() + 1));
+}
+
+/// Wall time (epoch s) of a spdlog line "[YYYY-mm-dd HH:MM:SS.mmm] ..." (local time), or -1.
+double LogTime(const std::string& line) {
+    std::tm tm{};
+    int ms = 0;
+    if (std::sscanf(line.c_str(), "[%d-%d-%d %d:%d:%d.%d]", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                    &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &ms) != 7) {
+        return -1.0;
+    }
+    tm.tm_year -= 1900;
+    tm.tm_mon -= 1;
+    tm.tm_isdst = -1;
+    return static_cast<double>(std::mktime(&tm)) + ms / 1000.0;
 }
 
 struct Cut {
@@ -167,6 +183,16 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
     EXPECT_GE(outages.size(), 1u) << mapper->Describe();
     EXPECT_EQ(resumed.size(), outages.size()) << mapper->Describe();
     for (const auto& r : resumed) std::printf("[ link fault ] mapper: %s\n", r.c_str());
+    if (!outages.empty() && !resumed.empty()) {
+        const double outage_s = LogTime(outages.back()) - c.end_s;
+        const double resumed_s = LogTime(resumed.back()) - c.restore_end_s;
+        std::printf("[ link fault ] mapper declared the outage %.2f s after the cut, resumed "
+                    "%.2f s after the restore\n",
+                    outage_s, resumed_s);
+        RecordProperty("resumed_after_restore_ms", std::to_string(static_cast<int>(resumed_s * 1e3)));
+        EXPECT_GT(resumed_s, 0.0);
+        EXPECT_LT(resumed_s, 10.0);
+    }
     EXPECT_TRUE(resumed.empty() || resumed.back().find("NOT acknowledged") == std::string::npos);
 
     std::ifstream in(out / "report.json");
@@ -205,7 +231,8 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
                                  bin / "ariadne",
                                  {"evaluate", "--world", "small_room", "--run", out.string()},
                                  {},
-                                 TestLogDir()});
+                                 out.parent_path() / "evaluate-logs"});  // TestLogDir() would
+                                                                         // empty the hosts' logs
     ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
     const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
     ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
