@@ -43,7 +43,15 @@ SensorNode::SensorNode(dds::Participant& participant, std::unique_ptr<ScannerBac
       inputs_(backend_->Inputs()),
       scans_(participant, dds::topics::kScan),
       statuses_(participant, dds::topics::kScanStatus),
-      requests_(participant, dds::topics::kScanRequest) {
+      requests_(participant, dds::topics::kScanRequest),
+      liveliness_([this](std::stop_token stop) {
+          while (!stop.stop_requested()) {
+              if (statuses_.get().assert_liveliness() != dds::ReturnCode::RETCODE_OK) {
+                  spdlog::warn("ariadne/scan_status: assert_liveliness failed");
+              }
+              std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          }
+      }) {
     if (inputs_.true_pose) {
         dds::ReaderOptions<idl::GroundTruthPose, idl::GroundTruthPose> options;
         options.on_value = [this](const idl::GroundTruthPose& p, const dds::SampleMeta&) {

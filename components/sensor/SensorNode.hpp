@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 #include <string>
 
 #include "ScannerBackend.hpp"
@@ -86,6 +87,12 @@ class SensorNode {
     std::set<std::uint64_t> served_;
     std::uint64_t sequence_ = 0;
     SensorNodeStats stats_;
+
+    /// Asserts the liveliness of ariadne/scan_status every 300 ms (its profile's MANUAL_BY_TOPIC
+    /// kind: a per-writer sign of life that Fast DDS 2.9.1 cannot confuse with another
+    /// participant's, eProsima/Fast-DDS#4373), on its own thread so that a long scan does not
+    /// starve it. Last member: stopped and joined before the writer goes.
+    std::jthread liveliness_;
 };
 
 }  // namespace ariadne::components::sensor

@@ -130,6 +130,11 @@
          A 1 s liveliness lease tells the mapper that the sensor died (a scan takes seconds, the
          robot stands meanwhile: a longer lease than the motor's 150 ms costs no safety and is
          robust against a starved scheduler while the sensor computes a scan). -->
+    <!-- MANUAL_BY_TOPIC on both sides, asserted by the sensor every 300 ms from its own thread:
+         Fast DDS 2.9.1 asserts every remote writer a reader tracks as AUTOMATIC when an AUTOMATIC
+         assertion arrives from any participant (eProsima/Fast-DDS#4373), and a reader tracks
+         its writers with the reader's own kind. With AUTOMATIC (or only the writer MANUAL) and
+         the motor alive, a SIGKILLed sensor stayed "alive" until the participant lease (20 s). -->
     <data_writer profile_name="ariadne/scan_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
       <qos>
@@ -137,7 +142,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>300000000</nanosec></announcement_period>
         </liveliness>
@@ -150,7 +155,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
       </qos>

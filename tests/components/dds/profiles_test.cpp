@@ -116,7 +116,12 @@ TEST(Profiles, QosOfEveryTopicIsAsDocumented) {
                       eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
         }
         if (e.liveliness_lease_s > 0.0) {
-            EXPECT_EQ(w.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+            // scan_status: MANUAL_BY_TOPIC, asserted by ariadne-sensor itself (Fast-DDS#4373).
+            EXPECT_EQ(w.liveliness().kind, e.topic == "ariadne/scan_status"
+                                               ? fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS
+                                               : fdds::AUTOMATIC_LIVELINESS_QOS)
+                << e.topic;
+            EXPECT_EQ(r.liveliness().kind, w.liveliness().kind) << e.topic;
             EXPECT_LT(Seconds(w.liveliness().announcement_period), e.liveliness_lease_s);
         }
     }
