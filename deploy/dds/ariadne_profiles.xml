@@ -245,6 +245,11 @@
           <announcement_period><sec>0</sec><nanosec>150000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- 100 ms heartbeats (only while a status is unacknowledged): the abort the watchdog
+           wrote into a cut link reaches the mapper 0.1 s after the link is back, not 3 s. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="ariadne/motion_status">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>20</depth></historyQos></topic>
@@ -260,6 +265,10 @@
     </data_reader>
 
     <!-- Stop: RELIABLE and VOLATILE (a stop is about now; a restarted motor starts stopped). -->
+    <!-- 100 ms heartbeats (Fast DDS sends them only while a sample is unacknowledged): a Stop
+         written into a cut link is repaired 0.1 s after the link is back, not at the default
+         3 s period, and the mapper, which waits for its acknowledgment before it resumes,
+         learns it as fast (docs/deployment.md, "Link faults"). -->
     <data_writer profile_name="ariadne/stop">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos>
@@ -267,6 +276,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="ariadne/stop">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
