@@ -42,6 +42,9 @@ TEST(MapperBadInput, RefusesBadFlagsAndAnUnwritableOutputFolder) {
     o = Mapper({"--slices", "0.5,abc"}, logs);
     EXPECT_EQ(o.status, 2);
     EXPECT_NE(o.err.find("--slices"), std::string::npos) << o.err;
+    o = Mapper({"--reconnect-timeout-s", "0"}, logs);
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("reconnect timeout must be > 0 s"), std::string::npos) << o.err;
     o = Mapper({"--planner", "greedy"}, logs);
     EXPECT_EQ(o.status, 2);
     EXPECT_NE(o.err.find("--planner"), std::string::npos) << o.err;
