@@ -47,9 +47,11 @@ const char* ScanStateName(idl::ScanState s) {
 
 std::vector<std::string> Validate(const MapperTimeouts& t) {
     std::vector<std::string> errors;
-    for (const auto& [name, v] : {std::pair{"startup timeout", t.startup_s}, {"scan timeout", t.scan_s},
+    for (const auto& [name, v] : {std::pair{"startup timeout", t.startup_s},
+                                  {"scan timeout", t.scan_s},
                                   {"goal acknowledgment timeout", t.goal_ack_s},
-                                  {"drive timeout", t.drive_s}, {"lost grace", t.lost_grace_s},
+                                  {"drive timeout", t.drive_s},
+                                  {"lost grace", t.lost_grace_s},
                                   {"reconnect timeout", t.reconnect_s}}) {
         if (!(v > 0.0) || !std::isfinite(v)) errors.push_back(std::string(name) + " must be > 0 s");
     }

@@ -7,8 +7,8 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "ScannerBackend.hpp"
 #include "dds/Participant.hpp"

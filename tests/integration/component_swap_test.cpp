@@ -36,8 +36,8 @@ struct PlanarError {
 };
 
 PlanarError Compare(const nlohmann::json& a, const nlohmann::json& b) {
-    const double dyaw = std::remainder(a["yaw_rad"].get<double>() - b["yaw_rad"].get<double>(),
-                                       2.0 * M_PI);
+    const double dyaw =
+        std::remainder(a["yaw_rad"].get<double>() - b["yaw_rad"].get<double>(), 2.0 * M_PI);
     return {std::hypot(a["x_m"].get<double>() - b["x_m"].get<double>(),
                        a["y_m"].get<double>() - b["y_m"].get<double>()),
             std::abs(dyaw)};
@@ -55,13 +55,13 @@ std::vector<std::string> WithDomain(std::vector<std::string> args, const DomainL
 TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBackend) {
     const auto logs = TestLogDir();
     const auto first = FreshDir("first");
-    Process run(ProcessSpec{"explore-inprocess",
-                            BinaryDir() / "bin" / "ariadne",
-                            {"explore", "--inprocess", "--world", "small_room", "--out",
-                             first.string(), "--resolution", "181x128", "--seed", "1",
-                             "--max-scans", "5"},
-                            {},
-                            logs});
+    Process run(
+        ProcessSpec{"explore-inprocess",
+                    BinaryDir() / "bin" / "ariadne",
+                    {"explore", "--inprocess", "--world", "small_room", "--out", first.string(),
+                     "--resolution", "181x128", "--seed", "1", "--max-scans", "5"},
+                    {},
+                    logs});
     ASSERT_EQ(run.WaitForExit(180s), 0) << run.Describe();
     const nlohmann::json original = ReadJson(first / "report.json");
     ASSERT_FALSE(original.is_discarded()) << run.Describe();
@@ -70,16 +70,20 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
 
     DomainLease domain(CurrentTestName());
     const auto second = FreshDir("replayed");
-    Process sensor(ProcessSpec{"sensor", BinaryDir() / "bin" / "ariadne-sensor",
+    Process sensor(ProcessSpec{"sensor",
+                               BinaryDir() / "bin" / "ariadne-sensor",
                                WithDomain({"--backend", "replay", "--dir",
                                            (first / "scans").string(), "--time-scale", "0"},
                                           domain),
-                               {}, logs});
-    Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
+                               {},
+                               logs});
+    Process mapper(ProcessSpec{"mapper",
+                               BinaryDir() / "bin" / "ariadne-mapper",
                                WithDomain({"--no-plan", "--out", second.string(), "--resolution",
                                            "181x128", "--world-name", "small_room"},
                                           domain),
-                               {}, logs});
+                               {},
+                               logs});
     const auto status = mapper.WaitForExit(180s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << sensor.Describe();
@@ -96,15 +100,16 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
         EXPECT_LT(odom.translation_m, 1e-4) << i;
         EXPECT_LT(odom.rotation_rad, 1e-4) << i;
         EXPECT_FALSE(b["drive"]["attempted"].get<bool>()) << i;  // map-only: nothing drove
-        EXPECT_TRUE(b["true_pose"].is_null()) << i;  // the replay knows no truth
+        EXPECT_TRUE(b["true_pose"].is_null()) << i;              // the replay knows no truth
         const PlanarError reg = Compare(a["registered_pose"], b["registered_pose"]);
         const PlanarError truth_a = Compare(a["registered_pose"], a["true_pose"]);
         const PlanarError truth_b = Compare(b["registered_pose"], a["true_pose"]);
-        std::printf("[ replay ] scan %zu: registered %s, vs the run's registration %.1f mm / "
-                    "%.3f deg; vs truth %.1f mm (the run: %.1f mm)\n",
-                    i, b["icp"]["registered"].dump().c_str(), reg.translation_m * 1e3,
-                    reg.rotation_rad * 180.0 / M_PI, truth_b.translation_m * 1e3,
-                    truth_a.translation_m * 1e3);
+        std::printf(
+            "[ replay ] scan %zu: registered %s, vs the run's registration %.1f mm / "
+            "%.3f deg; vs truth %.1f mm (the run: %.1f mm)\n",
+            i, b["icp"]["registered"].dump().c_str(), reg.translation_m * 1e3,
+            reg.rotation_rad * 180.0 / M_PI, truth_b.translation_m * 1e3,
+            truth_a.translation_m * 1e3);
         EXPECT_EQ(a["icp"]["registered"], b["icp"]["registered"]) << i;
         EXPECT_LT(reg.translation_m, 0.02) << i;
         EXPECT_LT(reg.rotation_rad, 0.5 * M_PI / 180.0) << i;
@@ -125,21 +130,25 @@ TEST(ComponentSwap, IdealMotorDrivesTheMissionWithoutOdometryError) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
     const auto out = FreshDir("run");
-    Process sensor(ProcessSpec{"sensor", BinaryDir() / "bin" / "ariadne-sensor",
-                               WithDomain({"--backend", "sim", "--world", "small_room",
-                                           "--time-scale", "0"},
-                                          domain),
-                               {}, logs});
-    Process motor(ProcessSpec{"motor", BinaryDir() / "bin" / "ariadne-motor",
-                              WithDomain({"--backend", "ideal", "--world", "small_room",
-                                          "--time-scale", "0"},
-                                         domain),
-                              {}, logs});
-    Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
+    Process sensor(ProcessSpec{
+        "sensor",
+        BinaryDir() / "bin" / "ariadne-sensor",
+        WithDomain({"--backend", "sim", "--world", "small_room", "--time-scale", "0"}, domain),
+        {},
+        logs});
+    Process motor(ProcessSpec{
+        "motor",
+        BinaryDir() / "bin" / "ariadne-motor",
+        WithDomain({"--backend", "ideal", "--world", "small_room", "--time-scale", "0"}, domain),
+        {},
+        logs});
+    Process mapper(ProcessSpec{"mapper",
+                               BinaryDir() / "bin" / "ariadne-mapper",
                                WithDomain({"--out", out.string(), "--resolution", "181x128",
                                            "--world-name", "small_room", "--max-scans", "8"},
                                           domain),
-                               {}, logs});
+                               {},
+                               logs});
     const auto status = mapper.WaitForExit(180s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << motor.Describe();

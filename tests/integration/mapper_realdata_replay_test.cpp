@@ -7,8 +7,8 @@
 // any reference than the references are from each other). The mapper corrects the planar pose
 // only (x, y, yaw: the replay puts the .pose's z, roll and pitch into the cells), so its 6-DoF
 // estimate is the recorded pose moved by the planar correction; the planar errors are printed
-// against the references' planar spread too. The .pose files are already corrected poses (one of the
-// references equals them), so the test serves a recording folder of symlinks to the real .3d
+// against the references' planar spread too. The .pose files are already corrected poses (one of
+// the references equals them), so the test serves a recording folder of symlinks to the real .3d
 // files (never a copy) with the .pose of scans 1 and 2 moved by 10 cm / 2 deg, as the
 // registration tests perturb their guesses. Labels loopback and realdata (skips without ../shared).
 #include <gtest/gtest.h>
@@ -47,7 +47,7 @@ PlanarError Compare(const geometry::Pose2& a, const geometry::Pose2& b) {
 struct References {
     std::vector<Eigen::Isometry3d> poses3;
     std::vector<geometry::Pose2> poses;
-    PlanarError spread;   ///< planar
+    PlanarError spread;           ///< planar
     geometry::PoseError spread3;  ///< 6-DoF
 };
 
@@ -80,7 +80,8 @@ References LoadReferences(const std::filesystem::path& tk, const std::string& sc
 
 /// dir/scanNNN.3d -> the real file; dir/scanNNN.pose = the real .pose, scans 1 and 2 moved by
 /// (0.10, -0.05) m and 2 deg of yaw in their own frame (written to *poses). "" or what failed.
-std::string MakePerturbedRecording(const std::filesystem::path& tk, const std::filesystem::path& dir,
+std::string MakePerturbedRecording(const std::filesystem::path& tk,
+                                   const std::filesystem::path& dir,
                                    std::vector<Eigen::Isometry3d>* poses) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
@@ -90,7 +91,8 @@ std::string MakePerturbedRecording(const std::filesystem::path& tk, const std::f
         const io::UosPoseReadResult pose = io::ReadUosPose(tk / (name + ".pose"));
         if (!pose.ok()) return pose.error;
         Eigen::Isometry3d T = pose.T_world_scan;
-        if (i > 0) T = T * geometry::FromXyzRpy(0.10, -0.05, 0.0, 0.0, 0.0, geometry::DegToRad(2.0));
+        if (i > 0)
+            T = T * geometry::FromXyzRpy(0.10, -0.05, 0.0, 0.0, 0.0, geometry::DegToRad(2.0));
         poses->push_back(T);
         const io::UosEuler e = io::OursToUosPoseDeg(T);  // degrees in theta_rad (the file's unit)
         std::ofstream out(dir / (name + ".pose"));
@@ -120,16 +122,16 @@ TEST(MapperRealDataReplay, ThreeDtkScansRegisterWithinTheSlam6dSpread) {
     // 0.39 m: the floor below the recording's origin (components/sensor/README.md).
     Process sensor(ProcessSpec{"sensor",
                                BinaryDir() / "bin" / "ariadne-sensor",
-                               {"--backend", "replay", "--dir", recording.string(), "--origin-height-m",
-                                "0.39", "--time-scale", "0", "--domain", d},
+                               {"--backend", "replay", "--dir", recording.string(),
+                                "--origin-height-m", "0.39", "--time-scale", "0", "--domain", d},
                                {},
                                logs});
-    Process mapper(ProcessSpec{"mapper",
-                               BinaryDir() / "bin" / "ariadne-mapper",
-                               {"--no-plan", "--out", out.string(), "--world-name", "3dtk-dat",
-                                "--domain", d},
-                               {},
-                               logs});
+    Process mapper(
+        ProcessSpec{"mapper",
+                    BinaryDir() / "bin" / "ariadne-mapper",
+                    {"--no-plan", "--out", out.string(), "--world-name", "3dtk-dat", "--domain", d},
+                    {},
+                    logs});
     const auto status = mapper.WaitForExit(170s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << sensor.Describe();
@@ -152,13 +154,13 @@ TEST(MapperRealDataReplay, ThreeDtkScansRegisterWithinTheSlam6dSpread) {
             geometry::ToIsometry3(geometry::Compose(estimate, geometry::Inverse(odometry))) *
             recorded[i];
         const geometry::PoseError start = geometry::ComparePoses(refs.poses3.back(), recorded[i]);
-        std::printf("[ 3dtk replay ] %s: odometry %.2f deg / %.1f cm from 4cc29d4c; slam6d spread "
-                    "%.2f deg / %.1f cm (planar %.2f deg / %.1f cm); registered vs each "
-                    "reference, 6-DoF (planar):",
-                    name.c_str(), geometry::RadToDeg(start.rotation_rad),
-                    100.0 * start.translation_m, geometry::RadToDeg(refs.spread3.rotation_rad),
-                    100.0 * refs.spread3.translation_m, geometry::RadToDeg(refs.spread.rotation_rad),
-                    100.0 * refs.spread.translation_m);
+        std::printf(
+            "[ 3dtk replay ] %s: odometry %.2f deg / %.1f cm from 4cc29d4c; slam6d spread "
+            "%.2f deg / %.1f cm (planar %.2f deg / %.1f cm); registered vs each "
+            "reference, 6-DoF (planar):",
+            name.c_str(), geometry::RadToDeg(start.rotation_rad), 100.0 * start.translation_m,
+            geometry::RadToDeg(refs.spread3.rotation_rad), 100.0 * refs.spread3.translation_m,
+            geometry::RadToDeg(refs.spread.rotation_rad), 100.0 * refs.spread.translation_m);
         for (std::size_t r = 0; r < refs.poses.size(); ++r) {
             const geometry::PoseError e3 = geometry::ComparePoses(refs.poses3[r], estimate3);
             const PlanarError e = Compare(refs.poses[r], estimate);

@@ -9,8 +9,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -158,10 +158,12 @@ void KillMidRun(const std::string& victim, const std::string& lost_kind) {
                                     victim == "motor" ? "1" : "0"}),
                               {}, logs});
     // A short reconnect timeout: the component does not come back.
-    Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
+    Process mapper(ProcessSpec{"mapper",
+                               BinaryDir() / "bin" / "ariadne-mapper",
                                args({"--out", out.string(), "--resolution", "181x128",
                                      "--world-name", "small_room", "--reconnect-timeout-s", "3"}),
-                               {}, logs});
+                               {},
+                               logs});
     ASSERT_TRUE(mapper.WaitForLine("doing=driving", 60s)) << mapper.Describe();
     Process& dead = victim == "sensor" ? sensor : motor;
     dead.Kill();
@@ -221,13 +223,18 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
         args({"--backend", "sim", "--world", "small_room", "--time-scale", "1"});
     auto sensor = std::make_unique<Process>(
         ProcessSpec{"sensor", BinaryDir() / "bin" / "ariadne-sensor", sensor_args, {}, logs});
-    Process motor(ProcessSpec{"motor", BinaryDir() / "bin" / "ariadne-motor",
-                              args({"--backend", "sim", "--world", "small_room", "--time-scale", "0"}),
-                              {}, logs});
-    Process mapper(ProcessSpec{"mapper", BinaryDir() / "bin" / "ariadne-mapper",
+    Process motor(
+        ProcessSpec{"motor",
+                    BinaryDir() / "bin" / "ariadne-motor",
+                    args({"--backend", "sim", "--world", "small_room", "--time-scale", "0"}),
+                    {},
+                    logs});
+    Process mapper(ProcessSpec{"mapper",
+                               BinaryDir() / "bin" / "ariadne-mapper",
                                args({"--out", out.string(), "--resolution", "181x128",
                                      "--world-name", "small_room", "--max-scans", "15"}),
-                               {}, logs});
+                               {},
+                               logs});
     ASSERT_TRUE(WaitForStdoutLine(mapper, "progress scan=2 ", "doing=scanning", 120s))
         << mapper.Describe();
     std::this_thread::sleep_for(500ms);  // mid-scan
@@ -237,8 +244,8 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
     ASSERT_TRUE(WaitForStderr(mapper, "OUTAGE sensor_lost", 15s)) << mapper.Describe();
     const double noticed_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_kill).count();
-    Process restarted(
-        ProcessSpec{"sensor-restarted", BinaryDir() / "bin" / "ariadne-sensor", sensor_args, {}, logs});
+    Process restarted(ProcessSpec{
+        "sensor-restarted", BinaryDir() / "bin" / "ariadne-sensor", sensor_args, {}, logs});
     const auto status = mapper.WaitForExit(180s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << restarted.Describe();
@@ -255,9 +262,10 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
     const nlohmann::json& scans = report["scans"];
     const std::size_t new_served = CountIn(restarted.Stdout(), "SCAN request=");
     const std::size_t ignored = CountIn(mapper.Stderr(), "ignored a scan for request");
-    std::printf("[ sensor restart ] outage noticed %.2f s after the kill; old sensor served %zu, "
-                "new %zu, registered %zu, ignored %zu; terminated %s\n",
-                noticed_s, old_served, new_served, scans.size(), ignored, terminated.c_str());
+    std::printf(
+        "[ sensor restart ] outage noticed %.2f s after the kill; old sensor served %zu, "
+        "new %zu, registered %zu, ignored %zu; terminated %s\n",
+        noticed_s, old_served, new_served, scans.size(), ignored, terminated.c_str());
     EXPECT_GT(scans.size(), 3u);
     EXPECT_EQ(scans.size() + ignored, old_served + new_served);
     for (std::size_t i = 0; i < scans.size(); ++i) {

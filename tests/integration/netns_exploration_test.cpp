@@ -124,14 +124,16 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
     NetnsDeployment deployment(Discovery::kMulticast, domain.id());
     const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
     std::filesystem::remove_all(out);
-    auto sensor = deployment.Start("robot", "sensor", "ariadne-sensor",
-                                   {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
-    auto motor = deployment.Start("pc104", "motor", "ariadne-motor",
-                                  {"--backend", "sim", "--world", "small_room", "--time-scale", "1"});
-    auto mapper = deployment.Start(
-        "offboard", "mapper", "ariadne-mapper",
-        {"--out", out.string(), "--resolution", "181x128", "--world-name", "small_room",
-         "--max-scans", "15", "--startup-timeout-s", "60"});
+    auto sensor =
+        deployment.Start("robot", "sensor", "ariadne-sensor",
+                         {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
+    auto motor =
+        deployment.Start("pc104", "motor", "ariadne-motor",
+                         {"--backend", "sim", "--world", "small_room", "--time-scale", "1"});
+    auto mapper =
+        deployment.Start("offboard", "mapper", "ariadne-mapper",
+                         {"--out", out.string(), "--resolution", "181x128", "--world-name",
+                          "small_room", "--max-scans", "15", "--startup-timeout-s", "60"});
 
     std::vector<Cut> cuts;
     std::vector<std::string> watchdog;  // the motor's watchdog lines after a cut
@@ -161,17 +163,20 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
         // Whatever the goal did, let the goal counter see only goals sent after the outage.
         goals_seen = LinesWith(motor->Stdout(), " (map) from writer").size();
     }
-    ASSERT_FALSE(cuts.empty()) << "no goal was ever started" << mapper->Describe() << motor->Describe();
-    ASSERT_FALSE(watchdog.empty()) << "no cut landed while the robot drove (" << cuts.size()
-                                   << " cuts)" << motor->Describe();
+    ASSERT_FALSE(cuts.empty()) << "no goal was ever started" << mapper->Describe()
+                               << motor->Describe();
+    ASSERT_FALSE(watchdog.empty())
+        << "no cut landed while the robot drove (" << cuts.size() << " cuts)" << motor->Describe();
     const Cut& c = cuts.back();
     const double stopped_s = Field(watchdog.front(), "stopped_wall");
     const double lost_s = Field(watchdog.front(), "lost_wall");
-    std::printf("[ link fault ] %zu cut(s); robot stopped %.0f ms after the cut command ended "
-                "(%.0f ms after it began; ip took %.0f ms), liveliness lost noticed %.0f ms after\n",
-                cuts.size(), (stopped_s - c.end_s) * 1e3, (stopped_s - c.start_s) * 1e3,
-                (c.end_s - c.start_s) * 1e3, (lost_s - c.end_s) * 1e3);
-    RecordProperty("stop_after_cut_ms", std::to_string(static_cast<int>((stopped_s - c.end_s) * 1e3)));
+    std::printf(
+        "[ link fault ] %zu cut(s); robot stopped %.0f ms after the cut command ended "
+        "(%.0f ms after it began; ip took %.0f ms), liveliness lost noticed %.0f ms after\n",
+        cuts.size(), (stopped_s - c.end_s) * 1e3, (stopped_s - c.start_s) * 1e3,
+        (c.end_s - c.start_s) * 1e3, (lost_s - c.end_s) * 1e3);
+    RecordProperty("stop_after_cut_ms",
+                   std::to_string(static_cast<int>((stopped_s - c.end_s) * 1e3)));
     EXPECT_LT(stopped_s - c.end_s, 0.2) << watchdog.front();
 
     const auto status = mapper->WaitForExit(240s);
@@ -186,10 +191,12 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
     if (!outages.empty() && !resumed.empty()) {
         const double outage_s = LogTime(outages.back()) - c.end_s;
         const double resumed_s = LogTime(resumed.back()) - c.restore_end_s;
-        std::printf("[ link fault ] mapper declared the outage %.2f s after the cut, resumed "
-                    "%.2f s after the restore\n",
-                    outage_s, resumed_s);
-        RecordProperty("resumed_after_restore_ms", std::to_string(static_cast<int>(resumed_s * 1e3)));
+        std::printf(
+            "[ link fault ] mapper declared the outage %.2f s after the cut, resumed "
+            "%.2f s after the restore\n",
+            outage_s, resumed_s);
+        RecordProperty("resumed_after_restore_ms",
+                       std::to_string(static_cast<int>(resumed_s * 1e3)));
         EXPECT_GT(resumed_s, 0.0);
         EXPECT_LT(resumed_s, 10.0);
     }
