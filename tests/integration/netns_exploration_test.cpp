@@ -25,22 +25,26 @@ class NetnsExploration : public ::testing::TestWithParam<Discovery> {};
 
 TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     const auto bin = BinaryDir() / "bin";
-    if (!std::filesystem::exists(bin / "ariadne-mapper")) GTEST_SKIP() << "ariadne-mapper not built yet";
-    if (!std::filesystem::exists(bin / "ariadne-motor")) GTEST_SKIP() << "ariadne-motor not built yet";
+    if (!std::filesystem::exists(bin / "ariadne-mapper"))
+        GTEST_SKIP() << "ariadne-mapper not built yet";
+    if (!std::filesystem::exists(bin / "ariadne-motor"))
+        GTEST_SKIP() << "ariadne-motor not built yet";
     ARIADNE_REQUIRE_NETNS();
     DomainLease domain(CurrentTestName());
     NetnsDeployment deployment(GetParam(), domain.id());
     const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
     std::filesystem::remove_all(out);
 
-    auto sensor = deployment.Start("robot", "sensor", "ariadne-sensor",
-                                   {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
-    auto motor = deployment.Start("pc104", "motor", "ariadne-motor",
-                                  {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
-    auto mapper = deployment.Start(
-        "offboard", "mapper", "ariadne-mapper",
-        {"--out", out.string(), "--resolution", "181x128", "--world-name", "small_room",
-         "--max-scans", "15", "--startup-timeout-s", "60"});
+    auto sensor =
+        deployment.Start("robot", "sensor", "ariadne-sensor",
+                         {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
+    auto motor =
+        deployment.Start("pc104", "motor", "ariadne-motor",
+                         {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
+    auto mapper =
+        deployment.Start("offboard", "mapper", "ariadne-mapper",
+                         {"--out", out.string(), "--resolution", "181x128", "--world-name",
+                          "small_room", "--max-scans", "15", "--startup-timeout-s", "60"});
     const auto status = mapper->WaitForExit(240s);
     ASSERT_TRUE(status) << mapper->Describe();
     ASSERT_EQ(*status, 0) << mapper->Describe() << sensor->Describe() << motor->Describe();
@@ -68,7 +72,8 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     EXPECT_GE(e["coverage_area"].get<double>(), 0.90) << e.dump();
     EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();
     for (std::size_t i = 0; i < report["scans"].size(); ++i) {
-        EXPECT_TRUE(report["scans"][i]["true_pose"].is_object()) << i;  // truth crossed pc104->robot
+        EXPECT_TRUE(report["scans"][i]["true_pose"].is_object())
+            << i;  // truth crossed pc104->robot
     }
 }
 
@@ -117,11 +122,13 @@ struct Cut {
 // must stop the robot within 200 ms, the mapper must ride the outage out (Stop, wait, resume)
 // and finish the mission normally, with every scan the sensor served registered once. Retried
 // on the next goal (up to 3 cuts) when the goal ended before the cut took effect.
-TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionGoesOn) {
+class NetnsLinkFault : public ::testing::TestWithParam<Discovery> {};
+
+TEST_P(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionGoesOn) {
     const auto bin = BinaryDir() / "bin";
     ARIADNE_REQUIRE_NETNS();
     DomainLease domain(CurrentTestName());
-    NetnsDeployment deployment(Discovery::kMulticast, domain.id());
+    NetnsDeployment deployment(GetParam(), domain.id());
     const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
     std::filesystem::remove_all(out);
     auto sensor =
@@ -187,7 +194,9 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
     const auto resumed = LinesWith(mapper->Stderr(), "RESUMED after ");
     EXPECT_GE(outages.size(), 1u) << mapper->Describe();
     EXPECT_EQ(resumed.size(), outages.size()) << mapper->Describe();
-    for (const auto& r : resumed) std::printf("[ link fault ] mapper: %s\n", r.c_str());
+    for (const auto& r : resumed) {
+        std::printf("[ link fault %s ] mapper: %s\n", Name(GetParam()).c_str(), r.c_str());
+    }
     if (!outages.empty() && !resumed.empty()) {
         const double outage_s = LogTime(outages.back()) - c.end_s;
         const double resumed_s = LogTime(resumed.back()) - c.restore_end_s;
@@ -231,8 +240,8 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
                        reason.find("liveliness of the goal's writer lost") != std::string::npos;
     }
     EXPECT_GE(interrupted, 1u) << "no drive in report.json ended by the watchdog";
-    std::printf("[ link fault ] scans=%zu served=%zu terminated=%s\n", scans.size(), served,
-                terminated.c_str());
+    std::printf("[ link fault %s ]", Name(GetParam()).c_str());
+    std::printf(" scans=%zu served=%zu terminated=%s\n", scans.size(), served, terminated.c_str());
 
     Process evaluate(ProcessSpec{"evaluate",
                                  bin / "ariadne",
@@ -244,11 +253,19 @@ TEST(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissionG
     const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
     ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
     ASSERT_TRUE(e["coverage_area"].is_number()) << e.dump();
-    std::printf("[ link fault ] coverage_area=%.3f collisions=%d\n",
-                e["coverage_area"].get<double>(), e["collisions"].get<int>());
+    std::printf("[ link fault %s ]", Name(GetParam()).c_str());
+    std::printf(" coverage_area=%.3f collisions=%d\n", e["coverage_area"].get<double>(),
+                e["collisions"].get<int>());
     EXPECT_GE(e["coverage_area"].get<double>(), 0.90) << e.dump();  // as the uncut run
     EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();
+    EXPECT_EQ(deployment.ServerProblem(), "");
 }
+
+// Multicast and the Discovery Server (whose data flowed again only ~1 s after a restore in 2 of
+// 9 probe runs, section 8 of docs/deployment.md); unicast peers behave like multicast there.
+INSTANTIATE_TEST_SUITE_P(Netns, NetnsLinkFault,
+                         ::testing::Values(Discovery::kMulticast, Discovery::kDiscoveryServer),
+                         [](const auto& info) { return Name(info.param); });
 
 INSTANTIATE_TEST_SUITE_P(Netns, NetnsExploration,
                          ::testing::Values(Discovery::kMulticast, Discovery::kUnicast,
