@@ -23,6 +23,8 @@
 #include "io/UosReader.hpp"
 #include "io/VtkReader.hpp"
 #include "registration/Icp.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/ScanRegistrar.hpp"
 #include "registration/VoxelDownsample.hpp"
@@ -170,13 +172,30 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     std::printf(
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
+    // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
+    // max_linearity, PAIR_CONV convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its
+    // angle, PAIR_COARSE stride,
+    // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
+    NormalConfig normals;
+    if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
+    if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
     for (const PairCase& c : LoadPairs(dir)) {
         std::unique_ptr<PointCloudTarget> target;
         const Timing prep = Measure(
-            repeat, [&] { target = std::make_unique<PointCloudTarget>(c.target, NormalConfig{}); });
+            repeat, [&] { target = std::make_unique<PointCloudTarget>(c.target, normals); });
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | %zu source / %zu target points | |\n",
                     c.name.c_str(), "k-d tree + normals (k=20, r=1 m)", prep.cpu_ms, prep.wall_ms,
                     c.source.size(), c.target.size());
+        // Source normals for the facing rule (oriented towards the sensor at the source origin):
+        // the rule needs them; Open3D's point-to-plane ICP has no such rule and needs none.
+        std::vector<Eigen::Vector3d> source_normals;
+        const Timing source_prep = Measure(repeat, [&] {
+            const KdTree tree(c.source);
+            source_normals = EstimateNormals(c.source, tree, normals);
+        });
+        std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | facing rule: source normals | |\n",
+                    c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
+                    source_prep.wall_ms);
         struct Variant {
             const char* label;
             IcpMethod method;
@@ -195,9 +214,19 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             config.initial_max_distance_m = c.max_distance_m;
             config.final_max_distance_m = v.fixed_distance ? c.max_distance_m : c.final_distance_m;
             config.ceres_refinement = v.ceres;
+            if (const char* e = std::getenv("PAIR_CONV")) {
+                config.convergence_translation_m = config.convergence_rotation_rad = std::atof(e);
+            }
+            if (const char* e = std::getenv("PAIR_FACING")) config.facing_rule = std::atoi(e) != 0;
+            if (const char* e = std::getenv("PAIR_FACING_DEG"))
+                config.max_facing_angle_rad = geometry::DegToRad(std::atof(e));
+            if (const char* e = std::getenv("PAIR_COARSE")) config.coarse_stride = std::atoi(e);
+            if (const char* e = std::getenv("PAIR_LOSS"))  // 0 none, 1 Huber, 2 Cauchy
+                config.loss = static_cast<RobustLoss>(std::atoi(e));
+            if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
             IcpResult r;
-            const Timing t =
-                Measure(repeat, [&] { r = AlignIcp(c.source, *target, c.guess, config); });
+            const Timing t = Measure(
+                repeat, [&] { r = AlignIcp(c.source, source_normals, *target, c.guess, config); });
             PrintRow(c.name.c_str(), v.label, t, r, c.reference);
         }
         if (export_dir.empty()) continue;
