@@ -77,6 +77,7 @@ std::vector<std::string> Validate(const SceneConfig& config) {
     if (!(config.cell_size_m > 0.0)) errors.push_back("scene.cell_size_m must be > 0");
     if (!(config.robot_height_m > 0.0)) errors.push_back("scene.robot_height_m must be > 0");
     if (config.max_cells < 1) errors.push_back("scene.max_cells must be >= 1");
+
     return errors;
 }
 
@@ -183,27 +184,88 @@ bool CollisionScene::CellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d&
     return true;
 }
 
-SceneHit CollisionScene::Check(const geometry::OrientedBox& footprint) const {
+template <typename Visit>
+void CollisionScene::ForEachHit(const geometry::OrientedBox& footprint, Visit&& visit) const {
     const Frame f = MakeFrame(footprint);
     Eigen::Vector2d lo, hi;
     Bounds(f, &lo, &hi);
     int x0, y0, x1, y1;
-    if (!CellRange(lo, hi, &x0, &y0, &x1, &y1)) return {};
-    // An item in several cells may be tested more than once; cheaper than deduplicating.
+    if (!CellRange(lo, hi, &x0, &y0, &x1, &y1)) return;
+    // An item in several cells may be visited more than once; cheaper than deduplicating.
     for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
             const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
             for (std::uint32_t k = box_start_[c]; k < box_start_[c + 1]; ++k) {
                 const Box& b = boxes_[box_ids_[k]];
-                if (Overlap(f, b)) return {HitKind::kBox, b.source};
+                if (Overlap(f, b) && !visit(SceneHit{HitKind::kBox, b.source})) return;
             }
             for (std::uint32_t k = edge_start_[c]; k < edge_start_[c + 1]; ++k) {
-                if (SegmentTouchesFrame(f, edges_[edge_ids_[k]]))
-                    return {HitKind::kEdge, edge_ids_[k]};
+                if (SegmentTouchesFrame(f, edges_[edge_ids_[k]]) &&
+                    !visit(SceneHit{HitKind::kEdge, edge_ids_[k]})) {
+                    return;
+                }
             }
         }
     }
-    return {};
+}
+
+SceneHit CollisionScene::Check(const geometry::OrientedBox& footprint) const {
+    SceneHit first;
+    ForEachHit(footprint, [&](const SceneHit& hit) {
+        first = hit;
+        return false;
+    });
+    return first;
+}
+
+std::vector<SceneHit> CollisionScene::CheckAll(const geometry::OrientedBox& footprint) const {
+    std::vector<SceneHit> hits;
+    ForEachHit(footprint, [&](const SceneHit& hit) {
+        hits.push_back(hit);
+        return true;
+    });
+    const auto order = [](const SceneHit& a, const SceneHit& b) {
+        return std::pair(a.kind != HitKind::kBox, a.index) < std::pair(b.kind != HitKind::kBox, b.index);
+    };
+    std::sort(hits.begin(), hits.end(), order);
+    hits.erase(std::unique(hits.begin(), hits.end(),
+                           [](const SceneHit& a, const SceneHit& b) {
+                               return a.kind == b.kind && a.index == b.index;
+                           }),
+               hits.end());
+    return hits;
+}
+
+double CollisionScene::Penetration(const geometry::OrientedBox& footprint,
+                                   const SceneHit& hit) const {
+    const Frame f = MakeFrame(footprint);
+    Frame other;
+    if (hit.kind == HitKind::kBox) {
+        const auto it = std::find_if(boxes_.begin(), boxes_.end(),
+                                     [&](const Box& b) { return b.source == hit.index; });
+        if (it == boxes_.end()) return 0.0;
+        other = {it->center, it->axis_x, it->axis_y, it->half};
+    } else if (hit.kind == HitKind::kEdge && hit.index < edges_.size()) {
+        // A segment is a rectangle of zero width along its direction.
+        const geometry::LabeledSegment& e = edges_[hit.index];
+        const Eigen::Vector2d d = e.b - e.a;
+        const double length = d.norm();
+        const Eigen::Vector2d ax = length > 0.0 ? Eigen::Vector2d(d / length)
+                                                : Eigen::Vector2d::UnitX();
+        other = {0.5 * (e.a + e.b), ax, {-ax.y(), ax.x()}, {0.5 * length, 0.0}};
+    } else {
+        return 0.0;
+    }
+    // Separating axis theorem: the overlap along the axis where it is least is the depth.
+    double depth = std::numeric_limits<double>::infinity();
+    const Eigen::Vector2d d = other.center - f.center;
+    for (const Eigen::Vector2d& axis : {f.axis_x, f.axis_y, other.axis_x, other.axis_y}) {
+        const double overlap = Radius(f.axis_x, f.axis_y, f.half, axis) +
+                               Radius(other.axis_x, other.axis_y, other.half, axis) -
+                               std::abs(d.dot(axis));
+        depth = std::min(depth, overlap);
+    }
+    return std::max(0.0, depth);
 }
 
 bool CollisionScene::InsideFreeSpace(const Eigen::Vector2d& p_map) const {

@@ -49,6 +49,14 @@ class CollisionScene {
     /// The first obstacle box or edge the footprint touches (boundary contact counts), exact.
     SceneHit Check(const geometry::OrientedBox& footprint) const;
 
+    /// Every obstacle box and edge the footprint touches, each once (boxes first, by index).
+    std::vector<SceneHit> CheckAll(const geometry::OrientedBox& footprint) const;
+
+    /// How deep the footprint reaches into the obstacle `hit` names: the least distance the
+    /// footprint must be moved (translated) to touch it no more, m; 0 when they do not overlap.
+    /// Exact (separating axes of the two convex shapes; an edge is a segment).
+    double Penetration(const geometry::OrientedBox& footprint, const SceneHit& hit) const;
+
     /// Inside the free-space polygon (true when the scene has none).
     bool InsideFreeSpace(const Eigen::Vector2d& p_map) const;
 
@@ -62,6 +70,9 @@ class CollisionScene {
         Eigen::Vector2d center, axis_x, axis_y, half;
         std::size_t source;  // index in the boxes given to the constructor
     };
+    // Calls visit(hit) for each contact (possibly more than once) until it returns false.
+    template <typename Visit>
+    void ForEachHit(const geometry::OrientedBox& footprint, Visit&& visit) const;
     void BuildGrid(const SceneConfig& config);
     void SizeGrid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const SceneConfig& config);
     bool CellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int* x0, int* y0, int* x1,

@@ -1,5 +1,6 @@
 #include "control/Rollout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -26,6 +27,7 @@ std::string Describe(const RolloutHit& hit) {
     std::ostringstream s;
     s << KindName(hit.kind);
     if (hit.kind != HitKind::kOutside) s << ' ' << hit.index << " touched";
+    if (hit.escaping) s << " (touched at the start: the drive does not leave it)";
     s << " at (" << hit.T_map_robot.x_m << ", " << hit.T_map_robot.y_m << ") after "
       << hit.distance_m << " m";
     return s.str();
@@ -42,6 +44,9 @@ std::vector<std::string> Validate(const RolloutConfig& config) {
         errors.push_back("rollout.max_sweep_step_m must be in (0, footprint width / 2]");
     }
     if (!(config.max_duration_s > 0.0)) errors.push_back("rollout.max_duration_s must be > 0");
+    if (!(config.escape_distance_m >= 0.0)) {
+        errors.push_back("rollout.escape_distance_m must be >= 0");
+    }
     return errors;
 }
 
@@ -57,13 +62,19 @@ class Sweep {
           inflation_m_(config.clearance_m + 0.5 * config.max_sweep_step_m),
           radius_m_(CornerRadius(config.footprint)) {}
 
-    // The start must lie in the free space and touch nothing.
+    // The start must lie in the free space. What its body touches there it may only leave.
     bool Start(const geometry::Pose2& pose) {
         if (!scene_.InsideFreeSpace(FootprintBox(config_.footprint, pose).center_xy)) {
             result_->hit = RolloutHit{HitKind::kOutside, 0, pose, 0.0, 0.0};
             return false;
         }
-        return Free(pose, 0.0);
+        if (config_.escape_distance_m <= 0.0) return Free(pose, 0.0);
+        const geometry::OrientedBox body = FootprintBox(config_.footprint, pose, inflation_m_);
+        for (const SceneHit& hit : scene_.CheckAll(body)) {
+            contacts_.push_back({hit, scene_.Penetration(body, hit)});
+        }
+        result_->start_contacts = contacts_.size();
+        return true;
     }
 
     // One period under (v, w) from `pose` at time t0: checks at sub-steps in which no body point
@@ -74,24 +85,61 @@ class Sweep {
             std::max(1, static_cast<int>(std::ceil(travel_m / config_.max_sweep_step_m)));
         for (int j = 1; j <= subs; ++j) {
             const double t = dt * j / subs;
+            travel_m_ = travel0_m_ + travel_m * j / subs;
             if (!Free(IntegrateUnicycle(pose, v, w, t), t0 + t)) return false;
         }
+        travel0_m_ += travel_m;
         return true;
     }
 
   private:
     bool Free(const geometry::Pose2& pose, double t) {
-        const SceneHit hit = scene_.Check(FootprintBox(config_.footprint, pose, inflation_m_));
+        const geometry::OrientedBox body = FootprintBox(config_.footprint, pose, inflation_m_);
+        if (!contacts_.empty()) return Escaping(body, pose, t);
+        const SceneHit hit = scene_.Check(body);
         if (hit.kind == HitKind::kNone) return true;
-        result_->hit = RolloutHit{hit.kind, hit.index, pose, t, result_->path_length_m};
+        return Fail(hit, pose, t, false);
+    }
+
+    // While the body still touches obstacles of the start: every contact must be one of them,
+    // within the escape distance and no deeper than at the last check. Left ones are dropped,
+    // so touching one again is a collision.
+    bool Escaping(const geometry::OrientedBox& body, const geometry::Pose2& pose, double t) {
+        constexpr double kDepthSlackM = 1e-9;  // rounding only: the depth may not grow
+        std::vector<Contact> still;
+        for (const SceneHit& hit : scene_.CheckAll(body)) {
+            const auto it = std::find_if(contacts_.begin(), contacts_.end(), [&](const Contact& c) {
+                return c.hit.kind == hit.kind && c.hit.index == hit.index;
+            });
+            if (it == contacts_.end()) return Fail(hit, pose, t, false);
+            const double depth = scene_.Penetration(body, hit);
+            if (travel_m_ > config_.escape_distance_m || depth > it->depth_m + kDepthSlackM) {
+                return Fail(hit, pose, t, true);
+            }
+            still.push_back({hit, depth});
+        }
+        contacts_ = std::move(still);
+        return true;
+    }
+
+    bool Fail(const SceneHit& hit, const geometry::Pose2& pose, double t, bool escaping) {
+        result_->hit = RolloutHit{hit.kind, hit.index, pose, t, result_->path_length_m, escaping};
         return false;
     }
+
+    struct Contact {
+        SceneHit hit;
+        double depth_m;
+    };
 
     const RolloutConfig& config_;
     const CollisionScene& scene_;
     RolloutResult* result_;
     double inflation_m_;
     double radius_m_;
+    std::vector<Contact> contacts_;  // obstacles the start touched and the drive has not left
+    double travel0_m_ = 0.0;         // farthest any body point moved, up to this period, m
+    double travel_m_ = 0.0;          // ... up to the current check, m
 };
 
 }  // namespace

@@ -20,6 +20,12 @@ struct RolloutConfig {
     double clearance_m = 0.0;        ///< free distance required around the body, m
     double max_sweep_step_m = 0.02;  ///< no body point moves farther between two checks, m
     double max_duration_s = 300.0;   ///< not reached by then: not collision-free, s
+    /// A start whose (grown) body already touches obstacles, e.g. after a collision: the drive
+    /// may keep touching those, and only those, while no body point has moved farther than this
+    /// and the body's penetration into each of them never deepens; then it must be clear. Any
+    /// other contact, or a contact that ends and starts again, is a collision. 0: the start must
+    /// touch nothing, m
+    double escape_distance_m = 0.5;
     bool keep_path = false;          ///< return the pose after each control period
 };
 
@@ -33,6 +39,7 @@ struct RolloutHit {
     geometry::Pose2 T_map_robot;    ///< the checked pose that touched
     double time_s = 0.0;            ///< time into the drive, s
     double distance_m = 0.0;        ///< path length driven before it, m
+    bool escaping = false;          ///< the start touched it and the drive did not leave it
 };
 
 /// A rollout's verdict and measures.
@@ -46,6 +53,7 @@ struct RolloutResult {
     double duration_s = 0.0;          ///< simulated drive time, s
     geometry::Pose2 T_map_final;      ///< last pose
     std::vector<geometry::Pose2> path;  ///< keep_path: the start, then one pose per period
+    std::size_t start_contacts = 0;     ///< obstacles the grown body touched at the start
 };
 
 /// Simulates the drive from T_map_from to T_map_to with the tracking controller at its rate and
@@ -54,7 +62,8 @@ struct RolloutResult {
 /// max_sweep_step_m, grown by clearance_m + max_sweep_step_m / 2. Between two checks every body
 /// point stays within max_sweep_step_m / 2 of where it was at one of them, so the continuously
 /// swept body lies inside the union of the grown checks: nothing, however thin, is tunnelled
-/// through, and a collision-free verdict guarantees clearance_m along the whole motion.
+/// through, and a collision-free verdict guarantees clearance_m along the whole motion. A start
+/// that touches obstacles is accepted only if the drive leaves them (escape_distance_m).
 RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
                       const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to);
 

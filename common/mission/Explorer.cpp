@@ -7,6 +7,7 @@
 
 #include "control/CollisionScene.hpp"
 #include "control/Rollout.hpp"
+#include "geometry/Angles.hpp"
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
@@ -195,13 +196,27 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     result.times.mapping_ms = MsSince(t0);
     ++scans_;
 
+    // A drive that left the robot where it stood failed at its start (MissionConfig).
+    if (last_drive_from_) {
+        const geometry::Pose2 d = geometry::Compose(geometry::Inverse(*last_drive_from_),
+                                                    scan.T_odom_robot);
+        const bool moved = d.Translation().norm() >= 0.01 ||
+                           std::abs(d.yaw_rad) >= geometry::DegToRad(0.5);
+        stalled_drives_ = moved ? 0 : stalled_drives_ + 1;
+    }
     t0 = Clock::now();
     Plan(result);
     result.times.planning_ms = MsSince(t0);
+    if (!result.finished && stalled_drives_ >= config_.max_stalled_drives) {
+        result.finished = true;
+        result.termination = "stuck";
+    }
     if (!result.finished && static_cast<int>(scans_) >= config_.max_scans) {
         result.finished = true;
         result.termination = "max_scans";
     }
+    last_drive_from_.reset();
+    if (!result.finished) last_drive_from_ = scan.T_odom_robot;
     result.ok = true;
     return result;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,8 @@ struct ScanCycleResult {
     planning::NextBestViewPlan plan;          ///< the next-best-view planner's full answer
     ViewChoice choice;                        ///< what the configured planner chose
     bool finished = false;                    ///< nothing reachable left unseen, or scan limit
-    std::string termination;                  ///< why finished ("no_unseen_edges", "max_scans")
+    std::string termination;                  ///< why finished ("no_unseen_edges", "max_scans",
+                                              ///< "stuck")
     geometry::PointCloud cloud_map;           ///< the scan's valid returns, map frame
     CycleTimes times;
 };
@@ -91,6 +93,8 @@ class Explorer {
     ObjectMap objects_;
     geometry::Pose2 T_map_odom_;
     std::size_t scans_ = 0;
+    std::optional<geometry::Pose2> last_drive_from_;  // odometry where the last drive started
+    int stalled_drives_ = 0;                          // drives in a row that did not move
 };
 
 /// The mission's reachability check from T_map_robot: the motor's controller rolled out

@@ -42,6 +42,7 @@ std::vector<std::string> Validate(const MissionConfig& config) {
         errors.push_back("standing_footprint_margin_m must be finite");
     }
     if (config.max_scans < 1) errors.push_back("max_scans must be >= 1");
+    if (config.max_stalled_drives < 1) errors.push_back("max_stalled_drives must be >= 1");
     if (!(config.objects.merge_overlap_ratio > 0.0 && config.objects.merge_overlap_ratio <= 1.0)) {
         errors.push_back("objects.merge_overlap_ratio must be in (0, 1]");
     }

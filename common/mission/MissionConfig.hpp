@@ -59,6 +59,12 @@ struct MissionConfig {
     /// view that needs a turn at the start collides with the pocket at once (office_floor: 32
     /// of 32 checks).
     bool standing_turning_disc = true;
+    /// The mission ends ("stuck") when this many drives in a row left the robot where it was
+    /// (odometry moved less than 1 cm and 0.5 deg between the scans): each failed at its start,
+    /// so the map and the world disagree there (a collision where the map shows free space) and
+    /// replanning on the same map repeats it. office_floor (seed 2) collided 51 times in a row
+    /// at one spot without this. >= 1
+    int max_stalled_drives = 2;
 };
 
 /// Checks every part; one message per problem, naming the field.

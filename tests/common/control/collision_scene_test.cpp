@@ -121,5 +121,33 @@ TEST(CollisionScene, FreeSpaceContainmentAndACoarsenedGrid) {
     EXPECT_TRUE(CollisionScene({}, std::nullopt).InsideFreeSpace({1e6, 0.0}));
 }
 
+// Every contact once, and depths as the least translation that separates (analytic here).
+TEST(CollisionScene, CheckAllAndPenetrationDepth) {
+    LabeledPolygon room;
+    room.outer.vertices = {{-5, -5}, {0.3, -5}, {0.3, 5}, {-5, 5}};  // east wall at x = 0.3
+    room.outer.labels.assign(4, geometry::EdgeLabel::kSeen);
+    const std::vector<OrientedBox> boxes = {test::Box(0.0, 0.6, 2.0, 0.2, 0.0, 1.0),  // y 0.5..0.7
+                                            test::Box(-3.0, 0.0, 0.5, 0.5, 0.0, 1.0),
+                                            test::Box(0.0, -0.35, 0.4, 0.2, 1.5, 2.0)};  // high
+    const CollisionScene scene(boxes, room, {}, SceneConfig{0.25});
+    // A body 0.8 x 0.6 at the origin, grown to reach y = 0.55: 5 cm into box 0, 10 cm over x = 0.3.
+    const OrientedBox body = test::Box(0.0, 0.0, 0.8, 1.1, 0.0, 0.9);
+    const std::vector<SceneHit> hits = scene.CheckAll(body);
+    ASSERT_EQ(hits.size(), 2u);
+    EXPECT_EQ(hits[0].kind, HitKind::kBox);
+    EXPECT_EQ(hits[0].index, 0u);
+    EXPECT_EQ(hits[1].kind, HitKind::kEdge);
+    EXPECT_EQ(hits[1].index, 1u);
+    EXPECT_NEAR(scene.Penetration(body, hits[0]), 0.05, 1e-12);
+    EXPECT_NEAR(scene.Penetration(body, hits[1]), 0.10, 1e-12);
+    EXPECT_EQ(scene.Penetration(body, {HitKind::kBox, 1}), 0.0);  // apart
+    // Turned by 30 deg: the corner that reaches farthest sets the depth across the wall.
+    OrientedBox turned = body;
+    turned.yaw_rad = geometry::DegToRad(30.0);
+    const double reach = 0.4 * std::cos(turned.yaw_rad) + 0.55 * std::sin(turned.yaw_rad);
+    EXPECT_NEAR(scene.Penetration(turned, {HitKind::kEdge, 1}), reach - 0.3, 1e-12);
+    EXPECT_TRUE(scene.CheckAll(test::Box(-2.0, -2.0, 0.8, 0.6, 0.0, 0.9)).empty());
+}
+
 }  // namespace
 }  // namespace ariadne::control

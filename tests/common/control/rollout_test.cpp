@@ -191,6 +191,61 @@ TEST(Rollout, NeverTunnelsThroughTinyObstacles) {
                 truth_hits, rollout_hits, 1000 * 0.5 * config.max_sweep_step_m);
 }
 
+// A robot whose body already touches something (it collided, or the map grew onto it) must be
+// able to leave it, but never push further in, touch anything else, or keep scraping along it.
+TEST(Rollout, ARobotTouchingAnObstacleMayOnlyLeaveIt) {
+    // A post at the robot's left rear corner, 2 cm into the body (3 cm with the sweep margin).
+    const auto post = std::vector<OrientedBox>{test::Box(-0.35, 0.38, 0.2, 0.2, 0.0, 1.0)};
+    const CollisionScene scene(post, Rect(-4, -4, 6, 4));
+    const RolloutConfig config;
+    // Straight ahead the side slides off the post (no deeper) within 0.2 m.
+    const RolloutResult ahead = Rollout(config, scene, {0, 0, 0}, {3, 0, 0});
+    EXPECT_TRUE(ahead.collision_free) << ahead.reason;
+    EXPECT_EQ(ahead.start_contacts, 1u);
+    // Turning right at once swings the rear left corner deeper into the post.
+    const RolloutResult right = Rollout(config, scene, {0, 0, 0}, {0, -3, DegToRad(-90.0)});
+    ASSERT_FALSE(right.collision_free);
+    ASSERT_TRUE(right.hit.has_value());
+    EXPECT_EQ(right.hit->kind, HitKind::kBox);
+    EXPECT_TRUE(right.hit->escaping);
+    EXPECT_NE(right.reason.find("touched at the start"), std::string::npos) << right.reason;
+    // Without the escape rule the start itself is a collision.
+    RolloutConfig strict = config;
+    strict.escape_distance_m = 0.0;
+    const RolloutResult refused = Rollout(strict, scene, {0, 0, 0}, {3, 0, 0});
+    ASSERT_TRUE(refused.hit.has_value());
+    EXPECT_NEAR(refused.hit->distance_m, 0.0, 1e-12);
+    // Leaving the post but then meeting another obstacle is a collision as usual.
+    const auto two = std::vector<OrientedBox>{post[0], test::Box(2.0, 0.0, 0.2, 0.2, 0.0, 1.0)};
+    const RolloutResult blocked = Rollout(config, CollisionScene(two, Rect(-4, -4, 6, 4)),
+                                          {0, 0, 0}, {3, 0, 0});
+    ASSERT_TRUE(blocked.hit.has_value());
+    EXPECT_EQ(blocked.hit->index, 1u);
+    EXPECT_FALSE(blocked.hit->escaping);
+    // A long wall along the side: sliding along it for more than the escape distance is not
+    // leaving it.
+    const auto wall = std::vector<OrientedBox>{test::Box(2.0, 0.38, 6.0, 0.2, 0.0, 1.0)};
+    const RolloutResult scrape = Rollout(config, CollisionScene(wall, Rect(-4, -4, 6, 4)),
+                                         {0, 0, 0}, {3, 0, 0});
+    ASSERT_TRUE(scrape.hit.has_value());
+    EXPECT_TRUE(scrape.hit->escaping);
+    EXPECT_NEAR(scrape.hit->distance_m, config.escape_distance_m, 0.03);
+}
+
+// The same for a free-space edge the body crosses at the start (a map edge, not a box).
+TEST(Rollout, ARobotOverAMapEdgeMayOnlyLeaveIt) {
+    // The room's wall at x = 0.35 cuts 5 cm through the robot's front; the centre is inside.
+    const CollisionScene scene({}, Rect(-4, -4, 0.35, 4));
+    const RolloutResult back = Rollout(RolloutConfig{}, scene, {0, 0, 0}, {-2, 0, DegToRad(180)});
+    // Turning in place swings a front corner deeper through the wall: refused.
+    ASSERT_TRUE(back.hit.has_value());
+    EXPECT_EQ(back.hit->kind, HitKind::kEdge);
+    EXPECT_TRUE(back.hit->escaping);
+    // Facing away from the wall with the rear over it, driving on leaves it.
+    const RolloutResult away = Rollout(RolloutConfig{}, scene, {0.0, 0, DegToRad(180)}, {-2, 0, DegToRad(180)});
+    EXPECT_TRUE(away.collision_free) << away.reason;
+}
+
 TEST(Rollout, ExecutorRefusesGoalsWithoutACollisionFreeTrajectory) {
     const auto table = test::Table(3.0, 0.0, 1.6, 1.0);
     auto scene = std::make_shared<const CollisionScene>(Boxes(table), Rect(-2, -3, 8, 3));

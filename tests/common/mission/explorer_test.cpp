@@ -41,5 +41,40 @@ TEST(Explorer, TheRobotCanTurnWhereItStands) {
     EXPECT_FALSE(TurnCheck(false).collision_free);
 }
 
+// A robot whose drives leave it where it stands (each failed at its start, e.g. a collision the
+// map does not explain) ends the mission as "stuck" after max_stalled_drives such drives, rather
+// than colliding at the same spot until max_scans; a drive that moves resets the count.
+TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
+    const auto loaded =
+        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+    SimulatedMissionConfig config;
+    config.laser.geometry.slices = 128;
+    config.laser.threads = 0;
+    ASSERT_EQ(config.mission.max_stalled_drives, 2);
+    auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
+    ASSERT_TRUE(laser.simulator);
+    const geometry::Pose2 start = loaded.world->robot_start;
+    const geometry::Pose2 moved{start.x_m + 0.3, start.y_m, start.yaw_rad};
+    const auto run = [&](const std::vector<geometry::Pose2>& poses) {
+        Explorer explorer(config.mission);
+        std::vector<ScanCycleResult> cycles;
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const auto shot = laser.simulator->Simulate(poses[i], poses[i], i, 0.0);
+            cycles.push_back(explorer.OnScan(shot.scan));
+            EXPECT_TRUE(cycles.back().ok) << cycles.back().error;
+        }
+        return cycles;
+    };
+    const auto stalled = run({start, start, start});
+    EXPECT_FALSE(stalled[0].finished) << stalled[0].termination;
+    EXPECT_FALSE(stalled[1].finished) << stalled[1].termination;  // one stalled drive: retry
+    EXPECT_TRUE(stalled[2].finished);
+    EXPECT_EQ(stalled[2].termination, "stuck");
+    const auto moving = run({start, start, moved, moved});
+    EXPECT_FALSE(moving[2].finished) << moving[2].termination;
+    EXPECT_FALSE(moving[3].finished) << moving[3].termination;
+}
+
 }  // namespace
 }  // namespace ariadne::mission
