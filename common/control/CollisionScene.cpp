@@ -225,7 +225,8 @@ std::vector<SceneHit> CollisionScene::CheckAll(const geometry::OrientedBox& foot
         return true;
     });
     const auto order = [](const SceneHit& a, const SceneHit& b) {
-        return std::pair(a.kind != HitKind::kBox, a.index) < std::pair(b.kind != HitKind::kBox, b.index);
+        return std::pair(a.kind != HitKind::kBox, a.index) <
+               std::pair(b.kind != HitKind::kBox, b.index);
     };
     std::sort(hits.begin(), hits.end(), order);
     hits.erase(std::unique(hits.begin(), hits.end(),

@@ -242,7 +242,8 @@ TEST(Rollout, ARobotOverAMapEdgeMayOnlyLeaveIt) {
     EXPECT_EQ(back.hit->kind, HitKind::kEdge);
     EXPECT_TRUE(back.hit->escaping);
     // Facing away from the wall with the rear over it, driving on leaves it.
-    const RolloutResult away = Rollout(RolloutConfig{}, scene, {0.0, 0, DegToRad(180)}, {-2, 0, DegToRad(180)});
+    const RolloutResult away =
+        Rollout(RolloutConfig{}, scene, {0.0, 0, DegToRad(180)}, {-2, 0, DegToRad(180)});
     EXPECT_TRUE(away.collision_free) << away.reason;
 }
 
