@@ -5,20 +5,11 @@
 #include <limits>
 #include <map>
 
+#include "common/scan_processing/BoxCoverage.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::scan_processing::test {
 namespace {
-
-// Samples count as inside within 5 mm: the level frame rests on the estimated floor, which is
-// off by about a millimetre, and samples on an object's foot touch z = 0.
-constexpr double kToleranceM = 0.005;
-
-bool InSomeBox(const ScanProcessingResult& result, const Eigen::Vector3d& p_level) {
-    return std::any_of(result.objects.begin(), result.objects.end(), [&](const SegmentedObject& o) {
-        return geometry::Contains(o.box, p_level, kToleranceM);
-    });
-}
 
 bool TopCornersInOneBox(const ScanProcessingResult& result, const geometry::OrientedBox& truth,
                         const Eigen::Isometry3d& T_level_world) {

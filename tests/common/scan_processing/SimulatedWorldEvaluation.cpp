@@ -6,20 +6,11 @@
 #include <limits>
 #include <map>
 
+#include "common/scan_processing/BoxCoverage.hpp"
 #include "geometry/Angles.hpp"
 
 namespace ariadne::scan_processing::test {
 namespace {
-
-// Points count as inside within 5 mm: the level frame rests on the estimated floor, which is
-// off by about a millimetre, and samples on an object's foot touch z = 0.
-constexpr double kToleranceM = 0.005;
-
-bool InSomeBox(const ScanProcessingResult& result, const Eigen::Vector3d& p_level) {
-    return std::any_of(result.objects.begin(), result.objects.end(), [&](const SegmentedObject& o) {
-        return geometry::Contains(o.box, p_level, kToleranceM);
-    });
-}
 
 // A world-frame box moved into the level frame (level and world differ by a floor-plane
 // transform up to the floor estimate's sub-degree tilt, which the tolerance absorbs).
