@@ -98,6 +98,7 @@ void BM_SliceToLabeledPolygon(benchmark::State& state) {
     state.counters["lines"] = static_cast<double>(r.lines.lines.size());
     state.counters["edges"] = static_cast<double>(r.polygon.polygon.outer.vertices.size());
     state.counters["valid"] = r.polygon.valid;
+    state.counters["stray_returns"] = static_cast<double>(r.stray_returns);
 }
 BENCHMARK(BM_SliceToLabeledPolygon)->Unit(benchmark::kMillisecond);
 

@@ -8,6 +8,7 @@ ariadne_add_library(mapping
     VisibilityEnvelope.cpp
     RingCheck.cpp
     ScanPolygon.cpp
+    StrayReturns.cpp
     EdgeIndex.cpp
     LabelRecovery.cpp
     UnionPlan.cpp

@@ -105,6 +105,7 @@ std::vector<std::string> Validate(const PolygonConfig& config) {
     c.Positive(config.chord_min_range_m, "chord_min_range_m");
     c.Positive(config.vertex_merge_m, "vertex_merge_m");
     c.NonNegative(config.min_area_m2, "min_area_m2");
+    c.NonNegative(config.stray_return_depth_m, "stray_return_depth_m");
     return c.Take();
 }
 

@@ -54,6 +54,11 @@ struct PolygonConfig {
     double chord_min_range_m = 0.30;  ///< those vertices lie at least this far out, m
     double vertex_merge_m = 1e-4;     ///< nearer consecutive vertices are merged, m
     double min_area_m2 = 1e-3;        ///< smaller polygons are reported as empty, m^2
+    /// A return of the slice lying deeper than this inside the polygon built from the lines
+    /// (between the scanner and an edge) bounds the polygon too (docs/algorithms.md, "Stray
+    /// returns"): above the 4 cm inlier band of a line and five times the 1 cm range noise.
+    /// 0 disables, m.
+    double stray_return_depth_m = 0.05;
 };
 
 /// Label-preserving union of labelled polygons with Clipper (Vatti), in integer coordinates.

@@ -8,6 +8,15 @@ SliceScanResult ProcessSlice(const geometry::PointCloud& cloud_map, const SliceV
     result.slice = ExtractSlice(cloud_map, viewpoint, spec, config.slice);
     result.lines = DetectLines(result.slice, config.lines);
     result.polygon = BuildScanPolygon(result.lines.lines, viewpoint, config.polygon);
+    if (!result.polygon.valid) return result;
+    StrayReturnsResult stray =
+        FindStrayReturns(result.slice, result.polygon.polygon.outer, config.polygon);
+    if (stray.footprints.empty()) return result;
+    std::vector<DetectedLine> bounds = result.lines.lines;
+    bounds.insert(bounds.end(), stray.footprints.begin(), stray.footprints.end());
+    result.polygon = BuildScanPolygon(bounds, viewpoint, config.polygon);
+    result.stray_returns = stray.inside;
+    result.stray_footprints = stray.footprints.size();
     return result;
 }
 

@@ -6,6 +6,7 @@
 #include "mapping/LineDetection.hpp"
 #include "mapping/MappingConfig.hpp"
 #include "mapping/ScanPolygon.hpp"
+#include "mapping/StrayReturns.hpp"
 #include "mapping/Slice.hpp"
 
 namespace ariadne::mapping {
@@ -14,7 +15,9 @@ namespace ariadne::mapping {
 struct SliceScanResult {
     Slice2D slice;
     LineDetectionResult lines;
-    ScanPolygonResult polygon;
+    ScanPolygonResult polygon;  ///< bounded by the lines and by the stray returns' footprints
+    std::size_t stray_returns = 0;     ///< returns the lines' polygon had claimed as free space
+    std::size_t stray_footprints = 0;  ///< footprints of them that bound the polygon
 };
 
 /// All slices of one scan, in the order of config.slice.slices.
@@ -28,7 +31,8 @@ struct ScanMapResult {
 ScanMapResult ProcessScan(const geometry::PointCloud& cloud_map, const SliceViewpoint& viewpoint,
                           const MappingConfig& config);
 
-/// The same for one slice.
+/// The same for one slice: the polygon of the slice's lines; where it claims returns as free
+/// space (FindStrayReturns), it is built again from the lines and those returns' footprints.
 SliceScanResult ProcessSlice(const geometry::PointCloud& cloud_map, const SliceViewpoint& viewpoint,
                              const SliceSpec& spec, const MappingConfig& config);
 

@@ -7,6 +7,7 @@ foreach(src
     slice_test.cpp
     line_detection_test.cpp
     scan_polygon_test.cpp
+    stray_returns_test.cpp
     edge_index_test.cpp
     labeled_union_test.cpp
     union_plan_test.cpp
