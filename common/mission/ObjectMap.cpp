@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ariadne::mission {
 
@@ -26,25 +27,60 @@ double FootprintOverlapRatio(const geometry::OrientedBox& a, const geometry::Ori
     return static_cast<double>(inside) / (kSamples * kSamples);
 }
 
-geometry::OrientedBox UnionInFrameOf(const geometry::OrientedBox& a,
-                                     const geometry::OrientedBox& b) {
-    const Eigen::Vector2d ax(std::cos(a.yaw_rad), std::sin(a.yaw_rad));
+namespace {
+
+/// The footprint corners of both boxes.
+std::vector<Eigen::Vector2d> CornersOf(const geometry::OrientedBox& a,
+                                       const geometry::OrientedBox& b) {
+    std::vector<Eigen::Vector2d> corners;
+    for (const auto* box : {&a, &b}) {
+        for (const Eigen::Vector2d& c : geometry::FootprintCorners(*box)) corners.push_back(c);
+    }
+    return corners;
+}
+
+/// The smallest box with heading yaw_rad holding the points, z range of both boxes.
+geometry::OrientedBox BoundsAt(double yaw_rad, const std::vector<Eigen::Vector2d>& points,
+                               const geometry::OrientedBox& a, const geometry::OrientedBox& b) {
+    const Eigen::Vector2d ax(std::cos(yaw_rad), std::sin(yaw_rad));
     const Eigen::Vector2d ay(-ax.y(), ax.x());
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-    for (const auto* box : {&a, &b}) {
-        for (const Eigen::Vector2d& c : geometry::FootprintCorners(*box)) {
-            const Eigen::Vector2d d(ax.dot(c - a.center_xy), ay.dot(c - a.center_xy));
-            lo = lo.cwiseMin(d);
-            hi = hi.cwiseMax(d);
-        }
+    for (const Eigen::Vector2d& p : points) {
+        const Eigen::Vector2d d(ax.dot(p - a.center_xy), ay.dot(p - a.center_xy));
+        lo = lo.cwiseMin(d);
+        hi = hi.cwiseMax(d);
     }
     geometry::OrientedBox out = a;
     const Eigen::Vector2d mid = 0.5 * (lo + hi);
+    out.yaw_rad = yaw_rad;
     out.center_xy = a.center_xy + mid.x() * ax + mid.y() * ay;
     out.half_extent = 0.5 * (hi - lo);
     out.z_min_m = std::min(a.z_min_m, b.z_min_m);
     out.z_max_m = std::max(a.z_max_m, b.z_max_m);
     return out;
+}
+
+}  // namespace
+
+geometry::OrientedBox UnionInFrameOf(const geometry::OrientedBox& a,
+                                     const geometry::OrientedBox& b) {
+    return BoundsAt(a.yaw_rad, CornersOf(a, b), a, b);
+}
+
+geometry::OrientedBox UnionBox(const geometry::OrientedBox& a, const geometry::OrientedBox& b) {
+    const std::vector<Eigen::Vector2d> corners = CornersOf(a, b);
+    geometry::OrientedBox best = BoundsAt(a.yaw_rad, corners, a, b);
+    double best_area = geometry::FootprintArea(best);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        for (std::size_t j = i + 1; j < corners.size(); ++j) {
+            const Eigen::Vector2d d = corners[j] - corners[i];
+            if (d.norm() < 1e-9) continue;
+            const geometry::OrientedBox c = BoundsAt(std::atan2(d.y(), d.x()), corners, a, b);
+            const double area = geometry::FootprintArea(c);
+            if (area < best_area * (1.0 - 1e-9)) best = c, best_area = area;
+        }
+    }
+    return best;
 }
 
 std::size_t ObjectMap::AddScanBoxes(const std::vector<geometry::OrientedBox>& boxes_map) {
@@ -54,7 +90,7 @@ std::size_t ObjectMap::AddScanBoxes(const std::vector<geometry::OrientedBox>& bo
         for (MappedObject& kept : objects_) {
             if (!geometry::VerticalOverlap(kept.box, box)) continue;
             if (FootprintOverlapRatio(kept.box, box) < config_.merge_overlap_ratio) continue;
-            const geometry::OrientedBox grown = UnionInFrameOf(kept.box, box);
+            const geometry::OrientedBox grown = UnionBox(kept.box, box);
             if (2.0 * grown.half_extent.maxCoeff() > config_.max_merged_extent_m) continue;
             kept.box = grown;
             ++kept.observations;

@@ -43,4 +43,11 @@ double FootprintOverlapRatio(const geometry::OrientedBox& a, const geometry::Ori
 geometry::OrientedBox UnionInFrameOf(const geometry::OrientedBox& a,
                                      const geometry::OrientedBox& b);
 
+/// The box of least footprint area, in any orientation, that holds both footprints and both z
+/// ranges (one side of the least-area rectangle around a point set lies along an edge of its
+/// convex hull, so every direction between two of the eight corners is tried). Ties keep `a`'s
+/// orientation. Growing in `a`'s own frame instead inflates a box with every view that sees the
+/// object at another yaw: two 0.6 m squares 35 deg apart give 0.70 m^2 there, 0.57 m^2 here.
+geometry::OrientedBox UnionBox(const geometry::OrientedBox& a, const geometry::OrientedBox& b);
+
 }  // namespace ariadne::mission

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "mission/MissionConfig.hpp"
 
 namespace ariadne::mission {
@@ -53,6 +56,53 @@ TEST(ObjectMap, UnionKeepsTheFirstBoxsOrientation) {
     EXPECT_DOUBLE_EQ(u.yaw_rad, 0.3);
     EXPECT_NEAR(u.half_extent.x(), 1.0, 1e-9);
     EXPECT_NEAR(u.half_extent.y(), 0.5, 1e-9);
+}
+
+/// Whether every footprint corner of `inner` lies in `outer` (boundary included).
+bool Holds(const geometry::OrientedBox& outer, const geometry::OrientedBox& inner) {
+    for (const Eigen::Vector2d& c : geometry::FootprintCorners(inner)) {
+        if (!geometry::Contains(outer, Eigen::Vector3d(c.x(), c.y(), outer.z_min_m), 1e-9)) {
+            return false;
+        }
+    }
+    return outer.z_min_m <= inner.z_min_m && outer.z_max_m >= inner.z_max_m;
+}
+
+TEST(ObjectMap, UnionBoxIsTheLeastAreaBoxHoldingBothFromManyRandomPairs) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), h(0.1, 1.0);
+    constexpr double kPi = 3.14159265358979323846;
+    for (int trial = 0; trial < 200; ++trial) {
+        const auto a = Box(u(rng), u(rng), h(rng), h(rng), kPi * u(rng), 0.0, 0.5 + h(rng));
+        const auto b = Box(u(rng), u(rng), h(rng), h(rng), kPi * u(rng), 0.2 * h(rng), 1.0);
+        const geometry::OrientedBox m = UnionBox(a, b);
+        EXPECT_TRUE(Holds(m, a) && Holds(m, b)) << "trial " << trial;
+        // Never larger than the union in either box's own frame, nor than any of 360
+        // orientations (1 deg apart): the least-area rectangle has a side on the hull.
+        double brute = geometry::FootprintArea(UnionInFrameOf(a, b));
+        for (int k = 0; k < 360; ++k) {
+            geometry::OrientedBox f = a;
+            f.yaw_rad = k * kPi / 180.0;
+            f.half_extent = {1e-6, 1e-6};  // a point at a's centre, in that heading
+            brute = std::min(brute, geometry::FootprintArea(UnionInFrameOf(UnionInFrameOf(f, a), b)));
+        }
+        EXPECT_LE(geometry::FootprintArea(m), brute + 1e-9) << "trial " << trial;
+        EXPECT_LE(geometry::FootprintArea(m), geometry::FootprintArea(UnionInFrameOf(b, a)) + 1e-9);
+    }
+}
+
+TEST(ObjectMap, ViewsOfOneSquareAtOtherYawsDoNotInflateIt) {
+    // Two 0.6 m squares 35 deg apart: 0.70 m^2 in the first one's frame, 0.57 m^2 at 17.5 deg.
+    const double kDeg = 3.14159265358979323846 / 180.0;
+    const auto a = Box(0, 0, 0.3, 0.3, 35.0 * kDeg), b = Box(0, 0, 0.3, 0.3, 0.0);
+    EXPECT_NEAR(geometry::FootprintArea(UnionInFrameOf(a, b)),
+                std::pow(0.6 * (std::cos(35 * kDeg) + std::sin(35 * kDeg)), 2), 1e-9);
+    EXPECT_NEAR(geometry::FootprintArea(UnionBox(a, b)),
+                std::pow(0.6 * (std::cos(17.5 * kDeg) + std::sin(17.5 * kDeg)), 2), 1e-6);
+    ObjectMap map;
+    for (int k = 0; k < 8; ++k) map.AddScanBoxes({Box(0, 0, 0.3, 0.3, (k % 2 ? 35.0 : 0.0) * kDeg)});
+    ASSERT_EQ(map.objects().size(), 1U);
+    EXPECT_LE(geometry::FootprintArea(map.objects()[0].box), 0.70);
 }
 
 TEST(MissionConfig, SliceListsAndPlannerNamesParseOrSayWhy) {
