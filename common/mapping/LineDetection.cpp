@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <unordered_set>
@@ -15,21 +16,22 @@ namespace {
 
 using Indices = std::vector<std::size_t>;
 
-/// Points of the slice relative to the viewpoint (m) and which of them a line has explained.
+/// Points of the slice relative to the viewpoint (m), their bearings (rad, increasing: the
+/// slice's order) and which of them a line has explained.
 struct Workspace {
     std::vector<Eigen::Vector2d> points;
+    std::vector<double> bearing_rad;
     std::vector<std::uint8_t> used;
 };
 
 /// Keeps the first point (in bearing order) of every grid cell: near walls get many more returns
 /// than far ones, and the Hough votes should weigh length, not proximity.
-std::vector<Eigen::Vector2d> DecimatedLocalPoints(const Slice2D& slice, double cell_m) {
-    std::vector<Eigen::Vector2d> out;
-    out.reserve(slice.size());
+void FillDecimated(const Slice2D& slice, double cell_m, Workspace& ws) {
+    ws.points.reserve(slice.size());
     std::unordered_set<std::uint64_t> taken;
     taken.reserve(slice.size());
-    for (const Eigen::Vector2d& p : slice.points_m) {
-        const Eigen::Vector2d local = p - slice.viewpoint.position_m;
+    for (std::size_t k = 0; k < slice.size(); ++k) {
+        const Eigen::Vector2d local = slice.points_m[k] - slice.viewpoint.position_m;
         if (cell_m > 0.0) {
             const auto ix = static_cast<std::int64_t>(std::floor(local.x() / cell_m));
             const auto iy = static_cast<std::int64_t>(std::floor(local.y() / cell_m));
@@ -37,9 +39,10 @@ std::vector<Eigen::Vector2d> DecimatedLocalPoints(const Slice2D& slice, double c
                                       (static_cast<std::uint64_t>(iy) & 0xffffffffULL);
             if (!taken.insert(key).second) continue;
         }
-        out.push_back(local);
+        ws.points.push_back(local);
+        ws.bearing_rad.push_back(slice.bearing_rad[k]);
     }
-    return out;
+    ws.used.assign(ws.points.size(), 0);
 }
 
 /// Strongest Hough peaks (votes, rho, theta) of the points not yet explained.
@@ -69,14 +72,47 @@ Indices Gather(const Workspace& ws, const LineFit& line, double tolerance) {
     return out;
 }
 
-/// Consecutive inliers of a line belong to one run when they are at most max_gap_m apart along
-/// it, or when the gap subtends at most max_gap_angle_rad at the viewpoint (the origin of the
-/// workspace): far walls are sampled an angular step apart, not a fixed distance.
-bool Bridged(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double gap_m,
+/// Whether some return seen between the bearings of a and b lies behind the segment a-b by more
+/// than tolerance_m: the scanner saw through the gap (a door), so it is no missing return.
+bool SeenThrough(const Workspace& ws, std::size_t a, std::size_t b, double tolerance_m) {
+    double lo = ws.bearing_rad[a], hi = ws.bearing_rad[b];
+    if (lo > hi) std::swap(lo, hi);
+    const bool wraps = hi - lo > std::numbers::pi;  // across the backward ray of a full circle
+    const Eigen::Vector2d& pa = ws.points[a];
+    const Eigen::Vector2d d = (ws.points[b] - pa).normalized();
+    const double origin_side = d.x() * (-pa.y()) - d.y() * (-pa.x());
+    const auto behind = [&](std::size_t k) {
+        const Eigen::Vector2d r = ws.points[k] - pa;
+        const double side = d.x() * r.y() - d.y() * r.x();
+        return side * origin_side < 0.0 && std::abs(side) > tolerance_m;
+    };
+    const auto first = std::upper_bound(ws.bearing_rad.begin(), ws.bearing_rad.end(), lo);
+    const auto last = std::lower_bound(ws.bearing_rad.begin(), ws.bearing_rad.end(), hi);
+    if (!wraps) {
+        for (auto it = first; it < last; ++it) {
+            if (behind(static_cast<std::size_t>(it - ws.bearing_rad.begin()))) return true;
+        }
+        return false;
+    }
+    for (std::size_t k = 0; k < ws.points.size(); ++k) {
+        if ((ws.bearing_rad[k] < lo || ws.bearing_rad[k] > hi) && behind(k)) return true;
+    }
+    return false;
+}
+
+/// Consecutive inliers a and b of a line belong to one run when they are at most max_gap_m apart
+/// along it, or when the gap subtends at most max_gap_angle_rad at the viewpoint (the origin of
+/// the workspace: far walls are sampled an angular step apart, not a fixed distance) and no
+/// return between them lies behind the line (a door seen at a grazing angle subtends less than
+/// the angular bound, but rays through it return from beyond).
+bool Bridged(const Workspace& ws, std::size_t a, std::size_t b, double gap_m,
              const LineDetectionConfig& c) {
     if (gap_m <= c.max_gap_m) return true;
-    const double cross = a.x() * b.y() - a.y() * b.x();
-    return std::atan2(std::abs(cross), a.dot(b)) <= c.max_gap_angle_rad;
+    const Eigen::Vector2d& pa = ws.points[a];
+    const Eigen::Vector2d& pb = ws.points[b];
+    const double cross = pa.x() * pb.y() - pa.y() * pb.x();
+    if (std::atan2(std::abs(cross), pa.dot(pb)) > c.max_gap_angle_rad) return false;
+    return !SeenThrough(ws, a, b, c.see_through_depth_m);
 }
 
 /// Splits inliers into runs along the line wherever consecutive ones are not Bridged.
@@ -92,7 +128,9 @@ std::vector<Indices> SplitRuns(const Workspace& ws, const LineFit& line, Indices
             runs.emplace_back();
         } else {
             const Eigen::Vector2d& q = ws.points[inliers[k - 1]];
-            if (!Bridged(q, p, line.Along(p) - line.Along(q), c)) runs.emplace_back();
+            if (!Bridged(ws, inliers[k - 1], inliers[k], line.Along(p) - line.Along(q), c)) {
+                runs.emplace_back();
+            }
         }
         runs.back().push_back(inliers[k]);
     }
@@ -182,8 +220,7 @@ LineDetectionResult DetectLines(const Slice2D& slice, const LineDetectionConfig&
     LineDetectionResult result;
     result.input_points = slice.size();
     Workspace ws;
-    ws.points = DecimatedLocalPoints(slice, config.decimation_cell_m);
-    ws.used.assign(ws.points.size(), 0);
+    FillDecimated(slice, config.decimation_cell_m, ws);
     result.hough_points = ws.points.size();
 
     std::vector<DetectedLine> lines;  // in coordinates relative to the viewpoint

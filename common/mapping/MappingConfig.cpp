@@ -79,6 +79,7 @@ std::vector<std::string> Validate(const LineDetectionConfig& config) {
     c.AtLeast(config.max_rounds, 1, "max_rounds");
     c.Positive(config.inlier_distance_m, "inlier_distance_m");
     c.Positive(config.max_gap_m, "max_gap_m");
+    c.Positive(config.see_through_depth_m, "see_through_depth_m");
     c.Require(std::isfinite(config.max_gap_angle_rad) && config.max_gap_angle_rad >= 0.0 &&
                   config.max_gap_angle_rad <= 0.2,
               "max_gap_angle_rad", "must lie in [0, 0.2] rad");

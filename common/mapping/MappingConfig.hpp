@@ -36,6 +36,9 @@ struct LineDetectionConfig {
     /// and a far wall would otherwise fall apart into dropped points. 3 deg bridges two lost
     /// returns of a 1 deg fan; a 0.9 m door stays open out to 17 m. 0 disables it, rad.
     double max_gap_angle_rad = geometry::DegToRad(3.0);
+    /// ... and unless a return between the gap's ends lies more than this behind the line: the
+    /// scanner saw through the gap (a door at a grazing angle subtends well under 3 deg), m.
+    double see_through_depth_m = 0.20;
     int min_line_points = 5;          ///< fewest inliers of a line of positive length
     double min_line_length_m = 0.20;  ///< shortest line of positive length, m
     double corner_snap_m = 0.15;      ///< ends this near two lines' crossing move onto it, m

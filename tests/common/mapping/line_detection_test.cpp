@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -110,6 +112,48 @@ TEST(LineDetection, FarWallSampledAtTheAngularStepIsOneLineAndNearDoorsStayOpen)
     int far_metric = 0;
     for (const auto& l : Positive(DetectLines(thinned, metric_only))) far_metric += l.a_m.x() > 20.0;
     EXPECT_EQ(far_metric, 0);
+}
+
+/// A corridor wall 0.75 m to the side with a 1 m office door 8 m ahead: the door subtends 0.6 deg,
+/// far under max_gap_angle_rad, but rays through it return from the office's side wall, so the
+/// wall is not bridged across it. Without that check (the behaviour before see_through_depth_m)
+/// it was one line and the door vanished from the map.
+TEST(LineDetection, DoorAtAGrazingAngleStaysOpenWhereRaysPassThroughIt) {
+    test::Scene scene;
+    scene.walls.push_back({{1, 0.75}, {8, 0.75}});
+    scene.walls.push_back({{9, 0.75}, {20, 0.75}});
+    scene.walls.push_back({{12, 0.75}, {12, 4.0}});  // the office's far side wall
+    int split = 0, bridged = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        std::mt19937 rng(100 + trial);
+        std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+        SliceViewpoint v;
+        v.position_m = {jitter(rng), 0.1 * jitter(rng)};
+        const Slice2D slice = test::SimulateSlice(scene, v, 721, 0.01, rng);
+        const auto count_wall = [](const std::vector<DetectedLine>& lines) {
+            int n = 0;
+            for (const auto& l : lines) {
+                n += std::abs(l.a_m.y() - 0.75) < 0.05 && std::abs(l.b_m.y() - 0.75) < 0.05 &&
+                     std::max(l.a_m.x(), l.b_m.x()) > 7.0;
+            }
+            return n;
+        };
+        const auto lines = Positive(DetectLines(slice, LineDetectionConfig{}));
+        EXPECT_EQ(count_wall(lines), 2) << "trial " << trial;
+        // The door's edges are line ends (within the 0.5 m the returns lie apart there).
+        const auto has_end_near = [&](const Vector2d& p) {
+            return std::any_of(lines.begin(), lines.end(), [&](const DetectedLine& l) {
+                return std::min((l.a_m - p).norm(), (l.b_m - p).norm()) < 0.5;
+            });
+        };
+        EXPECT_TRUE(has_end_near({8, 0.75}) && has_end_near({9, 0.75})) << "trial " << trial;
+        split += count_wall(lines) == 2;
+        LineDetectionConfig blind;
+        blind.see_through_depth_m = 1e9;
+        bridged += count_wall(Positive(DetectLines(slice, blind))) == 1;
+    }
+    EXPECT_EQ(split, 10);
+    EXPECT_EQ(bridged, 10) << "the door no longer needs the see-through check";
 }
 
 TEST(LineDetection, ThinPillarBecomesALineOfLengthZero) {
