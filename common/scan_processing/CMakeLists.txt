@@ -13,6 +13,7 @@ ariadne_add_library(scan_processing
     ObjectSegmenter.cpp
     ResidualMarking.cpp
     ObjectExtent.cpp
+    WallPieces.cpp
     PointReduction.cpp
     OrganiseCloud.cpp
     ScanProcessor.cpp

@@ -7,6 +7,7 @@
 #include "geometry/Angles.hpp"
 #include "scan_processing/ObjectExtent.hpp"
 #include "scan_processing/ResidualMarking.hpp"
+#include "scan_processing/WallPieces.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
@@ -71,78 +72,6 @@ void LinkNeighbours(const SegmentationInput& in, const SegmentationConfig& c,
     }
 }
 
-// Fraction of a cluster's boundary (its 4-neighbours on the grid outside it) where the scan saw
-// an edge of the cluster's own: the neighbouring ray passed it, with no return or one that is
-// neither nearer by occluder_step_m (an occluder) nor on the cluster's vertical plane `g` (the
-// same wall further on, seen at grazing incidence). The rest is hidden by something nearer or by
-// the edge of the field of view, and says nothing about where the surface ends.
-double OwnEdgeFraction(const Cluster& cluster, const WallGroup& g, std::vector<int>& parent,
-                       const SegmentationInput& in, const SegmentationConfig& c) {
-    const int slices = in.rays.Slices(), rays = in.rays.PointsPerSlice();
-    constexpr int kNeighbours[4][2] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
-    int boundary = 0, own = 0;
-    for (std::uint32_t cell : cluster.cells) {
-        const int s = static_cast<int>(cell) / rays, p = static_cast<int>(cell) % rays;
-        const double range = (in.cell_points_robot[cell].cast<double>() - in.rays.Origin(s)).norm();
-        for (const auto& o : kNeighbours) {
-            const int ns = s + o[0], np = p + o[1];
-            if (ns < 0 || ns >= slices || np < 0 || np >= rays) {
-                ++boundary;  // the edge of the field of view
-                continue;
-            }
-            const auto n = static_cast<std::size_t>(ns * rays + np);
-            if (parent[n] >= 0 && Find(parent, static_cast<int>(n)) == cluster.label) continue;
-            ++boundary;
-            const Eigen::Vector3f& q = in.cell_points_robot[n];
-            if (!q.allFinite()) {
-                ++own;
-                continue;
-            }
-            const bool nearer =
-                (q.cast<double>() - in.rays.Origin(ns)).norm() < range - c.occluder_step_m;
-            const bool on_plane =
-                std::abs(g.normal.dot(in.T_level_robot * q.cast<double>()) - g.offset_m) <=
-                c.occluder_step_m;
-            own += nearer || on_plane ? 0 : 1;
-        }
-    }
-    return boundary > 0 ? static_cast<double>(own) / boundary : 0.0;
-}
-
-// Step 3: a cluster that one vertical plane explains is a piece of wall that yielded no surface
-// (seen at grazing incidence, or between occluders) when the wall rules call it a wall, or when
-// the scan saw no edge of its own: a wall seen through a door or between furniture is bounded
-// all round by the door frame, the floor in front of its foot, occluders and the field of view,
-// so its narrowness and height say nothing; an object seen there shows at least its top edge or
-// a side the rays passed. Pieces lower than wall_min_height_m stay objects (the plinth of a
-// piece of furniture behind the plane of a wall).
-void DropWallClusters(std::vector<Cluster>& clusters, std::vector<int>& parent,
-                      const std::vector<Eigen::Vector3d>& pts, const SegmentationInput& in,
-                      const SegmentationConfig& c, SegmentationStats& stats) {
-    const int rays = in.rays.PointsPerSlice();
-    const FieldOfViewTop fov = MakeFieldOfViewTop(in.rays, in.T_level_robot);
-    std::erase_if(clusters, [&](Cluster& cluster) {
-        std::vector<Eigen::Vector3d> points;
-        int last_slice = 0;
-        for (std::uint32_t cell : cluster.cells) {
-            points.push_back(pts[cell]);
-            last_slice = std::max(last_slice, static_cast<int>(cell) / rays);
-        }
-        auto group =
-            VerticalPlaneGroup(points, last_slice, c.wall_cluster_rms_m, in.classification_config);
-        if (!group) return false;
-        ApplyWallRules(*group, in.classification, fov, in.classification_config);
-        const bool seen_through_opening =
-            group->Height() >= in.classification_config.wall_min_height_m &&
-            OwnEdgeFraction(cluster, *group, parent, in, c) <= c.wall_max_own_edge_fraction;
-        if (!group->is_wall && !seen_through_opening) return false;
-        ++stats.wall_clusters;
-        stats.wall_band += static_cast<int>(cluster.cells.size());
-        --stats.clusters;
-        return true;
-    });
-}
-
 }  // namespace
 
 SegmentationResult SegmentObjects(const SegmentationInput& in, const SegmentationConfig& config) {
@@ -155,7 +84,20 @@ SegmentationResult SegmentObjects(const SegmentationInput& in, const Segmentatio
         return result;
     }
     LinkNeighbours(in, config, level_points, parent);
+    const SegmentationStats before_clustering = result.stats;
     std::vector<Cluster> clusters = CollectClusters(parent, level_points, in, config, result.stats);
+    const WallPiecesTaken pieces = SplitOffWallPieces(clusters, parent, level_points, in, config);
+    if (pieces.returns > 0) {
+        // What is left of those clusters may fall apart without the wall between its parts.
+        result.stats = before_clustering;
+        result.stats.wall_clusters += pieces.pieces;
+        result.stats.wall_band += pieces.returns;
+        for (std::size_t i = 0; i < parent.size(); ++i) {
+            if (parent[i] >= 0) parent[i] = static_cast<int>(i);
+        }
+        LinkNeighbours(in, config, level_points, parent);
+        clusters = CollectClusters(parent, level_points, in, config, result.stats);
+    }
     DropWallClusters(clusters, parent, level_points, in, config, result.stats);
     if (clusters.empty()) {
         result.note = std::to_string(result.stats.residual) +

@@ -65,7 +65,8 @@ struct SegmentationInput {
 
 /// Marks the returns floor, ceiling and walls do not explain (growing floor and walls over the
 /// grid), links neighbouring cells of the organised grid that lie on one surface (close, or no
-/// depth jump between them), drops planar clusters the wall rules call walls, merges grounded
+/// depth jump between them), takes wall pieces out of clusters that hold a wall strip linked to an
+/// object across a depth jump, drops planar clusters the wall rules call walls, merges grounded
 /// clusters whose footprints overlap (the legs and the top of a table), and fits a floor-plane
 /// box to each, extended up to the neighbouring rays that bound what the scan saw of the object.
 SegmentationResult SegmentObjects(const SegmentationInput& input, const SegmentationConfig& config);

@@ -185,5 +185,50 @@ TEST(Segmentation, WallStripSeenThroughASlotIsNoObject) {
     EXPECT_TRUE(crate_boxed);
 }
 
+
+// Far away a depth jump passes the link tests: through a 0.5 m door in a partition 10 m ahead
+// the scan sees a strip of the back wall 26 m away, three rays wide (too few for lines), and a
+// 0.8 m box 1 m in front of it. Neighbouring rays (1 deg) are 0.45 m apart there, so box and
+// strip link into one cluster that no vertical plane explains (without the split its box holds
+// 34 wall returns and 8 of the box). The strip is the cluster's dominant vertical plane, meets
+// the box only across depth jumps and has no edge of its own: it is wall; the box stays.
+TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 26.0, -4.0, 4.0, 3.0);
+    scene.AddWall({10.0, -2.125}, 3.75, 0.2, geometry::DegToRad(90.0), 0.0, 3.0);
+    scene.AddWall({10.0, 2.125}, 3.75, 0.2, geometry::DegToRad(90.0), 0.0, 3.0);
+    const int chair = scene.AddBox("chair", {24.6, 0.3}, {0.8, 0.8}, 0.0, 0.0, 0.8);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 5u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    int back_wall_returns = 0, chair_returns = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p = geometry::CellPointInRobot(
+            scan, static_cast<int>(c) / geometry.points_per_slice,
+            static_cast<int>(c) % geometry.points_per_slice);
+        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 25.0) ++back_wall_returns;
+        if (scan.valid[c] && labels[c] == chair) ++chair_returns;
+    }
+    EXPECT_GT(back_wall_returns, 20) << "the door shows the back wall";
+    int chair_boxed = 0;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_chair = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_chair += labels[cell] == chair ? 1 : 0;
+        }
+        std::printf("[ box      ] %zu returns, %d on walls, %d on the chair\n", o.cells.size(), wall,
+                    on_chair);
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        chair_boxed += on_chair;
+    }
+    std::printf("[ chair    ] %d returns, %d in boxes\n", chair_returns, chair_boxed);
+    EXPECT_GE(chair_returns, 8);
+    EXPECT_GE(chair_boxed, chair_returns * 4 / 5);
+}
+
 }  // namespace
 }  // namespace ariadne::scan_processing::test

@@ -202,7 +202,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 // Poses: each world's start pose (0) and the first seeded random poses where the robot fits.
 INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
-                         ::testing::Values(Case{"castle_hall", 3}, Case{"small_room", 0},
+                         ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
+                                           Case{"castle_hall", 3}, Case{"small_room", 0},
                                            Case{"small_room", 1}, Case{"small_room", 2},
                                            Case{"cluttered_hall", 3},
                                            Case{"cluttered_hall", 4, 721}),
@@ -214,7 +215,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // floor growth (cluttered_hall 4) and missing a corner (cluttered_hall 0), counter_n split at
 // grazing incidence (cluttered_hall 1), wall strips seen through openings between occluders
 // (cluttered_hall 2, castle_hall 0), standing tables' top corners beside a leg (castle_hall 0,
-// 2). Defects left:
+// 2), wall strips far away linked to an object across a depth jump (castle_hall 0, 1: split off
+// as the cluster's dominant vertical plane). Defects left:
 // - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
 //   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
 //   leg, so top and far leg stay apart (dense samples and top columns < 98 %).
@@ -227,17 +229,15 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   ray's farther hit (up to max_edge_extension_m). The bound is unreasonable for them; it is
 //   kept as it is until it is restated in terms of the ray spacing (none of these is required:
 //   the excess bound, 1.2 m, holds for all of them).
-// - castle_hall 0, 1, 4: pieces of walls that still become boxes: the vestibule_salon_wall strip
-//   at 17 m through a door is linked to 5 returns of armchair_1 in front (no longer one plane),
-//   the outer_walls piece in pose 1 holds an object's returns too, the hall_north_wall strip
-//   23 m to the side (pose 4) has 22 % of its boundary where the neighbouring return lies
-//   farther and off its plane (taken for an edge of its own), and a column of nearly identical
-//   returns of the sideways rays (pose 4, 28 m) fits no plane.
+// - castle_hall 4: pieces of walls that still become boxes: the jamb of the salon door in
+//   hall_north_wall, 23 m to the side (0.4 m deep, narrower than wall_min_width_m, with edges of
+//   its own at both ends: a pillar's facet looks the same), and a spot of the salon's east wall
+//   28 m away seen through that door by the sideways rays (115 nearly identical returns, no plane
+//   fits them), coplanar with the hall's east wall but 2.5 m beyond its seen extent.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
     ::testing::Values(Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
-                      Case{"cluttered_hall", 2}, Case{"castle_hall", 0},
-                      Case{"castle_hall", 1}, Case{"castle_hall", 2},
+                      Case{"cluttered_hall", 2}, Case{"castle_hall", 2},
                       Case{"castle_hall", 4, 721}),
     CaseName);
 
