@@ -50,7 +50,25 @@ double OwnEdgeFraction(const std::vector<std::uint32_t>& cells, const WallGroup&
     return boundary > 0 ? static_cast<double>(own) / boundary : 0.0;
 }
 
-// A point set one vertical plane explains is a piece of wall that yielded no surface (seen at
+// The wall the classification found whose plane holds every point within wall_band_front_m,
+// wherever along the wall they lie; nullptr when none does. A wall's plane runs on beyond the
+// extent its surfaces showed: through a door the scan sees a spot of the same wall in the next
+// room, too small or too degenerate (the sideways rays of every slice hit nearly one point) for
+// a plane of its own.
+const WallGroup* KnownWallPlaneOf(const std::vector<Eigen::Vector3d>& points,
+                                  const SegmentationInput& in, const SegmentationConfig& c) {
+    for (const WallGroup& g : in.classification.groups) {
+        if (!g.is_wall) continue;
+        const bool on_plane = std::all_of(points.begin(), points.end(), [&](const auto& p) {
+            return std::abs(g.normal.dot(p) - g.offset_m) <= c.wall_band_front_m;
+        });
+        if (on_plane) return &g;
+    }
+    return nullptr;
+}
+
+// A point set on the plane of a known wall with no edge of its own is a piece of that wall seen
+// through an opening. A point set one vertical plane explains is a piece of wall that yielded no surface (seen at
 // grazing incidence, or between occluders) when the wall rules call it a wall, or when the scan
 // saw no edge of its own: a wall seen through a door or between furniture is bounded all round
 // by the door frame, the floor in front of its foot, occluders and the field of view, so its
@@ -69,6 +87,9 @@ bool IsWallPiece(const std::vector<std::uint32_t>& cells, const std::vector<Eige
         points.push_back(pts[cell]);
         last_slice = std::max(last_slice, static_cast<int>(cell) / rays);
     }
+    const WallGroup* wall = KnownWallPlaneOf(points, in, c);
+    if (wall && OwnEdgeFraction(cells, *wall, member, in, c) <= c.wall_max_own_edge_fraction)
+        return true;
     auto group =
         VerticalPlaneGroup(points, last_slice, c.wall_cluster_rms_m, in.classification_config);
     if (!group) return false;

@@ -230,5 +230,49 @@ TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
     EXPECT_GE(chair_boxed, chair_returns * 4 / 5);
 }
 
+
+// A wall's plane runs on beyond what its surfaces showed: through a 0.3 x 0.3 m hatch in a
+// partition 6 m ahead the scan sees a spot of the room's north wall in the next room, three rays
+// wide and lower than wall_min_height_m, so neither its own plane nor the wall rules make it a
+// wall. It lies on the plane of the north wall the classification found in front of the
+// partition, and every neighbouring ray hits the nearer partition: wall, not an object.
+TEST(Segmentation, SpotOfAKnownWallSeenThroughAHatchIsNoObject) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 12.0, -3.0, 3.0, 2.5);
+    const double yaw = geometry::DegToRad(90.0);
+    scene.AddWall({6.0, -0.6}, 4.8, 0.1, yaw, 0.0, 2.5);
+    scene.AddWall({6.0, 2.55}, 0.9, 0.1, yaw, 0.0, 2.5);
+    scene.AddWall({6.0, 1.95}, 0.3, 0.1, yaw, 0.0, 0.7);
+    scene.AddWall({6.0, 1.95}, 0.3, 0.1, yaw, 1.0, 2.5);
+    const int crate = scene.AddBox("crate", {3.0, -1.5}, {0.6, 0.6}, 0.0, 0.0, 0.6);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 3u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    int spot_returns = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p = geometry::CellPointInRobot(
+            scan, static_cast<int>(c) / geometry.points_per_slice,
+            static_cast<int>(c) % geometry.points_per_slice);
+        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 6.5 && p.y() > 2.9) ++spot_returns;
+    }
+    EXPECT_GE(spot_returns, 5) << "the hatch shows the north wall beyond the partition";
+    bool crate_boxed = false;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_crate = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_crate += labels[cell] == crate ? 1 : 0;
+        }
+        std::printf("[ box      ] %zu returns, %d on walls\n", o.cells.size(), wall);
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        crate_boxed = crate_boxed || on_crate > 0;
+    }
+    std::printf("[ spot     ] %d returns\n", spot_returns);
+    EXPECT_TRUE(crate_boxed);
+}
+
 }  // namespace
 }  // namespace ariadne::scan_processing::test

@@ -229,11 +229,15 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   ray's farther hit (up to max_edge_extension_m). The bound is unreasonable for them; it is
 //   kept as it is until it is restated in terms of the ray spacing (none of these is required:
 //   the excess bound, 1.2 m, holds for all of them).
-// - castle_hall 4: pieces of walls that still become boxes: the jamb of the salon door in
-//   hall_north_wall, 23 m to the side (0.4 m deep, narrower than wall_min_width_m, with edges of
-//   its own at both ends: a pillar's facet looks the same), and a spot of the salon's east wall
-//   28 m away seen through that door by the sideways rays (115 nearly identical returns, no plane
-//   fits them), coplanar with the hall's east wall but 2.5 m beyond its seen extent.
+// - castle_hall 4: a piece of wall that still becomes a box: the jamb of the salon door in
+//   hall_north_wall, 23 m to the side, is all the scan saw of that wall (1166 returns of the
+//   sideways rays, z 0.47-1.62 m between the bottom and the top of the field of view). It is
+//   0.4 m deep, narrower than wall_min_width_m (0.6 m), and the rays passed both its ends (22 %
+//   of its boundary is an edge of its own): from this one view it cannot be told from the facet
+//   of a 0.4 m square pillar, which must stay an object. Only the wall's face, seen in another
+//   scan of the map, can tell. (Fixed: a spot of the salon's east wall 28 m away seen through
+//   that door, 115 nearly identical returns no plane fits, lies on the plane of the hall's east
+//   wall beyond its seen extent and is taken as that wall.)
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
     ::testing::Values(Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
