@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scan_processing/BoxCoverage.hpp"
 #include "common/scan_processing/SceneEvaluation.hpp"
 #include "common/scan_processing/SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
@@ -272,6 +273,47 @@ TEST(Segmentation, SpotOfAKnownWallSeenThroughAHatchIsNoObject) {
     }
     std::printf("[ spot     ] %d returns\n", spot_returns);
     EXPECT_TRUE(crate_boxed);
+}
+
+
+// The counterpart: a 1 x 1.5 m panel standing in line with a partition, beyond its end, its face
+// on the partition's plane. The rays passed its top and both its sides (edges of its own), so it
+// stays an object although every return lies on the plane of a wall.
+TEST(Segmentation, PanelOnTheLineOfAWallButWithEdgesOfItsOwnStaysAnObject) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 10.0, -4.0, 4.0, 2.5);
+    scene.AddWall({1.0, 1.55}, 6.0, 0.1, 0.0, 0.0, 2.5);  // face y = 1.5, x -2..4
+    const int panel = scene.AddBox("panel", {5.5, 1.525}, {1.0, 0.05}, 0.0, 0.0, 1.5);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 9u, &labels);
+    for (double own_fraction : {0.05, 1.0}) {
+        ScanProcessingConfig config;
+        config.segmentation.wall_max_own_edge_fraction = own_fraction;
+        const ScanProcessingResult result = ProcessScan(scan, config);
+        ASSERT_TRUE(result.ok) << result.errors.front();
+        int panel_returns = 0, panel_boxed = 0;
+        for (std::size_t c = 0; c < labels.size(); ++c) {
+            if (!scan.valid[c] || labels[c] != panel) continue;
+            ++panel_returns;
+            const Eigen::Vector3d p_level =
+                result.floor.T_level_robot *
+                geometry::CellPointInRobot(scan, static_cast<int>(c) / geometry.points_per_slice,
+                                           static_cast<int>(c) % geometry.points_per_slice);
+            panel_boxed += InSomeBox(result, p_level) ? 1 : 0;
+        }
+        std::printf("[ panel    ] own edge fraction <= %.2f: %d returns, %d in boxes\n",
+                    own_fraction, panel_returns, panel_boxed);
+        EXPECT_GT(panel_returns, 50);
+        if (own_fraction < 0.5) {
+            EXPECT_GE(panel_boxed, panel_returns * 98 / 100);
+        } else {
+            // Sanity of the scene: without the edge test the panel is taken for wall (it lies
+            // on the partition's plane and on a vertical plane of its own, 1.5 m tall), so the
+            // edge test is what keeps it an object.
+            EXPECT_LT(panel_boxed, panel_returns / 2);
+        }
+    }
 }
 
 }  // namespace
