@@ -17,8 +17,8 @@ namespace {
 // rest is hidden by something nearer or by the edge of the field of view, and says nothing
 // about where the surface ends.
 template <typename Member>
-double OwnEdgeFraction(const std::vector<std::uint32_t>& cells, const WallGroup& g,
-                       Member member, const SegmentationInput& in, const SegmentationConfig& c) {
+double OwnEdgeFraction(const std::vector<std::uint32_t>& cells, const WallGroup& g, Member member,
+                       const SegmentationInput& in, const SegmentationConfig& c) {
     const int slices = in.rays.Slices(), rays = in.rays.PointsPerSlice();
     constexpr int kNeighbours[4][2] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
     int boundary = 0, own = 0;
@@ -41,9 +41,8 @@ double OwnEdgeFraction(const std::vector<std::uint32_t>& cells, const WallGroup&
             }
             const bool nearer =
                 (q.cast<double>() - in.rays.Origin(ns)).norm() < range - c.occluder_step_m;
-            const bool on_plane =
-                std::abs(g.normal.dot(in.T_level_robot * q.cast<double>()) - g.offset_m) <=
-                c.occluder_step_m;
+            const bool on_plane = std::abs(g.normal.dot(in.T_level_robot * q.cast<double>()) -
+                                           g.offset_m) <= c.occluder_step_m;
             own += nearer || on_plane ? 0 : 1;
         }
     }
@@ -68,11 +67,11 @@ const WallGroup* KnownWallPlaneOf(const std::vector<Eigen::Vector3d>& points,
 }
 
 // A point set on the plane of a known wall with no edge of its own is a piece of that wall seen
-// through an opening. A point set one vertical plane explains is a piece of wall that yielded no surface (seen at
-// grazing incidence, or between occluders) when the wall rules call it a wall, or when the scan
-// saw no edge of its own: a wall seen through a door or between furniture is bounded all round
-// by the door frame, the floor in front of its foot, occluders and the field of view, so its
-// narrowness and height say nothing; an object seen there shows at least its top edge or a side
+// through an opening. A point set one vertical plane explains is a piece of wall that yielded no
+// surface (seen at grazing incidence, or between occluders) when the wall rules call it a wall, or
+// when the scan saw no edge of its own: a wall seen through a door or between furniture is bounded
+// all round by the door frame, the floor in front of its foot, occluders and the field of view, so
+// its narrowness and height say nothing; an object seen there shows at least its top edge or a side
 // the rays passed. Pieces lower than wall_min_height_m stay objects (the plinth of a piece of
 // furniture behind the plane of a wall).
 template <typename Member>

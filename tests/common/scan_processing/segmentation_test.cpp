@@ -220,8 +220,8 @@ TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
             wall += labels[cell] == kLabelWall ? 1 : 0;
             on_chair += labels[cell] == chair ? 1 : 0;
         }
-        std::printf("[ box      ] %zu returns, %d on walls, %d on the chair\n", o.cells.size(), wall,
-                    on_chair);
+        std::printf("[ box      ] %zu returns, %d on walls, %d on the chair\n", o.cells.size(),
+                    wall, on_chair);
         EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
             << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
         chair_boxed += on_chair;
