@@ -219,7 +219,12 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // as the cluster's dominant vertical plane). Defects left:
 // - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
 //   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
-//   leg, so top and far leg stay apart (dense samples and top columns < 98 %).
+//   leg, so top and far leg stay apart (dense samples 94 %, top columns 83 % < 98 %). The top is
+//   seen by slice 125 only, rays 54-59 (7.8-8.0 m, its near edge); slice 126 passes over it and
+//   ray 60 of slice 125 passes beside it. The far leg is ray 61, slices 116-122 (z 0.10-0.49 m);
+//   slices 123-125 of ray 61 pass it (hit a column 13.8 m away). So the far leg lies two rays
+//   beside the top's seen part, outside every shadow behind it: merging a top with the first
+//   lower grounded cluster its uncapped shadow reaches (tried) does not join them.
 // - Area ratio > 6 of objects that are small or thin for their range: hanging_sign (1.5 x
 //   0.05 m, cluttered_hall 0, 1, 2: 9.9-13), box_small_2 at 9.9 m (cluttered_hall 0: 7.8),
 //   box_small_1 at 9.5 m (cluttered_hall 2: 6.5), chair_2_back (castle_hall 2: 6.0). A box
