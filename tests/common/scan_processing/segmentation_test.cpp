@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/scan_processing/BoxCoverage.hpp"
 #include "common/scan_processing/SceneEvaluation.hpp"
 #include "common/scan_processing/SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
@@ -183,6 +184,136 @@ TEST(Segmentation, WallStripSeenThroughASlotIsNoObject) {
         crate_boxed = crate_boxed || on_crate > 0;
     }
     EXPECT_TRUE(crate_boxed);
+}
+
+
+// Far away a depth jump passes the link tests: through a 0.5 m door in a partition 10 m ahead
+// the scan sees a strip of the back wall 26 m away, three rays wide (too few for lines), and a
+// 0.8 m box 1 m in front of it. Neighbouring rays (1 deg) are 0.45 m apart there, so box and
+// strip link into one cluster that no vertical plane explains (without the split its box holds
+// 34 wall returns and 8 of the box). The strip is the cluster's dominant vertical plane, meets
+// the box only across depth jumps and has no edge of its own: it is wall; the box stays.
+TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 26.0, -4.0, 4.0, 3.0);
+    scene.AddWall({10.0, -2.125}, 3.75, 0.2, geometry::DegToRad(90.0), 0.0, 3.0);
+    scene.AddWall({10.0, 2.125}, 3.75, 0.2, geometry::DegToRad(90.0), 0.0, 3.0);
+    const int chair = scene.AddBox("chair", {24.6, 0.3}, {0.8, 0.8}, 0.0, 0.0, 0.8);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 5u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    int back_wall_returns = 0, chair_returns = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p = geometry::CellPointInRobot(
+            scan, static_cast<int>(c) / geometry.points_per_slice,
+            static_cast<int>(c) % geometry.points_per_slice);
+        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 25.0) ++back_wall_returns;
+        if (scan.valid[c] && labels[c] == chair) ++chair_returns;
+    }
+    EXPECT_GT(back_wall_returns, 20) << "the door shows the back wall";
+    int chair_boxed = 0;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_chair = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_chair += labels[cell] == chair ? 1 : 0;
+        }
+        std::printf("[ box      ] %zu returns, %d on walls, %d on the chair\n", o.cells.size(),
+                    wall, on_chair);
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        chair_boxed += on_chair;
+    }
+    std::printf("[ chair    ] %d returns, %d in boxes\n", chair_returns, chair_boxed);
+    EXPECT_GE(chair_returns, 8);
+    EXPECT_GE(chair_boxed, chair_returns * 4 / 5);
+}
+
+
+// A wall's plane runs on beyond what its surfaces showed: through a 0.3 x 0.3 m hatch in a
+// partition 6 m ahead the scan sees a spot of the room's north wall in the next room, three rays
+// wide and lower than wall_min_height_m, so neither its own plane nor the wall rules make it a
+// wall. It lies on the plane of the north wall the classification found in front of the
+// partition, and every neighbouring ray hits the nearer partition: wall, not an object.
+TEST(Segmentation, SpotOfAKnownWallSeenThroughAHatchIsNoObject) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 12.0, -3.0, 3.0, 2.5);
+    const double yaw = geometry::DegToRad(90.0);
+    scene.AddWall({6.0, -0.6}, 4.8, 0.1, yaw, 0.0, 2.5);
+    scene.AddWall({6.0, 2.55}, 0.9, 0.1, yaw, 0.0, 2.5);
+    scene.AddWall({6.0, 1.95}, 0.3, 0.1, yaw, 0.0, 0.7);
+    scene.AddWall({6.0, 1.95}, 0.3, 0.1, yaw, 1.0, 2.5);
+    const int crate = scene.AddBox("crate", {3.0, -1.5}, {0.6, 0.6}, 0.0, 0.0, 0.6);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 3u, &labels);
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    int spot_returns = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p = geometry::CellPointInRobot(
+            scan, static_cast<int>(c) / geometry.points_per_slice,
+            static_cast<int>(c) % geometry.points_per_slice);
+        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 6.5 && p.y() > 2.9) ++spot_returns;
+    }
+    EXPECT_GE(spot_returns, 5) << "the hatch shows the north wall beyond the partition";
+    bool crate_boxed = false;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_crate = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_crate += labels[cell] == crate ? 1 : 0;
+        }
+        std::printf("[ box      ] %zu returns, %d on walls\n", o.cells.size(), wall);
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        crate_boxed = crate_boxed || on_crate > 0;
+    }
+    std::printf("[ spot     ] %d returns\n", spot_returns);
+    EXPECT_TRUE(crate_boxed);
+}
+
+
+// The counterpart: a 1 x 1.5 m panel standing in line with a partition, beyond its end, its face
+// on the partition's plane. The rays passed its top and both its sides (edges of its own), so it
+// stays an object although every return lies on the plane of a wall.
+TEST(Segmentation, PanelOnTheLineOfAWallButWithEdgesOfItsOwnStaysAnObject) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 10.0, -4.0, 4.0, 2.5);
+    scene.AddWall({1.0, 1.55}, 6.0, 0.1, 0.0, 0.0, 2.5);  // face y = 1.5, x -2..4
+    const int panel = scene.AddBox("panel", {5.5, 1.525}, {1.0, 0.05}, 0.0, 0.0, 1.5);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 9u, &labels);
+    for (double own_fraction : {0.05, 1.0}) {
+        ScanProcessingConfig config;
+        config.segmentation.wall_max_own_edge_fraction = own_fraction;
+        const ScanProcessingResult result = ProcessScan(scan, config);
+        ASSERT_TRUE(result.ok) << result.errors.front();
+        int panel_returns = 0, panel_boxed = 0;
+        for (std::size_t c = 0; c < labels.size(); ++c) {
+            if (!scan.valid[c] || labels[c] != panel) continue;
+            ++panel_returns;
+            const Eigen::Vector3d p_level =
+                result.floor.T_level_robot *
+                geometry::CellPointInRobot(scan, static_cast<int>(c) / geometry.points_per_slice,
+                                           static_cast<int>(c) % geometry.points_per_slice);
+            panel_boxed += InSomeBox(result, p_level) ? 1 : 0;
+        }
+        std::printf("[ panel    ] own edge fraction <= %.2f: %d returns, %d in boxes\n",
+                    own_fraction, panel_returns, panel_boxed);
+        EXPECT_GT(panel_returns, 50);
+        if (own_fraction < 0.5) {
+            EXPECT_GE(panel_boxed, panel_returns * 98 / 100);
+        } else {
+            // Sanity of the scene: without the edge test the panel is taken for wall (it lies
+            // on the partition's plane and on a vertical plane of its own, 1.5 m tall), so the
+            // edge test is what keeps it an object.
+            EXPECT_LT(panel_boxed, panel_returns / 2);
+        }
+    }
 }
 
 }  // namespace

@@ -202,7 +202,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 // Poses: each world's start pose (0) and the first seeded random poses where the robot fits.
 INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
-                         ::testing::Values(Case{"castle_hall", 3}, Case{"small_room", 0},
+                         ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
+                                           Case{"castle_hall", 3}, Case{"small_room", 0},
                                            Case{"small_room", 1}, Case{"small_room", 2},
                                            Case{"cluttered_hall", 3},
                                            Case{"cluttered_hall", 4, 721}),
@@ -214,10 +215,16 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // floor growth (cluttered_hall 4) and missing a corner (cluttered_hall 0), counter_n split at
 // grazing incidence (cluttered_hall 1), wall strips seen through openings between occluders
 // (cluttered_hall 2, castle_hall 0), standing tables' top corners beside a leg (castle_hall 0,
-// 2). Defects left:
+// 2), wall strips far away linked to an object across a depth jump (castle_hall 0, 1: split off
+// as the cluster's dominant vertical plane). Defects left:
 // - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
 //   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
-//   leg, so top and far leg stay apart (dense samples and top columns < 98 %).
+//   leg, so top and far leg stay apart (dense samples 94 %, top columns 83 % < 98 %). The top is
+//   seen by slice 125 only, rays 54-59 (7.8-8.0 m, its near edge); slice 126 passes over it and
+//   ray 60 of slice 125 passes beside it. The far leg is ray 61, slices 116-122 (z 0.10-0.49 m);
+//   slices 123-125 of ray 61 pass it (hit a column 13.8 m away). So the far leg lies two rays
+//   beside the top's seen part, outside every shadow behind it: merging a top with the first
+//   lower grounded cluster its uncapped shadow reaches (tried) does not join them.
 // - Area ratio > 6 of objects that are small or thin for their range: hanging_sign (1.5 x
 //   0.05 m, cluttered_hall 0, 1, 2: 9.9-13), box_small_2 at 9.9 m (cluttered_hall 0: 7.8),
 //   box_small_1 at 9.5 m (cluttered_hall 2: 6.5), chair_2_back (castle_hall 2: 6.0). A box
@@ -227,17 +234,19 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   ray's farther hit (up to max_edge_extension_m). The bound is unreasonable for them; it is
 //   kept as it is until it is restated in terms of the ray spacing (none of these is required:
 //   the excess bound, 1.2 m, holds for all of them).
-// - castle_hall 0, 1, 4: pieces of walls that still become boxes: the vestibule_salon_wall strip
-//   at 17 m through a door is linked to 5 returns of armchair_1 in front (no longer one plane),
-//   the outer_walls piece in pose 1 holds an object's returns too, the hall_north_wall strip
-//   23 m to the side (pose 4) has 22 % of its boundary where the neighbouring return lies
-//   farther and off its plane (taken for an edge of its own), and a column of nearly identical
-//   returns of the sideways rays (pose 4, 28 m) fits no plane.
+// - castle_hall 4: a piece of wall that still becomes a box: the jamb of the salon door in
+//   hall_north_wall, 23 m to the side, is all the scan saw of that wall (1166 returns of the
+//   sideways rays, z 0.47-1.62 m between the bottom and the top of the field of view). It is
+//   0.4 m deep, narrower than wall_min_width_m (0.6 m), and the rays passed both its ends (22 %
+//   of its boundary is an edge of its own): from this one view it cannot be told from the facet
+//   of a 0.4 m square pillar, which must stay an object. Only the wall's face, seen in another
+//   scan of the map, can tell. (Fixed: a spot of the salon's east wall 28 m away seen through
+//   that door, 115 nearly identical returns no plane fits, lies on the plane of the hall's east
+//   wall beyond its seen extent and is taken as that wall.)
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
     ::testing::Values(Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
-                      Case{"cluttered_hall", 2}, Case{"castle_hall", 0},
-                      Case{"castle_hall", 1}, Case{"castle_hall", 2},
+                      Case{"cluttered_hall", 2}, Case{"castle_hall", 2},
                       Case{"castle_hall", 4, 721}),
     CaseName);
 
