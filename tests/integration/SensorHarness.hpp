@@ -23,15 +23,6 @@ namespace ariadne::test {
 
 using namespace std::chrono_literals;
 
-/// BinaryDir()/test-data/<suite>.<test>/<name>, created empty: files a test writes and reads
-/// back (TestLogDir() is emptied by every process spec that names it).
-inline std::filesystem::path TestDataDir(const std::string& name) {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName() / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 /// Starts ariadne-sensor with `args` on the lease's domain; waits for its READY line.
 inline std::unique_ptr<Process> StartSensor(std::vector<std::string> args,
                                             const DomainLease& domain) {

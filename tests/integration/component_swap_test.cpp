@@ -19,12 +19,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::filesystem::path FreshDir(const std::string& name) {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName() / name;
-    std::filesystem::remove_all(dir);
-    return dir;
-}
-
 nlohmann::json ReadJson(const std::filesystem::path& file) {
     std::ifstream in(file);
     return nlohmann::json::parse(in, nullptr, false);
@@ -54,7 +48,7 @@ std::vector<std::string> WithDomain(std::vector<std::string> args, const DomainL
 // land where the run's did and the map must cover what the run's covered.
 TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBackend) {
     const auto logs = TestLogDir();
-    const auto first = FreshDir("first");
+    const auto first = TestDataDir("first", false);
     Process run(
         ProcessSpec{"explore-inprocess",
                     BinaryDir() / "bin" / "ariadne",
@@ -69,7 +63,7 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
     ASSERT_GE(n, 3u);
 
     DomainLease domain(CurrentTestName());
-    const auto second = FreshDir("replayed");
+    const auto second = TestDataDir("replayed", false);
     Process sensor(ProcessSpec{"sensor",
                                BinaryDir() / "bin" / "ariadne-sensor",
                                WithDomain({"--backend", "replay", "--dir",
@@ -129,7 +123,7 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
 TEST(ComponentSwap, IdealMotorDrivesTheMissionWithoutOdometryError) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    const auto out = FreshDir("run");
+    const auto out = TestDataDir("run", false);
     Process sensor(ProcessSpec{
         "sensor",
         BinaryDir() / "bin" / "ariadne-sensor",

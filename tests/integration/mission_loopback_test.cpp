@@ -24,12 +24,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::filesystem::path FreshDir(const std::string& name) {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName() / name;
-    std::filesystem::remove_all(dir);
-    return dir;
-}
-
 nlohmann::json ReadReport(const std::filesystem::path& out) {
     std::ifstream in(out / "report.json");
     return nlohmann::json::parse(in, nullptr, false);
@@ -73,7 +67,7 @@ constexpr double kMinCoverage = 0.90;
 
 TEST(MissionLoopback, SmallRoomExploredAsThreeProcessesThroughExplore) {
     DomainLease domain(CurrentTestName());
-    const auto out = FreshDir("run");
+    const auto out = TestDataDir("run", false);
     Process explore(ProcessSpec{"explore",
                                 BinaryDir() / "bin" / "ariadne",
                                 {"--domain", std::to_string(domain.id()), "explore", "--world",
@@ -143,7 +137,7 @@ TEST(MissionLoopback, SmallRoomExploredAsThreeProcessesThroughExplore) {
 void KillMidRun(const std::string& victim, const std::string& lost_kind) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    const auto out = FreshDir("run");
+    const auto out = TestDataDir("run", false);
     const std::vector<std::string> dds = {"--domain", std::to_string(domain.id())};
     auto args = [&](std::vector<std::string> a) {
         a.insert(a.end(), dds.begin(), dds.end());
@@ -211,7 +205,7 @@ std::size_t CountIn(const std::string& text, const std::string& needle) {
 TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    const auto out = FreshDir("run");
+    const auto out = TestDataDir("run", false);
     const std::vector<std::string> dds = {"--domain", std::to_string(domain.id())};
     auto args = [&](std::vector<std::string> a) {
         a.insert(a.end(), dds.begin(), dds.end());

@@ -30,13 +30,4 @@ inline CliOutcome RunAriadne(std::vector<std::string> args, std::chrono::seconds
     return {status.value_or(-1), p.Stdout(), p.Stderr()};
 }
 
-/// An empty folder for the current test's files (TestLogDir() is emptied by every process spec
-/// that names it, so files that must outlive one run go here).
-inline std::filesystem::path FreshOutputDir() {
-    const auto dir = BinaryDir() / "test-data" / CurrentTestName();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 }  // namespace ariadne::test

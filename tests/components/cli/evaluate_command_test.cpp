@@ -16,7 +16,7 @@ using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
 TEST(EvaluateCommand, AgreesWithTheSummaryExploreWrote) {
-    const auto run = FreshOutputDir() / "run";
+    const auto run = TestDataDir() / "run";
     const CliOutcome explore = RunAriadne({"explore", "--inprocess", "--world", "small_room", "--out",
                                      run.string(), "--resolution", "181x128", "--seed", "3"},
                                     240s);
@@ -55,7 +55,7 @@ TEST(EvaluateCommand, AgreesWithTheSummaryExploreWrote) {
 }
 
 TEST(EvaluateCommand, RefusesMissingAndMalformedFilesNamingThem) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     CliOutcome o =
         RunAriadne({"evaluate", "--world", "small_room", "--run", (dir / "none").string()}, 30s);
     EXPECT_EQ(o.status, 2);

@@ -42,7 +42,7 @@ std::filesystem::path WriteRoomMap(const std::filesystem::path& dir) {
 }
 
 TEST(PlanCommand, PlansAViewTowardsTheUnseenEdgeOutsideTheBoxes) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const auto map = WriteRoomMap(dir);
     geometry::OrientedBox table;  // a 2 x 5 m block over the west half of the east part
     table.center_xy = {5.0, 1.0};
@@ -74,7 +74,7 @@ TEST(PlanCommand, PlansAViewTowardsTheUnseenEdgeOutsideTheBoxes) {
 }
 
 TEST(PlanCommand, SameSeedSamePlanOtherSeedOtherCandidates) {
-    const auto map = WriteRoomMap(FreshOutputDir());
+    const auto map = WriteRoomMap(TestDataDir());
     const std::vector<std::string> base = {"--map", map.string(), "--pose", "2,2.5,0", "--brief"};
     auto with = [&](std::vector<std::string> extra) {
         extra.insert(extra.begin(), base.begin(), base.end());
@@ -93,7 +93,7 @@ TEST(PlanCommand, SameSeedSamePlanOtherSeedOtherCandidates) {
 }
 
 TEST(PlanCommand, NoNextViewIsAnAnswerWithItsReason) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const auto map = WriteRoomMap(dir);
     const CliOutcome outside = Plan({"--map", map.string(), "--pose", "20,20,0", "--brief"});
     EXPECT_EQ(outside.status, 0) << outside.err;
@@ -115,7 +115,7 @@ TEST(PlanCommand, NoNextViewIsAnAnswerWithItsReason) {
 }
 
 TEST(PlanCommand, BadInputSaysWhatAndWhereAndExitsNonZero) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const auto map = WriteRoomMap(dir);
     CliOutcome o = Plan({"--map", (dir / "missing.geojson").string(), "--pose", "1,1,0"});
     EXPECT_EQ(o.status, 2);

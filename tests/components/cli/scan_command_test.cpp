@@ -23,7 +23,7 @@ CliOutcome Scan(std::vector<std::string> args) {
 }
 
 TEST(ScanCommand, WritesPlyUosAndImagesThatReadBack) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const auto ply = dir / "scan.ply";
     const CliOutcome o =
         Scan({"--world", "small_room", "--pose", "2.0,2.5,30", "--resolution", "181x128", "--seed",
@@ -70,7 +70,7 @@ TEST(ScanCommand, WritesPlyUosAndImagesThatReadBack) {
 }
 
 TEST(ScanCommand, SameSeedSameScanAndDefaultPoseIsTheWorldStart) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     for (const char* name : {"a.ply", "b.ply"}) {
         ASSERT_EQ(Scan({"--world", "small_room", "--resolution", "181x128", "--seed", "3", "--out",
                         (dir / name).string()})
@@ -86,7 +86,7 @@ TEST(ScanCommand, SameSeedSameScanAndDefaultPoseIsTheWorldStart) {
 }
 
 TEST(ScanCommand, BadInputIsExplained) {
-    const auto out = (FreshOutputDir() / "x.ply").string();
+    const auto out = (TestDataDir() / "x.ply").string();
     CliOutcome o = Scan({"--world", "atlantis", "--out", out});
     EXPECT_NE(o.status, 0);
     EXPECT_THAT(o.err, HasSubstr("atlantis"));

@@ -47,7 +47,7 @@ Eigen::Vector3d WorldToRobot(const geometry::Pose2& T_world_robot, double x, dou
 }
 
 TEST(SegmentCommand, SegmentsAScanOfSmallRoom) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const CliOutcome scan = Ariadne({"scan", "--world", "small_room", "--resolution", "181x256",
                                   "--seed", "5", "--uos", (dir / "uos").string()});
     ASSERT_EQ(scan.status, 0) << scan.err;
@@ -109,7 +109,7 @@ TEST(SegmentCommand, SegmentsAScanOfSmallRoom) {
 }
 
 TEST(SegmentCommand, BadInputIsExplained) {
-    const auto dir = FreshOutputDir();
+    const auto dir = TestDataDir();
     const std::string missing = (dir / "nothing_here.3d").string();
     CliOutcome o = Ariadne({"segment", missing, "--out", (dir / "seg").string()});
     EXPECT_EQ(o.status, 2);

@@ -247,6 +247,14 @@ std::string CurrentTestName() {
     return std::string(info->test_suite_name()) + "." + info->name();
 }
 
+std::filesystem::path TestDataDir(const std::string& name, bool create) {
+    auto dir = BinaryDir() / "test-data" / CurrentTestName();
+    if (!name.empty()) dir /= name;
+    std::filesystem::remove_all(dir);
+    if (create) std::filesystem::create_directories(dir);
+    return dir;
+}
+
 std::filesystem::path TestLogDir() {
     const auto dir = BinaryDir() / "test-logs" / CurrentTestName();
     std::filesystem::remove_all(dir);

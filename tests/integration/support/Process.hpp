@@ -88,4 +88,10 @@ std::filesystem::path TestLogDir();
 /// Name of the running gtest test, "Suite.Test".
 std::string CurrentTestName();
 
+/// BinaryDir()/test-data/<suite>.<test>/<name> (the test's own folder when name is empty),
+/// removed if it exists and created empty unless `create` is false (for a program that must
+/// create its output folder itself): files a test writes and reads back, which TestLogDir()
+/// would not keep (every process spec that names it empties it).
+std::filesystem::path TestDataDir(const std::string& name = {}, bool create = true);
+
 }  // namespace ariadne::test
