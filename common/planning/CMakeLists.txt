@@ -11,6 +11,7 @@ ariadne_add_library(planning
     Router.cpp
     SliceModel.cpp
     ViewSelection.cpp
+    ApproachView.cpp
     SlicePlanner.cpp
     NextBestView.cpp
     PlanJson.cpp

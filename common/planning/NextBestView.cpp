@@ -100,7 +100,11 @@ void Conclude(NextBestViewPlan& plan) {
     plan.rotation_rad = view.rotation_rad;
     plan.gain_rays = view.gain_rays;
     plan.score = view.score;
-    plan.reason = "slice " + std::to_string(*best) + " (" + FormatNumber(slice.height_m) +
+    plan.approach = view.approach;
+    if (slice.approach_target) {
+        plan.approach_target = slice.candidates[*slice.approach_target].T_map_view;
+    }
+    plan.reason = std::string(view.approach ? "approach view: " : "") + "slice " + std::to_string(*best) + " (" + FormatNumber(slice.height_m) +
                   " m) has the highest combined score " + FormatNumber(slice.combined_score) +
                   (view.routed ? ", reached through waypoints" : ", reached directly");
 }

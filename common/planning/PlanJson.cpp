@@ -37,6 +37,7 @@ json CandidateToJson(const Candidate& c) {
             {"path_length_m", Number(c.path_length_m)},
             {"rotation_rad", Number(c.rotation_rad)},
             {"routed", c.routed},
+            {"approach", c.approach},
             {"status", std::string(ToString(c.status))},
             {"reason", c.reason}};
 }
@@ -51,6 +52,7 @@ json SliceToJson(const SlicePlan& s, bool include_candidates) {
                 {"num_candidates", s.candidates.size()},
                 {"chosen_candidate", s.chosen ? json(*s.chosen) : json(nullptr)},
                 {"waypoints", PointsToJson(s.waypoints_m)},
+                {"approach_target", s.approach_target ? json(*s.approach_target) : json(nullptr)},
                 {"reachability_checks", s.reachability_checks},
                 {"budget_exhausted", s.budget_exhausted},
                 {"combined_gain_rays", s.combined_gain_rays},
@@ -88,6 +90,9 @@ json PlanToJson(const NextBestViewPlan& plan, bool include_candidates) {
             {"rotation_rad", Number(plan.rotation_rad)},
             {"gain_rays", plan.gain_rays},
             {"score", Number(plan.score)},
+            {"approach", plan.approach},
+            {"approach_target",
+             plan.approach ? PoseToJson(plan.approach_target) : json(nullptr)},
             {"config_errors", plan.config_errors},
             {"slices", std::move(slices)}};
 }

@@ -44,6 +44,8 @@ std::string_view ToString(CandidateStatus status) {
             return "gain_below_threshold";
         case CandidateStatus::kOverlapTooSmall:
             return "overlap_too_small";
+        case CandidateStatus::kBeyondStepLimit:
+            return "beyond_step_limit";
         case CandidateStatus::kUnreachable:
             return "unreachable";
         case CandidateStatus::kCheckBudgetExhausted:

@@ -40,6 +40,7 @@ enum class CandidateStatus : std::uint8_t {
     kFootprintHitsBox,      ///< the inflated footprint overlaps an object box
     kGainBelowThreshold,    ///< V(p) below the gain threshold
     kOverlapTooSmall,       ///< too few rays of the chosen fan hit seen edges
+    kBeyondStepLimit,       ///< farther than max_view_step_m from every scan position
     kUnreachable,           ///< neither the direct trajectory nor a route is collision-free
     kCheckBudgetExhausted,  ///< not checked: max_reachability_checks was used up
 };
@@ -58,6 +59,7 @@ struct Candidate {
     double path_length_m = std::numeric_limits<double>::quiet_NaN();  ///< d used in score, m
     double rotation_rad = std::numeric_limits<double>::quiet_NaN();   ///< rotation used, rad
     bool routed = false;  ///< reached through waypoints, not directly
+    bool approach = false;  ///< an approach view on the way to a view beyond the step limit
     CandidateStatus status = CandidateStatus::kNotChecked;
     std::string reason;  ///< why it was rejected or not chosen
 };
@@ -81,6 +83,8 @@ struct SlicePlan {
     std::vector<Candidate> candidates;         ///< in the order drawn
     std::optional<std::size_t> chosen;         ///< index into candidates
     std::vector<Eigen::Vector2d> waypoints_m;  ///< route to the chosen view, final point included
+    /// When the chosen view is an approach view: the candidate beyond the step limit it leads to.
+    std::optional<std::size_t> approach_target;
     std::size_t reachability_checks = 0;       ///< calls of the injected check
     bool budget_exhausted = false;             ///< the check budget ran out before proof of optimum
     int combined_gain_rays = 0;                ///< chosen view's gain summed over every slice
@@ -102,6 +106,8 @@ struct NextBestViewPlan {
     double rotation_rad = 0.0;          ///< rad
     int gain_rays = 0;                  ///< V of the chosen slice
     double score = 0.0;                 ///< exact score in the chosen slice
+    bool approach = false;  ///< the view is an approach view (on the way to approach_target)
+    geometry::Pose2 approach_target;  ///< the view beyond the step limit it leads to
     bool reachability_checked = false;  ///< false when no check was injected
     std::uint64_t seed = 0;
     std::vector<SlicePlan> slices;           ///< one per input slice, same order

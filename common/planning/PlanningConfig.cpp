@@ -56,6 +56,17 @@ void ValidateRobot(const RobotShapeConfig& robot, std::vector<std::string>& erro
     }
 }
 
+void ValidateApproach(const ApproachConfig& approach, std::vector<std::string>& errors) {
+    if (!approach.enabled) return;
+    if (approach.max_targets < 1) errors.push_back("approach.max_targets must be at least 1");
+    if (approach.max_views_per_target < 1) {
+        errors.push_back("approach.max_views_per_target must be at least 1");
+    }
+    RequirePositive(approach.sample_step_m, "approach.sample_step_m", errors);
+    RequireNonNegative(approach.min_progress_m, "approach.min_progress_m", errors);
+    if (approach.max_checks < 1) errors.push_back("approach.max_checks must be at least 1");
+}
+
 void ValidateRouter(const RouterConfig& router, std::vector<std::string>& errors) {
     RequirePositive(router.resolution_m, "router.resolution_m", errors);
     RequirePositive(router.max_route_radius_m, "router.max_route_radius_m", errors);
@@ -97,6 +108,7 @@ std::vector<std::string> Validate(const PlanningConfig& config) {
         errors.push_back("max_reachability_checks must be at least 1");
     }
     if (config.max_slices < 1) errors.push_back("max_slices must be at least 1");
+    ValidateApproach(config.approach, errors);
     return errors;
 }
 

@@ -53,6 +53,21 @@ struct RouterConfig {
     double clearance_weight = 2.0;      ///< extra cost for passing closer than the turning radius
 };
 
+/// Approach views (beyond the paper): when no reachable view within max_view_step_m of the
+/// scans sees unseen edges, but views beyond that limit do, the robot is sent part of the way
+/// along the route to one of them, to the farthest position still within the step limit, so
+/// that each scan keeps its overlap for registration and the next one can go farther.
+struct ApproachConfig {
+    bool enabled = true;                   ///< false: the planner gives up as in the paper
+    std::size_t max_targets = 5;           ///< gaining views beyond the limit tried, best first
+    std::size_t max_views_per_target = 4;  ///< positions on one route tried, farthest first
+    double sample_step_m = 0.25;           ///< spacing of the positions tried along a route, m
+    /// An approach view lies at least this far along the route from the robot: nearer ones
+    /// would not bring the next scan's step limit closer to the target. m
+    double min_progress_m = 1.0;
+    std::size_t max_checks = 60;  ///< calls of the reachability check for approach views
+};
+
 /// Everything the next-best-view planner needs besides its input.
 struct PlanningConfig {
     std::size_t num_candidates = 200;  ///< nc, positions drawn per slice
@@ -83,6 +98,7 @@ struct PlanningConfig {
     /// footprint free), so that it can take the scan's heading and leave again; false: the
     /// footprint at the view's heading only has to fit.
     bool view_needs_turning_room = true;
+    ApproachConfig approach;  ///< views towards unseen edges beyond the step limit
     std::size_t max_reachability_checks = 200;  ///< calls of the reachability check per slice
     std::size_t max_slices = 5;                 ///< upper bound on the number of slices accepted
 };

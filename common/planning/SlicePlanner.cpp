@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "planning/ApproachView.hpp"
 #include "planning/CandidateSampler.hpp"
 #include "planning/Format.hpp"
 #include "planning/RobotFootprint.hpp"
@@ -72,13 +73,6 @@ void DrawCandidates(SlicePlan& plan, const SliceModel& model,
     }
 }
 
-// Distance from p to the nearest scan position (+inf without any), m.
-double StepFromScans(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& scans_m) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector2d& s : scans_m) best = std::min(best, (p - s).norm());
-    return best;
-}
-
 void RateCandidates(SlicePlan& plan, SliceModel& model,
                     const std::vector<geometry::OrientedBox>& obstacles,
                     const geometry::Pose2& robot, const PlanningConfig& config,
@@ -110,9 +104,10 @@ void RateCandidates(SlicePlan& plan, SliceModel& model,
             Reject(c, CandidateStatus::kOverlapTooSmall,
                    std::to_string(c.overlap_rays) + " rays on seen edges, need " +
                        std::to_string(min_overlap) + " to register");
-        } else if (const double step = StepFromScans(c.T_map_view.Translation(), scan_positions_m);
+        } else if (const double step =
+                       DistanceToNearest(c.T_map_view.Translation(), scan_positions_m);
                    !scan_positions_m.empty() && step > config.max_view_step_m) {
-            Reject(c, CandidateStatus::kOverlapTooSmall,
+            Reject(c, CandidateStatus::kBeyondStepLimit,
                    FormatNumber(step) + " m from the nearest scan, more than " +
                        FormatNumber(config.max_view_step_m) + " m: too far to register");
         } else {
@@ -123,13 +118,14 @@ void RateCandidates(SlicePlan& plan, SliceModel& model,
 
 // Status when no candidate survived rating; false when some did.
 bool NoViableView(SlicePlan& plan, int min_gain) {
-    std::size_t free = 0, gaining = 0, viable = 0;
+    std::size_t free = 0, gaining = 0, viable = 0, beyond = 0;
     for (const Candidate& c : plan.candidates) {
         const bool blocked = c.status == CandidateStatus::kFootprintHitsBox ||
                              c.status == CandidateStatus::kFootprintHitsEdge;
         free += !blocked;
         gaining += !blocked && c.gain_rays >= min_gain;
         viable += c.status == CandidateStatus::kNotChecked;
+        beyond += c.status == CandidateStatus::kBeyondStepLimit;
     }
     if (viable > 0) return false;
     const std::string drawn = std::to_string(plan.candidates.size()) + " candidates drawn";
@@ -139,13 +135,20 @@ bool NoViableView(SlicePlan& plan, int min_gain) {
     } else if (gaining > 0) {
         plan.status = PlanStatus::kInsufficientOverlap;
         plan.reason = drawn + ", " + std::to_string(gaining) +
-                      " see unseen edges but too little of the map to register";
+                      " see unseen edges but too little of the map to register (" +
+                      std::to_string(beyond) + " of them beyond the step limit)";
     } else {
         plan.status = PlanStatus::kGainBelowThreshold;
         plan.reason = drawn + ", " + std::to_string(free) + " free, none sees " +
                       std::to_string(min_gain) + " or more rays of unseen edge";
     }
     return true;
+}
+
+// The slice's outcome once an approach view was found (the reason says why it was needed).
+void ApproachChosen(SlicePlan& plan) {
+    plan.reason = "approach view " + std::to_string(*plan.chosen) + " chosen (" + plan.reason + ")";
+    plan.status = PlanStatus::kOk;
 }
 
 }  // namespace
@@ -168,20 +171,30 @@ SlicePlan PlanSlice(SliceModel& model, const std::vector<geometry::OrientedBox>&
     start = Clock::now();
     RateCandidates(plan, model, obstacles, T_map_robot, config, scan_positions_m);
     plan.times.gain_ms = MsSince(start);
-    if (NoViableView(plan, MinGainRays(config))) return plan;
-
     start = Clock::now();
+    if (NoViableView(plan, MinGainRays(config))) {
+        if (PlanApproachView(plan, model, obstacles, T_map_robot, config, check,
+                             scan_positions_m)) {
+            ApproachChosen(plan);
+        }
+        plan.times.selection_ms = MsSince(start);
+        return plan;
+    }
     SelectView(plan, model, obstacles, T_map_robot, config, check);
-    plan.times.selection_ms = MsSince(start);
-    if (plan.chosen) {
-        plan.status = PlanStatus::kOk;
-        plan.reason = "view " + std::to_string(*plan.chosen) + " chosen";
-    } else {
+    if (!plan.chosen) {
         plan.status = PlanStatus::kNoReachableView;
         plan.reason = "no view that sees unseen edges can be reached (" +
                       std::to_string(plan.reachability_checks) + " checks" +
                       (plan.budget_exhausted ? ", check budget exhausted)" : ")");
+        if (PlanApproachView(plan, model, obstacles, T_map_robot, config, check,
+                             scan_positions_m)) {
+            ApproachChosen(plan);
+        }
+    } else {
+        plan.status = PlanStatus::kOk;
+        plan.reason = "view " + std::to_string(*plan.chosen) + " chosen";
     }
+    plan.times.selection_ms = MsSince(start);
     return plan;
 }
 

@@ -266,11 +266,21 @@ TEST(NextBestView, ViewsStayWithinTheStepLimitOfTheScans) {
     const auto free = PlanNextBestView(input, config, check);
     ASSERT_TRUE(free.has_view) << free.reason;
     EXPECT_GT(free.T_map_view.x_m - 2.0, config.max_view_step_m);
-    // Scanned only at the start: nothing registrable sees the far end.
+    // Scanned only at the start: nothing registrable sees the far end; without approach views
+    // the planner gives up.
     input.scan_positions_m = {{2, 3}};
-    const auto near = PlanNextBestView(input, config, check);
+    PlanningConfig paper = config;
+    paper.approach.enabled = false;
+    const auto near = PlanNextBestView(input, paper, check);
     EXPECT_FALSE(near.has_view);
     EXPECT_EQ(near.status, PlanStatus::kInsufficientOverlap) << near.reason;
+    // With them it goes part of the way, staying within the step limit (ApproachView tests).
+    const auto approach = PlanNextBestView(input, config, check);
+    ASSERT_TRUE(approach.has_view) << approach.reason;
+    EXPECT_TRUE(approach.approach);
+    EXPECT_LE((approach.T_map_view.Translation() - Eigen::Vector2d(2, 3)).norm(),
+              config.max_view_step_m + 1e-9);
+    EXPECT_GE(approach.T_map_view.x_m - 2.0, config.approach.min_progress_m);
     // A scan at x = 14 makes views up to x = 20 registrable, and those see the far end.
     input.scan_positions_m.push_back({14, 3});
     const auto relay = PlanNextBestView(input, config, check);

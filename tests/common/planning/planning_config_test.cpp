@@ -38,6 +38,12 @@ TEST(PlanningConfig, EveryBadFieldIsNamed) {
         {"score.c2_per_rad", [&](PlanningConfig& c) { c.score.c2_per_rad = nan; }},
         {"router.resolution_m", [](PlanningConfig& c) { c.router.resolution_m = 0.0; }},
         {"min_overlap_fraction", [](PlanningConfig& c) { c.min_overlap_fraction = 1.5; }},
+        {"approach.max_targets", [](PlanningConfig& c) { c.approach.max_targets = 0; }},
+        {"approach.max_views_per_target",
+         [](PlanningConfig& c) { c.approach.max_views_per_target = 0; }},
+        {"approach.sample_step_m", [](PlanningConfig& c) { c.approach.sample_step_m = 0.0; }},
+        {"approach.min_progress_m", [&](PlanningConfig& c) { c.approach.min_progress_m = nan; }},
+        {"approach.max_checks", [](PlanningConfig& c) { c.approach.max_checks = 0; }},
         {"min_gain_deg", [](PlanningConfig& c) { c.min_gain_deg = -1.0; }},
         {"max_reachability_checks", [](PlanningConfig& c) { c.max_reachability_checks = 0; }},
     };

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "PlanningFixtures.hpp"
+#include "planning/ApproachView.hpp"
+#include "planning/CandidateSampler.hpp"
+#include "planning/NextBestView.hpp"
+
+namespace ariadne::planning {
+namespace {
+
+using geometry::EdgeLabel;
+
+// A 6 m x 6 m room, a 2 m wide corridor east (y 2..4) to x = 12 and north (x 10..12) to
+// y = 12, whose end is the only unseen edge: 12 m from the room's middle, behind the bend, so
+// no view within the 6 m step limit of a scan in the room can see it.
+geometry::LabeledPolygon RoomAndBentCorridor() {
+    geometry::LabeledPolygon map;
+    map.outer = test::MakeRing(
+        {{0, 0}, {6, 0}, {6, 2}, {12, 2}, {12, 12}, {10, 12}, {10, 4}, {6, 4}, {6, 6}, {0, 6}});
+    map.outer.labels[4] = EdgeLabel::kUnseen;  // (12, 12) -> (10, 12)
+    return map;
+}
+
+const Eigen::Vector2d kUnseenMid(11.0, 12.0);
+
+// The planner must walk the robot towards the unseen end in steps that each stay within the
+// step limit of the scans so far, and then choose a view that sees it, from several starts and
+// candidate draws.
+TEST(ApproachView, ReachesAnUnseenEdgeBehindACorridorInRegistrableSteps) {
+    const PlanningConfig config;
+    for (const Eigen::Vector2d& start : {Eigen::Vector2d(3, 3), Eigen::Vector2d(1.5, 4.5),
+                                        Eigen::Vector2d(4.5, 1.2)}) {
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+            SCOPED_TRACE("start (" + std::to_string(start.x()) + ", " +
+                         std::to_string(start.y()) + "), seed " + std::to_string(seed));
+            PlanningInput input =
+                test::OneSlice({RoomAndBentCorridor()}, {start.x(), start.y(), 0.0});
+            input.scan_positions_m = {start};
+            const auto check = test::StraightSegmentCheck::For(input);
+            PlanningConfig step_config = config;
+            bool saw_it = false;
+            for (int step = 0; step < 5 && !saw_it; ++step) {
+                step_config.seed = DeriveSeed(seed, static_cast<std::uint64_t>(step));
+                const NextBestViewPlan plan = PlanNextBestView(input, step_config, check);
+                ASSERT_TRUE(plan.has_view) << "step " << step << ": " << plan.reason;
+                const Eigen::Vector2d view = plan.T_map_view.Translation();
+                EXPECT_LE(DistanceToNearest(view, input.scan_positions_m),
+                          config.max_view_step_m + 1e-9)
+                    << "step " << step;
+                if (plan.approach) {
+                    // Progress: nearer the unseen end than any scan so far, by a margin.
+                    EXPECT_LT((view - kUnseenMid).norm() + 1.0,
+                              DistanceToNearest(kUnseenMid, input.scan_positions_m))
+                        << "step " << step;
+                } else {
+                    EXPECT_GE(plan.gain_rays, MinGainRays(config));
+                    saw_it = true;
+                }
+                input.T_map_robot = plan.T_map_view;
+                input.scan_positions_m.push_back(view);
+            }
+            EXPECT_TRUE(saw_it) << "no view of the corridor's end after 5 steps";
+        }
+    }
+}
+
+// Without approach views (the paper's rule) the same start ends the mission.
+TEST(ApproachView, DisabledTheFarUnseenEdgeEndsTheMission) {
+    PlanningInput input = test::OneSlice({RoomAndBentCorridor()}, {3.0, 3.0, 0.0});
+    input.scan_positions_m = {{3.0, 3.0}};
+    PlanningConfig config;
+    config.approach.enabled = false;
+    const auto plan = PlanNextBestView(input, config, test::StraightSegmentCheck::For(input));
+    EXPECT_FALSE(plan.has_view);
+    EXPECT_EQ(plan.status, PlanStatus::kInsufficientOverlap) << plan.reason;
+}
+
+// A corridor blocked by a box: the target lies beyond the step limit and cannot be reached, so
+// there is no approach view, and the reason says so.
+TEST(ApproachView, AnUnreachableTargetGivesNoApproachView) {
+    PlanningInput input = test::OneSlice({RoomAndBentCorridor()}, {3.0, 3.0, 0.0},
+                                         {test::Box(8.0, 3.0, 0.6, 2.2)});
+    input.scan_positions_m = {{3.0, 3.0}};
+    const auto plan =
+        PlanNextBestView(input, PlanningConfig{}, test::StraightSegmentCheck::For(input));
+    EXPECT_FALSE(plan.has_view) << plan.reason;
+    EXPECT_NE(plan.reason.find("approach:"), std::string::npos) << plan.reason;
+}
+
+}  // namespace
+}  // namespace ariadne::planning
