@@ -1,5 +1,6 @@
 // bench_mission_explore [--worlds a,b] [--planners nbv,random,frontier] [--seeds N]
-//                       [--slices 256] [--max-scans N]
+//                       [--slices 256] [--max-scans N] [--approach 0|1]
+//                       [--max-unresolved-views N]
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
 // (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
@@ -56,6 +57,9 @@ int main(int argc, char** argv) {
                                        "cluttered_hall"};
     std::vector<std::string> planners = {"nbv", "random", "frontier"};
     int seeds = 3, slices = 256, max_scans = 60;
+    const planning::PlanningConfig defaults;
+    bool approach = defaults.approach.enabled;
+    int max_unresolved = defaults.exhaustion.max_unresolved_views;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
         if (key == "--worlds") worlds = Split(value);
@@ -63,6 +67,8 @@ int main(int argc, char** argv) {
         else if (key == "--seeds") seeds = std::atoi(value.c_str());
         else if (key == "--slices") slices = std::atoi(value.c_str());
         else if (key == "--max-scans") max_scans = std::atoi(value.c_str());
+        else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
+        else if (key == "--max-unresolved-views") max_unresolved = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
     }
     std::printf("| world | planner | runs | scans to 90 %% | path to 90 %%, m | scans to 95 %% | "
@@ -80,6 +86,8 @@ int main(int argc, char** argv) {
                 config.mission.seed = config.robot.seed = config.laser.seed =
                     static_cast<std::uint64_t>(seed);
                 config.mission.max_scans = max_scans;
+                config.mission.planning.approach.enabled = approach;
+                config.mission.planning.exhaustion.max_unresolved_views = max_unresolved;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =
@@ -94,9 +102,10 @@ int main(int argc, char** argv) {
                 plan_s.push_back(plan_ms / 1000.0);
                 wall_s.push_back(r.wall_time_s);
                 collisions += r.collisions;
-                std::fprintf(stderr, "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %s, %.1f s\n",
+                std::fprintf(stderr,
+                             "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %zu collisions, %s, %.1f s\n",
                              name.c_str(), planner.c_str(), seed, r.scans.size(), p,
-                             final_cov.back(), r.terminated.c_str(), r.wall_time_s);
+                             final_cov.back(), r.collisions, r.terminated.c_str(), r.wall_time_s);
             }
             const auto runs = static_cast<std::size_t>(seeds);
             std::printf("| %s | %s | %d | %s | %s | %s | %s | %s %% | %s | %s | %zu | %s | %s |\n",

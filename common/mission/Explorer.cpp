@@ -113,7 +113,7 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
 
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
-      objects_(config.objects) {}
+      objects_(config.objects), unresolved_(config.planning.exhaustion) {}
 
 Explorer::~Explorer() = default;
 
@@ -202,7 +202,13 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                                                     scan.T_odom_robot);
         const bool moved = d.Translation().norm() >= 0.01 ||
                            std::abs(d.yaw_rad) >= geometry::DegToRad(0.5);
-        stalled_drives_ = moved ? 0 : stalled_drives_ + 1;
+        // A drive that ended far from the view it was sent to was stopped on the way (a
+        // collision where the map shows free space); replanning there tends to repeat it.
+        const bool arrived =
+            !last_view_ || config_.max_arrival_error_m <= 0.0 ||
+            (last_view_->Translation() - result.T_map_robot.Translation()).norm() <=
+                config_.max_arrival_error_m;
+        stalled_drives_ = moved && arrived ? 0 : stalled_drives_ + 1;
     }
     t0 = Clock::now();
     Plan(result);
@@ -216,18 +222,37 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
         result.termination = "max_scans";
     }
     last_drive_from_.reset();
-    if (!result.finished) last_drive_from_ = scan.T_odom_robot;
+    last_view_.reset();
+    if (!result.finished) {
+        last_drive_from_ = scan.T_odom_robot;
+        last_view_ = result.choice.T_map_view;
+    }
     result.ok = true;
     return result;
 }
 
-void Explorer::Plan(ScanCycleResult& result) const {
+// The scan just merged was taken at the last planned view (if the drive got there and the scan
+// registered, so its polygon is where the view was): what that view was aimed at and is still
+// unseen counts one unresolved view.
+void Explorer::TrackUnresolved(const ScanCycleResult& result) {
+    if (aimed_view_ && result.registration.registered && !map_.slices().empty() &&
+        (aimed_view_->Translation() - result.T_map_robot.Translation()).norm() <=
+            config_.planning.exhaustion.reached_tolerance_m) {
+        unresolved_.AddOutcome(aimed_targets_m_, mapping::Edges(map_.slices().front().data()));
+    }
+    aimed_view_.reset();
+    aimed_targets_m_.clear();
+}
+
+void Explorer::Plan(ScanCycleResult& result) {
+    TrackUnresolved(result);
     planning::PlanningInput input;
     for (const mapping::LabeledMap& slice : map_.slices()) {
         input.slices.push_back({slice.spec().height_m, slice.polygons()});
     }
     if (config_.objects_as_obstacles) input.boxes = objects_.Boxes();
     input.T_map_robot = result.T_map_robot;
+    input.exhausted_unseen_m = unresolved_.Exhausted();
     for (const Eigen::Isometry3d& T : registrar_.Poses()) {
         input.scan_positions_m.push_back(T.translation().head<2>());
     }
@@ -236,7 +261,13 @@ void Explorer::Plan(ScanCycleResult& result) const {
     const planning::ReachabilityCheck check = MakeCheck(result.T_map_robot);
     result.plan = planning::PlanNextBestView(input, planning, check);
     switch (config_.planner) {
-        case PlannerKind::kNextBestView: result.choice = ChooseNextBestView(result.plan); break;
+        case PlannerKind::kNextBestView:
+            result.choice = ChooseNextBestView(result.plan);
+            if (result.plan.has_view) {
+                aimed_view_ = result.plan.T_map_view;
+                aimed_targets_m_ = result.plan.target_points_m;
+            }
+            break;
         case PlannerKind::kRandom:
             result.choice = ChooseRandomView(result.plan, check, planning.seed);
             break;

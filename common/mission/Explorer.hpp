@@ -13,6 +13,7 @@
 #include "mission/ObjectMap.hpp"
 #include "planning/PlanResult.hpp"
 #include "planning/Reachability.hpp"
+#include "planning/UnresolvedTargets.hpp"
 #include "registration/ScanRegistrar.hpp"
 
 namespace ariadne::mission {
@@ -85,7 +86,8 @@ class Explorer {
     planning::ReachabilityCheck MakeCheck(const geometry::Pose2& T_map_robot) const;
 
   private:
-    void Plan(ScanCycleResult& result) const;
+    void Plan(ScanCycleResult& result);
+    void TrackUnresolved(const ScanCycleResult& result);
 
     MissionConfig config_;
     registration::ScanRegistrar registrar_;
@@ -94,7 +96,11 @@ class Explorer {
     geometry::Pose2 T_map_odom_;
     std::size_t scans_ = 0;
     std::optional<geometry::Pose2> last_drive_from_;  // odometry where the last drive started
-    int stalled_drives_ = 0;                          // drives in a row that did not move
+    std::optional<geometry::Pose2> last_view_;        // the view the last drive was sent to
+    int stalled_drives_ = 0;  // drives in a row that did not move or did not arrive
+    planning::UnresolvedTargets unresolved_;          // unseen points views failed to resolve
+    std::optional<geometry::Pose2> aimed_view_;       // the last nbv view with its targets
+    std::vector<Eigen::Vector2d> aimed_targets_m_;
 };
 
 /// The mission's reachability check from T_map_robot: the motor's controller rolled out

@@ -43,6 +43,9 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     }
     if (config.max_scans < 1) errors.push_back("max_scans must be >= 1");
     if (config.max_stalled_drives < 1) errors.push_back("max_stalled_drives must be >= 1");
+    if (std::isnan(config.max_arrival_error_m)) {
+        errors.push_back("max_arrival_error_m must be a number");
+    }
     if (!(config.objects.merge_overlap_ratio > 0.0 && config.objects.merge_overlap_ratio <= 1.0)) {
         errors.push_back("objects.merge_overlap_ratio must be in (0, 1]");
     }

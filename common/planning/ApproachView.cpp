@@ -72,6 +72,8 @@ class Approach {
     std::size_t checks_ = 0;
     std::size_t no_route_ = 0, no_position_ = 0, unreachable_ = 0;
     std::vector<Eigen::Vector2d> waypoints_;  // of the view found
+    std::string first_no_route_;              // the router's reason for the first target
+    std::string first_unreachable_;           // the check's reason for the first refusal
 };
 
 // The polyline robot -> goal: the router's waypoints, or the straight line without a router.
@@ -86,7 +88,10 @@ std::vector<Eigen::Vector2d> Approach::RouteTo(const Eigen::Vector2d& goal_m) {
                        config_.robot, config_.router);
     }
     const Route route = field_->RouteTo(goal_m);
-    if (!route.found) return {};
+    if (!route.found) {
+        if (first_no_route_.empty()) first_no_route_ = route.reason;
+        return {};
+    }
     polyline.insert(polyline.end(), route.waypoints_m.begin(), route.waypoints_m.end());
     return polyline;
 }
@@ -159,7 +164,14 @@ bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) 
             ++checks_;
             ++plan_.reachability_checks;
             leg = check_(from, to);
-            if (!leg.collision_free) return false;
+            if (!leg.collision_free) {
+                if (first_unreachable_.empty()) {
+                    first_unreachable_ = "leg " + std::to_string(i + 1) + "/" +
+                                         std::to_string(legs.size()) + ": " +
+                                         (leg.reason.empty() ? "collision" : leg.reason);
+                }
+                return false;
+            }
         }
         length +=
             std::isfinite(leg.path_length_m) ? leg.path_length_m : PolylineLength(from, {}, to);
@@ -220,9 +232,11 @@ bool Approach::Run() {
     }
     plan_.reason += "; approach: " + std::to_string(targets.size()) +
                     " views beyond the step limit tried, " + std::to_string(no_route_) +
-                    " without route, " + std::to_string(no_position_) +
+                    " without route" +
+                    (first_no_route_.empty() ? "" : " (" + first_no_route_ + ")") + ", " + std::to_string(no_position_) +
                     " without a registrable position on the way, " + std::to_string(unreachable_) +
-                    " not reachable (" + std::to_string(checks_) + " checks)";
+                    " not reachable (" + std::to_string(checks_) + " checks" +
+                    (first_unreachable_.empty() ? "" : "; first: " + first_unreachable_) + ")";
     return false;
 }
 

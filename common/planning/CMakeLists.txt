@@ -12,6 +12,7 @@ ariadne_add_library(planning
     SliceModel.cpp
     ViewSelection.cpp
     ApproachView.cpp
+    UnresolvedTargets.cpp
     SlicePlanner.cpp
     NextBestView.cpp
     PlanJson.cpp

@@ -122,13 +122,24 @@ NextBestViewPlan PlanNextBestView(const PlanningInput& input, const PlanningConf
         const auto obstacles = ObstacleBoxes(input.boxes, config.robot.height_m);
         Models models;
         for (std::size_t s = 0; s < input.slices.size(); ++s) {
-            models.push_back(std::make_unique<SliceModel>(input.slices[s], config));
+            models.push_back(
+                std::make_unique<SliceModel>(input.slices[s], config, input.exhausted_unseen_m));
             plan.slices.push_back(PlanSlice(*models.back(), obstacles, input.T_map_robot, config,
                                             check, DeriveSeed(config.seed, s),
                                             input.scan_positions_m));
         }
         CombineSlices(plan, models, config.score);
         Conclude(plan);
+        plan.exhausted_points = input.exhausted_unseen_m.size();
+        if (!plan.has_view && plan.exhausted_points > 0) {
+            plan.reason += "; unseen edges near " + std::to_string(plan.exhausted_points) +
+                           " points given up after repeated views did not resolve them";
+        }
+        if (plan.has_view) {
+            const SlicePlan& slice = plan.slices[*plan.chosen_slice];
+            plan.target_points_m = models[*plan.chosen_slice]->Rater().GainPoints(
+                plan.T_map_view.Translation(), slice.candidates[*slice.chosen].window_start);
+        }
     }
     plan.planning_time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -91,6 +91,8 @@ json PlanToJson(const NextBestViewPlan& plan, bool include_candidates) {
             {"gain_rays", plan.gain_rays},
             {"score", Number(plan.score)},
             {"approach", plan.approach},
+            {"target_points", plan.target_points_m.size()},
+            {"exhausted_points", plan.exhausted_points},
             {"approach_target",
              plan.approach ? PoseToJson(plan.approach_target) : json(nullptr)},
             {"config_errors", plan.config_errors},

@@ -108,6 +108,10 @@ struct NextBestViewPlan {
     double score = 0.0;                 ///< exact score in the chosen slice
     bool approach = false;  ///< the view is an approach view (on the way to approach_target)
     geometry::Pose2 approach_target;  ///< the view beyond the step limit it leads to
+    /// Where the chosen view's gain rays hit unseen edges (map frame, m): what it is aimed at
+    /// (for UnresolvedTargets). Empty without a view or for a view without gain.
+    std::vector<Eigen::Vector2d> target_points_m;
+    std::size_t exhausted_points = 0;  ///< given-up unseen points in the input
     bool reachability_checked = false;  ///< false when no check was injected
     std::uint64_t seed = 0;
     std::vector<SlicePlan> slices;           ///< one per input slice, same order

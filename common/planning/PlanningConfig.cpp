@@ -109,6 +109,13 @@ std::vector<std::string> Validate(const PlanningConfig& config) {
     }
     if (config.max_slices < 1) errors.push_back("max_slices must be at least 1");
     ValidateApproach(config.approach, errors);
+    if (config.exhaustion.max_unresolved_views < 0) {
+        errors.push_back("exhaustion.max_unresolved_views must be >= 0");
+    }
+    RequirePositive(config.exhaustion.match_radius_m, "exhaustion.match_radius_m", errors);
+    RequirePositive(config.exhaustion.exhausted_radius_m, "exhaustion.exhausted_radius_m", errors);
+    RequirePositive(config.exhaustion.reached_tolerance_m, "exhaustion.reached_tolerance_m",
+                    errors);
     return errors;
 }
 

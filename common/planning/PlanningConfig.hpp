@@ -68,6 +68,24 @@ struct ApproachConfig {
     std::size_t max_checks = 60;  ///< calls of the reachability check for approach views
 };
 
+/// Unseen edges that views failed to resolve (beyond the paper; UnresolvedTargets): a point
+/// of an unseen edge that max_unresolved_views views aimed at left unseen stops attracting
+/// views, so that exploration ends instead of returning to what no view can resolve (corners
+/// under a desk, the shadow behind a cabinet).
+struct ExhaustionConfig {
+    /// Views aimed at a point before it is given up; 0: never (the default: with 3 the
+    /// castle_hall runs improved but office_floor's collided more, docs/mission.md).
+    int max_unresolved_views = 0;
+    /// A target point still lies this close to an unseen edge after the scan: unresolved. m
+    double match_radius_m = 0.15;
+    /// Rays hitting an unseen edge this close to a given-up point give no gain; also the
+    /// distance within which targets of different views count as the same point. m
+    double exhausted_radius_m = 0.3;
+    /// The scan only counts when it was taken this close to the planned view (the drive got
+    /// there). m
+    double reached_tolerance_m = 0.5;
+};
+
 /// Everything the next-best-view planner needs besides its input.
 struct PlanningConfig {
     std::size_t num_candidates = 200;  ///< nc, positions drawn per slice
@@ -99,6 +117,7 @@ struct PlanningConfig {
     /// footprint at the view's heading only has to fit.
     bool view_needs_turning_room = true;
     ApproachConfig approach;  ///< views towards unseen edges beyond the step limit
+    ExhaustionConfig exhaustion;  ///< giving up unseen edges that views failed to resolve
     std::size_t max_reachability_checks = 200;  ///< calls of the reachability check per slice
     std::size_t max_slices = 5;                 ///< upper bound on the number of slices accepted
 };

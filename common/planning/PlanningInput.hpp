@@ -27,6 +27,10 @@ struct PlanningInput {
     /// farther than PlanningConfig::max_view_step_m from all of them are refused (the map is
     /// too sparse there to register a scan against); empty: no such limit.
     std::vector<Eigen::Vector2d> scan_positions_m;
+    /// Points of unseen edges that repeated views failed to resolve (map frame, m;
+    /// UnresolvedTargets::Exhausted): unseen edges within ExhaustionConfig::exhausted_radius_m
+    /// of them give no gain. Empty: every unseen edge counts.
+    std::vector<Eigen::Vector2d> exhausted_unseen_m;
 };
 
 /// The first problem found in the input (a NaN, a ring whose labels do not match its vertices,

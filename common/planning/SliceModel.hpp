@@ -16,7 +16,9 @@ namespace ariadne::planning {
 /// the grid.
 class SliceModel {
   public:
-    SliceModel(const MapSlice& slice, const PlanningConfig& config);
+    /// exhausted_m: given-up points of unseen edges (PlanningInput::exhausted_unseen_m).
+    SliceModel(const MapSlice& slice, const PlanningConfig& config,
+               const std::vector<Eigen::Vector2d>& exhausted_m = {});
     SliceModel(const SliceModel&) = delete;
     SliceModel& operator=(const SliceModel&) = delete;
 

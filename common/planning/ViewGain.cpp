@@ -142,8 +142,40 @@ void ViewRater::Classify(const Eigen::Vector2d& p) {
         if (hits_.edge[k] < 0 || hits_.range_m[k] < range_.min_m) continue;
         const bool unseen = grid_.Edges()[hits_.edge[k]].label == geometry::EdgeLabel::kUnseen;
         if (unseen && hits_.range_m[k] > range_.max_m) continue;
+        if (unseen && !exhausted_m_.empty() && NearExhausted(p + hits_.range_m[k] * fan_.dir[k])) {
+            continue;
+        }
         class_[k] = unseen ? kUnseen : kSeen;
     }
+}
+
+void ViewRater::SetExhausted(const std::vector<Eigen::Vector2d>& points_m, double radius_m) {
+    exhausted_m_ = points_m;
+    exhausted_radius_m_ = radius_m;
+    std::sort(exhausted_m_.begin(), exhausted_m_.end(),
+              [](const auto& a, const auto& b) { return a.x() < b.x(); });
+}
+
+// Sweep over the points whose x lies within the radius of q.x().
+bool ViewRater::NearExhausted(const Eigen::Vector2d& q) const {
+    const double r = exhausted_radius_m_;
+    auto it = std::lower_bound(exhausted_m_.begin(), exhausted_m_.end(), q.x() - r,
+                               [](const Eigen::Vector2d& a, double x) { return a.x() < x; });
+    for (; it != exhausted_m_.end() && it->x() <= q.x() + r; ++it) {
+        if ((*it - q).squaredNorm() <= r * r) return true;
+    }
+    return false;
+}
+
+std::vector<Eigen::Vector2d> ViewRater::GainPoints(const Eigen::Vector2d& p, int window_start) {
+    Classify(p);
+    std::vector<Eigen::Vector2d> out;
+    const int start = ((window_start % fan_.num_rays) + fan_.num_rays) % fan_.num_rays;
+    for (int j = 0; j < fan_.window_rays; ++j) {
+        const int k = (start + j) % fan_.num_rays;
+        if (class_[k] == kUnseen) out.push_back(p + hits_.range_m[k] * fan_.dir[k]);
+    }
+    return out;
 }
 
 int ViewRater::CountInWindow(int start, std::uint8_t ray_class) const {

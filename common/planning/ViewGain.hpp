@@ -62,11 +62,21 @@ class ViewRater {
     /// Gain and overlap of the fixed window starting at ray window_start, seen from p.
     ViewRating RateWindow(const Eigen::Vector2d& p, int window_start);
 
+    /// Unseen edges near these points (map frame) give no gain: a ray whose first hit is an
+    /// unseen edge within radius_m of one counts as measuring nothing (neither gain nor overlap).
+    /// They are where repeated views failed to resolve the unseen edge (UnresolvedTargets).
+    void SetExhausted(const std::vector<Eigen::Vector2d>& points_m, double radius_m);
+
+    /// Where the gain rays of the window starting at window_start, seen from p, hit unseen
+    /// edges (map frame): the parts of the map that view is aimed at.
+    std::vector<Eigen::Vector2d> GainPoints(const Eigen::Vector2d& p, int window_start);
+
     const RayFan& Fan() const { return fan_; }
     const RayHits& LastHits() const { return hits_; }
 
   private:
     void Classify(const Eigen::Vector2d& p);
+    bool NearExhausted(const Eigen::Vector2d& q) const;
     int CountInWindow(int start, std::uint8_t ray_class) const;
 
     const EdgeGrid& grid_;
@@ -76,6 +86,8 @@ class ViewRater {
     std::vector<std::uint8_t> class_;  // 0 nothing measured, 1 seen edge, 2 unseen edge
     std::vector<int> window_gain_;
     std::vector<int> window_overlap_;
+    std::vector<Eigen::Vector2d> exhausted_m_;  // sorted by x for a sweep
+    double exhausted_radius_m_ = 0.0;
 };
 
 }  // namespace ariadne::planning

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "laser_sim/LaserSimulator.hpp"
 #include "mission/SimulatedMission.hpp"
 #include "support/TestPaths.hpp"
@@ -43,7 +45,9 @@ TEST(Explorer, TheRobotCanTurnWhereItStands) {
 
 // A robot whose drives leave it where it stands (each failed at its start, e.g. a collision the
 // map does not explain) ends the mission as "stuck" after max_stalled_drives such drives, rather
-// than colliding at the same spot until max_scans; a drive that moves resets the count.
+// than colliding at the same spot until max_scans; so does one whose drives move it but end
+// far (> max_arrival_error_m) from the view they were sent to (stopped on the way); a drive
+// that arrives resets the count.
 TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
     const auto loaded =
         world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
@@ -55,25 +59,45 @@ TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
     auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
     ASSERT_TRUE(laser.simulator);
     const geometry::Pose2 start = loaded.world->robot_start;
-    const geometry::Pose2 moved{start.x_m + 0.3, start.y_m, start.yaw_rad};
-    const auto run = [&](const std::vector<geometry::Pose2>& poses) {
+    // next(i, last cycle): where scan i is taken.
+    using Next = std::function<geometry::Pose2(std::size_t, const ScanCycleResult*)>;
+    const auto run = [&](std::size_t scans, const Next& next) {
         Explorer explorer(config.mission);
         std::vector<ScanCycleResult> cycles;
-        for (std::size_t i = 0; i < poses.size(); ++i) {
-            const auto shot = laser.simulator->Simulate(poses[i], poses[i], i, 0.0);
+        for (std::size_t i = 0; i < scans; ++i) {
+            const geometry::Pose2 pose = next(i, cycles.empty() ? nullptr : &cycles.back());
+            const auto shot = laser.simulator->Simulate(pose, pose, i, 0.0);
             cycles.push_back(explorer.OnScan(shot.scan));
             EXPECT_TRUE(cycles.back().ok) << cycles.back().error;
         }
         return cycles;
     };
-    const auto stalled = run({start, start, start});
+    const auto stalled = run(3, [&](std::size_t, const ScanCycleResult*) { return start; });
     EXPECT_FALSE(stalled[0].finished) << stalled[0].termination;
     EXPECT_FALSE(stalled[1].finished) << stalled[1].termination;  // one stalled drive: retry
     EXPECT_TRUE(stalled[2].finished);
     EXPECT_EQ(stalled[2].termination, "stuck");
-    const auto moving = run({start, start, moved, moved});
-    EXPECT_FALSE(moving[2].finished) << moving[2].termination;
-    EXPECT_FALSE(moving[3].finished) << moving[3].termination;
+    // Each drive ends 0.3 m from its start, away from its view (a tolerance of 0.25 m, so that
+    // the view cannot count as reached however near it was planned).
+    config.mission.max_arrival_error_m = 0.25;
+    geometry::Pose2 here = start;
+    const auto stopped = run(3, [&](std::size_t i, const ScanCycleResult* last) {
+        if (i == 0) return here;
+        const Eigen::Vector2d away =
+            (here.Translation() - last->choice.T_map_view.Translation()).normalized();
+        here = {here.x_m + 0.3 * away.x(), here.y_m + 0.3 * away.y(), here.yaw_rad};
+        return here;
+    });
+    EXPECT_FALSE(stopped[1].finished) << stopped[1].termination;
+    EXPECT_TRUE(stopped[2].finished);
+    EXPECT_EQ(stopped[2].termination, "stuck");
+    // One stalled drive, then drives that arrive at their views: the count is reset.
+    config.mission.max_arrival_error_m = 1.0;
+    const auto arriving = run(4, [&](std::size_t i, const ScanCycleResult* last) {
+        return i < 2 ? start : last->choice.T_map_view;
+    });
+    EXPECT_FALSE(arriving[2].finished) << arriving[2].termination;
+    EXPECT_FALSE(arriving[3].finished) << arriving[3].termination;
 }
 
 }  // namespace

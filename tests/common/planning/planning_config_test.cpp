@@ -44,6 +44,13 @@ TEST(PlanningConfig, EveryBadFieldIsNamed) {
         {"approach.sample_step_m", [](PlanningConfig& c) { c.approach.sample_step_m = 0.0; }},
         {"approach.min_progress_m", [&](PlanningConfig& c) { c.approach.min_progress_m = nan; }},
         {"approach.max_checks", [](PlanningConfig& c) { c.approach.max_checks = 0; }},
+        {"exhaustion.max_unresolved_views",
+         [](PlanningConfig& c) { c.exhaustion.max_unresolved_views = -1; }},
+        {"exhaustion.match_radius_m", [](PlanningConfig& c) { c.exhaustion.match_radius_m = 0; }},
+        {"exhaustion.exhausted_radius_m",
+         [&](PlanningConfig& c) { c.exhaustion.exhausted_radius_m = nan; }},
+        {"exhaustion.reached_tolerance_m",
+         [](PlanningConfig& c) { c.exhaustion.reached_tolerance_m = -1; }},
         {"min_gain_deg", [](PlanningConfig& c) { c.min_gain_deg = -1.0; }},
         {"max_reachability_checks", [](PlanningConfig& c) { c.max_reachability_checks = 0; }},
     };
