@@ -67,7 +67,7 @@ struct MissionConfig {
     int max_stalled_drives = 2;
     /// A drive also counts towards max_stalled_drives when the next scan's registered pose lies
     /// farther than this from the view it was sent to: it was stopped on the way (in the
-    /// benchmark runs every such drive had collided; arrived ones ended within 0.5 m). <= 0
+    /// explore runs checked every such drive had collided; arrived ones ended within 0.5 m). <= 0
     /// disables this, m.
     double max_arrival_error_m = 1.0;
 };
