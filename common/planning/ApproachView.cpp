@@ -42,13 +42,19 @@ std::vector<std::size_t> Targets(SlicePlan& plan, const geometry::Pose2& robot,
 
 class Approach {
   public:
-    Approach(SlicePlan& plan, SliceModel& model, const std::vector<geometry::OrientedBox>& obstacles,
-             const geometry::Pose2& robot, const PlanningConfig& config,
-             const ReachabilityCheck& check, const std::vector<Eigen::Vector2d>& scans_m)
-        : plan_(plan), model_(model), obstacles_(obstacles), robot_(robot), config_(config),
-          check_(check), scans_m_(scans_m),
-          min_overlap_(static_cast<int>(std::ceil(
-              config.min_overlap_fraction * model.Rater().Fan().window_rays - 1e-9))) {}
+    Approach(SlicePlan& plan, SliceModel& model,
+             const std::vector<geometry::OrientedBox>& obstacles, const geometry::Pose2& robot,
+             const PlanningConfig& config, const ReachabilityCheck& check,
+             const std::vector<Eigen::Vector2d>& scans_m)
+        : plan_(plan),
+          model_(model),
+          obstacles_(obstacles),
+          robot_(robot),
+          config_(config),
+          check_(check),
+          scans_m_(scans_m),
+          min_overlap_(static_cast<int>(
+              std::ceil(config.min_overlap_fraction * model.Rater().Fan().window_rays - 1e-9))) {}
 
     bool Run();
 
@@ -123,9 +129,8 @@ bool Approach::Admissible(const Eigen::Vector2d& p) const {
     const double radius = config_.view_needs_turning_room ? CircumscribedClearance(config_.robot)
                                                           : InscribedClearance(config_.robot);
     if (!model_.Grid().Contains(p) || model_.Grid().AnyEdgeWithin(p, radius)) return false;
-    return std::none_of(obstacles_.begin(), obstacles_.end(), [&](const auto& box) {
-        return DistanceToFootprint(box, p) < radius;
-    });
+    return std::none_of(obstacles_.begin(), obstacles_.end(),
+                        [&](const auto& box) { return DistanceToFootprint(box, p) < radius; });
 }
 
 // The fan looking along the route if it overlaps enough, else the best overlapping half turn.
@@ -179,9 +184,10 @@ bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) 
                                                     : TurnDriveTurnRotation(from, {}, to);
         from = to;
     }
-    view.path_length_m = std::max(length, (view.T_map_view.Translation() - robot_.Translation()).norm());
-    view.rotation_rad = std::max(
-        rotation, std::abs(geometry::AngleDiff(view.T_map_view.yaw_rad, robot_.yaw_rad)));
+    view.path_length_m =
+        std::max(length, (view.T_map_view.Translation() - robot_.Translation()).norm());
+    view.rotation_rad =
+        std::max(rotation, std::abs(geometry::AngleDiff(view.T_map_view.yaw_rad, robot_.yaw_rad)));
     view.score = Score(view.gain_rays, view.path_length_m, view.rotation_rad, config_.score);
     view.routed = legs.size() > 1;
     return true;
@@ -209,8 +215,8 @@ bool Approach::TryTarget(std::size_t target) {
         view.approach = true;
         view.status = CandidateStatus::kChosen;
         view.reason = "approach view " + FormatNumber(at->arc_m) + " m along the route to " +
-                      "candidate " + std::to_string(target) + " (V = " +
-                      std::to_string(plan_.candidates[target].gain_rays) +
+                      "candidate " + std::to_string(target) +
+                      " (V = " + std::to_string(plan_.candidates[target].gain_rays) +
                       "), which lies beyond the step limit";
         waypoints_ = std::move(legs);
         plan_.candidates.push_back(std::move(view));
@@ -230,13 +236,13 @@ bool Approach::Run() {
         plan_.candidates[target].reason += "; target of the approach view";
         return true;
     }
-    plan_.reason += "; approach: " + std::to_string(targets.size()) +
-                    " views beyond the step limit tried, " + std::to_string(no_route_) +
-                    " without route" +
-                    (first_no_route_.empty() ? "" : " (" + first_no_route_ + ")") + ", " + std::to_string(no_position_) +
-                    " without a registrable position on the way, " + std::to_string(unreachable_) +
-                    " not reachable (" + std::to_string(checks_) + " checks" +
-                    (first_unreachable_.empty() ? "" : "; first: " + first_unreachable_) + ")";
+    plan_.reason +=
+        "; approach: " + std::to_string(targets.size()) + " views beyond the step limit tried, " +
+        std::to_string(no_route_) + " without route" +
+        (first_no_route_.empty() ? "" : " (" + first_no_route_ + ")") + ", " +
+        std::to_string(no_position_) + " without a registrable position on the way, " +
+        std::to_string(unreachable_) + " not reachable (" + std::to_string(checks_) + " checks" +
+        (first_unreachable_.empty() ? "" : "; first: " + first_unreachable_) + ")";
     return false;
 }
 

@@ -30,11 +30,11 @@ const Eigen::Vector2d kUnseenMid(11.0, 12.0);
 // candidate draws.
 TEST(ApproachView, ReachesAnUnseenEdgeBehindACorridorInRegistrableSteps) {
     const PlanningConfig config;
-    for (const Eigen::Vector2d& start : {Eigen::Vector2d(3, 3), Eigen::Vector2d(1.5, 4.5),
-                                        Eigen::Vector2d(4.5, 1.2)}) {
+    for (const Eigen::Vector2d& start :
+         {Eigen::Vector2d(3, 3), Eigen::Vector2d(1.5, 4.5), Eigen::Vector2d(4.5, 1.2)}) {
         for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-            SCOPED_TRACE("start (" + std::to_string(start.x()) + ", " +
-                         std::to_string(start.y()) + "), seed " + std::to_string(seed));
+            SCOPED_TRACE("start (" + std::to_string(start.x()) + ", " + std::to_string(start.y()) +
+                         "), seed " + std::to_string(seed));
             PlanningInput input =
                 test::OneSlice({RoomAndBentCorridor()}, {start.x(), start.y(), 0.0});
             input.scan_positions_m = {start};
@@ -80,8 +80,8 @@ TEST(ApproachView, DisabledTheFarUnseenEdgeEndsTheMission) {
 // A corridor blocked by a box: the target lies beyond the step limit and cannot be reached, so
 // there is no approach view, and the reason says so.
 TEST(ApproachView, AnUnreachableTargetGivesNoApproachView) {
-    PlanningInput input = test::OneSlice({RoomAndBentCorridor()}, {3.0, 3.0, 0.0},
-                                         {test::Box(8.0, 3.0, 0.6, 2.2)});
+    PlanningInput input =
+        test::OneSlice({RoomAndBentCorridor()}, {3.0, 3.0, 0.0}, {test::Box(8.0, 3.0, 0.6, 2.2)});
     input.scan_positions_m = {{3.0, 3.0}};
     const auto plan =
         PlanNextBestView(input, PlanningConfig{}, test::StraightSegmentCheck::For(input));
