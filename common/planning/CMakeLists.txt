@@ -11,6 +11,8 @@ ariadne_add_library(planning
     Router.cpp
     SliceModel.cpp
     ViewSelection.cpp
+    ApproachView.cpp
+    UnresolvedTargets.cpp
     SlicePlanner.cpp
     NextBestView.cpp
     PlanJson.cpp

@@ -100,7 +100,11 @@ void Conclude(NextBestViewPlan& plan) {
     plan.rotation_rad = view.rotation_rad;
     plan.gain_rays = view.gain_rays;
     plan.score = view.score;
-    plan.reason = "slice " + std::to_string(*best) + " (" + FormatNumber(slice.height_m) +
+    plan.approach = view.approach;
+    if (slice.approach_target) {
+        plan.approach_target = slice.candidates[*slice.approach_target].T_map_view;
+    }
+    plan.reason = std::string(view.approach ? "approach view: " : "") + "slice " + std::to_string(*best) + " (" + FormatNumber(slice.height_m) +
                   " m) has the highest combined score " + FormatNumber(slice.combined_score) +
                   (view.routed ? ", reached through waypoints" : ", reached directly");
 }
@@ -118,13 +122,24 @@ NextBestViewPlan PlanNextBestView(const PlanningInput& input, const PlanningConf
         const auto obstacles = ObstacleBoxes(input.boxes, config.robot.height_m);
         Models models;
         for (std::size_t s = 0; s < input.slices.size(); ++s) {
-            models.push_back(std::make_unique<SliceModel>(input.slices[s], config));
+            models.push_back(
+                std::make_unique<SliceModel>(input.slices[s], config, input.exhausted_unseen_m));
             plan.slices.push_back(PlanSlice(*models.back(), obstacles, input.T_map_robot, config,
                                             check, DeriveSeed(config.seed, s),
                                             input.scan_positions_m));
         }
         CombineSlices(plan, models, config.score);
         Conclude(plan);
+        plan.exhausted_points = input.exhausted_unseen_m.size();
+        if (!plan.has_view && plan.exhausted_points > 0) {
+            plan.reason += "; unseen edges near " + std::to_string(plan.exhausted_points) +
+                           " points given up after repeated views did not resolve them";
+        }
+        if (plan.has_view) {
+            const SlicePlan& slice = plan.slices[*plan.chosen_slice];
+            plan.target_points_m = models[*plan.chosen_slice]->Rater().GainPoints(
+                plan.T_map_view.Translation(), slice.candidates[*slice.chosen].window_start);
+        }
     }
     plan.planning_time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
