@@ -73,9 +73,10 @@ struct ApproachConfig {
 /// views, so that exploration ends instead of returning to what no view can resolve (corners
 /// under a desk, the shadow behind a cabinet).
 struct ExhaustionConfig {
-    /// Views aimed at a point before it is given up; 0: never (the default: with 3 the
-    /// castle_hall runs improved but office_floor's collided more, docs/mission.md).
-    int max_unresolved_views = 0;
+    /// Views aimed at a point before it is given up; 0: never. 3: with the stray-return rule
+    /// of the map, 5 seeds x 4 worlds collided 6 times with 3 and 10 times with 0, and
+    /// small_room ended in 10 scans on average instead of 33 (docs/mission.md).
+    int max_unresolved_views = 3;
     /// A target point still lies this close to an unseen edge after the scan: unresolved. m
     double match_radius_m = 0.15;
     /// Rays hitting an unseen edge this close to a given-up point give no gain; also the
