@@ -1,6 +1,7 @@
 ariadne_add_library(mission
   SOURCES
     MissionConfig.cpp
+    BoxGeometry.cpp
     ObjectMap.cpp
     Explorer.cpp
     Baselines.cpp

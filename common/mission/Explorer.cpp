@@ -27,21 +27,24 @@ double MsSince(Clock::time_point t0) {
 }
 
 // Scan processing's boxes are in the level frame; T_map_level = T_map_robot * T_level_robot^-1.
-std::vector<geometry::OrientedBox> BoxesInMap(const scan_processing::ScanProcessingResult& r,
-                                              const Eigen::Isometry3d& T_map_robot) {
-    const Eigen::Isometry3d T_map_level = T_map_robot * r.floor.T_level_robot.inverse();
+/// A box of the level frame in the map frame.
+geometry::OrientedBox LevelToMap(geometry::OrientedBox b, const Eigen::Isometry3d& T_map_level) {
     const double yaw = std::atan2(T_map_level.linear()(1, 0), T_map_level.linear()(0, 0));
     const double dz = T_map_level.translation().z();
-    std::vector<geometry::OrientedBox> out;
+    const Eigen::Vector3d c = T_map_level * Eigen::Vector3d(b.center_xy.x(), b.center_xy.y(), 0.0);
+    b.center_xy = c.head<2>();
+    b.yaw_rad = geometry::WrapToPi(b.yaw_rad + yaw);
+    b.z_min_m = std::max(0.0, b.z_min_m + dz);
+    b.z_max_m += dz;
+    return b;
+}
+
+std::vector<ObjectView> ViewsInMap(const scan_processing::ScanProcessingResult& r,
+                                   const Eigen::Isometry3d& T_map_robot) {
+    const Eigen::Isometry3d T_map_level = T_map_robot * r.floor.T_level_robot.inverse();
+    std::vector<ObjectView> out;
     for (const scan_processing::SegmentedObject& o : r.objects) {
-        geometry::OrientedBox b = o.box;
-        const Eigen::Vector3d c =
-            T_map_level * Eigen::Vector3d(b.center_xy.x(), b.center_xy.y(), 0.0);
-        b.center_xy = c.head<2>();
-        b.yaw_rad = geometry::WrapToPi(b.yaw_rad + yaw);
-        b.z_min_m = std::max(0.0, b.z_min_m + dz);
-        b.z_max_m += dz;
-        out.push_back(b);
+        out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level)});
     }
     return out;
 }
@@ -185,9 +188,9 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                              config_.mapping.merge);
     }
     result.merges = map_.MergeScan(slices);
-    const auto boxes = BoxesInMap(processed, result.registration.T_map_robot);
-    result.objects_in_scan = boxes.size();
-    result.objects_merged = objects_.AddScanBoxes(boxes);
+    const auto views = ViewsInMap(processed, result.registration.T_map_robot);
+    result.objects_in_scan = views.size();
+    result.objects_merged = objects_.AddScanObjects(views);
     result.objects_total = objects_.objects().size();
     if (!map_.slices().empty()) {
         result.free_area_m2 = map_.slices().front().area_m2();

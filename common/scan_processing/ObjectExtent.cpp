@@ -204,6 +204,7 @@ std::vector<int> GroupByFootprint(const std::vector<Cluster>& clusters, double c
 struct ObjectBuild {
     SegmentedObject object;
     std::vector<Eigen::Vector2d> footprint;  // returns and extension points
+    std::vector<Eigen::Vector2d> returns;    // returns alone
     double z_bottom_m = std::numeric_limits<double>::infinity();
     double z_top_m = -std::numeric_limits<double>::infinity();
 };
@@ -218,6 +219,7 @@ void AddCluster(ObjectBuild& build, const Cluster& cl) {
     object.cells.insert(object.cells.end(), cl.cells.begin(), cl.cells.end());
     build.footprint.insert(build.footprint.end(), cl.footprint.begin(), cl.footprint.end());
     build.footprint.insert(build.footprint.end(), cl.returns_xy.begin(), cl.returns_xy.end());
+    build.returns.insert(build.returns.end(), cl.returns_xy.begin(), cl.returns_xy.end());
     build.z_bottom_m = std::min(build.z_bottom_m, cl.z_bottom_m);
     build.z_top_m = std::max(build.z_top_m, cl.z_top_m);
 }
@@ -229,6 +231,9 @@ SegmentedObject Finalise(ObjectBuild build, const SegmentationInput& in,
     // The smallest box holding what was measured and what the object may occupy unseen.
     object.box =
         FitFootprintBox(build.footprint, z_min, build.z_top_m + c.box_margin_m, c.box_margin_m);
+    object.observed_box = FitFootprintBox(
+        build.returns, object.grounded ? 0.0 : object.observed_z_min_m - c.box_margin_m,
+        object.observed_z_max_m + c.box_margin_m, c.box_margin_m);
     std::sort(object.cells.begin(), object.cells.end());
     for (std::uint32_t cell : object.cells) {
         const int line = in.cell_line[cell];

@@ -19,7 +19,8 @@ namespace ariadne::scan_processing {
 /// together, and the box around them (level frame). A box of a `grounded` object reaches down
 /// to the floor (z_min_m = 0): a table's box covers the floor under its whole top.
 struct SegmentedObject {
-    geometry::OrientedBox box;         ///< level frame, m
+    geometry::OrientedBox box;         ///< level frame, m: returns and what the scan cannot rule out
+    geometry::OrientedBox observed_box;  ///< level frame, m: the returns alone (with box_margin_m)
     bool grounded = false;             ///< reaches below extend_to_floor_below_m
     int num_points = 0;                ///< returns on the object
     double observed_z_min_m = 0.0;     ///< lowest return, m

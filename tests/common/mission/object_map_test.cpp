@@ -34,9 +34,10 @@ TEST(ObjectMap, TwoViewsOfOneTableBecomeOneBoxCoveringBoth) {
     ASSERT_EQ(map.objects().size(), 2U);
     const geometry::OrientedBox& t = map.objects()[0].box;
     EXPECT_EQ(map.objects()[0].observations, 2);
-    EXPECT_NEAR(t.center_xy.x(), 2.1, 1e-9);
-    EXPECT_NEAR(t.half_extent.x(), 0.7, 1e-9);
-    EXPECT_NEAR(t.half_extent.y(), 0.4, 1e-9);
+    // Exact up to FootprintIntersection's float precision.
+    EXPECT_NEAR(t.center_xy.x(), 2.1, 1e-6);
+    EXPECT_NEAR(t.half_extent.x(), 0.7, 1e-6);
+    EXPECT_NEAR(t.half_extent.y(), 0.4, 1e-6);
 }
 
 TEST(ObjectMap, BoxesAtOtherHeightsOrTooBigUnionsStaySeparate) {
@@ -103,6 +104,60 @@ TEST(ObjectMap, ViewsOfOneSquareAtOtherYawsDoNotInflateIt) {
     for (int k = 0; k < 8; ++k) map.AddScanBoxes({Box(0, 0, 0.3, 0.3, (k % 2 ? 35.0 : 0.0) * kDeg)});
     ASSERT_EQ(map.objects().size(), 1U);
     EXPECT_LE(geometry::FootprintArea(map.objects()[0].box), 0.70);
+}
+
+TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
+    // A 1.2 x 0.8 m crate at the origin. Seen from the west, the scan cannot rule out that it
+    // reaches 1 m further east behind its face; seen from the south, 1 m further north.
+    const auto crate = Box(0, 0, 0.6, 0.4);
+    const auto from_west = Box(0.5, 0, 1.1, 0.4);    // x -0.6 .. 1.6
+    const auto from_south = Box(0, 0.5, 0.6, 0.9);   // y -0.4 .. 1.4
+    const auto seen_west = Box(-0.55, 0, 0.05, 0.4);  // the west face's returns
+    const auto seen_south = Box(0, -0.35, 0.6, 0.05);
+    ObjectMap map;
+    map.AddScanObjects({{from_west, seen_west}});
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south}}), 1U);
+    ASSERT_EQ(map.objects().size(), 1U);
+    const geometry::OrientedBox& box = map.objects()[0].box;
+    EXPECT_TRUE(Holds(box, crate));
+    EXPECT_NEAR(geometry::FootprintArea(box), geometry::FootprintArea(crate), 1e-4);
+    // Growing the union instead keeps both guesses: 2.2 x 1.8 m.
+    EXPECT_NEAR(geometry::FootprintArea(UnionBox(from_west, from_south)), 2.2 * 1.8, 1e-9);
+    EXPECT_TRUE(Holds(map.objects()[0].observed, seen_west));
+    EXPECT_TRUE(Holds(map.objects()[0].observed, seen_south));
+}
+
+TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomViews) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), grow(0.0, 0.8);
+    constexpr double kPi = 3.14159265358979323846;
+    for (int trial = 0; trial < 100; ++trial) {
+        // An object, and views whose bounds hold it grown by up to 0.8 m on each side in
+        // their own headings, whose returns are the object itself.
+        const auto object = Box(u(rng), u(rng), 0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng),
+                                kPi * u(rng), 0.0, 0.8);
+        ObjectMap map;
+        std::vector<geometry::OrientedBox> bounds;
+        for (int v = 0; v < 4; ++v) {
+            geometry::OrientedBox frame = object;
+            frame.yaw_rad = kPi * u(rng);
+            frame.half_extent = {1e-6, 1e-6};
+            geometry::OrientedBox bound = UnionInFrameOf(UnionInFrameOf(frame, object), object);
+            const double gx0 = grow(rng), gx1 = grow(rng), gy0 = grow(rng), gy1 = grow(rng);
+            const Eigen::Vector2d ax(std::cos(bound.yaw_rad), std::sin(bound.yaw_rad));
+            const Eigen::Vector2d ay(-ax.y(), ax.x());
+            bound.center_xy += 0.5 * (gx1 - gx0) * ax + 0.5 * (gy1 - gy0) * ay;
+            bound.half_extent += 0.5 * Eigen::Vector2d(gx0 + gx1, gy0 + gy1);
+            bounds.push_back(bound);
+            map.AddScanObjects({{bound, object}});
+        }
+        ASSERT_EQ(map.objects().size(), 1U) << "trial " << trial;
+        const geometry::OrientedBox& box = map.objects()[0].box;
+        EXPECT_TRUE(Holds(box, object)) << "trial " << trial;
+        double smallest = 1e9;
+        for (const auto& b : bounds) smallest = std::min(smallest, geometry::FootprintArea(b));
+        EXPECT_LE(geometry::FootprintArea(box), smallest * (1.0 + 1e-5)) << "trial " << trial;
+    }
 }
 
 TEST(MissionConfig, SliceListsAndPlannerNamesParseOrSayWhy) {
