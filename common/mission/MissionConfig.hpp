@@ -40,7 +40,16 @@ struct MissionConfig {
     registration::ScanRegistrarConfig registration;
     mapping::MappingConfig mapping;
     planning::PlanningConfig planning;
-    control::RolloutConfig rollout;  ///< the reachability check (must match the motor's controller)
+    /// The reachability check (must match the motor's controller). The mission asks for 3 cm
+    /// of clearance around the body: map corners are cut by up to the rays' spacing where a
+    /// wall ends at a door (4-7 cm measured at office_floor's jambs) and the drive follows
+    /// odometry. Over 5 seeds x 4 worlds (nbv): 13 contacts with 0 cm, 3 with 3 cm, 6 with
+    /// 5 cm (docs/mission.md).
+    control::RolloutConfig rollout = [] {
+        control::RolloutConfig r;
+        r.clearance_m = 0.03;
+        return r;
+    }();
     control::SceneConfig scene;
     ObjectMapConfig objects;
     PlannerKind planner = PlannerKind::kNextBestView;
