@@ -8,18 +8,10 @@
 #include <unordered_map>
 
 #include "scan_processing/BoxFitting.hpp"
+#include "scan_processing/UnionFind.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
-
-int FindRoot(std::vector<int>& parent, int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) {
-        const int grand = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-        parent[static_cast<std::size_t>(i)] = grand;
-        i = grand;
-    }
-    return i;
-}
 
 std::uint64_t CellKey(const Eigen::Vector2d& xy, double cell_m) {
     const auto ix = static_cast<std::int64_t>(std::floor(xy.x() / cell_m));

@@ -7,25 +7,11 @@
 #include "geometry/Angles.hpp"
 #include "scan_processing/ObjectExtent.hpp"
 #include "scan_processing/ResidualMarking.hpp"
+#include "scan_processing/UnionFind.hpp"
 #include "scan_processing/WallPieces.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
-
-int Find(std::vector<int>& parent, int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) {
-        const int grand = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-        parent[static_cast<std::size_t>(i)] = grand;
-        i = grand;
-    }
-    return i;
-}
-
-void Unite(std::vector<int>& parent, int a, int b) {
-    a = Find(parent, a);
-    b = Find(parent, b);
-    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-}
 
 // sin of the angle beta between the segment joining two returns and the ray of the farther one
 // (Bogoslavskyi & Stachniss 2016): near 0 across a depth jump, the incidence angle on a surface.

@@ -6,18 +6,10 @@
 #include <numeric>
 
 #include "geometry/Angles.hpp"
+#include "scan_processing/UnionFind.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
-
-int Find(std::vector<int>& parent, int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) {
-        parent[static_cast<std::size_t>(i)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-        i = parent[static_cast<std::size_t>(i)];
-    }
-    return i;
-}
 
 // Two vertical surfaces on one vertical plane. Only the horizontal parts of the normals count:
 // wall candidates are vertical by definition, and on real scans the normals of a wall's pieces
@@ -175,14 +167,14 @@ std::vector<std::vector<int>> GroupCoplanarVertical(const std::vector<Surface>& 
             const int i = vertical[a], j = vertical[b];
             if (Coplanar(surfaces[static_cast<std::size_t>(i)],
                          surfaces[static_cast<std::size_t>(j)], config)) {
-                parent[static_cast<std::size_t>(Find(parent, i))] = Find(parent, j);
+                parent[static_cast<std::size_t>(FindRoot(parent, i))] = FindRoot(parent, j);
             }
         }
     }
     std::vector<int> group_of_root(surfaces.size(), -1);
     std::vector<std::vector<int>> members;
     for (int i : vertical) {
-        auto& group = group_of_root[static_cast<std::size_t>(Find(parent, i))];
+        auto& group = group_of_root[static_cast<std::size_t>(FindRoot(parent, i))];
         if (group < 0) {
             group = static_cast<int>(members.size());
             members.emplace_back();

@@ -6,6 +6,7 @@
 
 #include "scan_processing/FieldOfView.hpp"
 #include "scan_processing/SurfaceClassifier.hpp"
+#include "scan_processing/UnionFind.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
@@ -96,15 +97,6 @@ bool IsWallPiece(const std::vector<std::uint32_t>& cells, const std::vector<Eige
     return group->is_wall ||
            (group->Height() >= in.classification_config.wall_min_height_m &&
             OwnEdgeFraction(cells, *group, member, in, c) <= c.wall_max_own_edge_fraction);
-}
-
-int FindRoot(std::vector<int>& parent, int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) {
-        const int grand = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
-        parent[static_cast<std::size_t>(i)] = grand;
-        i = grand;
-    }
-    return i;
 }
 
 // The cells of a cluster within 2 wall_cluster_rms_m of its best supported vertical plane:
