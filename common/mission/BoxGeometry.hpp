@@ -12,7 +12,8 @@ namespace ariadne::mission {
 /// m), with the z range [z_min_m, z_max_m]. One side of the least-area rectangle around a point
 /// set lies along an edge of its convex hull, so the direction between every two points is
 /// tried, and yaw_hint_rad first: it is kept unless another is smaller by more than 1e-6 of the
-/// area (the float precision of FootprintIntersection). Empty input gives an empty box at the origin.
+/// area (the float precision of FootprintIntersection). Empty input gives an empty box at the
+/// origin.
 geometry::OrientedBox LeastAreaBox(const std::vector<Eigen::Vector2d>& points, double yaw_hint_rad,
                                    double z_min_m, double z_max_m);
 

@@ -31,7 +31,8 @@ double MsSince(Clock::time_point t0) {
 geometry::OrientedBox LevelToMap(geometry::OrientedBox b, const Eigen::Isometry3d& T_map_level) {
     const double yaw = std::atan2(T_map_level.linear()(1, 0), T_map_level.linear()(0, 0));
     const double dz = T_map_level.translation().z();
-    const Eigen::Vector3d c = T_map_level * Eigen::Vector3d(b.center_xy.x(), b.center_xy.y(), 0.0);
+    const Eigen::Vector3d c =
+        T_map_level * Eigen::Vector3d(b.center_xy.x(), b.center_xy.y(), 0.0);
     b.center_xy = c.head<2>();
     b.yaw_rad = geometry::WrapToPi(b.yaw_rad + yaw);
     b.z_min_m = std::max(0.0, b.z_min_m + dz);

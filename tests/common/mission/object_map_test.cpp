@@ -1,11 +1,10 @@
-#include "mission/ObjectMap.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "mission/MissionConfig.hpp"
+#include "mission/ObjectMap.hpp"
 
 namespace ariadne::mission {
 namespace {
@@ -85,7 +84,8 @@ TEST(ObjectMap, UnionBoxIsTheLeastAreaBoxHoldingBothFromManyRandomPairs) {
             geometry::OrientedBox f = a;
             f.yaw_rad = k * kPi / 180.0;
             f.half_extent = {1e-6, 1e-6};  // a point at a's centre, in that heading
-            brute = std::min(brute, geometry::FootprintArea(UnionInFrameOf(UnionInFrameOf(f, a), b)));
+            brute =
+                std::min(brute, geometry::FootprintArea(UnionInFrameOf(UnionInFrameOf(f, a), b)));
         }
         EXPECT_LE(geometry::FootprintArea(m), brute + 1e-9) << "trial " << trial;
         EXPECT_LE(geometry::FootprintArea(m), geometry::FootprintArea(UnionInFrameOf(b, a)) + 1e-9);
@@ -101,7 +101,8 @@ TEST(ObjectMap, ViewsOfOneSquareAtOtherYawsDoNotInflateIt) {
     EXPECT_NEAR(geometry::FootprintArea(UnionBox(a, b)),
                 std::pow(0.6 * (std::cos(17.5 * kDeg) + std::sin(17.5 * kDeg)), 2), 1e-6);
     ObjectMap map;
-    for (int k = 0; k < 8; ++k) map.AddScanBoxes({Box(0, 0, 0.3, 0.3, (k % 2 ? 35.0 : 0.0) * kDeg)});
+    for (int k = 0; k < 8; ++k)
+        map.AddScanBoxes({Box(0, 0, 0.3, 0.3, (k % 2 ? 35.0 : 0.0) * kDeg)});
     ASSERT_EQ(map.objects().size(), 1U);
     EXPECT_LE(geometry::FootprintArea(map.objects()[0].box), 0.70);
 }
@@ -110,8 +111,8 @@ TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
     // A 1.2 x 0.8 m crate at the origin. Seen from the west, the scan cannot rule out that it
     // reaches 1 m further east behind its face; seen from the south, 1 m further north.
     const auto crate = Box(0, 0, 0.6, 0.4);
-    const auto from_west = Box(0.5, 0, 1.1, 0.4);    // x -0.6 .. 1.6
-    const auto from_south = Box(0, 0.5, 0.6, 0.9);   // y -0.4 .. 1.4
+    const auto from_west = Box(0.5, 0, 1.1, 0.4);     // x -0.6 .. 1.6
+    const auto from_south = Box(0, 0.5, 0.6, 0.9);    // y -0.4 .. 1.4
     const auto seen_west = Box(-0.55, 0, 0.05, 0.4);  // the west face's returns
     const auto seen_south = Box(0, -0.35, 0.6, 0.05);
     ObjectMap map;
@@ -134,8 +135,8 @@ TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomVie
     for (int trial = 0; trial < 100; ++trial) {
         // An object, and views whose bounds hold it grown by up to 0.8 m on each side in
         // their own headings, whose returns are the object itself.
-        const auto object = Box(u(rng), u(rng), 0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng),
-                                kPi * u(rng), 0.0, 0.8);
+        const auto object =
+            Box(u(rng), u(rng), 0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng), kPi * u(rng), 0.0, 0.8);
         ObjectMap map;
         std::vector<geometry::OrientedBox> bounds;
         for (int v = 0; v < 4; ++v) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,40 @@ INSTANTIATE_TEST_SUITE_P(
                std::to_string(info.param.points_per_slice);
     });
 
+/// Valid returns of the scan labelled `label` (SyntheticScene labels) lying more than x_min_m
+/// ahead of the robot.
+int ReturnsLabelled(const geometry::Scan3D& scan, const std::vector<int>& labels, int label,
+                    double x_min_m = -std::numeric_limits<double>::infinity()) {
+    int count = 0;
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        const Eigen::Vector3d p =
+            geometry::CellPointInRobot(scan, static_cast<int>(c) / scan.geometry.points_per_slice,
+                                       static_cast<int>(c) % scan.geometry.points_per_slice);
+        count += scan.valid[c] && labels[c] == label && p.x() > x_min_m ? 1 : 0;
+    }
+    return count;
+}
+
+/// Expects at most a fifth of every box's returns on walls; returns how many returns of
+/// `object` the boxes hold.
+int ObjectReturnsInBoxesWithFewWallReturns(const ScanProcessingResult& result,
+                                           const std::vector<int>& labels, int object) {
+    int boxed = 0;
+    for (const SegmentedObject& o : result.objects) {
+        int wall = 0, on_object = 0;
+        for (std::uint32_t cell : o.cells) {
+            wall += labels[cell] == kLabelWall ? 1 : 0;
+            on_object += labels[cell] == object ? 1 : 0;
+        }
+        std::printf("[ box      ] %zu returns, %d on walls, %d on the object\n", o.cells.size(),
+                    wall, on_object);
+        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
+            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
+        boxed += on_object;
+    }
+    return boxed;
+}
+
 // A strip of the back wall seen through a 0.25 m slot in a partition 6 m ahead: three rays wide
 // at 12 m, too few returns per slice for lines, and as a cluster narrower than any wall (0.5 m).
 // It has no edge of its own (the slot's jambs, the ceiling beyond the partition and the floor in
@@ -164,28 +199,10 @@ TEST(Segmentation, WallStripSeenThroughASlotIsNoObject) {
     const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 11u, &labels);
     const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
     ASSERT_TRUE(result.ok) << result.errors.front();
-    int back_wall_returns = 0;
-    for (std::size_t c = 0; c < labels.size(); ++c) {
-        const Eigen::Vector3d p = geometry::CellPointInRobot(
-            scan, static_cast<int>(c) / geometry.points_per_slice,
-            static_cast<int>(c) % geometry.points_per_slice);
-        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 11.0) ++back_wall_returns;
-    }
-    EXPECT_GT(back_wall_returns, 50) << "the slot shows the back wall";
-    bool crate_boxed = false;
-    for (const SegmentedObject& o : result.objects) {
-        int wall = 0, on_crate = 0;
-        for (std::uint32_t cell : o.cells) {
-            wall += labels[cell] == kLabelWall ? 1 : 0;
-            on_crate += labels[cell] == crate ? 1 : 0;
-        }
-        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
-            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
-        crate_boxed = crate_boxed || on_crate > 0;
-    }
-    EXPECT_TRUE(crate_boxed);
+    EXPECT_GT(ReturnsLabelled(scan, labels, kLabelWall, 11.0), 50)
+        << "the slot shows the back wall";
+    EXPECT_GT(ObjectReturnsInBoxesWithFewWallReturns(result, labels, crate), 0);
 }
-
 
 // Far away a depth jump passes the link tests: through a 0.5 m door in a partition 10 m ahead
 // the scan sees a strip of the back wall 26 m away, three rays wide (too few for lines), and a
@@ -204,33 +221,14 @@ TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
     const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 5u, &labels);
     const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
     ASSERT_TRUE(result.ok) << result.errors.front();
-    int back_wall_returns = 0, chair_returns = 0;
-    for (std::size_t c = 0; c < labels.size(); ++c) {
-        const Eigen::Vector3d p = geometry::CellPointInRobot(
-            scan, static_cast<int>(c) / geometry.points_per_slice,
-            static_cast<int>(c) % geometry.points_per_slice);
-        if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 25.0) ++back_wall_returns;
-        if (scan.valid[c] && labels[c] == chair) ++chair_returns;
-    }
-    EXPECT_GT(back_wall_returns, 20) << "the door shows the back wall";
-    int chair_boxed = 0;
-    for (const SegmentedObject& o : result.objects) {
-        int wall = 0, on_chair = 0;
-        for (std::uint32_t cell : o.cells) {
-            wall += labels[cell] == kLabelWall ? 1 : 0;
-            on_chair += labels[cell] == chair ? 1 : 0;
-        }
-        std::printf("[ box      ] %zu returns, %d on walls, %d on the chair\n", o.cells.size(),
-                    wall, on_chair);
-        EXPECT_LE(wall, static_cast<int>(o.cells.size()) / 5)
-            << "a box of " << o.cells.size() << " returns, " << wall << " on walls";
-        chair_boxed += on_chair;
-    }
+    EXPECT_GT(ReturnsLabelled(scan, labels, kLabelWall, 25.0), 20)
+        << "the door shows the back wall";
+    const int chair_returns = ReturnsLabelled(scan, labels, chair);
+    const int chair_boxed = ObjectReturnsInBoxesWithFewWallReturns(result, labels, chair);
     std::printf("[ chair    ] %d returns, %d in boxes\n", chair_returns, chair_boxed);
     EXPECT_GE(chair_returns, 8);
     EXPECT_GE(chair_boxed, chair_returns * 4 / 5);
 }
-
 
 // A wall's plane runs on beyond what its surfaces showed: through a 0.3 x 0.3 m hatch in a
 // partition 6 m ahead the scan sees a spot of the room's north wall in the next room, three rays
@@ -253,9 +251,9 @@ TEST(Segmentation, SpotOfAKnownWallSeenThroughAHatchIsNoObject) {
     ASSERT_TRUE(result.ok) << result.errors.front();
     int spot_returns = 0;
     for (std::size_t c = 0; c < labels.size(); ++c) {
-        const Eigen::Vector3d p = geometry::CellPointInRobot(
-            scan, static_cast<int>(c) / geometry.points_per_slice,
-            static_cast<int>(c) % geometry.points_per_slice);
+        const Eigen::Vector3d p =
+            geometry::CellPointInRobot(scan, static_cast<int>(c) / geometry.points_per_slice,
+                                       static_cast<int>(c) % geometry.points_per_slice);
         if (scan.valid[c] && labels[c] == kLabelWall && p.x() > 6.5 && p.y() > 2.9) ++spot_returns;
     }
     EXPECT_GE(spot_returns, 5) << "the hatch shows the north wall beyond the partition";
@@ -274,7 +272,6 @@ TEST(Segmentation, SpotOfAKnownWallSeenThroughAHatchIsNoObject) {
     std::printf("[ spot     ] %d returns\n", spot_returns);
     EXPECT_TRUE(crate_boxed);
 }
-
 
 // The counterpart: a 1 x 1.5 m panel standing in line with a partition, beyond its end, its face
 // on the partition's plane. The rays passed its top and both its sides (edges of its own), so it
