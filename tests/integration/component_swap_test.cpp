@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "RunFiles.hpp"
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
 
@@ -18,11 +19,6 @@ namespace ariadne::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-nlohmann::json ReadJson(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    return nlohmann::json::parse(in, nullptr, false);
-}
 
 struct PlanarError {
     double translation_m = 0.0;
@@ -57,7 +53,7 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
                     {},
                     logs});
     ASSERT_EQ(run.WaitForExit(180s), 0) << run.Describe();
-    const nlohmann::json original = ReadJson(first / "report.json");
+    const nlohmann::json original = ReadJsonFile(first / "report.json");
     ASSERT_FALSE(original.is_discarded()) << run.Describe();
     const std::size_t n = original["scans"].size();
     ASSERT_GE(n, 3u);
@@ -82,7 +78,7 @@ TEST(ComponentSwap, MapperRegistersTheScansOfAnEarlierRunServedByTheReplayBacken
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << sensor.Describe();
     EXPECT_TRUE(sensor.WaitForLine("END_OF_RECORDING", 5s)) << sensor.Describe();
-    const nlohmann::json replayed = ReadJson(second / "report.json");
+    const nlohmann::json replayed = ReadJsonFile(second / "report.json");
     ASSERT_FALSE(replayed.is_discarded()) << mapper.Describe();
     EXPECT_EQ(replayed["summary"]["terminated"], "end_of_recording");
     ASSERT_EQ(replayed["scans"].size(), n);
@@ -146,7 +142,7 @@ TEST(ComponentSwap, IdealMotorDrivesTheMissionWithoutOdometryError) {
     const auto status = mapper.WaitForExit(180s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << motor.Describe();
-    const nlohmann::json report = ReadJson(out / "report.json");
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
     const nlohmann::json& scans = report["scans"];
     ASSERT_GE(scans.size(), 3u);
@@ -159,14 +155,10 @@ TEST(ComponentSwap, IdealMotorDrivesTheMissionWithoutOdometryError) {
         path_m += scans[i]["drive"]["path_length_m"].get<double>();
     }
     EXPECT_GT(path_m, 1.0);  // it really drove
-    Process evaluate(ProcessSpec{"evaluate",
-                                 BinaryDir() / "bin" / "ariadne",
-                                 {"evaluate", "--world", "small_room", "--run", out.string()},
-                                 {},
-                                 logs});
-    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
-    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
-    ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
+    const RunEvaluation evaluation = EvaluateRun("small_room", out, logs);
+    ASSERT_EQ(evaluation.status, 0) << evaluation.describe;
+    const nlohmann::json& e = evaluation.json;
+    ASSERT_FALSE(e.is_discarded()) << evaluation.describe;
     ASSERT_TRUE(e["ate_translation_m"].is_number()) << e.dump();
     std::printf("[ ideal motor ] %zu scans, %.1f m driven; ATE %.4f m / %.3f deg, coverage %.3f\n",
                 scans.size(), path_m, e["ate_translation_m"].get<double>(),

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "RunFiles.hpp"
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
 
@@ -56,8 +57,7 @@ TEST(MapperBadInput, RefusesBadFlagsAndAnUnwritableOutputFolder) {
 TEST(MapperBadInput, ComponentsThatDoNotComeUpAreNamedWithTheirTopics) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
-    const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
-    std::filesystem::remove_all(out);
+    const auto out = TestDataDir("run", false);
     const auto t0 = std::chrono::steady_clock::now();
     const Outcome o = Mapper({"--out", out.string(), "--startup-timeout-s", "2", "--domain",
                               std::to_string(domain.id())},
@@ -70,8 +70,7 @@ TEST(MapperBadInput, ComponentsThatDoNotComeUpAreNamedWithTheirTopics) {
     EXPECT_NE(o.err.find("ariadne-sensor on ariadne/scan_request"), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("ariadne-motor on ariadne/motion_goal"), std::string::npos) << o.err;
     // Even then the run's folder holds a report saying why it ended.
-    std::ifstream in(out / "report.json");
-    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded());
     EXPECT_EQ(report["summary"]["terminated"].get<std::string>().rfind("startup_failed", 0), 0u);
     EXPECT_EQ(report["summary"]["scans"], 0);

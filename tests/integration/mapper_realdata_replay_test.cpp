@@ -25,6 +25,7 @@
 #include "geometry/Transform3.hpp"
 #include "io/UosFrame.hpp"
 #include "io/UosReader.hpp"
+#include "RunFiles.hpp"
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
 
@@ -135,8 +136,7 @@ TEST(MapperRealDataReplay, ThreeDtkScansRegisterWithinTheSlam6dSpread) {
     const auto status = mapper.WaitForExit(170s);
     ASSERT_TRUE(status) << mapper.Describe();
     ASSERT_EQ(*status, 0) << mapper.Describe() << sensor.Describe();
-    std::ifstream in(out / "report.json");
-    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
     EXPECT_EQ(report["summary"]["terminated"], "end_of_recording");
     const nlohmann::json& scans = report["scans"];

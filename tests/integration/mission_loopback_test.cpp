@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "mission/MissionRecord.hpp"
+#include "RunFiles.hpp"
 #include "support/Process.hpp"
 #include "support/TestPaths.hpp"
 
@@ -23,11 +24,6 @@ namespace ariadne::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-nlohmann::json ReadReport(const std::filesystem::path& out) {
-    std::ifstream in(out / "report.json");
-    return nlohmann::json::parse(in, nullptr, false);
-}
 
 /// Waits until the process's stderr (the components' spdlog log) contains `text`.
 bool WaitForStderr(const Process& p, const std::string& text, std::chrono::milliseconds timeout) {
@@ -79,7 +75,7 @@ TEST(MissionLoopback, SmallRoomExploredAsThreeProcessesThroughExplore) {
     EXPECT_NE(explore.Stdout().find("progress scan=1 "), std::string::npos) << explore.Describe();
     EXPECT_NE(explore.Stdout().find("done scans="), std::string::npos) << explore.Describe();
 
-    const nlohmann::json report = ReadReport(out);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << explore.Describe();
     const auto problems = mission::CheckReportSchema(report);
     EXPECT_TRUE(problems.empty()) << problems.front();
@@ -169,7 +165,7 @@ void KillMidRun(const std::string& victim, const std::string& lost_kind) {
     EXPECT_NE(mapper.Stderr().find("not back within the reconnect timeout of 3.0 s"),
               std::string::npos)
         << mapper.Describe();
-    const nlohmann::json report = ReadReport(out);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
     EXPECT_TRUE(mission::CheckReportSchema(report).empty());
     EXPECT_EQ(report["summary"]["terminated"].get<std::string>().rfind(lost_kind, 0), 0u)
@@ -246,7 +242,7 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
     EXPECT_EQ(CountIn(mapper.Stderr(), "RESUMED after "), 1u) << mapper.Describe();
     EXPECT_TRUE(motor.WaitForLine("stop (sensor_lost", 5s)) << motor.Describe();
 
-    const nlohmann::json report = ReadReport(out);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper.Describe();
     EXPECT_TRUE(mission::CheckReportSchema(report).empty());
     const std::string terminated = report["summary"]["terminated"];
@@ -270,14 +266,10 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
                 << i;
         }
     }
-    Process evaluate(ProcessSpec{"evaluate",
-                                 BinaryDir() / "bin" / "ariadne",
-                                 {"evaluate", "--world", "small_room", "--run", out.string()},
-                                 {},
-                                 logs});
-    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
-    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
-    ASSERT_TRUE(!e.is_discarded() && e["coverage_area"].is_number()) << evaluate.Describe();
+    const RunEvaluation evaluation = EvaluateRun("small_room", out, logs);
+    ASSERT_EQ(evaluation.status, 0) << evaluation.describe;
+    const nlohmann::json& e = evaluation.json;
+    ASSERT_TRUE(!e.is_discarded() && e["coverage_area"].is_number()) << evaluation.describe;
     std::printf("[ sensor restart ] coverage_area=%.3f\n", e["coverage_area"].get<double>());
     EXPECT_GE(e["coverage_area"].get<double>(), kMinCoverage) << e.dump();
     EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "NetnsDeployment.hpp"
+#include "RunFiles.hpp"
 
 namespace ariadne::test {
 namespace {
@@ -32,8 +33,7 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     ARIADNE_REQUIRE_NETNS();
     DomainLease domain(CurrentTestName());
     NetnsDeployment deployment(GetParam(), domain.id());
-    const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
-    std::filesystem::remove_all(out);
+    const auto out = TestDataDir("run", false);
 
     auto sensor =
         deployment.Start("robot", "sensor", "ariadne-sensor",
@@ -50,8 +50,7 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     ASSERT_EQ(*status, 0) << mapper->Describe() << sensor->Describe() << motor->Describe();
     EXPECT_NE(mapper->Stdout().find("done scans="), std::string::npos) << mapper->Describe();
 
-    std::ifstream in(out / "report.json");
-    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper->Describe();
     const nlohmann::json& s = report["summary"];
     ASSERT_GE(s["scans"].get<std::size_t>(), 2u) << s.dump();
@@ -59,15 +58,12 @@ TEST_P(NetnsExploration, SmallRoomIsExploredWithEachComponentOnItsOwnHost) {
     // The mapper never reads the world: the run is measured against it afterwards, as
     // `ariadne explore` does at its end, by `ariadne evaluate` on the written folder. The
     // standard of the loopback run of the same mission (MissionLoopback, docs/mission.md).
-    Process evaluate(ProcessSpec{"evaluate",
-                                 bin / "ariadne",
-                                 {"evaluate", "--world", "small_room", "--run", out.string()},
-                                 {},
-                                 out.parent_path() / "evaluate-logs"});  // TestLogDir() would
-                                                                         // empty the hosts' logs
-    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
-    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
-    ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
+    // Its own log folder: TestLogDir() would empty the hosts' logs.
+    const RunEvaluation evaluation =
+        EvaluateRun("small_room", out, out.parent_path() / "evaluate-logs");
+    ASSERT_EQ(evaluation.status, 0) << evaluation.describe;
+    const nlohmann::json& e = evaluation.json;
+    ASSERT_FALSE(e.is_discarded()) << evaluation.describe;
     ASSERT_TRUE(e["coverage_area"].is_number()) << e.dump();
     EXPECT_GE(e["coverage_area"].get<double>(), 0.90) << e.dump();
     EXPECT_EQ(e["collisions"].get<int>(), 0) << e.dump();
@@ -129,8 +125,7 @@ TEST_P(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissio
     ARIADNE_REQUIRE_NETNS();
     DomainLease domain(CurrentTestName());
     NetnsDeployment deployment(GetParam(), domain.id());
-    const auto out = BinaryDir() / "test-data" / CurrentTestName() / "run";
-    std::filesystem::remove_all(out);
+    const auto out = TestDataDir("run", false);
     auto sensor =
         deployment.Start("robot", "sensor", "ariadne-sensor",
                          {"--backend", "sim", "--world", "small_room", "--time-scale", "0"});
@@ -211,8 +206,7 @@ TEST_P(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissio
     }
     EXPECT_TRUE(resumed.empty() || resumed.back().find("NOT acknowledged") == std::string::npos);
 
-    std::ifstream in(out / "report.json");
-    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json report = ReadJsonFile(out / "report.json");
     ASSERT_FALSE(report.is_discarded()) << mapper->Describe();
     const nlohmann::json& s = report["summary"];
     const std::string terminated = s["terminated"];
@@ -243,15 +237,12 @@ TEST_P(NetnsLinkFault, OffboardLinkCutFor2sWhileDrivingStopsTheRobotAndTheMissio
     std::printf("[ link fault %s ]", Name(GetParam()).c_str());
     std::printf(" scans=%zu served=%zu terminated=%s\n", scans.size(), served, terminated.c_str());
 
-    Process evaluate(ProcessSpec{"evaluate",
-                                 bin / "ariadne",
-                                 {"evaluate", "--world", "small_room", "--run", out.string()},
-                                 {},
-                                 out.parent_path() / "evaluate-logs"});  // TestLogDir() would
-                                                                         // empty the hosts' logs
-    ASSERT_EQ(evaluate.WaitForExit(120s), 0) << evaluate.Describe();
-    const nlohmann::json e = nlohmann::json::parse(evaluate.Stdout(), nullptr, false);
-    ASSERT_FALSE(e.is_discarded()) << evaluate.Describe();
+    // Its own log folder: TestLogDir() would empty the hosts' logs.
+    const RunEvaluation evaluation =
+        EvaluateRun("small_room", out, out.parent_path() / "evaluate-logs");
+    ASSERT_EQ(evaluation.status, 0) << evaluation.describe;
+    const nlohmann::json& e = evaluation.json;
+    ASSERT_FALSE(e.is_discarded()) << evaluation.describe;
     ASSERT_TRUE(e["coverage_area"].is_number()) << e.dump();
     std::printf("[ link fault %s ]", Name(GetParam()).c_str());
     std::printf(" coverage_area=%.3f collisions=%d\n", e["coverage_area"].get<double>(),
