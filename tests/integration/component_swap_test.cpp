@@ -33,12 +33,6 @@ PlanarError Compare(const nlohmann::json& a, const nlohmann::json& b) {
             std::abs(dyaw)};
 }
 
-std::vector<std::string> WithDomain(std::vector<std::string> args, const DomainLease& domain) {
-    args.push_back("--domain");
-    args.push_back(std::to_string(domain.id()));
-    return args;
-}
-
 // An in-process run of small_room writes scans/ (3DTK uos .3d + .pose = its odometry); the
 // replay serves them to a map-only mapper that knows nothing of the run. The registration must
 // land where the run's did and the map must cover what the run's covered.

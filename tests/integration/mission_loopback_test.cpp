@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "mission/MissionRecord.hpp"
 #include "RunFiles.hpp"
@@ -134,11 +135,7 @@ void KillMidRun(const std::string& victim, const std::string& lost_kind) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
     const auto out = TestDataDir("run", false);
-    const std::vector<std::string> dds = {"--domain", std::to_string(domain.id())};
-    auto args = [&](std::vector<std::string> a) {
-        a.insert(a.end(), dds.begin(), dds.end());
-        return a;
-    };
+    auto args = [&](std::vector<std::string> a) { return WithDomain(std::move(a), domain); };
     Process sensor(ProcessSpec{"sensor", BinaryDir() / "bin" / "ariadne-sensor",
                                args({"--backend", "sim", "--world", "small_room", "--time-scale", "0"}),
                                {}, logs});
@@ -202,11 +199,7 @@ TEST(MissionLoopback, MissionGoesOnWhenTheSensorIsKilledMidScanAndRestarted) {
     DomainLease domain(CurrentTestName());
     const auto logs = TestLogDir();
     const auto out = TestDataDir("run", false);
-    const std::vector<std::string> dds = {"--domain", std::to_string(domain.id())};
-    auto args = [&](std::vector<std::string> a) {
-        a.insert(a.end(), dds.begin(), dds.end());
-        return a;
-    };
+    auto args = [&](std::vector<std::string> a) { return WithDomain(std::move(a), domain); };
     // The sensor at time scale 1: a 181x128 scan takes ~1.7 s of wall time, so the kill lands
     // inside one.
     const std::vector<std::string> sensor_args =

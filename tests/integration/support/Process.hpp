@@ -82,6 +82,14 @@ class DomainLease {
     int id_ = -1;
 };
 
+/// `args` with "--domain <the lease's id>" appended: a component's command line on the domain.
+inline std::vector<std::string> WithDomain(std::vector<std::string> args,
+                                           const DomainLease& domain) {
+    args.push_back("--domain");
+    args.push_back(std::to_string(domain.id()));
+    return args;
+}
+
 /// BinaryDir()/test-logs/<suite>.<test>, created empty: where a test's processes log.
 std::filesystem::path TestLogDir();
 
