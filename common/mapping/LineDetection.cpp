@@ -149,33 +149,54 @@ Indices BestOverlap(const std::vector<Indices>& runs, const Indices& previous) {
     return best_count > 0 ? runs[best] : Indices{};
 }
 
+/// The line of `fit` from t_lo to t_hi along it (m), with `inliers` points.
+DetectedLine LinePiece(const LineFit& fit, double t_lo, double t_hi, std::size_t inliers) {
+    DetectedLine line;
+    line.a_m = fit.centroid + t_lo * fit.direction;
+    line.b_m = fit.centroid + t_hi * fit.direction;
+    line.num_inliers = inliers;
+    line.rms_m = fit.rms_m;
+    return line;
+}
+
+/// The line of a run (its positions t along `fit`, m), in pieces wherever consecutive inliers lie
+/// more than max_seen_gap_m apart: the run bridged those gaps by their angle, but nothing was
+/// seen in them, so the polygon joins the pieces by unseen edges along the wall. A piece of one
+/// inlier is a line of length 0.
+std::vector<DetectedLine> SeenPieces(const LineFit& fit, std::vector<double> t,
+                                     const LineDetectionConfig& c) {
+    std::sort(t.begin(), t.end());
+    std::vector<DetectedLine> pieces;
+    std::size_t first = 0;
+    for (std::size_t k = 1; k <= t.size(); ++k) {
+        if (k < t.size() && t[k] - t[k - 1] <= c.max_seen_gap_m) continue;
+        pieces.push_back(LinePiece(fit, t[first], t[k - 1], k - first));
+        first = k;
+    }
+    return pieces;
+}
+
 /// Grows a seed run into a line: refit by total least squares, gather the inliers of the fit,
-/// keep the gap-free run that continues the seed, until it stops changing.
-std::optional<DetectedLine> GrowLine(Workspace& ws, Indices run, const LineDetectionConfig& c) {
+/// keep the gap-free run that continues the seed, until it stops changing. Empty when the run
+/// falls below the line thresholds; several pieces when it has unseen gaps (SeenPieces).
+std::vector<DetectedLine> GrowLine(Workspace& ws, Indices run, const LineDetectionConfig& c) {
     for (int iteration = 0; iteration < 4; ++iteration) {
         const LineFit fit = FitLine(ws.points, run);
         Indices next =
             BestOverlap(SplitRuns(ws, fit, Gather(ws, fit, c.inlier_distance_m), c), run);
-        if (next.size() < static_cast<std::size_t>(c.min_line_points)) return std::nullopt;
+        if (next.size() < static_cast<std::size_t>(c.min_line_points)) return {};
         const bool stable = next.size() == run.size();
         run = std::move(next);
         if (stable) break;
     }
     const LineFit fit = FitLine(ws.points, run);
-    double lo = 0.0, hi = 0.0;
-    for (std::size_t k = 0; k < run.size(); ++k) {
-        const double t = fit.Along(ws.points[run[k]]);
-        lo = k == 0 ? t : std::min(lo, t);
-        hi = k == 0 ? t : std::max(hi, t);
-    }
-    if (hi - lo < c.min_line_length_m) return std::nullopt;
+    std::vector<double> t;
+    t.reserve(run.size());
+    for (std::size_t i : run) t.push_back(fit.Along(ws.points[i]));
+    const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
+    if (*hi - *lo < c.min_line_length_m) return {};
     for (std::size_t i : run) ws.used[i] = 1;
-    DetectedLine line;
-    line.a_m = fit.centroid + lo * fit.direction;
-    line.b_m = fit.centroid + hi * fit.direction;
-    line.num_inliers = run.size();
-    line.rms_m = fit.rms_m;
-    return line;
+    return SeenPieces(fit, std::move(t), c);
 }
 
 /// One Hough round: every peak, strongest first, seeds lines on the points still unexplained.
@@ -191,10 +212,9 @@ std::size_t HoughRound(Workspace& ws, const LineDetectionConfig& c,
              SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c)) {
             std::erase_if(run, [&](std::size_t i) { return ws.used[i] != 0; });
             if (run.size() < static_cast<std::size_t>(c.min_line_points)) continue;
-            if (auto line = GrowLine(ws, std::move(run), c)) {
-                lines.push_back(*line);
-                ++accepted;
-            }
+            const std::vector<DetectedLine> pieces = GrowLine(ws, std::move(run), c);
+            lines.insert(lines.end(), pieces.begin(), pieces.end());
+            accepted += pieces.empty() ? 0 : 1;
         }
     }
     return accepted;
@@ -233,6 +253,9 @@ LineDetectionResult DetectLines(const Slice2D& slice, const LineDetectionConfig&
         ClusterPoints(Leftovers(ws, lines, 1.5 * config.inlier_distance_m), config);
     result.unexplained_points = clusters.unclustered;
     lines.insert(lines.end(), clusters.points.begin(), clusters.points.end());
+    // Lines of positive length first (pieces of one inlier are lines of length 0).
+    std::stable_partition(lines.begin(), lines.end(),
+                          [](const DetectedLine& l) { return !l.IsPoint(); });
 
     for (DetectedLine& line : lines) {
         line.a_m += slice.viewpoint.position_m;

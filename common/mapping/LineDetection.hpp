@@ -10,12 +10,16 @@
 namespace ariadne::mapping {
 
 /// A line found in a slice, endpoints in the map frame (m). A line of length 0 (a == b) stands
-/// for an isolated cluster of points (a chair leg, a thin pillar) at the cluster's centroid.
+/// for an isolated cluster of points (a chair leg, a thin pillar) at the cluster's centroid, or
+/// for a lone return of a wall whose neighbours lie more than max_seen_gap_m away along it.
 struct DetectedLine {
     Eigen::Vector2d a_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d b_m = Eigen::Vector2d::Zero();
     std::size_t num_inliers = 0;  ///< points explained by the line (after decimation)
     double rms_m = 0.0;  ///< RMS orthogonal residual of the inliers (spread for clusters), m
+    /// A stray return's beam footprint (FindStrayReturns), not a wall: its ends are where the
+    /// beam's width ends, so BuildScanPolygon does not extend them to the neighbouring rays.
+    bool beam_footprint = false;
 
     double Length() const { return (b_m - a_m).norm(); }
     bool IsPoint() const { return a_m == b_m; }
@@ -33,7 +37,8 @@ struct LineDetectionResult {
 /// Detects lines in a slice (section "Hough lines" of docs/algorithms.md): decimation, rounds of
 /// OpenCV's HoughLinesPointSet on the points not yet explained, each peak refined by total least
 /// squares on its inliers and split at gaps, endpoints = the extreme inliers projected on the fit;
-/// corners snapped; leftover clusters become lines of length 0.
+/// a line that bridges gaps wider than max_seen_gap_m comes in collinear pieces, one per seen
+/// stretch; corners snapped; leftover clusters become lines of length 0.
 LineDetectionResult DetectLines(const Slice2D& slice, const LineDetectionConfig& config);
 
 /// Moves endpoints of pairs of non-parallel lines that nearly meet onto the lines' intersection

@@ -80,6 +80,8 @@ std::vector<std::string> Validate(const LineDetectionConfig& config) {
     c.Positive(config.inlier_distance_m, "inlier_distance_m");
     c.Positive(config.max_gap_m, "max_gap_m");
     c.Positive(config.see_through_depth_m, "see_through_depth_m");
+    c.Require(std::isfinite(config.max_seen_gap_m) && config.max_seen_gap_m >= config.max_gap_m,
+              "max_seen_gap_m", "must be finite and at least max_gap_m");
     c.Require(std::isfinite(config.max_gap_angle_rad) && config.max_gap_angle_rad >= 0.0 &&
                   config.max_gap_angle_rad <= 0.2,
               "max_gap_angle_rad", "must lie in [0, 0.2] rad");
@@ -107,6 +109,7 @@ std::vector<std::string> Validate(const PolygonConfig& config) {
     c.Positive(config.vertex_merge_m, "vertex_merge_m");
     c.NonNegative(config.min_area_m2, "min_area_m2");
     c.NonNegative(config.stray_return_depth_m, "stray_return_depth_m");
+    c.NonNegative(config.max_end_extension_m, "max_end_extension_m");
     return c.Take();
 }
 

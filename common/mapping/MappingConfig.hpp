@@ -39,6 +39,11 @@ struct LineDetectionConfig {
     /// ... and unless a return between the gap's ends lies more than this behind the line: the
     /// scanner saw through the gap (a door at a grazing angle subtends well under 3 deg), m.
     double see_through_depth_m = 0.20;
+    /// A gap bridged by its angle that is wider than this is labelled unseen: no ray fell in it,
+    /// and a passage as wide as the robot (0.6 m) could hide there. The line is reported in pieces
+    /// on one fit, joined by unseen edges along it (a far wall sampled at a grazing angle is
+    /// mostly unseen). Must be >= max_gap_m, m.
+    double max_seen_gap_m = 0.60;
     int min_line_points = 5;          ///< fewest inliers of a line of positive length
     double min_line_length_m = 0.20;  ///< shortest line of positive length, m
     double corner_snap_m = 0.15;      ///< ends this near two lines' crossing move onto it, m
@@ -62,6 +67,12 @@ struct PolygonConfig {
     /// returns"): above the 4 cm inlier band of a line and five times the 1 cm range noise.
     /// 0 disables, m.
     double stray_return_depth_m = 0.05;
+    /// A line's ends are the extreme returns on it, but the wall may go on up to the next ray:
+    /// each end is extended along the line to the neighbouring ray's bearing (one
+    /// SliceViewpoint::ray_step_rad), at most this far, as an unseen edge. Without it the
+    /// polygon cuts wall ends and pillar corners by up to the rays' spacing (docs/algorithms.md,
+    /// "End extension"). 0 disables, m.
+    double max_end_extension_m = 0.20;
 };
 
 /// Label-preserving union of labelled polygons with Clipper (Vatti), in integer coordinates.

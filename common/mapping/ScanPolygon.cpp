@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "geometry/Angles.hpp"
 #include "mapping/RingCheck.hpp"
@@ -150,6 +151,78 @@ std::vector<Vertex> Chain(const std::vector<EnvelopePiece>& pieces,
     return chain;
 }
 
+/// The point where the line through `end` along `along` (unit) meets the ray at bearing `phi`
+/// (relative to the heading), or `end + max_m * along` when that lies farther or the ray misses
+/// the line ahead; scanner-centred frame.
+Eigen::Vector2d ExtendAlong(const Eigen::Vector2d& end, const Eigen::Vector2d& along,
+                            const Span& span, double phi, double max_m) {
+    const Eigen::Vector2d u = BearingDirection(span.heading, phi);
+    const double denominator = u.x() * along.y() - u.y() * along.x();
+    const double s = std::abs(denominator) > 1e-12
+                         ? -(u.x() * end.y() - u.y() * end.x()) / denominator
+                         : max_m;
+    return end + std::clamp(std::isfinite(s) ? s : max_m, 0.0, max_m) * along;
+}
+
+/// True when q lies beyond the line through a and b, on the side away from the scanner (the
+/// origin of the scanner-centred frame).
+bool BeyondLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
+    const auto side = [&](const Eigen::Vector2d& p) {
+        const Eigen::Vector2d d = b - a, r = p - a;
+        return d.x() * r.y() - d.y() * r.x();
+    };
+    return side(q) * side(Eigen::Vector2d::Zero()) < 0.0;
+}
+
+/// The end `end` of the seen edge from `other` continued along it to the ray at `phi_limit`
+/// (no farther than max_m), or nothing when that adds less than a millimetre.
+std::optional<Vertex> WallEndVertex(const Vertex& end, const Vertex& other, double phi_limit,
+                                    double max_m, const Span& span) {
+    const Eigen::Vector2d along = (end.p - other.p).normalized();
+    const Eigen::Vector2d x = ExtendAlong(end.p, along, span, phi_limit, max_m);
+    if ((x - end.p).norm() < 1e-3) return std::nullopt;
+    return Vertex{x, BearingOf(span, x), EdgeLabel::kUnseen, -1, false};
+}
+
+/// End extension (docs/algorithms.md): a seen edge ends at its last return, but the wall may go
+/// on up to the neighbouring ray. Where the unseen chord leaving a seen edge's end runs behind
+/// the wall's line (the rays passed the end), the end is continued along the wall to the next
+/// ray's bearing (at most the chord's far end, at most max_m) by an unseen edge; likewise
+/// before a seen edge's start. A chord coming forward (something nearer, or the wall turning
+/// towards the scanner) is left alone: the continuation would lie behind it. Beam footprints of
+/// stray returns are not walls and are not continued.
+std::vector<Vertex> ExtendWallEnds(const std::vector<Vertex>& ring,
+                                   const std::vector<DetectedLine>& lines, const Span& span,
+                                   double ray_step_rad, double max_m) {
+    if (ray_step_rad <= 0.0 || max_m <= 0.0 || ring.size() < 3) return ring;
+    const std::size_t n = ring.size();
+    const auto wall = [&](const Vertex& v) {
+        return v.out == EdgeLabel::kSeen && v.line >= 0 &&
+               !lines[static_cast<std::size_t>(v.line)].beam_footprint;
+    };
+    std::vector<Vertex> out;
+    out.reserve(n + 8);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vertex& prev = ring[(i + n - 1) % n];
+        const Vertex& v = ring[i];
+        const Vertex& next = ring[(i + 1) % n];
+        // v starts a seen edge and the chord into it comes from behind the wall's line.
+        if (wall(v) && prev.out == EdgeLabel::kUnseen && !prev.apex &&
+            BeyondLine(v.p, next.p, prev.p)) {
+            const double limit = v.phi - std::min(ray_step_rad, geometry::WrapToPi(v.phi - prev.phi));
+            if (auto x = WallEndVertex(v, next, limit, max_m, span)) out.push_back(*x);
+        }
+        out.push_back(v);
+        // v ends a seen edge and the chord leaving it runs behind the wall's line.
+        if (wall(prev) && v.out == EdgeLabel::kUnseen && !next.apex && !v.apex &&
+            BeyondLine(prev.p, v.p, next.p)) {
+            const double limit = v.phi + std::min(ray_step_rad, geometry::WrapToPi(next.phi - v.phi));
+            if (auto x = WallEndVertex(v, prev, limit, max_m, span)) out.push_back(*x);
+        }
+    }
+    return out;
+}
+
 /// Unseen chords wider than max_chord_angle_rad get vertices in between so that every edge spans
 /// less than pi as seen from the scanner (the polygon stays star-shaped, hence simple).
 std::vector<Vertex> SplitWideChords(const std::vector<Vertex>& ring, const Span& span,
@@ -216,6 +289,7 @@ ScanPolygonResult BuildScanPolygon(const std::vector<DetectedLine>& lines,
         ring.back().out = EdgeLabel::kUnseen;
         ring.back().line = -1;
     }
+    ring = ExtendWallEnds(ring, lines, span, viewpoint.ray_step_rad, config.max_end_extension_m);
     ring = SplitWideChords(ring, span, config);
     if (ring.size() < 3) {
         result.reason =

@@ -17,6 +17,9 @@ SliceViewpoint MakeViewpoint(const Eigen::Isometry3d& T_map_robot,
     viewpoint.position_m = axis_map.head<2>();
     viewpoint.heading_rad = geometry::FromIsometry3(T_map_robot).yaw_rad;
     viewpoint.fan_rad = geometry::DegToRad(geometry.fan_deg);
+    if (geometry.points_per_slice > 1) {
+        viewpoint.ray_step_rad = viewpoint.fan_rad / (geometry.points_per_slice - 1);
+    }
     return viewpoint;
 }
 

@@ -18,6 +18,7 @@ struct SliceViewpoint {
     Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< scanner position, map frame, m
     double heading_rad = 0.0;                    ///< direction of the fan's centre, map frame, rad
     double fan_rad = geometry::DegToRad(180.0);  ///< opening angle of the fan, rad
+    double ray_step_rad = 0.0;  ///< angle between neighbouring rays (0: unknown), rad
 };
 
 /// The viewpoint of a scanner with `geometry` on a robot at T_map_robot (registered pose).

@@ -78,6 +78,7 @@ DetectedLine Footprint(const Eigen::Vector2d& c, const Eigen::Vector2d& origin,
     line.a_m = origin + turn.inverse() * c / std::cos(half_angle_rad);
     line.b_m = origin + turn * c / std::cos(half_angle_rad);
     line.num_inliers = returns;
+    line.beam_footprint = true;
     return line;
 }
 

@@ -8,6 +8,7 @@ foreach(src
     line_detection_test.cpp
     scan_polygon_test.cpp
     stray_returns_test.cpp
+    end_extension_test.cpp
     edge_index_test.cpp
     labeled_union_test.cpp
     union_plan_test.cpp

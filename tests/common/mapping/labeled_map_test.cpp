@@ -91,7 +91,10 @@ TEST(LabeledMap, MergingTheSameScanAgainChangesNothing) {
     const auto before = map.polygons();
     const double seen = map.seen_length_m();
     const MergeStats again = map.Merge(before.front());
-    EXPECT_NEAR(again.area_after_m2, again.area_before_m2, 1e-9);
+    // Up to the union's cleaning: walls seen at grazing angles come in collinear pieces
+    // (LineDetectionConfig::max_seen_gap_m), and CleanPolygons (1 mm) may take vertices of them
+    // on a second pass. Measured: 6.1e-4 m² of 37.8 m² (exactly 0 before the pieces).
+    EXPECT_NEAR(again.area_after_m2, again.area_before_m2, 1e-3);
     EXPECT_NEAR(map.seen_length_m(), seen, 1e-6);
 }
 

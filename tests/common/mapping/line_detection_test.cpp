@@ -78,8 +78,10 @@ TEST(LineDetection, DoorSplitsAWallIntoTwoCollinearLines) {
 }
 
 /// A 181-ray fan (1 deg) sees a wall 25 m away with returns 0.44 m apart, more than max_gap_m,
-/// and a pitched scanner's thin slice band loses some of them. The wall is still one line (the
+/// and a pitched scanner's thin slice band loses some of them. The wall is still one fit (the
 /// gap test is angular at range), while a 0.9 m door 8.5 m away (4 deg) still splits its wall.
+/// Where two returns are lost together the gap (0.88 m) is wider than max_seen_gap_m: the fit
+/// comes in collinear pieces, and the polygon joins them by unseen edges.
 TEST(LineDetection, FarWallSampledAtTheAngularStepIsOneLineAndNearDoorsStayOpen) {
     test::Scene scene;
     scene.walls.push_back({{25, -8}, {25, 5}});
@@ -100,10 +102,30 @@ TEST(LineDetection, FarWallSampledAtTheAngularStepIsOneLineAndNearDoorsStayOpen)
         thinned.range_m.push_back(slice.range_m[i]);
     }
     const auto lines = Positive(DetectLines(thinned, LineDetectionConfig{}));
+    // The far wall's pieces: on the wall, disjoint, together spanning it end to end.
+    double lo = 1e9, hi = -1e9, covered = 0.0;
     int far_lines = 0;
-    for (const auto& l : lines) far_lines += l.a_m.x() > 20.0;
-    EXPECT_EQ(far_lines, 1);
-    EXPECT_LT(EndpointError(lines, {25, -8}, {25, 5}), 1.0);
+    for (const auto& l : lines) {
+        if (l.a_m.x() < 20.0) continue;
+        ++far_lines;
+        EXPECT_NEAR(l.a_m.x(), 25.0, 0.05);
+        EXPECT_NEAR(l.b_m.x(), 25.0, 0.05);
+        lo = std::min({lo, l.a_m.y(), l.b_m.y()});
+        hi = std::max({hi, l.a_m.y(), l.b_m.y()});
+        covered += l.Length();
+    }
+    EXPECT_GE(far_lines, 1);
+    EXPECT_LT(std::abs(lo - -8.0), 1.0);
+    EXPECT_LT(std::abs(hi - 5.0), 1.0);
+    EXPECT_LE(covered, hi - lo + 1e-6) << "the pieces overlap";
+    // One line when wide gaps may count as seen (the behaviour before max_seen_gap_m).
+    LineDetectionConfig all_seen;
+    all_seen.max_seen_gap_m = 1e9;
+    const auto whole = Positive(DetectLines(thinned, all_seen));
+    int far_whole = 0;
+    for (const auto& l : whole) far_whole += l.a_m.x() > 20.0;
+    EXPECT_EQ(far_whole, 1);
+    EXPECT_LT(EndpointError(whole, {25, -8}, {25, 5}), 1.0);
     EXPECT_LT(EndpointError(lines, {1, 6}, {5.55, 6}), 0.7);
     EXPECT_LT(EndpointError(lines, {6.45, 6}, {12, 6}), 0.7);
     // Gaps measured in metres alone (the behaviour before max_gap_angle_rad): the far wall is lost.
@@ -123,7 +145,7 @@ TEST(LineDetection, DoorAtAGrazingAngleStaysOpenWhereRaysPassThroughIt) {
     scene.walls.push_back({{1, 0.75}, {8, 0.75}});
     scene.walls.push_back({{9, 0.75}, {20, 0.75}});
     scene.walls.push_back({{12, 0.75}, {12, 4.0}});  // the office's far side wall
-    int split = 0, bridged = 0;
+    int split = 0, bridged = 0, split_by_pieces = 0;
     for (int trial = 0; trial < 10; ++trial) {
         std::mt19937 rng(100 + trial);
         std::uniform_real_distribution<double> jitter(-0.3, 0.3);
@@ -150,10 +172,57 @@ TEST(LineDetection, DoorAtAGrazingAngleStaysOpenWhereRaysPassThroughIt) {
         split += count_wall(lines) == 2;
         LineDetectionConfig blind;
         blind.see_through_depth_m = 1e9;
+        blind.max_seen_gap_m = 1e9;
         bridged += count_wall(Positive(DetectLines(slice, blind))) == 1;
+        // Without the see-through check the 1 m gap is still wider than max_seen_gap_m, so
+        // the wall comes in pieces on one fit and the door stays open all the same.
+        LineDetectionConfig pieces;
+        pieces.see_through_depth_m = 1e9;
+        split_by_pieces += count_wall(Positive(DetectLines(slice, pieces))) >= 2;
     }
     EXPECT_EQ(split, 10);
     EXPECT_EQ(bridged, 10) << "the door no longer needs the see-through check";
+    EXPECT_EQ(split_by_pieces, 10);
+}
+
+/// A corridor wall 1.25 m to the side with a 0.9 m door 10.6-11.5 m ahead: the 1 deg fan's
+/// returns lie 1.7 m apart along the wall there (the 7 and 6 deg rays, at 10.2 and 11.9 m from
+/// the scanner), and from these viewpoints (moved along the corridor by up to 0.35 m) no ray
+/// passes through the door at all, so the see-through check cannot fire. The gap is wider than max_seen_gap_m, so
+/// the wall comes in pieces and no seen line covers the door: the polygon crosses it with an
+/// unseen edge. Wide gaps counted as seen (the behaviour before max_seen_gap_m) closed it.
+TEST(LineDetection, DoorNoRayPassesThroughIsNotSeenWall) {
+    test::Scene scene;
+    scene.walls.push_back({{0.5, 1.25}, {10.6, 1.25}});
+    scene.walls.push_back({{11.5, 1.25}, {24, 1.25}});
+    scene.walls.push_back({{11.5, 1.25}, {11.5, 5.0}});  // the office's far side wall
+    scene.walls.push_back({{0.5, -1.25}, {24, -1.25}});
+    const auto covers_door = [](const std::vector<DetectedLine>& lines) {
+        return std::any_of(lines.begin(), lines.end(), [](const DetectedLine& l) {
+            return std::abs(l.a_m.y() - 1.25) < 0.05 && std::abs(l.b_m.y() - 1.25) < 0.05 &&
+                   std::min(l.a_m.x(), l.b_m.x()) < 10.8 && std::max(l.a_m.x(), l.b_m.x()) > 11.3;
+        });
+    };
+    int blind_views = 0, closed_before = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        std::mt19937 rng(300 + trial);
+        std::uniform_real_distribution<double> along(-0.35, 0.35);
+        SliceViewpoint v;
+        v.position_m = {along(rng), 0.0};
+        const Slice2D slice = test::SimulateSlice(scene, v, 181, 0.01, rng);
+        const bool ray_through = std::any_of(
+            slice.points_m.begin(), slice.points_m.end(),
+            [](const Vector2d& p) { return p.y() > 1.3 || (p.x() > 10.6 && p.x() < 11.5); });
+        if (ray_through) continue;  // the see-through check's case (test above)
+        ++blind_views;
+        EXPECT_FALSE(covers_door(Positive(DetectLines(slice, LineDetectionConfig{}))))
+            << "trial " << trial;
+        LineDetectionConfig all_seen;
+        all_seen.max_seen_gap_m = 1e9;
+        closed_before += covers_door(Positive(DetectLines(slice, all_seen))) ? 1 : 0;
+    }
+    EXPECT_GE(blind_views, 10) << "too few viewpoints with no ray through the door";
+    EXPECT_EQ(closed_before, blind_views);
 }
 
 TEST(LineDetection, ThinPillarBecomesALineOfLengthZero) {
