@@ -169,6 +169,7 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
              const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
              double looseness = 1.0) {
     Vector6d previous_raw = Vector6d::Zero();
+    double previous_scale = 1.0;
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) {
@@ -177,9 +178,11 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
                                static_cast<double>(s.matches.size()), s.distance_m, k));
         }
         const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
-        const Vector6d delta =
-            ControlStep(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
+        const ControlledStep step = ControlStep(raw, previous_raw, previous_scale,
+                                                s.distance_m <= config.final_max_distance_m);
+        const Vector6d& delta = step.delta;
         previous_raw = raw;
+        previous_scale = step.scale;
         s.T = ApplyIncrement(s.T, delta);
         ++result.iterations;
         if (Diverged(guess, s.T, config)) {

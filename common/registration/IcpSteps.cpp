@@ -84,14 +84,17 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
     return delta;
 }
 
-Vector6d ControlStep(const Vector6d& raw, const Vector6d& previous_raw, bool at_final_distance) {
-    if (!at_final_distance || previous_raw.isZero()) return raw;
+ControlledStep ControlStep(const Vector6d& raw, const Vector6d& previous_raw, double previous_scale,
+                           bool at_final_distance) {
+    const auto scaled = [&raw](double scale) { return ControlledStep{scale * raw, scale}; };
+    if (!at_final_distance || previous_raw.isZero()) return scaled(1.0);
     const double dot = raw.dot(previous_raw);
-    if (dot < 0.0) return 0.5 * raw;
+    if (dot < 0.0) return scaled(0.5);
     const double norm = raw.norm(), previous_norm = previous_raw.norm();
-    if (norm == 0.0 || dot < 0.95 * norm * previous_norm) return raw;
+    if (previous_scale != 1.0 || norm == 0.0 || dot < 0.95 * norm * previous_norm)
+        return scaled(1.0);
     const double rho = norm / previous_norm;
-    return rho < 0.95 ? std::min(1.0 / (1.0 - rho), 4.0) * raw : raw;
+    return scaled(rho < 0.95 ? std::min(1.0 / (1.0 - rho), 4.0) : 1.0);
 }
 
 }  // namespace ariadne::registration

@@ -46,13 +46,23 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
                                     const std::vector<Correspondence>& matches, RobustLoss loss,
                                     double loss_scale_m);
 
+/// A controlled step: the increment to apply and the factor it is of the raw step.
+struct ControlledStep {
+    Vector6d delta = Vector6d::Zero();
+    double scale = 1.0;  ///< delta = scale * raw
+};
+
 /// Step control at the final correspondence distance, where the association changes little and
 /// ICP converges linearly. A step reversing the previous one is the discrete association
 /// toggling between two states (a limit cycle): it is halved, so the cycle contracts. A step
 /// continuing the previous one (cosine > 0.95) with ratio rho = |step| / |previous| < 0.95 is
 /// extrapolated along the geometric series to step / (1 - rho), at most 4 times (Besl and
 /// McKay's accelerated ICP, in a simpler form); an overshoot then reverses and is halved.
+/// rho estimates the contraction only when the previous step was applied as computed
+/// (previous_scale == 1): after a halved or extrapolated step the ratio reflects that scaling
+/// (a halved step leaves about half of itself to do), so the raw step is applied unchanged.
 /// Returns `raw` unchanged when not at the final distance or without a previous step.
-Vector6d ControlStep(const Vector6d& raw, const Vector6d& previous_raw, bool at_final_distance);
+ControlledStep ControlStep(const Vector6d& raw, const Vector6d& previous_raw, double previous_scale,
+                           bool at_final_distance);
 
 }  // namespace ariadne::registration

@@ -92,18 +92,64 @@ TEST(IcpSteps, PointToPlaneGaussNewtonConvergesQuadratically) {
 TEST(IcpSteps, StepControlHalvesReversalsAndExtrapolatesLinearConvergence) {
     Vector6d previous = Vector6d::Zero();
     previous(0) = 1e-3;
+    const auto control = [](const Vector6d& raw, const Vector6d& prev, double prev_scale = 1.0,
+                            bool at_final = true) {
+        return ControlStep(raw, prev, prev_scale, at_final);
+    };
     Vector6d reversed = -0.8 * previous;
-    EXPECT_TRUE(ControlStep(reversed, previous, true).isApprox(0.5 * reversed));
+    EXPECT_TRUE(control(reversed, previous).delta.isApprox(0.5 * reversed));
+    EXPECT_DOUBLE_EQ(control(reversed, previous).scale, 0.5);
     const Vector6d continuing = 0.5 * previous;  // rho = 0.5: the series sums to 2 x the step
-    EXPECT_TRUE(ControlStep(continuing, previous, true).isApprox(2.0 * continuing));
-    EXPECT_TRUE(
-        ControlStep(0.9 * previous, previous, true).isApprox(4.0 * 0.9 * previous));  // capped
+    EXPECT_TRUE(control(continuing, previous).delta.isApprox(2.0 * continuing));
+    EXPECT_DOUBLE_EQ(control(continuing, previous).scale, 2.0);
+    EXPECT_TRUE(control(0.9 * previous, previous).delta.isApprox(4.0 * 0.9 * previous));  // cap
     Vector6d sideways = Vector6d::Zero();
     sideways(1) = 5e-4;
-    EXPECT_TRUE(ControlStep(sideways, previous, true).isApprox(sideways));  // not aligned
-    EXPECT_TRUE(
-        ControlStep(reversed, previous, false).isApprox(reversed));  // coarse distances: untouched
-    EXPECT_TRUE(ControlStep(continuing, Vector6d::Zero(), true).isApprox(continuing));
+    EXPECT_TRUE(control(sideways, previous).delta.isApprox(sideways));  // not aligned
+    // Coarse distances: untouched.
+    EXPECT_TRUE(control(reversed, previous, 1.0, false).delta.isApprox(reversed));
+    EXPECT_TRUE(control(continuing, Vector6d::Zero()).delta.isApprox(continuing));
+}
+
+/// After a halved step about half of it is left to do: the next step continues at about half the
+/// length, which is no sign of linear convergence and must not be extrapolated (doing so
+/// overshot, was halved again, and cycled for tens of iterations on the lpm pair).
+TEST(IcpSteps, StepControlDoesNotExtrapolateAfterAScaledStep) {
+    Vector6d previous = Vector6d::Zero();
+    previous(0) = 1e-3;
+    const Vector6d continuing = 0.5 * previous;
+    for (const double previous_scale : {0.5, 2.0, 4.0}) {
+        const ControlledStep step = ControlStep(continuing, previous, previous_scale, true);
+        EXPECT_TRUE(step.delta.isApprox(continuing)) << previous_scale;
+        EXPECT_DOUBLE_EQ(step.scale, 1.0);
+        // A reversal is still halved.
+        EXPECT_DOUBLE_EQ(ControlStep(-continuing, previous, previous_scale, true).scale, 0.5);
+    }
+}
+
+/// The fixed-point iteration x <- x + (1 - m)(x* - x) of linear convergence, controlled: plain
+/// steps alternate with extrapolations towards x* (the geometric series summed, up to the cap);
+/// and an oscillating one, x <- x + (1 + m)(x* - x), contracts under the halving.
+TEST(IcpSteps, StepControlReachesTheFixedPointOfALinearIteration) {
+    for (const double m : {0.5, 0.8}) {
+        for (const double sign : {1.0, -1.0}) {
+            Vector6d x = Vector6d::Zero(), target = Vector6d::Zero(), previous = Vector6d::Zero();
+            target << 0.3, -0.2, 0.1, 0.02, 0.01, -0.03;
+            double previous_scale = 1.0;
+            int k = 0;
+            for (; k < 60 && (target - x).norm() > 1e-9; ++k) {
+                const Vector6d raw = (1.0 - sign * m) * (target - x);
+                const ControlledStep step = ControlStep(raw, previous, previous_scale, true);
+                x += step.delta;
+                previous = raw;
+                previous_scale = step.scale;
+            }
+            EXPECT_LT((target - x).norm(), 1e-9) << m << " " << sign;
+            // Unaccelerated, m = 0.8 needs about 90 steps to 1e-9 (with the cap of 4 on the
+            // extrapolation, 5 for m = 0.8, 22 here); the oscillating case contracts by halving.
+            EXPECT_LT(k, sign > 0.0 ? 25 : 60) << m << " " << sign;
+        }
+    }
 }
 
 TEST(ConstraintAnalysis, BoxIsConstrainedCorridorIsNotAlongItsAxis) {
