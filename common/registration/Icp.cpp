@@ -31,8 +31,11 @@ struct IcpState {
     double associated_distance_m = -1.0;
 };
 
+/// The robust kernel's scale at correspondence distance d (IcpConfig::graduated_loss).
 double KernelScale(const IcpConfig& config, double distance_m) {
-    return config.loss_scale_m > 0.0 ? config.loss_scale_m : distance_m / 3.0;
+    if (config.loss_scale_m > 0.0) return config.loss_scale_m;
+    const bool shrinking = distance_m > config.final_max_distance_m;
+    return config.graduated_loss && shrinking ? distance_m : distance_m / 3.0;
 }
 
 /// True when the facing rule applies: on, with source and target normals.

@@ -35,7 +35,13 @@ struct IcpConfig {
     std::size_t coarse_min_points = 500;   ///< no coarse phase when it would have fewer points
     double coarse_looseness = 10.0;        ///< coarse phase stops at this times the thresholds
     RobustLoss loss = RobustLoss::kHuber;  ///< kernel in the IRLS steps and the Ceres refinement
-    double loss_scale_m = 0.0;             ///< kernel scale, m; 0 = a third of the current distance
+    double loss_scale_m = 0.0;             ///< kernel scale, m; 0 = automatic (graduated_loss)
+    /// Automatic kernel scale (loss_scale_m = 0): while the correspondence distance d shrinks the
+    /// scale is d: Huber then weights every pair within the gate fully (least squares), Cauchy at
+    /// least half; a large initial error gives correct pairs large residuals, which a tight
+    /// kernel would discount, narrowing the basin. At the final distance it is d/3 (robust near
+    /// the solution). false: d/3 throughout.
+    bool graduated_loss = true;
     bool ceres_refinement = true;          ///< refine the pose with Ceres after the iterations
     int ceres_rounds = 1;                  ///< re-associate + Ceres solve, this many times
     int ceres_max_iterations = 10;         ///< Levenberg-Marquardt iterations per round
