@@ -167,6 +167,32 @@ void PrintRow(const char* pair, const char* variant, const Timing& t, const IcpR
                 100.0 * e.translation_m, ToString(r.status).c_str());
 }
 
+/// One data association of the whole source at the reference pose (CPU ms): the plain nearest
+/// neighbour and the facing rule's nearest facing neighbour, and how often the nearest faces away.
+void BenchAssociation(const PairCase& c, const PointCloudTarget& target,
+                      const std::vector<Eigen::Vector3d>& source_normals, int repeat) {
+    std::vector<Eigen::Vector3d> at_ref(c.source.size()), normals_ref(c.source.size());
+    for (std::size_t i = 0; i < c.source.size(); ++i) {
+        at_ref[i] = c.reference * c.source[i];
+        normals_ref[i] = c.reference.linear() * source_normals[i];
+    }
+    std::vector<Correspondence> plain, facing;
+    const double min_cos = std::cos(IcpConfig{}.max_facing_angle_rad);
+    const Timing tp =
+        Measure(repeat, [&] { target.FindCorrespondences(at_ref, c.max_distance_m, plain); });
+    const Timing tf = Measure(repeat, [&] {
+        target.FindFacingCorrespondences(at_ref, normals_ref, c.max_distance_m, min_cos, facing);
+    });
+    std::size_t away = 0;
+    for (const Correspondence& m : plain)
+        away += Faces(normals_ref[m.source_index], m.target_normal, min_cos) ? 0 : 1;
+    std::printf(
+        "| %-18s | %-34s | %8.1f | %8.1f |      | plain %zu pairs; facing %.1f ms, %zu pairs; "
+        "nearest faces away for %zu | |\n",
+        c.name.c_str(), "association at the reference", tp.cpu_ms, tp.wall_ms, plain.size(),
+        tf.cpu_ms, facing.size(), away);
+}
+
 void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                 nlohmann::json& manifest) {
     std::printf(
@@ -196,6 +222,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | facing rule: source normals | |\n",
                     c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
                     source_prep.wall_ms);
+        BenchAssociation(c, *target, source_normals, repeat);
         struct Variant {
             const char* label;
             IcpMethod method;
