@@ -309,6 +309,7 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_PTS")) config.map.max_points_per_voxel = std::atoi(e);
     if (const char* e = std::getenv("S2M_SRC")) config.source_voxel_m = std::atof(e);
     if (const char* e = std::getenv("S2M_CERES")) config.icp.ceres_refinement = std::atoi(e) != 0;
+    if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
     std::printf(
         "\n| scan-to-map step (181 x 256, hall) | CPU ms | wall ms | source pts | map pts | "
         "initial error | final error | status |\n"
