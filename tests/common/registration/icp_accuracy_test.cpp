@@ -1,5 +1,6 @@
 // Accuracy of pairwise ICP on synthetic organised scans (181 x 256, 1 cm range noise) of analytic
-// indoor scenes, from random initial errors up to 0.5 m and 10 degrees (random axes).
+// indoor scenes, from random initial errors up to 0.5 m and 10 degrees (random axes), and from
+// errors of exactly 0.5 m and 10 degrees.
 // Stand-in for the laser_sim worlds: switch to them when the simulator lands.
 #include <gtest/gtest.h>
 
@@ -29,11 +30,24 @@ struct Distribution {
     }
 };
 
+/// A perturbation of exactly `translation_m` and `rotation_rad`, in random directions (the edge
+/// of the basin that test::RandomPerturbation samples inside).
+Eigen::Isometry3d EdgePerturbation(double translation_m, double rotation_rad, std::mt19937& rng) {
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const Eigen::Vector3d t(gauss(rng), gauss(rng), gauss(rng));
+    const Eigen::Vector3d axis(gauss(rng), gauss(rng), gauss(rng));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = translation_m * t.normalized();
+    T.linear() = Eigen::AngleAxisd(rotation_rad, axis.normalized()).toRotationMatrix();
+    return T;
+}
+
 /// Registers `pairs` random overlapping scan pairs of the scene, each from `starts` perturbed
-/// initial guesses, and collects the errors against the analytic truth.
+/// initial guesses (uniform up to the maxima, or exactly at them with `at_edge`), and collects
+/// the errors against the analytic truth.
 void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, int pairs,
                int starts, std::uint32_t seed, Distribution& out, double max_error_m = 0.5,
-               double max_error_deg = 10.0) {
+               double max_error_deg = 10.0, bool at_edge = false) {
     std::mt19937 rng(seed);
     const geometry::ScannerGeometry g;  // 181 x 256, the paper's scanner
     PairRegistrationConfig with_viewpoint = config;
@@ -45,9 +59,10 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
             test::SimulateCloud(scene, g, pair.T_world_source, 0.01, rng);
         const Eigen::Isometry3d truth = pair.T_world_target.inverse() * pair.T_world_source;
         for (int k = 0; k < starts; ++k) {
+            const double max_rad = geometry::DegToRad(max_error_deg);
             const Eigen::Isometry3d guess =
-                truth *
-                test::RandomPerturbation(max_error_m, geometry::DegToRad(max_error_deg), rng);
+                truth * (at_edge ? EdgePerturbation(max_error_m, max_rad, rng)
+                                 : test::RandomPerturbation(max_error_m, max_rad, rng));
             const PairRegistrationResult r = RegisterPair(source, target, guess, with_viewpoint);
             const geometry::PoseError e = geometry::ComparePoses(truth, r.icp.T_target_source);
             out.not_converged += r.icp.converged ? 0 : 1;
@@ -66,6 +81,21 @@ TEST(IcpAccuracy, PointToPlaneMedianAndP95WithinOneCentimetreAndTenthDegree) {
     RunTrials(test::HallScene(), config, 10, 2, 43, d);
     d.Print("point-to-plane, 40 trials");
     EXPECT_EQ(d.not_converged, 0);
+    EXPECT_LE(test::Percentile(d.translation_m, 50), 0.01);
+    EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.1);
+    EXPECT_LE(test::Percentile(d.translation_m, 95), 0.01);
+    EXPECT_LE(test::Percentile(d.rotation_deg, 95), 0.1);
+}
+
+/// Every start exactly 0.5 m and 10 deg off (random directions): the edge of the range.
+TEST(IcpAccuracy, PointToPlaneFromTheEdgeOfTheRange) {
+    PairRegistrationConfig config;
+    config.voxel_m = 0.1;
+    Distribution d;
+    RunTrials(test::OfficeScene(), config, 5, 2, 46, d, 0.5, 10.0, true);
+    RunTrials(test::HallScene(), config, 5, 2, 47, d, 0.5, 10.0, true);
+    d.Print("point-to-plane from exactly 0.5 m / 10 deg, 20 trials");
+    EXPECT_LE(d.not_converged, 1);
     EXPECT_LE(test::Percentile(d.translation_m, 50), 0.01);
     EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.1);
     EXPECT_LE(test::Percentile(d.translation_m, 95), 0.01);
