@@ -199,8 +199,8 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
     // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
-    // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its
-    // angle, PAIR_COARSE stride,
+    // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV
+    // convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its angle, PAIR_COARSE stride,
     // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);

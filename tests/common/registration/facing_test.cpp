@@ -225,8 +225,7 @@ struct StartCounts {
     int with_rule = 0, without_rule = 0, fixed_kernel = 0;
 };
 
-StartCounts CountGoodStarts(const TwoRoomsTest& t, double max_deg, int starts,
-                            std::uint32_t seed) {
+StartCounts CountGoodStarts(const TwoRoomsTest& t, double max_deg, int starts, std::uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> across(-0.1, 0.1);
     const auto good = [&t](const IcpResult& r) {
