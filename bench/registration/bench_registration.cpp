@@ -167,18 +167,46 @@ void PrintRow(const char* pair, const char* variant, const Timing& t, const IcpR
                 100.0 * e.translation_m, ToString(r.status).c_str());
 }
 
+/// One data association of the whole source at the reference pose (CPU ms): the plain nearest
+/// neighbour and the facing rule's nearest facing neighbour, and how often the nearest faces away.
+void BenchAssociation(const PairCase& c, const PointCloudTarget& target,
+                      const std::vector<Eigen::Vector3d>& source_normals, int repeat) {
+    std::vector<Eigen::Vector3d> at_ref(c.source.size()), normals_ref(c.source.size());
+    for (std::size_t i = 0; i < c.source.size(); ++i) {
+        at_ref[i] = c.reference * c.source[i];
+        normals_ref[i] = c.reference.linear() * source_normals[i];
+    }
+    std::vector<Correspondence> plain, facing;
+    const double min_cos = std::cos(IcpConfig{}.max_facing_angle_rad);
+    const Timing tp =
+        Measure(repeat, [&] { target.FindCorrespondences(at_ref, c.max_distance_m, plain); });
+    const Timing tf = Measure(repeat, [&] {
+        target.FindFacingCorrespondences(at_ref, normals_ref, c.max_distance_m, min_cos, facing);
+    });
+    std::size_t away = 0;
+    for (const Correspondence& m : plain)
+        away += Faces(normals_ref[m.source_index], m.target_normal, min_cos) ? 0 : 1;
+    std::printf(
+        "| %-18s | %-34s | %8.1f | %8.1f |      | plain %zu pairs; facing %.1f ms, %zu pairs; "
+        "nearest faces away for %zu | |\n",
+        c.name.c_str(), "association at the reference", tp.cpu_ms, tp.wall_ms, plain.size(),
+        tf.cpu_ms, facing.size(), away);
+}
+
 void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                 nlohmann::json& manifest) {
     std::printf(
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
     // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
-    // max_linearity, PAIR_CONV convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its
-    // angle, PAIR_COARSE stride,
+    // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV
+    // convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its angle, PAIR_COARSE stride,
     // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
     if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
+    if (const char* e = std::getenv("PAIR_INC")) normals.max_incidence_deg = std::atof(e);
+    if (const char* e = std::getenv("PAIR_VAR")) normals.max_surface_variation = std::atof(e);
     for (const PairCase& c : LoadPairs(dir)) {
         std::unique_ptr<PointCloudTarget> target;
         const Timing prep = Measure(
@@ -196,6 +224,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
         std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | facing rule: source normals | |\n",
                     c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
                     source_prep.wall_ms);
+        BenchAssociation(c, *target, source_normals, repeat);
         struct Variant {
             const char* label;
             IcpMethod method;
@@ -280,6 +309,7 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_PTS")) config.map.max_points_per_voxel = std::atoi(e);
     if (const char* e = std::getenv("S2M_SRC")) config.source_voxel_m = std::atof(e);
     if (const char* e = std::getenv("S2M_CERES")) config.icp.ceres_refinement = std::atoi(e) != 0;
+    if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
     std::printf(
         "\n| scan-to-map step (181 x 256, hall) | CPU ms | wall ms | source pts | map pts | "
         "initial error | final error | status |\n"

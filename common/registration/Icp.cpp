@@ -31,8 +31,11 @@ struct IcpState {
     double associated_distance_m = -1.0;
 };
 
+/// The robust kernel's scale at correspondence distance d (IcpConfig::graduated_loss).
 double KernelScale(const IcpConfig& config, double distance_m) {
-    return config.loss_scale_m > 0.0 ? config.loss_scale_m : distance_m / 3.0;
+    if (config.loss_scale_m > 0.0) return config.loss_scale_m;
+    const bool shrinking = distance_m > config.final_max_distance_m;
+    return config.graduated_loss && shrinking ? distance_m : distance_m / 3.0;
 }
 
 /// True when the facing rule applies: on, with source and target normals.
@@ -169,6 +172,7 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
              const ConstraintAnalysis* locked, IcpState& s, IcpResult& result,
              double looseness = 1.0) {
     Vector6d previous_raw = Vector6d::Zero();
+    double previous_scale = 1.0;
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) {
@@ -177,9 +181,11 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
                                static_cast<double>(s.matches.size()), s.distance_m, k));
         }
         const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
-        const Vector6d delta =
-            ControlStep(raw, previous_raw, s.distance_m <= config.final_max_distance_m);
+        const ControlledStep step = ControlStep(raw, previous_raw, previous_scale,
+                                                s.distance_m <= config.final_max_distance_m);
+        const Vector6d& delta = step.delta;
         previous_raw = raw;
+        previous_scale = step.scale;
         s.T = ApplyIncrement(s.T, delta);
         ++result.iterations;
         if (Diverged(guess, s.T, config)) {
