@@ -208,8 +208,7 @@ std::size_t HoughRound(Workspace& ws, const LineDetectionConfig& c,
         const double theta = peak[2];
         coarse.centroid = peak[1] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
         coarse.direction = Eigen::Vector2d(-std::sin(theta), std::cos(theta));
-        for (Indices& run :
-             SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c)) {
+        for (Indices& run : SplitRuns(ws, coarse, Gather(ws, coarse, c.inlier_distance_m), c)) {
             std::erase_if(run, [&](std::size_t i) { return ws.used[i] != 0; });
             if (run.size() < static_cast<std::size_t>(c.min_line_points)) continue;
             const std::vector<DetectedLine> pieces = GrowLine(ws, std::move(run), c);

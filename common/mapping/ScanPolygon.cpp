@@ -158,20 +158,24 @@ Eigen::Vector2d ExtendAlong(const Eigen::Vector2d& end, const Eigen::Vector2d& a
                             const Span& span, double phi, double max_m) {
     const Eigen::Vector2d u = BearingDirection(span.heading, phi);
     const double denominator = u.x() * along.y() - u.y() * along.x();
-    const double s = std::abs(denominator) > 1e-12
-                         ? -(u.x() * end.y() - u.y() * end.x()) / denominator
-                         : max_m;
+    const double s =
+        std::abs(denominator) > 1e-12 ? -(u.x() * end.y() - u.y() * end.x()) / denominator : max_m;
     return end + std::clamp(std::isfinite(s) ? s : max_m, 0.0, max_m) * along;
 }
 
 /// True when q lies beyond the line through a and b, on the side away from the scanner (the
-/// origin of the scanner-centred frame).
+/// origin of the scanner-centred frame), by more than a millimetre: a chord along the wall (the
+/// pieces of one fit, LineDetectionConfig::max_seen_gap_m) is not behind it.
 bool BeyondLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
+    constexpr double kMarginM = 1e-3;
+    const Eigen::Vector2d d = (b - a).normalized();
     const auto side = [&](const Eigen::Vector2d& p) {
-        const Eigen::Vector2d d = b - a, r = p - a;
-        return d.x() * r.y() - d.y() * r.x();
+        const Eigen::Vector2d r = p - a;
+        return d.x() * r.y() - d.y() * r.x();  // signed distance from the line, m
     };
-    return side(q) * side(Eigen::Vector2d::Zero()) < 0.0;
+    const double scanner = side(Eigen::Vector2d::Zero());
+    const double other = side(q);
+    return std::abs(other) > kMarginM && other * scanner < 0.0;
 }
 
 /// The end `end` of the seen edge from `other` continued along it to the ray at `phi_limit`
@@ -209,14 +213,16 @@ std::vector<Vertex> ExtendWallEnds(const std::vector<Vertex>& ring,
         // v starts a seen edge and the chord into it comes from behind the wall's line.
         if (wall(v) && prev.out == EdgeLabel::kUnseen && !prev.apex &&
             BeyondLine(v.p, next.p, prev.p)) {
-            const double limit = v.phi - std::min(ray_step_rad, geometry::WrapToPi(v.phi - prev.phi));
+            const double limit =
+                v.phi - std::min(ray_step_rad, geometry::WrapToPi(v.phi - prev.phi));
             if (auto x = WallEndVertex(v, next, limit, max_m, span)) out.push_back(*x);
         }
         out.push_back(v);
         // v ends a seen edge and the chord leaving it runs behind the wall's line.
         if (wall(prev) && v.out == EdgeLabel::kUnseen && !next.apex && !v.apex &&
             BeyondLine(prev.p, v.p, next.p)) {
-            const double limit = v.phi + std::min(ray_step_rad, geometry::WrapToPi(next.phi - v.phi));
+            const double limit =
+                v.phi + std::min(ray_step_rad, geometry::WrapToPi(next.phi - v.phi));
             if (auto x = WallEndVertex(v, prev, limit, max_m, span)) out.push_back(*x);
         }
     }

@@ -88,9 +88,10 @@ TEST(EndExtension, WallEndsAndPostCornersAreNotCut) {
         area_with += a.polygon.area_m2;
         area_without += b.polygon.area_m2;
     }
-    std::printf("wall samples cut by more than 2 cm: %d with the extension, %d without; area "
-                "%.2f m^2 with, %.2f m^2 without\n",
-                cut_with, cut_without, area_with, area_without);
+    std::printf(
+        "wall samples cut by more than 2 cm: %d with the extension, %d without; area "
+        "%.2f m^2 with, %.2f m^2 without\n",
+        cut_with, cut_without, area_with, area_without);
     EXPECT_GT(cut_without, 40) << "the scene no longer shows the cut the extension prevents";
     EXPECT_LT(cut_with, 0.7 * cut_without);
 }

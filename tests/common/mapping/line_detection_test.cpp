@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -132,7 +131,8 @@ TEST(LineDetection, FarWallSampledAtTheAngularStepIsOneLineAndNearDoorsStayOpen)
     LineDetectionConfig metric_only;
     metric_only.max_gap_angle_rad = 0.0;
     int far_metric = 0;
-    for (const auto& l : Positive(DetectLines(thinned, metric_only))) far_metric += l.a_m.x() > 20.0;
+    for (const auto& l : Positive(DetectLines(thinned, metric_only)))
+        far_metric += l.a_m.x() > 20.0;
     EXPECT_EQ(far_metric, 0);
 }
 
@@ -188,9 +188,10 @@ TEST(LineDetection, DoorAtAGrazingAngleStaysOpenWhereRaysPassThroughIt) {
 /// A corridor wall 1.25 m to the side with a 0.9 m door 10.6-11.5 m ahead: the 1 deg fan's
 /// returns lie 1.7 m apart along the wall there (the 7 and 6 deg rays, at 10.2 and 11.9 m from
 /// the scanner), and from these viewpoints (moved along the corridor by up to 0.35 m) no ray
-/// passes through the door at all, so the see-through check cannot fire. The gap is wider than max_seen_gap_m, so
-/// the wall comes in pieces and no seen line covers the door: the polygon crosses it with an
-/// unseen edge. Wide gaps counted as seen (the behaviour before max_seen_gap_m) closed it.
+/// passes through the door at all, so the see-through check cannot fire. The gap is wider than
+/// max_seen_gap_m, so the wall comes in pieces and no seen line covers the door: the polygon
+/// crosses it with an unseen edge. Wide gaps counted as seen (the behaviour before
+/// max_seen_gap_m) closed it.
 TEST(LineDetection, DoorNoRayPassesThroughIsNotSeenWall) {
     test::Scene scene;
     scene.walls.push_back({{0.5, 1.25}, {10.6, 1.25}});
