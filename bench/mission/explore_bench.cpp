@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     const planning::PlanningConfig defaults;
     bool approach = defaults.approach.enabled;
     int max_unresolved = defaults.exhaustion.max_unresolved_views;
+    double clearance_m = mission::MissionConfig{}.rollout.clearance_m;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
         if (key == "--worlds") worlds = Split(value);
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
         else if (key == "--max-scans") max_scans = std::atoi(value.c_str());
         else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
         else if (key == "--max-unresolved-views") max_unresolved = std::atoi(value.c_str());
+        else if (key == "--clearance") clearance_m = std::atof(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
     }
     std::printf("| world | planner | runs | scans to 90 %% | path to 90 %%, m | scans to 95 %% | "
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
                 config.mission.max_scans = max_scans;
                 config.mission.planning.approach.enabled = approach;
                 config.mission.planning.exhaustion.max_unresolved_views = max_unresolved;
+                config.mission.rollout.clearance_m = clearance_m;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =
