@@ -12,8 +12,10 @@
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
 #include "geometry/Polygon2.hpp"
+#include "mapping/LineDetection.hpp"
 #include "mapping/RingCheck.hpp"
 #include "mapping/ScanMapping.hpp"
+#include "mapping/ScanPolygon.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -111,6 +113,39 @@ TEST(EndExtension, ChordsThatComeForwardAreLeftAlone) {
     const SliceScanResult b = ProcessSlice(cloud, v, SliceSpec{}, off);
     ASSERT_TRUE(a.polygon.valid && b.polygon.valid);
     EXPECT_EQ(a.polygon.polygon.outer.vertices, b.polygon.polygon.outer.vertices);
+}
+
+/// A corridor wall seen at a grazing angle comes in collinear pieces (returns more than
+/// max_seen_gap_m apart); the chords between them run along the wall, not behind it, so the
+/// pieces' ends are not extended into each other. Before that rule, a 1 m cap folded the ring
+/// back on itself and the scan lost its polygon (non-simple).
+TEST(EndExtension, PiecesOfOneWallAreNotExtendedIntoEachOther) {
+    test::Scene scene;
+    scene.walls.push_back({{0.5, 1.25}, {24, 1.25}});
+    scene.walls.push_back({{0.5, -1.25}, {24, -1.25}});
+    scene.walls.push_back({{24, -1.25}, {24, 1.25}});
+    int pieces_seen = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        std::mt19937 rng(500 + trial);
+        std::uniform_real_distribution<double> along(-0.5, 0.5), across(-0.3, 0.3);
+        SliceViewpoint v;
+        v.position_m = {along(rng), across(rng)};
+        v.ray_step_rad = geometry::DegToRad(1.0);
+        const Slice2D slice = test::SimulateSlice(scene, v, 181, 0.01, rng);
+        const auto lines = DetectLines(slice, LineDetectionConfig{});
+        int wall_pieces = 0;
+        for (const DetectedLine& l : lines.lines) {
+            wall_pieces += std::abs(l.a_m.y() - 1.25) < 0.05 && std::abs(l.b_m.y() - 1.25) < 0.05;
+        }
+        pieces_seen += wall_pieces >= 3 ? 1 : 0;
+        for (const double cap_m : {0.2, 1.0, 5.0}) {
+            PolygonConfig config;
+            config.max_end_extension_m = cap_m;
+            const ScanPolygonResult r = BuildScanPolygon(lines.lines, v, config);
+            ASSERT_TRUE(r.valid) << "trial " << trial << ", cap " << cap_m << ": " << r.reason;
+        }
+    }
+    EXPECT_GE(pieces_seen, 30) << "the grazing wall should come in pieces";
 }
 
 }  // namespace
