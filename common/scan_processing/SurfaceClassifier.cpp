@@ -167,7 +167,7 @@ std::vector<std::vector<int>> GroupCoplanarVertical(const std::vector<Surface>& 
             const int i = vertical[a], j = vertical[b];
             if (Coplanar(surfaces[static_cast<std::size_t>(i)],
                          surfaces[static_cast<std::size_t>(j)], config)) {
-                parent[static_cast<std::size_t>(FindRoot(parent, i))] = FindRoot(parent, j);
+                Unite(parent, i, j);
             }
         }
     }

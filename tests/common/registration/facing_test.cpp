@@ -89,10 +89,13 @@ TEST(Faces, FindersSkipTheOtherFaceOfAThinWall) {
 
 /// The castle_hall door case on the analytic two-room scene: a map from the near room (two scans
 /// into ScanRegistrar) and a scan from the far room, facing the door.
-class TwoRoomsTest : public ::testing::Test {
-  public:
-    const Eigen::Isometry3d& Truth() const { return truth_; }
+/// Starts that converged to the truth (1 cm, 0.1 deg): with the facing rule on and off, and with
+/// the rule but without the graduated kernel.
+struct StartCounts {
+    int with_rule = 0, without_rule = 0, fixed_kernel = 0;
+};
 
+class TwoRoomsTest : public ::testing::Test {
   protected:
     void SetUp() override {
         std::mt19937 rng(5);
@@ -120,7 +123,6 @@ class TwoRoomsTest : public ::testing::Test {
         source_normals_ = EstimateNormalsAt(source_, points, tree, c.normals, c.viewpoint_robot);
     }
 
-  public:
     /// The far face on the near face: the truth shifted by the wall's thickness towards the near
     /// room (-x in the map, +x in the far robot's frame, which faces the door), then perturbed by
     /// `perturbation_robot` (a motion in that robot frame).
@@ -155,7 +157,36 @@ class TwoRoomsTest : public ::testing::Test {
         return AlignIcp(source_, source_normals_, exact_map_, guess, config);
     }
 
-  protected:
+    /// Seeded starts up to 0.5 m / max_deg from the truth, each with the far face within 0.1 m of
+    /// the near face (a 0.3-0.5 m error across the wall, the rest random, the rotation about a
+    /// random axis through the robot's origin), counted as StartCounts.
+    StartCounts CountGoodStarts(double max_deg, int starts, std::uint32_t seed) const {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> across(-0.1, 0.1);
+        const auto good = [this](const IcpResult& r) {
+            const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
+            return r.converged && e.translation_m <= 0.01 &&
+                   e.rotation_rad <= geometry::DegToRad(0.1);
+        };
+        StartCounts n;
+        for (int k = 0; k < starts; ++k) {
+            const double dx = across(rng);
+            const double along_max = std::sqrt(0.25 - std::pow(0.4 + std::abs(dx), 2));
+            Eigen::Isometry3d perturbation =
+                test::RandomPerturbation(along_max, geometry::DegToRad(max_deg), rng);
+            perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
+            const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
+            n.with_rule += good(Align(guess, true)) ? 1 : 0;
+            n.without_rule += good(Align(guess, false)) ? 1 : 0;
+            n.fixed_kernel += good(Align(guess, true, false)) ? 1 : 0;
+        }
+        std::printf(
+            "up to %.0f deg: %d of %d starts converged to the truth with the facing rule, %d "
+            "without it, %d with the rule and a fixed kernel (d/3)\n",
+            max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel);
+        return n;
+    }
+
     const test::Scene scene_ = test::TwoRoomsScene();
     std::vector<Eigen::Isometry3d> poses_;  // the near-room scans, then the far one
     Eigen::Isometry3d truth_ = Eigen::Isometry3d::Identity();  // the far scan's T_map_robot
@@ -217,44 +248,10 @@ TEST_F(TwoRoomsTest, ScanRegistrarRegistersTheScanThroughTheDoor) {
     test::ExpectPoseNear(truth_, r.T_map_robot, geometry::DegToRad(0.1), 0.01);
 }
 
-/// Seeded starts up to 0.5 m / max_deg from the truth, each with the far face within 0.1 m of
-/// the near face (a 0.3-0.5 m error across the wall, the rest random, the rotation about a
-/// random axis through the robot's origin); counts those that converge to the truth (1 cm,
-/// 0.1 deg) with the facing rule on and off, and with the rule but without the graduated kernel.
-struct StartCounts {
-    int with_rule = 0, without_rule = 0, fixed_kernel = 0;
-};
-
-StartCounts CountGoodStarts(const TwoRoomsTest& t, double max_deg, int starts, std::uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> across(-0.1, 0.1);
-    const auto good = [&t](const IcpResult& r) {
-        const geometry::PoseError e = geometry::ComparePoses(t.Truth(), r.T_target_source);
-        return r.converged && e.translation_m <= 0.01 && e.rotation_rad <= geometry::DegToRad(0.1);
-    };
-    StartCounts n;
-    for (int k = 0; k < starts; ++k) {
-        const double dx = across(rng);
-        const double along_max = std::sqrt(0.25 - std::pow(0.4 + std::abs(dx), 2));
-        Eigen::Isometry3d perturbation =
-            test::RandomPerturbation(along_max, geometry::DegToRad(max_deg), rng);
-        perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
-        const Eigen::Isometry3d guess = t.WallOnWallGuess(perturbation);
-        n.with_rule += good(t.Align(guess, true)) ? 1 : 0;
-        n.without_rule += good(t.Align(guess, false)) ? 1 : 0;
-        n.fixed_kernel += good(t.Align(guess, true, false)) ? 1 : 0;
-    }
-    std::printf(
-        "up to %.0f deg: %d of %d starts converged to the truth with the facing rule, %d without "
-        "it, %d with the rule and a fixed kernel (d/3)\n",
-        max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel);
-    return n;
-}
-
 /// Measured (seed 17, 24 starts, up to 3 deg): 23 with the rule (21 with the fixed kernel), 0
 /// without it.
 TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
-    const StartCounts n = CountGoodStarts(*this, 3.0, 24, 17);
+    const StartCounts n = CountGoodStarts(3.0, 24, 17);
     EXPECT_GE(n.with_rule, 22);
     EXPECT_LE(n.without_rule, 2);
 }
@@ -264,7 +261,7 @@ TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
 /// kernel of d/3 from the start discounts those correct but distant pairs; the graduated kernel
 /// keeps them while d shrinks. Measured (seed 17, 24 starts): 17 with it, 12 with the fixed one.
 TEST_F(TwoRoomsTest, PerturbedStartsUpToTenDegreesNeedTheGraduatedKernel) {
-    const StartCounts n = CountGoodStarts(*this, 10.0, 24, 17);
+    const StartCounts n = CountGoodStarts(10.0, 24, 17);
     EXPECT_GE(n.with_rule, 16);
     EXPECT_GE(n.with_rule, n.fixed_kernel + 3);
     EXPECT_LE(n.without_rule, 2);

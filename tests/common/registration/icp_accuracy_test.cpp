@@ -72,6 +72,14 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
     }
 }
 
+/// Issue 5's bounds: the median and the 95th percentile within 1 cm and 0.1 deg.
+void ExpectMedianAndP95WithinTheIssuesBounds(const Distribution& d) {
+    for (const double percentile : {50.0, 95.0}) {
+        EXPECT_LE(test::Percentile(d.translation_m, percentile), 0.01) << "p" << percentile;
+        EXPECT_LE(test::Percentile(d.rotation_deg, percentile), 0.1) << "p" << percentile;
+    }
+}
+
 TEST(IcpAccuracy, PointToPlaneMedianAndP95WithinOneCentimetreAndTenthDegree) {
     PairRegistrationConfig config;
     config.voxel_m = 0.1;
@@ -81,10 +89,7 @@ TEST(IcpAccuracy, PointToPlaneMedianAndP95WithinOneCentimetreAndTenthDegree) {
     RunTrials(test::HallScene(), config, 10, 2, 43, d);
     d.Print("point-to-plane, 40 trials");
     EXPECT_EQ(d.not_converged, 0);
-    EXPECT_LE(test::Percentile(d.translation_m, 50), 0.01);
-    EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.1);
-    EXPECT_LE(test::Percentile(d.translation_m, 95), 0.01);
-    EXPECT_LE(test::Percentile(d.rotation_deg, 95), 0.1);
+    ExpectMedianAndP95WithinTheIssuesBounds(d);
 }
 
 /// Every start exactly 0.5 m and 10 deg off (random directions): the edge of the issue's range.
@@ -96,10 +101,7 @@ TEST(IcpAccuracy, PointToPlaneFromTheEdgeOfTheRange) {
     RunTrials(test::HallScene(), config, 5, 2, 47, d, 0.5, 10.0, true);
     d.Print("point-to-plane from exactly 0.5 m / 10 deg, 20 trials");
     EXPECT_LE(d.not_converged, 1);
-    EXPECT_LE(test::Percentile(d.translation_m, 50), 0.01);
-    EXPECT_LE(test::Percentile(d.rotation_deg, 50), 0.1);
-    EXPECT_LE(test::Percentile(d.translation_m, 95), 0.01);
-    EXPECT_LE(test::Percentile(d.rotation_deg, 95), 0.1);
+    ExpectMedianAndP95WithinTheIssuesBounds(d);
 }
 
 TEST(IcpAccuracy, PointToPlaneWithCauchyLossAndNoCeres) {
