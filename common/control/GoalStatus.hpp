@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "control/VelocityCommand.hpp"
 #include "geometry/Pose2.hpp"
 
 namespace ariadne::control {
@@ -14,6 +15,9 @@ struct DriveGoal {
     /// Speed limit of this goal, m/s; 0 = the drive's own limit. The limit scales the law's speed
     /// only (VelocityLimiter), so a slower goal follows the same path, later.
     double max_speed_mps = 0.0;
+    /// kReverse: backed up to, nose first away from it (e.g. out of a trap, see
+    /// MissionConfig::back_off); the final heading is T_map_goal's either way.
+    DriveDirection direction = DriveDirection::kForward;
 };
 
 /// Life of a goal: kAccepted -> kActive -> one of kSucceeded, kAborted, kPreempted.

@@ -51,7 +51,7 @@ std::vector<GoalStatus> MotionExecutor::Accept(const DriveGoal& goal,
     } else if (!(goal.max_speed_mps >= 0.0 && std::isfinite(goal.max_speed_mps))) {
         refusal = "goal speed limit " + std::to_string(goal.max_speed_mps) + " m/s is not >= 0";
     } else if (reachability_) {
-        refusal = reachability_(T_map_robot, goal.T_map_goal);
+        refusal = reachability_(T_map_robot, goal);
     }
     if (refusal) {
         return {
@@ -146,7 +146,7 @@ ExecutorOutput MotionExecutor::Step(const ExecutorInput& in) {
         out.updates.push_back(*ended);
         return out;
     }
-    out.control = controller_.Step(goal_->T_map_goal, in.T_map_robot);
+    out.control = controller_.Step(goal_->T_map_goal, in.T_map_robot, goal_->direction);
     if (out.control->mode == ControlMode::kReached) {
         out.stop = true;
         out.updates.push_back(End(GoalState::kSucceeded, GoalReason::kNone, "", in.now_s));

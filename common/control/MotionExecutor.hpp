@@ -27,9 +27,10 @@ struct ExecutorConfig {
 std::vector<std::string> Validate(const ExecutorConfig& config);
 
 /// Optional pre-check of a new goal (e.g. the planner's rollout on the current map): a reason
-/// when the goal cannot be reached from T_map_from, nothing when it can.
+/// when the goal (its pose, in its direction) cannot be reached from T_map_from, nothing when
+/// it can.
 using ReachabilityCheck = std::function<std::optional<std::string>(
-    const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to)>;
+    const geometry::Pose2& T_map_from, const DriveGoal& goal)>;
 
 /// What the executor sees each control period.
 struct ExecutorInput {

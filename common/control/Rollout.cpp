@@ -145,7 +145,8 @@ class Sweep {
 }  // namespace
 
 RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
-                      const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to) {
+                      const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to,
+                      DriveDirection direction) {
     RolloutResult result;
     TrackingController controller(config.controller);
     const double dt = controller.PeriodS();
@@ -155,7 +156,7 @@ RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
     const int max_steps = static_cast<int>(std::ceil(config.max_duration_s / dt));
     bool free = sweep.Start(pose);
     for (int k = 0; k < max_steps && free; ++k) {
-        const ControlOutput out = controller.Step(T_map_to, pose);
+        const ControlOutput out = controller.Step(T_map_to, pose, direction);
         if (out.mode == ControlMode::kReached) {
             result.reached = true;
             break;
@@ -181,13 +182,12 @@ RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
 
 ReachabilityCheck MakeRolloutCheck(const RolloutConfig& config,
                                    std::shared_ptr<const CollisionScene> scene) {
-    return
-        [config, scene = std::move(scene)](
-            const geometry::Pose2& from, const geometry::Pose2& to) -> std::optional<std::string> {
-            RolloutResult r = Rollout(config, *scene, from, to);
-            if (r.collision_free) return std::nullopt;
-            return "no collision-free trajectory: " + r.reason;
-        };
+    return [config, scene = std::move(scene)](
+               const geometry::Pose2& from, const DriveGoal& goal) -> std::optional<std::string> {
+        RolloutResult r = Rollout(config, *scene, from, goal.T_map_goal, goal.direction);
+        if (r.collision_free) return std::nullopt;
+        return "no collision-free trajectory: " + r.reason;
+    };
 }
 
 }  // namespace ariadne::control

@@ -64,8 +64,10 @@ struct RolloutResult {
 /// swept body lies inside the union of the grown checks: nothing, however thin, is tunnelled
 /// through, and a collision-free verdict guarantees clearance_m along the whole motion. A start
 /// that touches obstacles is accepted only if the drive leaves them (escape_distance_m).
+/// `direction` is the goal's (TrackingController::Step).
 RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
-                      const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to);
+                      const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to,
+                      DriveDirection direction = DriveDirection::kForward);
 
 /// A goal pre-check for the MotionExecutor: unreachable when the rollout on `scene` is not
 /// collision-free (the scene is shared, so the caller may swap in a newer map by a new check).

@@ -1,5 +1,9 @@
 #include "control/TrackingController.hpp"
 
+#include <numbers>
+
+#include "geometry/Angles.hpp"
+
 namespace ariadne::control {
 
 std::vector<std::string> Validate(const ControllerConfig& config) {
@@ -14,27 +18,44 @@ std::vector<std::string> Validate(const ControllerConfig& config) {
 TrackingController::TrackingController(const ControllerConfig& config)
     : config_(config), limits_(config.limits), period_s_(1.0 / config.control_rate_hz) {}
 
+namespace {
+
+// The pose seen as the mirrored robot's: heading turned by pi.
+geometry::Pose2 Mirrored(geometry::Pose2 p) {
+    p.yaw_rad = geometry::WrapToPi(p.yaw_rad + std::numbers::pi);
+    return p;
+}
+
+// Forward and mirrored commands map onto each other by v -> -v.
+VelocityCommand Mirrored(const VelocityCommand& c) { return {-c.v_mps, c.omega_radps}; }
+
+}  // namespace
+
 ControlOutput TrackingController::Step(const geometry::Pose2& T_map_goal,
-                                       const geometry::Pose2& T_map_robot) {
-    const geometry::Pose2 T_goal_robot =
-        geometry::Compose(geometry::Inverse(T_map_goal), T_map_robot);
+                                       const geometry::Pose2& T_map_robot,
+                                       DriveDirection direction) {
+    const bool reverse = direction == DriveDirection::kReverse;
+    const geometry::Pose2 goal = reverse ? Mirrored(T_map_goal) : T_map_goal;
+    const geometry::Pose2 robot = reverse ? Mirrored(T_map_robot) : T_map_robot;
+    const VelocityCommand last = reverse ? Mirrored(last_) : last_;
+    const geometry::Pose2 T_goal_robot = geometry::Compose(geometry::Inverse(goal), robot);
     const IndiveriOutput law = ComputeIndiveri(config_.law, T_goal_robot);
     ControlOutput out;
     out.mode = law.mode;
     out.error = law.error;
-    out.curvature_1pm = law.curvature_1pm;
+    out.curvature_1pm = reverse ? -law.curvature_1pm : law.curvature_1pm;
     LimitedCommand limited;
     switch (law.mode) {
         case ControlMode::kTrack:
-            limited = LimitAlongPath(limits_, law.u_mps, law.curvature_1pm, last_, period_s_);
+            limited = LimitAlongPath(limits_, law.u_mps, law.curvature_1pm, last, period_s_);
             break;
         case ControlMode::kAlign:
-            limited = LimitRotation(limits_, law.omega_radps, last_, period_s_);
+            limited = LimitRotation(limits_, law.omega_radps, last, period_s_);
             break;
         case ControlMode::kReached:
             break;  // zero command: the robot stands at the goal
     }
-    out.command = limited.command;
+    out.command = reverse ? Mirrored(limited.command) : limited.command;
     out.flags = limited.flags;
     last_ = out.command;
     return out;

@@ -26,8 +26,8 @@ std::vector<std::string> Validate(const ControllerConfig& config);
 struct ControlOutput {
     VelocityCommand command;  ///< limited command to hold for one period, robot frame
     ControlMode mode = ControlMode::kReached;
-    PolarError error;            ///< the robot seen from the goal
-    double curvature_1pm = 0.0;  ///< c of the law (kTrack), kept by the limits, 1/m
+    PolarError error;            ///< the robot seen from the goal (mirrored, in reverse)
+    double curvature_1pm = 0.0;  ///< c of the law (kTrack), kept by the limits, 1/m (omega / v)
     LimitFlags flags;
 };
 
@@ -38,8 +38,13 @@ class TrackingController {
     explicit TrackingController(const ControllerConfig& config);
 
     /// The command for the next period, to hold for PeriodS(). Goal and robot poses are in the
-    /// same frame (the map frame on the robot).
-    ControlOutput Step(const geometry::Pose2& T_map_goal, const geometry::Pose2& T_map_robot);
+    /// same frame (the map frame on the robot). kReverse: the law and the limits run on the
+    /// mirrored robot, whose heading (and the goal's) is turned by pi, and the mirrored forward
+    /// speed u is driven as v = -u with the same yaw rate: the unicycle x' = v cos(yaw),
+    /// y' = v sin(yaw) is the mirrored one, so the law's global stability carries over and the
+    /// robot backs up along the mirrored path, ending at T_map_goal with its heading.
+    ControlOutput Step(const geometry::Pose2& T_map_goal, const geometry::Pose2& T_map_robot,
+                       DriveDirection direction = DriveDirection::kForward);
 
     /// Forgets the last command: the robot moves at `current` (zero after a stop).
     void Reset(const VelocityCommand& current = {});

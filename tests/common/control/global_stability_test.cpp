@@ -1,5 +1,6 @@
 // Global stability of Indiveri's law as the robot runs it (discrete, 50 Hz, saturated): from
-// 1000+ random starts the goal is reached within 2 cm and 1 deg, and the robot never backs up.
+// 1000+ random starts the goal is reached within 2 cm and 1 deg, and the robot never backs up;
+// on goals driven in reverse it never drives forward.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,34 +21,41 @@ struct Drive {
     bool reached = false;
     Pose2 final_pose;
     double duration_s = 0.0;
-    double min_v_mps = 0.0;
+    double min_v_mps = 0.0;  // speeds in the goal's direction (forward or reverse)
     double max_v_mps = 0.0;
     double max_abs_omega_radps = 0.0;
     double min_forward_step_m = 0.0;  // displacement along the heading per period, must be >= 0
 };
 
 Drive RunToGoal(const ControllerConfig& config, const Pose2& start, const Pose2& goal,
-                double max_time_s) {
+                double max_time_s, DriveDirection direction) {
     TrackingController controller(config);
     Drive d;
     Pose2 pose = start;
     const double dt = controller.PeriodS();
     for (double t = 0.0; t < max_time_s; t += dt) {
-        const ControlOutput out = controller.Step(goal, pose);
+        const ControlOutput out = controller.Step(goal, pose, direction);
         if (out.mode == ControlMode::kReached) {
             d.reached = true;
             d.duration_s = t;
             break;
         }
-        d.min_v_mps = std::min(d.min_v_mps, out.command.v_mps);
-        d.max_v_mps = std::max(d.max_v_mps, out.command.v_mps);
         d.max_abs_omega_radps = std::max(d.max_abs_omega_radps, std::abs(out.command.omega_radps));
         const Pose2 next = IntegrateUnicycle(pose, out.command.v_mps, out.command.omega_radps, dt);
-        // Independent check of "forward only": project the step on the mean heading.
+        // Independent check of "forward only" (or "reverse only"): project the step on the mean
+        // heading, in the direction of the goal.
         const double mean_yaw =
             pose.yaw_rad + 0.5 * geometry::AngleDiff(next.yaw_rad, pose.yaw_rad);
-        const double forward =
-            (next.x_m - pose.x_m) * std::cos(mean_yaw) + (next.y_m - pose.y_m) * std::sin(mean_yaw);
+        const double sign = direction == DriveDirection::kReverse ? -1.0 : 1.0;
+        const double forward = sign * ((next.x_m - pose.x_m) * std::cos(mean_yaw) +
+                                       (next.y_m - pose.y_m) * std::sin(mean_yaw));
+        if (direction == DriveDirection::kReverse) {
+            d.min_v_mps = std::min(d.min_v_mps, -out.command.v_mps);
+            d.max_v_mps = std::max(d.max_v_mps, -out.command.v_mps);
+        } else {
+            d.min_v_mps = std::min(d.min_v_mps, out.command.v_mps);
+            d.max_v_mps = std::max(d.max_v_mps, out.command.v_mps);
+        }
         d.min_forward_step_m = std::min(d.min_forward_step_m, forward);
         pose = next;
     }
@@ -55,7 +63,8 @@ Drive RunToGoal(const ControllerConfig& config, const Pose2& start, const Pose2&
     return d;
 }
 
-void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, unsigned seed) {
+void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, unsigned seed,
+                           DriveDirection direction = DriveDirection::kForward) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> xy(-10.0, 10.0);
     std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
@@ -65,7 +74,7 @@ void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, un
     for (int i = 0; i < kStarts; ++i) {
         const Pose2 goal = random_goals ? Pose2{xy(rng), xy(rng), yaw(rng)} : Pose2{};
         const Pose2 start = Pose2{goal.x_m + xy(rng), goal.y_m + xy(rng), yaw(rng)};
-        const Drive d = RunToGoal(config, start, goal, 300.0);
+        const Drive d = RunToGoal(config, start, goal, 300.0, direction);
         const double pos_err = std::hypot(d.final_pose.x_m - goal.x_m, d.final_pose.y_m - goal.y_m);
         const double yaw_err = std::abs(geometry::AngleDiff(d.final_pose.yaw_rad, goal.yaw_rad));
         const bool ok = d.reached && pos_err <= 0.02 && yaw_err <= geometry::DegToRad(1.0);
@@ -76,8 +85,9 @@ void ExpectGlobalStability(const ControllerConfig& config, bool random_goals, un
                           << " deg): reached " << d.reached << ", error " << pos_err << " m, "
                           << geometry::RadToDeg(yaw_err) << " deg";
         }
-        EXPECT_GE(d.min_v_mps, 0.0) << "backwards command from start " << i;
-        EXPECT_GE(d.min_forward_step_m, -1e-12) << "backwards motion from start " << i;
+        EXPECT_GE(d.min_v_mps, 0.0) << ToString(direction) << ": wrong-way command from start " << i;
+        EXPECT_GE(d.min_forward_step_m, -1e-12)
+            << ToString(direction) << ": wrong-way motion from start " << i;
         EXPECT_LE(d.max_v_mps, config.limits.max_speed_mps * (1.0 + 1e-12));
         EXPECT_LE(d.max_abs_omega_radps, config.limits.max_angular_speed_radps * (1.0 + 1e-12));
         worst_pos = std::max(worst_pos, pos_err);
@@ -99,6 +109,11 @@ TEST(GlobalStability, ThousandRandomStartsReachTheOriginForwardOnly) {
 
 TEST(GlobalStability, ThousandRandomStartsReachRandomGoals) {
     ExpectGlobalStability(ControllerConfig{}, /*random_goals=*/true, 12);
+}
+
+// The mirrored law: the same starts and goals, backed up to (TrackingController::Step).
+TEST(GlobalStability, ThousandRandomStartsReachRandomGoalsInReverseOnly) {
+    ExpectGlobalStability(ControllerConfig{}, /*random_goals=*/true, 14, DriveDirection::kReverse);
 }
 
 TEST(GlobalStability, HoldsForOtherValidGainsAndAFasterLoop) {

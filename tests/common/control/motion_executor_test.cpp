@@ -68,6 +68,30 @@ TEST(MotionExecutor, AcceptedActiveSucceeded) {
     EXPECT_EQ(Truth(loop).Command().v_mps, 0.0);
 }
 
+// A goal driven in reverse: the robot backs up to it (the truth moves against its heading at
+// every step) and ends at the goal's pose; the odometry saw the motion (not "stuck").
+TEST(MotionExecutor, ReverseGoalIsBackedUpTo) {
+    DriveLoop loop(ExecutorConfig{}, Ideal({1.0, 1.0, DegToRad(30.0)}));
+    DriveGoal goal{3, {-0.5, 0.2, DegToRad(60.0)}};
+    goal.direction = DriveDirection::kReverse;
+    loop.Accept(goal);
+    double max_forward_m = -1.0;
+    Pose2 last = Truth(loop).TruePose();
+    while (loop.Executor().Busy() && loop.Now() < 120.0) {
+        loop.Tick();
+        const Pose2& p = Truth(loop).TruePose();
+        max_forward_m = std::max(max_forward_m, (p.x_m - last.x_m) * std::cos(last.yaw_rad) +
+                                                    (p.y_m - last.y_m) * std::sin(last.yaw_rad));
+        last = p;
+    }
+    ASSERT_TRUE(loop.Executor().Current().has_value());
+    EXPECT_EQ(loop.Executor().Current()->state, GoalState::kSucceeded)
+        << loop.Executor().Current()->message;
+    EXPECT_LE(max_forward_m, 1e-6);
+    EXPECT_LT(std::hypot(last.x_m + 0.5, last.y_m - 0.2), 0.02);
+    EXPECT_LT(std::abs(geometry::AngleDiff(last.yaw_rad, DegToRad(60.0))), DegToRad(1.0));
+}
+
 TEST(MotionExecutor, NewGoalPreemptsTheRunningOne) {
     DriveLoop loop(ExecutorConfig{}, Ideal());
     loop.Accept({1, {5.0, 0.0, 0.0}});
@@ -269,8 +293,8 @@ TEST(MotionExecutor, RefusedGoalsAreUnreachableAndLeaveTheRunningGoal) {
     EXPECT_EQ(refused[0].goal_id, 2u);
     EXPECT_EQ(refused[0].state, GoalState::kAborted);
     EXPECT_EQ(refused[0].reason, GoalReason::kUnreachable);
-    loop.SetReachabilityCheck([](const Pose2&, const Pose2& to) -> std::optional<std::string> {
-        if (to.y_m > 1.0) return "blocked by the table";
+    loop.SetReachabilityCheck([](const Pose2&, const DriveGoal& to) -> std::optional<std::string> {
+        if (to.T_map_goal.y_m > 1.0) return "blocked by the table";
         return std::nullopt;
     });
     refused = loop.Accept({3, {0.0, 2.0, 0.0}});

@@ -232,6 +232,37 @@ TEST(Rollout, ARobotTouchingAnObstacleMayOnlyLeaveIt) {
     EXPECT_NEAR(scrape.hit->distance_m, config.escape_distance_m, 0.03);
 }
 
+// Parked nose-in to a pillar whose box grew after it arrived: no forward goal leaves it (every
+// turn swings a front corner deeper), but backing up straight out does, and only that far.
+TEST(Rollout, ARobotNoseInToAPillarBacksOut) {
+    // The pillar's box reaches 2 cm into the robot's front (x = 0.4).
+    const auto pillar = std::vector<OrientedBox>{test::Box(0.48, 0.05, 0.2, 0.3, 0.0, 1.0)};
+    const CollisionScene scene(pillar, Rect(-4, -4, 6, 4));
+    const RolloutConfig config;
+    for (const Pose2& to : {Pose2{0, 3, DegToRad(90.0)}, Pose2{0, -3, DegToRad(-90.0)},
+                            Pose2{-3, 0, DegToRad(180.0)}, Pose2{3, 1, 0}}) {
+        const RolloutResult forward = Rollout(config, scene, {0, 0, 0}, to);
+        EXPECT_FALSE(forward.collision_free) << to.x_m << ", " << to.y_m;
+        EXPECT_EQ(forward.start_contacts, 1u);
+    }
+    RolloutConfig keep = config;
+    keep.keep_path = true;
+    const RolloutResult back =
+        Rollout(keep, scene, {0, 0, 0}, {-0.8, 0, 0}, DriveDirection::kReverse);
+    ASSERT_TRUE(back.collision_free) << back.reason;
+    EXPECT_EQ(back.start_contacts, 1u);
+    EXPECT_NEAR(back.path_length_m, 0.8, 0.02);
+    EXPECT_NEAR(back.T_map_final.x_m, -0.8, 0.02);
+    for (const Pose2& p : back.path) EXPECT_LE(p.x_m, 1e-9);  // never a step towards it
+    // Backing up into something else behind is a collision as usual.
+    const auto two = std::vector<OrientedBox>{pillar[0], test::Box(-1.4, 0.0, 0.4, 0.4, 0.0, 1.0)};
+    const RolloutResult blocked = Rollout(config, CollisionScene(two, Rect(-4, -4, 6, 4)),
+                                          {0, 0, 0}, {-1.0, 0, 0}, DriveDirection::kReverse);
+    ASSERT_TRUE(blocked.hit.has_value());
+    EXPECT_EQ(blocked.hit->index, 1u);
+    EXPECT_FALSE(blocked.hit->escaping);
+}
+
 // The same for a free-space edge the body crosses at the start (a map edge, not a box).
 TEST(Rollout, ARobotOverAMapEdgeMayOnlyLeaveIt) {
     // The room's wall at x = 0.35 cuts 5 cm through the robot's front; the centre is inside.
