@@ -28,7 +28,7 @@ mission::DriveRecord Drive(MapperNode& node, const mission::ViewChoice& choice,
     const double t0 = node.Now();
     for (const geometry::Pose2& goal : choice.goals) {
         ++d.goals;
-        const GoalOutcome outcome = node.DriveTo(goal);
+        const GoalOutcome outcome = node.DriveTo(goal, choice.direction);
         if (outcome.status) {
             d.status = control::ToString(outcome.status->state);
             d.reason = outcome.status->message.empty() ? control::ToString(outcome.status->reason)

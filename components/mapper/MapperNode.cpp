@@ -402,9 +402,11 @@ ScanOutcome MapperNode::RequestScan(int points_per_slice, int slices) {
     return out;
 }
 
-GoalOutcome MapperNode::DriveTo(const geometry::Pose2& T_map_goal) {
+GoalOutcome MapperNode::DriveTo(const geometry::Pose2& T_map_goal,
+                                control::DriveDirection direction) {
     const std::uint64_t id = next_goal_id_++;
-    const idl::MotionGoal goal = conversions::ToIdl(control::DriveGoal{id, T_map_goal, 0.0}, Now());
+    const idl::MotionGoal goal =
+        conversions::ToIdl(control::DriveGoal{id, T_map_goal, 0.0, direction}, Now());
     GoalOutcome out;
     const auto last_of = [&](bool terminal_only) -> std::optional<control::GoalStatus> {
         for (auto it = goal_statuses_.rbegin(); it != goal_statuses_.rend(); ++it) {

@@ -87,7 +87,8 @@ class MapperNode {
     ScanOutcome RequestScan(int points_per_slice, int slices);
 
     /// Sends one goal (map frame) and waits for its terminal status.
-    GoalOutcome DriveTo(const geometry::Pose2& T_map_goal);
+    GoalOutcome DriveTo(const geometry::Pose2& T_map_goal,
+                        control::DriveDirection direction = control::DriveDirection::kForward);
 
     /// Publishes the registration of scan `scan_sequence` and waits (<= 1 s) until the motor
     /// acknowledged it, so that the next goal is driven on the corrected pose.

@@ -36,7 +36,8 @@ dds::Decoded<control::DriveGoal> FromIdl(const idl::MotionGoal& goal) {
             " waypoints, but the motor drives to one pose per goal (send each as its own goal)");
     }
     return dds::Decoded<control::DriveGoal>::Ok(
-        {goal.goal_id(), FromIdl(goal.target()), goal.max_speed_mps()});
+        {goal.goal_id(), FromIdl(goal.target()), goal.max_speed_mps(),
+         goal.reverse() ? control::DriveDirection::kReverse : control::DriveDirection::kForward});
 }
 
 idl::MotionGoal ToIdl(const control::DriveGoal& goal, double stamp_s) {
@@ -45,6 +46,7 @@ idl::MotionGoal ToIdl(const control::DriveGoal& goal, double stamp_s) {
     g.stamp(ToIdlTime(stamp_s));
     g.target(ToIdl(goal.T_map_goal));
     g.max_speed_mps(goal.max_speed_mps > 0.0 ? goal.max_speed_mps : kMaxSpeedMps);
+    g.reverse(goal.direction == control::DriveDirection::kReverse);
     return g;
 }
 

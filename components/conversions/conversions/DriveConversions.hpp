@@ -17,7 +17,7 @@
 //   names it, e.g. "writer_lost: ..."), empty while the goal runs or when it succeeded.
 namespace ariadne::conversions {
 
-/// A MotionGoal as the drive runs it: id, target (map frame) and speed limit.
+/// A MotionGoal as the drive runs it: id, target (map frame), speed limit and direction.
 /// Validated as Validated(MotionGoal) does; goals with waypoints are refused with a reason
 /// (the executor drives to one pose; send the waypoints as goals of their own).
 dds::Decoded<control::DriveGoal> FromIdl(const idl::MotionGoal& goal);

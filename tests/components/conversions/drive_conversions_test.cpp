@@ -29,6 +29,13 @@ TEST(DriveConversions, GoalRoundTripIsExact) {
     EXPECT_EQ(back.value->id, 42u);
     ExpectSame(back.value->T_map_goal, goal.T_map_goal);
     EXPECT_EQ(back.value->max_speed_mps, 0.35);
+    EXPECT_EQ(back.value->direction, control::DriveDirection::kForward);
+    EXPECT_FALSE(wire.reverse());
+    control::DriveGoal reverse = goal;
+    reverse.direction = control::DriveDirection::kReverse;
+    const idl::MotionGoal reverse_wire = ToIdl(reverse, 1.0);
+    EXPECT_TRUE(reverse_wire.reverse());
+    EXPECT_EQ(FromIdl(reverse_wire).value->direction, control::DriveDirection::kReverse);
     // No limit (0) goes out as the robot's top speed, the wire's contract.
     EXPECT_EQ(ToIdl(control::DriveGoal{1, {}, 0.0}, 0.0).max_speed_mps(), 0.8);
 }
