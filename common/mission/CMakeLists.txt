@@ -3,6 +3,8 @@ ariadne_add_library(mission
     MissionConfig.cpp
     BoxGeometry.cpp
     ObjectMap.cpp
+    BackOff.cpp
+    StandingRegion.cpp
     Explorer.cpp
     Baselines.cpp
     MissionRecord.cpp

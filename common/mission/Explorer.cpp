@@ -11,6 +11,7 @@
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
+#include "mission/StandingRegion.hpp"
 #include "planning/CandidateSampler.hpp"
 #include "planning/NextBestView.hpp"
 #include "planning/PlanningInput.hpp"
@@ -50,51 +51,6 @@ std::vector<ObjectView> ViewsInMap(const scan_processing::ScanProcessingResult& 
     return out;
 }
 
-// The disc swept by the footprint turning about the robot origin, grown by margin_m, as a CCW
-// 16-gon (circumscribing the disc) with unseen edges.
-geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
-                                     const geometry::Pose2& T_map_robot, double margin_m) {
-    const double fx = std::abs(f.offset_x_m) + 0.5 * f.length_m;
-    const double fy = std::abs(f.offset_y_m) + 0.5 * f.width_m;
-    constexpr int kSides = 16;
-    const double r = (std::hypot(fx, fy) + margin_m) / std::cos(std::numbers::pi / kSides);
-    geometry::LabeledPolygon polygon;
-    for (int k = 0; k < kSides; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / kSides;
-        polygon.outer.vertices.push_back(
-            geometry::TransformPoint(T_map_robot, Eigen::Vector2d(r * std::cos(a), r * std::sin(a))));
-    }
-    polygon.outer.labels.assign(kSides, geometry::EdgeLabel::kUnseen);
-    return polygon;
-}
-
-// The footprint of the standing robot (grown by margin_m) as a CCW polygon with unseen edges.
-geometry::LabeledPolygon StandingFootprint(const control::RobotFootprint& f,
-                                           const geometry::Pose2& T_map_robot, double margin_m) {
-    const double hx = 0.5 * f.length_m + margin_m, hy = 0.5 * f.width_m + margin_m;
-    geometry::LabeledPolygon polygon;
-    for (const auto& [x, y] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}) {
-        polygon.outer.vertices.push_back(geometry::TransformPoint(
-            T_map_robot, Eigen::Vector2d(f.offset_x_m + x, f.offset_y_m + y)));
-    }
-    polygon.outer.labels.assign(4, geometry::EdgeLabel::kUnseen);
-    return polygon;
-}
-
-// Unites every slice polygon of the scan with the standing footprint (see MissionConfig).
-void AddStandingFootprint(mapping::ScanMapResult& scan, const geometry::LabeledPolygon& footprint,
-                          const mapping::UnionConfig& config) {
-    for (mapping::SliceScanResult& slice : scan.slices) {
-        if (!slice.polygon.valid) {
-            slice.polygon.polygon = footprint;
-            slice.polygon.valid = true;
-            continue;
-        }
-        mapping::UnionResult u = mapping::LabeledUnion({slice.polygon.polygon, footprint}, config);
-        if (u.polygons.size() == 1) slice.polygon.polygon = std::move(u.polygons.front());
-    }
-}
-
 }  // namespace
 
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p) {
@@ -121,11 +77,25 @@ Explorer::Explorer(const MissionConfig& config)
 
 Explorer::~Explorer() = default;
 
+std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
+    return config_.objects_as_obstacles ? objects_.Boxes() : std::vector<geometry::OrientedBox>{};
+}
+
 planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
     const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
-    return MakeRolloutCheck(first, config_.objects_as_obstacles ? objects_.Boxes()
-                                                                : std::vector<geometry::OrientedBox>{},
-                            T_map_robot, config_.rollout, config_.scene);
+    return MakeRolloutCheck(first, ObstacleBoxes(), T_map_robot, config_.rollout, config_.scene);
+}
+
+std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
+    const mapping::SliceMap* first_slice, std::vector<geometry::OrientedBox> boxes,
+    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene_config) {
+    std::optional<geometry::LabeledPolygon> free_space;
+    if (first_slice != nullptr) {
+        if (const auto* p = PolygonAt(*first_slice, T_map_robot.Translation())) free_space = *p;
+    }
+    return std::make_shared<const control::CollisionScene>(
+        std::move(boxes), std::move(free_space), std::vector<geometry::LabeledSegment>{},
+        scene_config);
 }
 
 planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slice,
@@ -133,13 +103,7 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              const geometry::Pose2& T_map_robot,
                                              const control::RolloutConfig& rollout,
                                              const control::SceneConfig& scene_config) {
-    std::optional<geometry::LabeledPolygon> free_space;
-    if (first_slice != nullptr) {
-        if (const auto* p = PolygonAt(*first_slice, T_map_robot.Translation())) free_space = *p;
-    }
-    auto scene = std::make_shared<const control::CollisionScene>(
-        std::move(boxes), std::move(free_space), std::vector<geometry::LabeledSegment>{},
-        scene_config);
+    auto scene = MakeCollisionScene(first_slice, std::move(boxes), T_map_robot, scene_config);
     return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
         const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
         return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
@@ -254,7 +218,7 @@ void Explorer::Plan(ScanCycleResult& result) {
     for (const mapping::LabeledMap& slice : map_.slices()) {
         input.slices.push_back({slice.spec().height_m, slice.polygons()});
     }
-    if (config_.objects_as_obstacles) input.boxes = objects_.Boxes();
+    input.boxes = ObstacleBoxes();
     input.T_map_robot = result.T_map_robot;
     input.exhausted_unseen_m = unresolved_.Exhausted();
     for (const Eigen::Isometry3d& T : registrar_.Poses()) {
@@ -279,10 +243,36 @@ void Explorer::Plan(ScanCycleResult& result) {
             result.choice = ChooseFrontierView(result.plan, map_.slices().front().data(), check);
             break;
     }
+    if (result.choice.has_view) {
+        back_offs_in_a_row_ = 0;
+    } else if (result.plan.status == planning::PlanStatus::kNoReachableView) {
+        BackOffIfTrapped(result);
+    }
     if (!result.choice.has_view) {
         result.finished = true;
         result.termination = std::string(planning::ToString(result.plan.status));
     }
+}
+
+// No view is reachable: if that is because the robot stands touching something, back up out
+// of it (reverse), scan there and plan again (BackOff.hpp).
+void Explorer::BackOffIfTrapped(ScanCycleResult& result) {
+    // After a drive that did not arrive (a collision the map did not predict) the map and the
+    // world disagree here: a back-up checked on that map may hit the same unmapped obstacle.
+    if (back_offs_in_a_row_ >= config_.back_off.max_in_a_row || stalled_drives_ > 0) return;
+    const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
+    const auto scene =
+        MakeCollisionScene(first, ObstacleBoxes(), result.T_map_robot, config_.scene);
+    const BackOffPlan b = PlanBackOff(config_.back_off, config_.rollout, *scene, result.T_map_robot);
+    if (!b.T_map_goal) return;
+    ++back_offs_in_a_row_;
+    result.choice = ViewChoice{};
+    result.choice.has_view = true;
+    result.choice.T_map_view = *b.T_map_goal;
+    result.choice.goals = {*b.T_map_goal};
+    result.choice.direction = control::DriveDirection::kReverse;
+    result.choice.path_length_m = b.distance_m;
+    result.choice.how = "back-off: no view reachable from where the robot stands; " + b.reason;
 }
 
 }  // namespace ariadne::mission

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "control/CollisionScene.hpp"
+#include "control/VelocityCommand.hpp"
 #include "geometry/PointCloud.hpp"
 #include "geometry/Pose2.hpp"
 #include "geometry/Scan3D.hpp"
@@ -31,6 +33,8 @@ struct ViewChoice {
     bool has_view = false;
     geometry::Pose2 T_map_view;
     std::vector<geometry::Pose2> goals;  ///< waypoints with headings along the route, then the view
+    /// kReverse: every goal is backed up to (a back-off out of a trap, BackOff.hpp).
+    control::DriveDirection direction = control::DriveDirection::kForward;
     double path_length_m = 0.0;          ///< predicted, m
     double rotation_rad = 0.0;           ///< predicted, rad
     std::string how;                     ///< which planner chose it and how
@@ -87,6 +91,8 @@ class Explorer {
 
   private:
     void Plan(ScanCycleResult& result);
+    void BackOffIfTrapped(ScanCycleResult& result);
+    std::vector<geometry::OrientedBox> ObstacleBoxes() const;
     void TrackUnresolved(const ScanCycleResult& result);
 
     MissionConfig config_;
@@ -98,10 +104,17 @@ class Explorer {
     std::optional<geometry::Pose2> last_drive_from_;  // odometry where the last drive started
     std::optional<geometry::Pose2> last_view_;        // the view the last drive was sent to
     int stalled_drives_ = 0;  // drives in a row that did not move or did not arrive
+    int back_offs_in_a_row_ = 0;  // back-offs since the last view was chosen
     planning::UnresolvedTargets unresolved_;          // unseen points views failed to resolve
     std::optional<geometry::Pose2> aimed_view_;       // the last nbv view with its targets
     std::vector<Eigen::Vector2d> aimed_targets_m_;
 };
+
+/// The mission's collision scene at T_map_robot: `boxes` inside the polygon of `first_slice`
+/// that holds the robot (no slice or no such polygon: nothing constrains containment). Map frame.
+std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
+    const mapping::SliceMap* first_slice, std::vector<geometry::OrientedBox> boxes,
+    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene);
 
 /// The mission's reachability check from T_map_robot: the motor's controller rolled out
 /// (control::Rollout) over `boxes` inside the polygon of `first_slice` that holds the robot

@@ -37,6 +37,7 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     Append(errors, "mapping: ", mapping::Validate(config.mapping));
     Append(errors, "planning: ", planning::Validate(config.planning));
     Append(errors, "rollout: ", control::Validate(config.rollout));
+    Append(errors, "", Validate(config.back_off));
     Append(errors, "scene: ", control::Validate(config.scene));
     if (!std::isfinite(config.standing_footprint_margin_m)) {
         errors.push_back("standing_footprint_margin_m must be finite");

@@ -9,6 +9,7 @@
 #include "control/CollisionScene.hpp"
 #include "control/Rollout.hpp"
 #include "mapping/MappingConfig.hpp"
+#include "mission/BackOff.hpp"
 #include "planning/PlanningConfig.hpp"
 #include "registration/ScanRegistrarConfig.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
@@ -79,6 +80,9 @@ struct MissionConfig {
     /// explore runs checked every such drive had collided; arrived ones ended within 0.5 m). <= 0
     /// disables this, m.
     double max_arrival_error_m = 1.0;
+    /// When no view is reachable because the robot stands touching an obstacle, it backs up
+    /// straight out (reverse), scans there and plans again (BackOff.hpp).
+    BackOffConfig back_off;
 };
 
 /// Checks every part; one message per problem, naming the field.

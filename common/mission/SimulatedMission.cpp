@@ -56,7 +56,8 @@ DriveRecord Drive(const ViewChoice& choice, Robot robot, std::uint64_t* next_goa
     d.reached = true;
     for (const geometry::Pose2& goal : choice.goals) {
         ++d.goals;
-        control::GoalStatus last = robot.loop->Accept({(*next_goal_id)++, goal}).back();
+        control::GoalStatus last =
+            robot.loop->Accept({(*next_goal_id)++, goal, 0.0, choice.direction}).back();
         while (robot.loop->Executor().Busy()) {
             if (stop && stop()) {
                 last = robot.loop->Stop(control::GoalReason::kStopRequested, "interrupted").back();

@@ -1,0 +1,52 @@
+#include "mission/StandingRegion.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "mapping/LabeledUnion.hpp"
+
+namespace ariadne::mission {
+
+geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
+                                     const geometry::Pose2& T_map_robot, double margin_m) {
+    const double fx = std::abs(f.offset_x_m) + 0.5 * f.length_m;
+    const double fy = std::abs(f.offset_y_m) + 0.5 * f.width_m;
+    constexpr int kSides = 16;
+    const double r = (std::hypot(fx, fy) + margin_m) / std::cos(std::numbers::pi / kSides);
+    geometry::LabeledPolygon polygon;
+    for (int k = 0; k < kSides; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / kSides;
+        polygon.outer.vertices.push_back(
+            geometry::TransformPoint(T_map_robot, Eigen::Vector2d(r * std::cos(a), r * std::sin(a))));
+    }
+    polygon.outer.labels.assign(kSides, geometry::EdgeLabel::kUnseen);
+    return polygon;
+}
+
+geometry::LabeledPolygon StandingFootprint(const control::RobotFootprint& f,
+                                           const geometry::Pose2& T_map_robot, double margin_m) {
+    const double hx = 0.5 * f.length_m + margin_m, hy = 0.5 * f.width_m + margin_m;
+    geometry::LabeledPolygon polygon;
+    for (const auto& [x, y] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}) {
+        polygon.outer.vertices.push_back(geometry::TransformPoint(
+            T_map_robot, Eigen::Vector2d(f.offset_x_m + x, f.offset_y_m + y)));
+    }
+    polygon.outer.labels.assign(4, geometry::EdgeLabel::kUnseen);
+    return polygon;
+}
+
+void AddStandingFootprint(mapping::ScanMapResult& scan, const geometry::LabeledPolygon& footprint,
+                          const mapping::UnionConfig& config) {
+    for (mapping::SliceScanResult& slice : scan.slices) {
+        if (!slice.polygon.valid) {
+            slice.polygon.polygon = footprint;
+            slice.polygon.valid = true;
+            continue;
+        }
+        mapping::UnionResult u = mapping::LabeledUnion({slice.polygon.polygon, footprint}, config);
+        if (u.polygons.size() == 1) slice.polygon.polygon = std::move(u.polygons.front());
+    }
+}
+
+}  // namespace ariadne::mission

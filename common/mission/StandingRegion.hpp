@@ -1,0 +1,26 @@
+#pragma once
+
+#include "control/Footprint.hpp"
+#include "geometry/Polygon2.hpp"
+#include "geometry/Pose2.hpp"
+#include "mapping/MappingConfig.hpp"
+#include "mapping/ScanMapping.hpp"
+
+namespace ariadne::mission {
+
+/// The disc swept by the footprint turning about the robot origin (T_map_robot, map frame),
+/// grown by margin_m, as a CCW 16-gon (circumscribing the disc) with unseen edges.
+geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
+                                     const geometry::Pose2& T_map_robot, double margin_m);
+
+/// The footprint of the standing robot (grown by margin_m) as a CCW polygon with unseen edges,
+/// map frame.
+geometry::LabeledPolygon StandingFootprint(const control::RobotFootprint& f,
+                                           const geometry::Pose2& T_map_robot, double margin_m);
+
+/// Unites every slice polygon of the scan with the standing region (MissionConfig::
+/// standing_footprint_margin_m): the floor under the robot is free, it stands there.
+void AddStandingFootprint(mapping::ScanMapResult& scan, const geometry::LabeledPolygon& footprint,
+                          const mapping::UnionConfig& config);
+
+}  // namespace ariadne::mission
