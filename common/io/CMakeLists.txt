@@ -15,6 +15,7 @@ ariadne_add_library(io
     UosWriter.cpp
     UosDirectory.cpp
     RecordedScan.cpp
+    ScanGrid.cpp
     ScanImages.cpp
   DEPS
     ariadne::geometry
