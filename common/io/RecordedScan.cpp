@@ -31,7 +31,7 @@ Grid ResolveGrid(const UosScan& uos, const RecordedScanConfig& config, const std
         if (width == 0) {
             grid.error = file + ": cannot infer the scan grid from " + std::to_string(n) +
                          " points (no \"W x H\" header, azimuth resets not evenly spaced): give "
-                         "the grid explicitly";
+                         "the grid explicitly (RecordedScanConfig points_per_slice, slices)";
             return grid;
         }
         grid = {width, static_cast<int>(n / static_cast<std::size_t>(width)), true, {}};

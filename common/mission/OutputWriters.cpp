@@ -8,7 +8,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "io/UosFrame.hpp"
+#include "io/UosWriter.hpp"
 #include "mapping/MapPicture.hpp"
 
 namespace ariadne::mission {
@@ -58,36 +58,17 @@ std::string WritePly(const std::filesystem::path& path, const geometry::PointClo
 }
 
 std::string WriteUosScan(const std::filesystem::path& dir, std::size_t index,
-                         const geometry::PointCloud& cloud_robot,
-                         const geometry::Pose2& T_odom_robot, const geometry::Pose2& T_map_robot) {
-    char stem[32];
-    std::snprintf(stem, sizeof(stem), "scan%03zu", index);
-    const std::filesystem::path base = dir / stem;
-    {
-        std::ofstream out(base.string() + ".3d");
-        for (std::size_t i = 0; i < cloud_robot.points.size(); ++i) {
-            const Eigen::Vector3d p = io::OursPointToUos(cloud_robot.points[i]);
-            out << p.x() << ' ' << p.y() << ' ' << p.z() << ' '
-                << (i < cloud_robot.reflectance.size() ? cloud_robot.reflectance[i] : 0.0F)
-                << '\n';
-        }
-        if (!out) return Failed(base.string() + ".3d");
-    }
-    {
-        const io::UosEuler pose = io::OursToUosPoseDeg(geometry::ToIsometry3(T_odom_robot));
-        std::ofstream out(base.string() + ".pose");
-        out << pose.t_cm.x() << ' ' << pose.t_cm.y() << ' ' << pose.t_cm.z() << '\n'
-            << pose.theta_rad.x() << ' ' << pose.theta_rad.y() << ' ' << pose.theta_rad.z()
-            << '\n';  // OursToUosPoseDeg stores degrees in theta_rad (the file's unit)
-        if (!out) return Failed(base.string() + ".pose");
-    }
-    {
-        const auto values =
-            io::ToColumnMajor(io::OursTransformToUos(geometry::ToIsometry3(T_map_robot)));
-        std::ofstream out(base.string() + ".frames");
-        for (double v : values) out << v << ' ';
-        out << "2\n";
-        if (!out) return Failed(base.string() + ".frames");
+                         const geometry::Scan3D& scan, const geometry::Pose2& T_odom_robot,
+                         const geometry::Pose2& T_map_robot) {
+    // The .3d keeps the organised grid (io::WriteUos3d: "W x H" header, invalid cells "0 0 0"),
+    // so that `ariadne segment` and the replay sensor read the scan back cell for cell.
+    const int i = static_cast<int>(index);
+    for (const io::WriteResult& r :
+         {io::WriteUos3d(io::UosScanPath(dir, i), scan),
+          io::WriteUosPose(io::UosPosePath(dir, i), geometry::ToIsometry3(T_odom_robot)),
+          io::WriteUosFrames(io::UosFramesPath(dir, i), {geometry::ToIsometry3(T_map_robot)},
+                             {2})}) {
+        if (!r.ok()) return r.error;
     }
     return {};
 }
@@ -163,8 +144,7 @@ std::vector<std::string> WriteScanOutputs(const std::filesystem::path& dir, std:
     char name[32];
     std::snprintf(name, sizeof(name), "scan%03zu.png", index);
     std::vector<std::string> errors;
-    for (std::string e : {WriteUosScan(dir / "scans", index, geometry::ToRobotCloud(scan),
-                                       T_odom_robot, T_map_robot),
+    for (std::string e : {WriteUosScan(dir / "scans", index, scan, T_odom_robot, T_map_robot),
                           WriteReflectancePng(dir / "images" / name, scan)}) {
         if (!e.empty()) errors.push_back(std::move(e));
     }

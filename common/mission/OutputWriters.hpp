@@ -22,12 +22,13 @@ std::string WriteReport(const std::filesystem::path& path, const MissionRecord& 
 /// Binary little-endian PLY with float x y z (map frame, m) and float reflectance per vertex.
 std::string WritePly(const std::filesystem::path& path, const geometry::PointCloud& cloud);
 
-/// One scan in 3DTK's uos layout: scanNNN.3d ("x y z reflectance", cm, 3DTK's left-handed
-/// y-up frame, the scan's own frame), scanNNN.pose (odometry: translation cm, Euler deg) and
-/// scanNNN.frames (the registered pose as a column-major 4x4 in cm, colour 2). NNN = index.
+/// One scan in 3DTK's uos layout (io/UosWriter.hpp): scanNNN.3d (the organised grid, "W x H"
+/// header, one "x y z reflectance" line per cell, invalid cells "0 0 0 0"; cm, 3DTK's
+/// left-handed y-up frame, the robot frame), scanNNN.pose (odometry: translation cm, Euler deg)
+/// and scanNNN.frames (the registered pose as a column-major 4x4 in cm, colour 2). NNN = index.
 std::string WriteUosScan(const std::filesystem::path& dir, std::size_t index,
-                         const geometry::PointCloud& cloud_robot,
-                         const geometry::Pose2& T_odom_robot, const geometry::Pose2& T_map_robot);
+                         const geometry::Scan3D& scan, const geometry::Pose2& T_odom_robot,
+                         const geometry::Pose2& T_map_robot);
 
 /// trajectory.csv: stamp_s, true x y yaw, odometry x y yaw, corrected x y yaw (m, rad).
 std::string WriteTrajectoryCsv(const std::filesystem::path& path,

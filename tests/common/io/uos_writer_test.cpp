@@ -3,12 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
 
 #include "TempDir.hpp"
 #include "geometry/Transform3.hpp"
+#include "io/RecordedScan.hpp"
 #include "io/UosFrame.hpp"
 #include "io/UosReader.hpp"
 #include "io/UosWriter.hpp"
@@ -48,6 +51,43 @@ Eigen::Isometry3d RandomPose(std::mt19937& rng) {
     return geometry::FromXyzRpy(t(rng), t(rng), t(rng) / 10, tilt(rng), tilt(rng), a(rng));
 }
 
+// A simulated scan of our scanner (full geometry, 37 x 24) in a closed 8 x 5.5 x 2.6 m room with
+// an open doorway in the far wall (no return: invalid) and 3 % random dropouts: ranges from
+// analytic ray casting, reflectance a function of the cell.
+geometry::Scan3D SimulatedRoomScan(unsigned seed, std::size_t* invalid_cells) {
+    geometry::ScannerGeometry g;
+    g.points_per_slice = 37;
+    g.slices = 24;
+    g.max_range_m = 15.0;
+    geometry::Scan3D scan = geometry::MakeEmptyScan(g);
+    std::mt19937 rng(seed);
+    std::bernoulli_distribution dropout(0.03);
+    const Eigen::Vector3d lo(-3.0, -2.5, 0.0), hi(5.0, 3.0, 2.6);
+    *invalid_cells = 0;
+    for (int s = 0; s < g.slices; ++s) {
+        const double pitch = scan.slice_pitch_rad[static_cast<std::size_t>(s)];
+        const Eigen::Vector3d o = geometry::RayOriginInRobot(g, pitch);
+        for (int p = 0; p < g.points_per_slice; ++p) {
+            const Eigen::Vector3d d =
+                geometry::RayDirectionInRobot(pitch, geometry::RayAzimuthRad(g, p));
+            double t = 1e9;
+            for (int k = 0; k < 3; ++k) {
+                if (std::abs(d[k]) < 1e-12) continue;
+                t = std::min(t, ((d[k] > 0 ? hi[k] : lo[k]) - o[k]) / d[k]);
+            }
+            const Eigen::Vector3d hit = o + t * d;
+            const bool doorway =
+                hit.x() > hi.x() - 1e-9 && std::abs(hit.y()) < 0.8 && hit.z() < 2.0;
+            const std::size_t i = scan.Index(s, p);
+            scan.valid[i] = !doorway && !dropout(rng) ? 1 : 0;
+            scan.range_m[i] = static_cast<float>(t);
+            scan.reflectance[i] = static_cast<float>((s * 7 + p) % 100) / 100.0F;
+            if (!scan.valid[i]) ++*invalid_cells;
+        }
+    }
+    return scan;
+}
+
 TEST(UosWriter, PointsAreWrittenInThe3dtkFrameInCentimetres) {
     const test::TempDir dir;
     geometry::PointCloud cloud;
@@ -85,6 +125,53 @@ TEST(UosWriter, OrganisedScanRoundTripKeepsGridAndPoints) {
                 // 4 decimals of cm: 0.5 um, far below the float range's 2 um at 25 m.
                 EXPECT_LT((got - geometry::CellPointInRobot(scan, s, p)).norm(), 1e-6) << i;
                 EXPECT_NEAR(read.cloud_scan.reflectance[i], scan.reflectance[i], 1e-6) << i;
+            }
+        }
+    }
+}
+
+// What a run's scans/ holds (WriteUosScan of the organised scan) reads back as the same grid:
+// the header gives W x H without any option, every cell keeps its line (invalid ones at the
+// origin) and RecordedScan, as the replay sensor and `ariadne segment` use it, marks exactly the
+// invalid cells and carries the valid points unchanged.
+TEST(UosWriter, SimulatedScanWithInvalidCellsRoundTripsThroughWriteUosScan) {
+    const test::TempDir dir;
+    for (unsigned seed : {1u, 2u, 3u}) {
+        std::size_t invalid = 0;
+        const geometry::Scan3D scan = SimulatedRoomScan(seed, &invalid);
+        ASSERT_GT(invalid, 20u);  // the doorway and dropouts are there
+        ASSERT_LT(invalid, scan.CellCount() / 2);
+        const Eigen::Isometry3d T = geometry::FromXyzRpy(1.5, -0.5, 0.0, 0.0, 0.0, 0.4);
+        ASSERT_TRUE(WriteUosScan(dir.path() / "scans", 3, scan, T).ok());
+        const auto file = dir.path() / "scans" / "scan003.3d";
+        std::ifstream in(file);
+        std::string first;
+        std::getline(in, first);
+        EXPECT_EQ(first, "37 x 24");  // exactly what 3DTK's uosHeaderTest skips
+
+        const UosScan uos = ReadUosScan(file);
+        ASSERT_TRUE(uos.ok()) << uos.error;
+        EXPECT_EQ(uos.grid_width, 37);
+        EXPECT_EQ(uos.grid_height, 24);
+        ASSERT_EQ(uos.cloud_scan.size(), scan.CellCount());
+        const RecordedScan r = ToRecordedScan(uos, file.string());
+        ASSERT_TRUE(r.ok()) << r.error;
+        EXPECT_FALSE(r.grid_inferred);
+        EXPECT_EQ(r.scan.geometry.points_per_slice, 37);
+        EXPECT_EQ(r.scan.geometry.slices, 24);
+        EXPECT_EQ(r.invalid_cells, invalid);
+        test::ExpectPoseNear(T, r.T_world_robot, 1e-7, 1e-7);
+        for (int s = 0; s < 24; ++s) {
+            for (int p = 0; p < 37; ++p) {
+                const std::size_t i = scan.Index(s, p);
+                ASSERT_EQ(r.scan.valid[i], scan.valid[i]) << "slice " << s << " point " << p;
+                if (!scan.valid[i]) {
+                    EXPECT_EQ(uos.cloud_scan.points[i], Eigen::Vector3d::Zero()) << i;
+                    continue;
+                }
+                const Eigen::Vector3d truth = geometry::CellPointInRobot(scan, s, p);
+                EXPECT_LT((r.scan.cell_points_robot[i].cast<double>() - truth).norm(), 1e-5) << i;
+                EXPECT_NEAR(r.scan.reflectance[i], scan.reflectance[i], 1e-6) << i;
             }
         }
     }
