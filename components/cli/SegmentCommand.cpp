@@ -14,6 +14,7 @@
 #include "geometry/Pose2.hpp"
 #include "io/ReadPointCloud.hpp"
 #include "io/RecordedScan.hpp"
+#include "io/ScanGrid.hpp"
 #include "io/UosReader.hpp"
 #include "laser_sim/LaserSimConfigLoader.hpp"
 #include "scan_processing/Export.hpp"
@@ -27,6 +28,7 @@ struct SegmentOptions {
     std::string config_file;      // scanner YAML (geometry of Ariadne's scanner)
     std::vector<double> pose;     // X,Y,YAW_DEG of a world-frame PLY cloud
     double origin_height_m = 0.0;  // recording origin above the floor (headerless uos)
+    std::string grid;              // "WxH" (--grid): the grid of a uos file without a header
 };
 
 [[noreturn]] void Fail(const std::string& message) {
@@ -79,15 +81,53 @@ geometry::Scan3D FromAriadneUos(const io::UosScan& uos, geometry::ScannerGeometr
     return scan;
 }
 
+// --grid, parsed; an unset grid (0 x 0) when the option was not given.
+io::ScanGridParse GivenGrid(const SegmentOptions& o) {
+    if (o.grid.empty()) return {};
+    io::ScanGridParse grid = io::ParseScanGrid(o.grid);
+    if (!grid.ok()) Fail("--grid: " + grid.error);
+    return grid;
+}
+
+// Checks --grid against what the file says about its grid, where that can be checked: the
+// "W x H" header must be the same grid, and a file without one must hold exactly W * H points.
+// Without --grid, a headerless file needs a grid the azimuth resets reveal.
+void CheckGrid(const io::UosScan& uos, const io::ScanGridParse& grid, const SegmentOptions& o) {
+    const std::size_t n = uos.cloud_scan.size();
+    if (grid.Cells() == 0) {
+        if (uos.grid_width > 0 || io::InferPointsPerSlice(uos.cloud_scan.points) > 0) return;
+        Fail(o.scan_file + ": cannot infer the scan grid from " + std::to_string(n) +
+             " points (no \"W x H\" header, azimuth resets not evenly spaced): give it with "
+             "--grid POINTSxSLICES (e.g. --grid 181x256)");
+    }
+    const std::string given = "--grid " + o.grid + ": ";
+    if (uos.grid_width > 0 &&
+        (uos.grid_width != grid.points_per_slice || uos.grid_height != grid.slices)) {
+        Fail(given + o.scan_file + " says it is a " +
+             io::GridText(uos.grid_width, uos.grid_height) + " grid (its header), not " +
+             io::GridText(grid.points_per_slice, grid.slices));
+    }
+    if (n != grid.Cells()) {
+        Fail(given + o.scan_file + " holds " + std::to_string(n) + " points, not the " +
+             std::to_string(grid.Cells()) + " cells of a " +
+             io::GridText(grid.points_per_slice, grid.slices) +
+             " grid (an organised file keeps one line per cell, invalid ones included)");
+    }
+}
+
 scan_processing::SegmentReport SegmentUos(const SegmentOptions& o) {
+    const io::ScanGridParse grid = GivenGrid(o);
     const io::UosScan uos = io::ReadUosScan(o.scan_file);
     if (!uos.ok()) Fail(uos.error);
+    CheckGrid(uos, grid, o);
     if (uos.grid_width > 0) {
         return scan_processing::RunSegment(FromAriadneUos(uos, LoadGeometry(o), o.scan_file),
                                            o.out_dir);
     }
     io::RecordedScanConfig recorded;
     recorded.origin_height_m = o.origin_height_m;
+    recorded.points_per_slice = grid.points_per_slice;
+    recorded.slices = grid.slices;
     const io::RecordedScan scan = io::ToRecordedScan(uos, o.scan_file, recorded);
     if (!scan.ok()) Fail(scan.error);
     return scan_processing::RunSegment(scan.scan, o.out_dir);
@@ -112,6 +152,10 @@ int Run(const SegmentOptions& o) {
     if (!std::filesystem::is_regular_file(path, ec))
         Fail("SCAN_FILE '" + o.scan_file + "' does not exist or is not a file");
     const std::string ext = Extension(path);
+    if (ext != ".3d" && !o.grid.empty()) {
+        Fail("--grid is for uos .3d files; a " + ext +
+             " cloud is binned into the scanner geometry (--config)");
+    }
     const scan_processing::SegmentReport report =
         ext == ".3d" ? SegmentUos(o) : SegmentCloud(o);
     for (const std::string& line : report.summary) std::printf("%s\n", line.c_str());
@@ -141,6 +185,10 @@ void RegisterSegment(CLI::App& app) {
     command->add_option("--origin-height", options->origin_height_m,
                         "3DTK recordings: height of the recording origin above the floor, m")
         ->capture_default_str();
+    command->add_option("--grid", options->grid,
+                        "POINTSxSLICES (e.g. 181x256, as explore --resolution): the grid of a "
+                        "uos .3d without a \"W x H\" header whose grid cannot be inferred; "
+                        "checked against the header and the point count");
     command->callback([options] {
         if (const int code = Run(*options); code != 0) throw ariadne::cli::CommandExit{code};
     });
