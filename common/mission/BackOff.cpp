@@ -1,8 +1,18 @@
 #include "mission/BackOff.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace ariadne::mission {
+namespace {
+
+std::string Metres(double d) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f m", d);
+    return text;
+}
+
+}  // namespace
 
 std::vector<std::string> Validate(const BackOffConfig& config) {
     std::vector<std::string> errors;
@@ -33,11 +43,13 @@ BackOffPlan PlanBackOff(const BackOffConfig& config, const control::RolloutConfi
         if (r.collision_free) {
             plan.T_map_goal = goal;
             plan.distance_m = d;
-            plan.reason = "backing up " + std::to_string(d) + " m out of " +
-                          std::to_string(r.start_contacts) + " contact(s)";
+            plan.reason = (plan.trapped ? "trapped (" + std::to_string(r.start_contacts) +
+                                              " obstacles touched at the start)"
+                                        : std::string("cornered (nothing touched)")) +
+                          ": backing up " + Metres(d);
             return plan;
         }
-        refusals += (refusals.empty() ? "" : "; ") + std::to_string(d) + " m: " + r.reason;
+        refusals += (refusals.empty() ? "" : "; ") + Metres(d) + ": " + r.reason;
     }
     plan.reason = config.distances_m.empty() ? "backing off disabled"
                                              : "no back-up is free (" + refusals + ")";
