@@ -6,6 +6,7 @@
 #include <string>
 
 #include "registration/ConstraintAnalysis.hpp"
+#include "registration/FitQuality.hpp"
 
 namespace ariadne::registration {
 
@@ -47,6 +48,9 @@ struct IcpResult {
     /// T_target_source * Exp([dt; dtheta]) (dt in m in the source frame, dtheta in rad):
     /// the weighted Gauss-Newton Hessian over sigma^2, sigma = max(rmse, min_residual_sigma_m).
     Matrix6d information = Matrix6d::Zero();
+    /// Quality measures at the estimate (EvaluateFit at final_max_distance_m), also when the
+    /// quality check rejected it.
+    FitQuality quality;
     std::string message;  ///< one line for people: what happened and why
 };
 

@@ -1,5 +1,9 @@
 #include "registration/RegisterPair.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
+#include "registration/FreeSpace.hpp"
 #include "registration/Icp.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/VoxelDownsample.hpp"
@@ -38,6 +42,17 @@ PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
     }
     result.icp =
         AlignIcp(source_points, source_normals, prepared, T_target_source_guess, config.icp);
+    if (std::getenv("ARIADNE_FITQ_DUMP")) {
+        const SourceRangeImage image(source_points, config.source_viewpoint, 0.017453292519943295);
+        for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
+            FreeSpaceConfig fc;
+            fc.margin_m = margin;
+            const FreeSpaceCheck c =
+                CheckFreeSpace(image, prepared.points(), prepared.normals(), result.icp.T_target_source, fc);
+            std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100, c.violations,
+                         c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
+        }
+    }
     return result;
 }
 

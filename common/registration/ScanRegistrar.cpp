@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
+
+#include "registration/FreeSpace.hpp"
 
 #include "geometry/Transform3.hpp"
 #include "registration/Icp.hpp"
@@ -145,9 +149,21 @@ struct ScanRegistrar::Impl {
         return EstimateNormalsAt(source, points, tree, config.normals, config.viewpoint_robot);
     }
 
+    const std::vector<Eigen::Vector3d>* dense_ = nullptr;
     void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source,
                   const std::vector<Eigen::Vector3d>& source_normals) {
         out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
+        if (std::getenv("ARIADNE_FITQ_DUMP") && dense_) {
+            const SourceRangeImage image(*dense_, config.viewpoint_robot, 0.017453292519943295);
+            for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
+                FreeSpaceConfig fc;
+                fc.margin_m = margin;
+                const FreeSpaceCheck c =
+                    CheckFreeSpace(image, map.Points(0), map.Normals(0), out.icp.T_target_source, fc);
+                std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100,
+                             c.violations, c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
+            }
+        }
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
@@ -181,6 +197,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
         out.registered = !points.empty();
         out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
     } else {
+        m.dense_ = &points;
         m.Register(out, source, source_normals);
     }
     const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);

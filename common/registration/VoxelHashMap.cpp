@@ -185,6 +185,18 @@ std::vector<Eigen::Vector3d> VoxelHashMap::Points(int level) const {
     return points;
 }
 
+std::vector<Eigen::Vector3d> VoxelHashMap::Normals(int level) const {
+    if (level < 0 || level >= static_cast<int>(levels_.size())) return {};
+    const Level& l = levels_[static_cast<std::size_t>(level)];
+    std::vector<Eigen::Vector3d> normals;
+    normals.reserve(l.num_points);
+    for (std::size_t v = 0; v < l.counts.size(); ++v) {
+        for (std::size_t i = 0; i < l.counts[v]; ++i)
+            normals.push_back(l.slots[v * l.capacity + i].n.cast<double>());
+    }
+    return normals;
+}
+
 std::size_t VoxelHashMap::NumVoxels(int level) const {
     if (level < 0 || level >= static_cast<int>(levels_.size())) return 0;
     return levels_[static_cast<std::size_t>(level)].counts.size();

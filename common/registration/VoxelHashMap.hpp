@@ -67,6 +67,8 @@ class VoxelHashMap final : public CorrespondenceFinder {
 
     /// Points (map frame, m) stored at a level, voxel by voxel in the order voxels were created.
     std::vector<Eigen::Vector3d> Points(int level = 0) const;
+    /// Their normals (map frame, unit, zero = none), in the order of Points(level).
+    std::vector<Eigen::Vector3d> Normals(int level = 0) const;
     /// Voxels in use at a level.
     std::size_t NumVoxels(int level = 0) const;
     /// Removes everything (the configuration stays).

@@ -10,6 +10,7 @@
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
 #include "geometry/Transform3.hpp"
+#include "registration/FreeSpace.hpp"
 #include "registration/Icp.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
@@ -154,7 +155,18 @@ class TwoRoomsTest : public ::testing::Test {
         IcpConfig config = registrar_.config().icp;
         config.facing_rule = facing_rule;
         config.graduated_loss = graduated_loss;
-        return AlignIcp(source_, source_normals_, exact_map_, guess, config);
+        IcpResult r = AlignIcp(source_, source_normals_, exact_map_, guess, config);
+        const std::vector<Eigen::Vector3d> dense =
+            VoxelDownsample(far_.points, registrar_.config().insert_voxel_m);
+        const SourceRangeImage image(dense, registrar_.config().viewpoint_robot, 0.017453292519943295);
+        for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
+            FreeSpaceConfig fc;
+            fc.margin_m = margin;
+            const FreeSpaceCheck c = CheckFreeSpace(image, exact_map_.Points(0), exact_map_.Normals(0), r.T_target_source, fc);
+            std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100, c.violations,
+                         c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
+        }
+        return r;
     }
 
     /// Seeded starts up to 0.5 m / max_deg from the truth, each with the far face within 0.1 m of
@@ -165,6 +177,8 @@ class TwoRoomsTest : public ::testing::Test {
         std::uniform_real_distribution<double> across(-0.1, 0.1);
         const auto good = [this](const IcpResult& r) {
             const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
+            std::fprintf(stderr, "ERR t=%.4f r=%.3f conv=%d\n", e.translation_m,
+                         geometry::RadToDeg(e.rotation_rad), r.converged ? 1 : 0);
             return r.converged && e.translation_m <= 0.01 &&
                    e.rotation_rad <= geometry::DegToRad(0.1);
         };
