@@ -9,8 +9,8 @@ ariadne_add_library(registration
     ConstraintAnalysis.cpp
     IcpSteps.cpp
     CeresRefinement.cpp
-    FitQuality.cpp
     FreeSpace.cpp
+    FreeSpaceVerdict.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp

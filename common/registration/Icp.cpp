@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "geometry/Transform3.hpp"
@@ -298,6 +297,8 @@ std::string ToString(IcpStatus status) {
             return "diverged";
         case IcpStatus::kInvalidConfig:
             return "invalid_config";
+        case IcpStatus::kInconsistent:
+            return "inconsistent";
     }
     return "unknown";
 }
@@ -332,23 +333,6 @@ IcpResult AlignIcp(const std::vector<Eigen::Vector3d>& source_points,
     if (config.ceres_refinement) Refine(source, target, config, locked, s, result);
     result.T_target_source = s.T;
     FinalStatistics(source, target, config, s, result);
-    {
-        FitQualityConfig qc;
-        qc.final_distance_m = config.final_max_distance_m;
-        qc.min_cos_facing = result.facing_applied ? std::cos(config.max_facing_angle_rad) : -1.0;
-        result.quality = EvaluateFit(source.points, source.normals, target, s.T, qc);
-        if (std::getenv("ARIADNE_FITQ_DUMP")) {
-            const FitQuality& q = result.quality;
-            std::fprintf(stderr,
-                         "FITQ status=%s n=%zu inl=%.3f near=%.3f tight=%.3f medres=%.4f "
-                         "nang=%.2f front=%.4f rmse=%.4f tmin=%.4f rmin=%.4f d=%.3f\n",
-                         ToString(result.status).c_str(), q.num_source_points, q.inlier_fraction,
-                         q.near_fraction, q.tight_share, q.median_residual_m,
-                         q.median_normal_angle_rad * 180.0 / std::numbers::pi, q.in_front_fraction,
-                         result.rmse_m, result.constraint.translation_eigenvalues(0),
-                         result.constraint.rotation_eigenvalues(0), config.final_max_distance_m);
-        }
-    }
     result.converged = result.status == IcpStatus::kConverged;
     result.kept_guess_in_degenerate_directions = config.handle_degeneracy &&
                                                  result.constraint.available &&

@@ -49,6 +49,7 @@ std::vector<std::string> Validate(const IcpConfig& c) {
     require(c.min_residual_sigma_m > 0.0, "icp.min_residual_sigma_m must be > 0");
     require(c.max_facing_angle_rad > 0.0 && c.max_facing_angle_rad <= std::numbers::pi,
             "icp.max_facing_angle_rad must be in (0, pi] rad");
+    for (auto& e : Validate(c.free_space)) errors.push_back("icp." + e);
     return errors;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "registration/FreeSpace.hpp"
 #include "registration/RobustLoss.hpp"
 
 namespace ariadne::registration {
@@ -61,6 +62,9 @@ struct IcpConfig {
     /// unknown are kept.
     bool facing_rule = true;
     double max_facing_angle_rad = 1.0471975511965976;  ///< 60 degrees, rad, in (0, pi]
+    /// Free-space check of the estimate (RejectIfContradicted, run by RegisterPair and
+    /// ScanRegistrar, which know the source's scanner), margin final_max_distance_m.
+    FreeSpaceConfig free_space;
 };
 
 /// Checks an ICP configuration; one message per violated constraint (empty when valid).

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "registration/ConstraintAnalysis.hpp"
-#include "registration/FitQuality.hpp"
+#include "registration/FreeSpace.hpp"
 
 namespace ariadne::registration {
 
@@ -18,6 +18,9 @@ enum class IcpStatus : std::uint8_t {
     kTooFewCorrespondences,  ///< too few correspondences (or final inlier fraction too low)
     kDiverged,               ///< non-finite pose or a correction beyond the configured limits
     kInvalidConfig,  ///< Validate(IcpConfig) failed, or point-to-plane without target normals
+    /// The estimate contradicts what the source's scanner saw: too many target surfaces lie in
+    /// the space it saw through (FreeSpaceConfig::max_contradiction): a wrong local minimum.
+    kInconsistent,
 };
 
 /// "converged", "max_iterations", ...
@@ -48,9 +51,9 @@ struct IcpResult {
     /// T_target_source * Exp([dt; dtheta]) (dt in m in the source frame, dtheta in rad):
     /// the weighted Gauss-Newton Hessian over sigma^2, sigma = max(rmse, min_residual_sigma_m).
     Matrix6d information = Matrix6d::Zero();
-    /// Quality measures at the estimate (EvaluateFit at final_max_distance_m), also when the
-    /// quality check rejected it.
-    FitQuality quality;
+    /// The free-space check of the estimate (RejectIfContradicted; not run by AlignIcp itself):
+    /// filled also when it rejected the estimate, for the record.
+    FreeSpaceCheck free_space;
     std::string message;  ///< one line for people: what happened and why
 };
 

@@ -1,9 +1,6 @@
 #include "registration/RegisterPair.hpp"
 
-#include <cstdio>
-#include <cstdlib>
-
-#include "registration/FreeSpace.hpp"
+#include "registration/FreeSpaceVerdict.hpp"
 #include "registration/Icp.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/VoxelDownsample.hpp"
@@ -42,16 +39,13 @@ PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
     }
     result.icp =
         AlignIcp(source_points, source_normals, prepared, T_target_source_guess, config.icp);
-    if (std::getenv("ARIADNE_FITQ_DUMP")) {
-        const SourceRangeImage image(source_points, config.source_viewpoint, 0.017453292519943295);
-        for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
-            FreeSpaceConfig fc;
-            fc.margin_m = margin;
-            const FreeSpaceCheck c =
-                CheckFreeSpace(image, prepared.points(), prepared.normals(), result.icp.T_target_source, fc);
-            std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100, c.violations,
-                         c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
-        }
+    // The source's own view of free space (its points seen from source_viewpoint) against the
+    // target's planar points at the estimate: a wrong local minimum is reported, not returned.
+    if (config.icp.free_space.enabled) {
+        const SourceRangeImage view(source_points, config.source_viewpoint,
+                                    config.icp.free_space.bin_rad);
+        RejectIfContradicted(view, prepared.points(), prepared.normals(), T_target_source_guess,
+                             config.icp, result.icp);
     }
     return result;
 }

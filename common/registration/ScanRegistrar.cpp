@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <cstdio>
-#include <cstdlib>
-
-#include "registration/FreeSpace.hpp"
 
 #include "geometry/Transform3.hpp"
+#include "registration/FreeSpaceVerdict.hpp"
 #include "registration/Icp.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
@@ -93,10 +90,17 @@ struct ScanRegistrar::Impl {
         candidates.resize(
             std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
         std::size_t added = 0;
+        std::optional<SourceRangeImage> view;  // scan j's view of free space, for every pair
+        if (config.pair_icp.free_space.enabled && !candidates.empty())
+            view.emplace(scans[j].points_robot, config.viewpoint_robot,
+                         config.pair_icp.free_space.bin_rad);
         for (const auto& [distance, i] : candidates) {
-            const IcpResult r =
-                AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, TargetOf(scans[i]),
-                         poses[i].inverse() * poses[j], config.pair_icp);
+            const Eigen::Isometry3d guess = poses[i].inverse() * poses[j];
+            const PointCloudTarget& target = TargetOf(scans[i]);
+            IcpResult r = AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, target,
+                                   guess, config.pair_icp);
+            if (view) RejectIfContradicted(*view, target.points(), target.normals(), guess,
+                                           config.pair_icp, r);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -149,20 +153,16 @@ struct ScanRegistrar::Impl {
         return EstimateNormalsAt(source, points, tree, config.normals, config.viewpoint_robot);
     }
 
-    const std::vector<Eigen::Vector3d>* dense_ = nullptr;
-    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source,
+    /// Registers the source (with its normals) against the map; `points` are the scan's denser
+    /// points (insert_voxel_m), its view of free space for the consistency check.
+    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& points,
+                  const std::vector<Eigen::Vector3d>& source,
                   const std::vector<Eigen::Vector3d>& source_normals) {
         out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
-        if (std::getenv("ARIADNE_FITQ_DUMP") && dense_) {
-            const SourceRangeImage image(*dense_, config.viewpoint_robot, 0.017453292519943295);
-            for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
-                FreeSpaceConfig fc;
-                fc.margin_m = margin;
-                const FreeSpaceCheck c =
-                    CheckFreeSpace(image, map.Points(0), map.Normals(0), out.icp.T_target_source, fc);
-                std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100,
-                             c.violations, c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
-            }
+        if (config.icp.free_space.enabled) {  // the scan's view against the map's surfaces
+            const SourceRangeImage view(points, config.viewpoint_robot, config.icp.free_space.bin_rad);
+            RejectIfContradicted(view, map.Points(0), map.Normals(0), out.T_map_robot_guess,
+                                 config.icp, out.icp);
         }
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
@@ -197,8 +197,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
         out.registered = !points.empty();
         out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
     } else {
-        m.dense_ = &points;
-        m.Register(out, source, source_normals);
+        m.Register(out, points, source, source_normals);
     }
     const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);
     m.poses.push_back(out.T_map_robot);

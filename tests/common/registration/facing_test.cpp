@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
 #include "geometry/Transform3.hpp"
-#include "registration/FreeSpace.hpp"
+#include "registration/FreeSpaceVerdict.hpp"
 #include "registration/Icp.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
@@ -91,9 +92,14 @@ TEST(Faces, FindersSkipTheOtherFaceOfAThinWall) {
 /// The castle_hall door case on the analytic two-room scene: a map from the near room (two scans
 /// into ScanRegistrar) and a scan from the far room, facing the door.
 /// Starts that converged to the truth (1 cm, 0.1 deg): with the facing rule on and off, and with
-/// the rule but without the graduated kernel.
+/// the rule but without the graduated kernel. Wrong results (beyond 1 cm or 0.1 deg): reported as
+/// converged (any variant, with the free-space check), and with the rule and default kernel
+/// reported as converged without the check (the acceptance rule before it: a final inlier
+/// fraction of at least 0.2) and flagged kInconsistent by it.
 struct StartCounts {
     int with_rule = 0, without_rule = 0, fixed_kernel = 0;
+    int wrong_converged = 0;
+    int wrong_converged_unchecked = 0, flagged = 0;
 };
 
 class TwoRoomsTest : public ::testing::Test {
@@ -103,8 +109,8 @@ class TwoRoomsTest : public ::testing::Test {
         const geometry::ScannerGeometry g;
         poses_ = scene_.T_world_robot_poses;
         for (std::size_t k = 0; k + 1 < poses_.size(); ++k) {
-            const ScanRegistration r =
-                registrar_.AddScan(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
+            near_clouds_.push_back(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng));
+            const ScanRegistration r = registrar_.AddScan(near_clouds_.back(), poses_[k]);
             ASSERT_TRUE(r.registered && r.added_to_map) << k << ": " << r.message;
             AddAtTruth(test::SimulateCloud(scene_, g, poses_[k], 0.01, rng), poses_[k]);
         }
@@ -122,6 +128,7 @@ class TwoRoomsTest : public ::testing::Test {
         }
         const KdTree tree(points);
         source_normals_ = EstimateNormalsAt(source_, points, tree, c.normals, c.viewpoint_robot);
+        view_.emplace(points, c.viewpoint_robot, c.icp.free_space.bin_rad);  // as AddScan does
     }
 
     /// The far face on the near face: the truth shifted by the wall's thickness towards the near
@@ -149,24 +156,24 @@ class TwoRoomsTest : public ::testing::Test {
         exact_map_.AddPoints(points_map, normals);
     }
 
-    /// The far scan against the map of the near room at its true poses, from `guess`.
-    IcpResult Align(const Eigen::Isometry3d& guess, bool facing_rule,
-                    bool graduated_loss = true) const {
+    /// The far scan against the map of the near room at its true poses, from `guess`, with the
+    /// free-space check as ScanRegistrar::AddScan runs it; `unchecked` receives the result
+    /// before the check.
+    IcpResult Align(const Eigen::Isometry3d& guess, bool facing_rule, bool graduated_loss = true,
+                    IcpResult* unchecked = nullptr) const {
         IcpConfig config = registrar_.config().icp;
         config.facing_rule = facing_rule;
         config.graduated_loss = graduated_loss;
         IcpResult r = AlignIcp(source_, source_normals_, exact_map_, guess, config);
-        const std::vector<Eigen::Vector3d> dense =
-            VoxelDownsample(far_.points, registrar_.config().insert_voxel_m);
-        const SourceRangeImage image(dense, registrar_.config().viewpoint_robot, 0.017453292519943295);
-        for (double margin : {0.05, 0.1, 0.2, 0.3, 0.5}) {
-            FreeSpaceConfig fc;
-            fc.margin_m = margin;
-            const FreeSpaceCheck c = CheckFreeSpace(image, exact_map_.Points(0), exact_map_.Normals(0), r.T_target_source, fc);
-            std::fprintf(stderr, "FSC%.0f vio=%zu inview=%zu frac=%.4f con=%.4f conf=%zu\n", margin * 100, c.violations,
-                         c.points_in_view, c.violation_fraction, c.contradiction, c.confirmed);
-        }
+        if (unchecked != nullptr) *unchecked = r;
+        RejectIfContradicted(*view_, exact_map_.Points(0), exact_map_.Normals(0), guess, config,
+                             r);
         return r;
+    }
+
+    bool AtTruth(const IcpResult& r) const {
+        const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
+        return e.translation_m <= 0.01 && e.rotation_rad <= geometry::DegToRad(0.1);
     }
 
     /// Seeded starts up to 0.5 m / max_deg from the truth, each with the far face within 0.1 m of
@@ -175,13 +182,6 @@ class TwoRoomsTest : public ::testing::Test {
     StartCounts CountGoodStarts(double max_deg, int starts, std::uint32_t seed) const {
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> across(-0.1, 0.1);
-        const auto good = [this](const IcpResult& r) {
-            const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
-            std::fprintf(stderr, "ERR t=%.4f r=%.3f conv=%d\n", e.translation_m,
-                         geometry::RadToDeg(e.rotation_rad), r.converged ? 1 : 0);
-            return r.converged && e.translation_m <= 0.01 &&
-                   e.rotation_rad <= geometry::DegToRad(0.1);
-        };
         StartCounts n;
         for (int k = 0; k < starts; ++k) {
             const double dx = across(rng);
@@ -190,14 +190,31 @@ class TwoRoomsTest : public ::testing::Test {
                 test::RandomPerturbation(along_max, geometry::DegToRad(max_deg), rng);
             perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
             const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
-            n.with_rule += good(Align(guess, true)) ? 1 : 0;
-            n.without_rule += good(Align(guess, false)) ? 1 : 0;
-            n.fixed_kernel += good(Align(guess, true, false)) ? 1 : 0;
+            IcpResult unchecked;
+            const IcpResult results[3] = {Align(guess, true, true, &unchecked),
+                                          Align(guess, false), Align(guess, true, false)};
+            int* good[3] = {&n.with_rule, &n.without_rule, &n.fixed_kernel};
+            for (int v = 0; v < 3; ++v) {
+                const bool at_truth = AtTruth(results[v]);
+                *good[v] += results[v].converged && at_truth ? 1 : 0;
+                n.wrong_converged += results[v].converged && !at_truth ? 1 : 0;
+                EXPECT_FALSE(results[v].converged && !at_truth)
+                    << "start " << k << " variant " << v << ": " << results[v].message;
+            }
+            const bool wrong_unchecked = unchecked.converged && !AtTruth(unchecked);
+            n.wrong_converged_unchecked += wrong_unchecked ? 1 : 0;
+            n.flagged += results[0].status == IcpStatus::kInconsistent ? 1 : 0;
+            if (wrong_unchecked) {  // the old rule accepted it; the check must not
+                EXPECT_GE(unchecked.inlier_fraction, unchecked_min_inlier_fraction_);
+                EXPECT_EQ(results[0].status, IcpStatus::kInconsistent) << results[0].message;
+            }
         }
         std::printf(
             "up to %.0f deg: %d of %d starts converged to the truth with the facing rule, %d "
-            "without it, %d with the rule and a fixed kernel (d/3)\n",
-            max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel);
+            "without it, %d with the rule and a fixed kernel (d/3); wrong but converged: %d "
+            "(with the rule, without the free-space check: %d; flagged inconsistent: %d)\n",
+            max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel, n.wrong_converged,
+            n.wrong_converged_unchecked, n.flagged);
         return n;
     }
 
@@ -208,6 +225,9 @@ class TwoRoomsTest : public ::testing::Test {
     VoxelHashMap exact_map_{registrar_.config().map};
     geometry::PointCloud far_;
     std::vector<Eigen::Vector3d> source_, source_normals_;
+    std::vector<geometry::PointCloud> near_clouds_;  // the near-room scans, robot frame
+    std::optional<SourceRangeImage> view_;           // the far scan's view of free space
+    const double unchecked_min_inlier_fraction_ = registrar_.config().icp.min_inlier_fraction;
 };
 
 /// The metascan keeps each point's normal oriented towards the scanner that saw it: every map
@@ -262,23 +282,74 @@ TEST_F(TwoRoomsTest, ScanRegistrarRegistersTheScanThroughTheDoor) {
     test::ExpectPoseNear(truth_, r.T_map_robot, geometry::DegToRad(0.1), 0.01);
 }
 
+/// The mapper's path with a wrong minimum (the facing rule off): AddScan reports the scan as not
+/// registered, keeps its odometry pose (identity correction) and leaves the map alone.
+TEST_F(TwoRoomsTest, ScanRegistrarKeepsTheGuessOfAnInconsistentScan) {
+    ScanRegistrarConfig config = registrar_.config();
+    config.icp.facing_rule = false;
+    ScanRegistrar registrar(config);
+    for (std::size_t k = 0; k < near_clouds_.size(); ++k)
+        ASSERT_TRUE(registrar.AddScan(near_clouds_[k], poses_[k]).registered);
+    const std::size_t map_points = registrar.Map().size();
+    const Eigen::Isometry3d guess = WallOnWallGuess(Eigen::Isometry3d::Identity());
+    const ScanRegistration r = registrar.AddScan(far_, guess);
+    EXPECT_FALSE(r.registered);
+    EXPECT_EQ(r.icp.status, IcpStatus::kInconsistent) << r.message;
+    EXPECT_TRUE(r.T_map_robot.isApprox(guess));
+    EXPECT_TRUE(r.T_correction.isApprox(Eigen::Isometry3d::Identity()));
+    EXPECT_FALSE(r.added_to_map);
+    EXPECT_EQ(registrar.Map().size(), map_points);
+    EXPECT_NE(r.message.find("not registered: inconsistent"), std::string::npos) << r.message;
+}
+
 /// Measured (seed 17, 24 starts, up to 3 deg): 23 with the rule (21 with the fixed kernel), 0
-/// without it.
+/// without it; the one other start with the rule converged 0.65 m / 12.5 deg off, which the
+/// inlier-fraction rule alone accepted and the free-space check flags.
 TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
     const StartCounts n = CountGoodStarts(3.0, 24, 17);
     EXPECT_GE(n.with_rule, 22);
     EXPECT_LE(n.without_rule, 2);
+    EXPECT_EQ(n.wrong_converged, 0);  // every wrong result is reported (also per start above)
+    EXPECT_GE(n.wrong_converged_unchecked, 1);
 }
 
 /// Up to 10 deg: through a 1.4 m door the scan overlaps the map in a narrow cone, and rotation
 /// errors move its far points by up to ~1 m, near or beyond the correspondence distance. A
 /// kernel of d/3 from the start discounts those correct but distant pairs; the graduated kernel
 /// keeps them while d shrinks. Measured (seed 17, 24 starts): 17 with it, 12 with the fixed one.
+/// Of the 7 others, 4 converged to wrong minima (0.32-1.08 m, 6-19 deg off, inlier fractions
+/// 0.25-0.31 above the limit of 0.2): without the free-space check they were reported converged.
 TEST_F(TwoRoomsTest, PerturbedStartsUpToTenDegreesNeedTheGraduatedKernel) {
     const StartCounts n = CountGoodStarts(10.0, 24, 17);
     EXPECT_GE(n.with_rule, 16);
     EXPECT_GE(n.with_rule, n.fixed_kernel + 3);
     EXPECT_LE(n.without_rule, 2);
+    EXPECT_EQ(n.wrong_converged, 0);
+    EXPECT_GE(n.wrong_converged_unchecked, 3);
+    EXPECT_GE(n.flagged, n.wrong_converged_unchecked);
+}
+
+/// Without the facing rule the wall-on-wall start converges a wall's thickness off with 41 %
+/// inliers: the check reports it (the map's near face lies in front of the far face the scan saw)
+/// and keeps the guess; ScanRegistrar then keeps the odometry pose and leaves the map alone.
+TEST_F(TwoRoomsTest, AWrongMinimumIsReportedInconsistentAndKeepsTheGuess) {
+    const Eigen::Isometry3d guess = WallOnWallGuess(Eigen::Isometry3d::Identity());
+    IcpResult unchecked;
+    const IcpResult r = Align(guess, false, true, &unchecked);
+    ASSERT_TRUE(unchecked.converged) << unchecked.message;  // what the old rule returned
+    EXPECT_GT(unchecked.inlier_fraction, registrar_.config().icp.min_inlier_fraction);
+    EXPECT_GT(geometry::ComparePoses(truth_, unchecked.T_target_source).translation_m, 0.3);
+    EXPECT_EQ(r.status, IcpStatus::kInconsistent);
+    EXPECT_FALSE(r.converged);
+    EXPECT_TRUE(r.free_space.available);
+    EXPECT_GT(r.free_space.contradiction, registrar_.config().icp.free_space.max_contradiction);
+    EXPECT_NE(r.message.find("inconsistent with the source's free space"), std::string::npos);
+    EXPECT_TRUE(r.T_target_source.isApprox(guess));
+    // At the truth the same check finds nothing against the pose.
+    const IcpResult right = Align(guess, true);
+    EXPECT_TRUE(right.converged) << right.message;
+    EXPECT_TRUE(right.free_space.available);
+    EXPECT_LT(right.free_space.contradiction, 0.01);
 }
 
 }  // namespace

@@ -66,8 +66,6 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
                                  : test::RandomPerturbation(max_error_m, max_rad, rng));
             const PairRegistrationResult r = RegisterPair(source, target, guess, with_viewpoint);
             const geometry::PoseError e = geometry::ComparePoses(truth, r.icp.T_target_source);
-            std::fprintf(stderr, "ERR t=%.4f r=%.3f conv=%d\n", e.translation_m,
-                         geometry::RadToDeg(e.rotation_rad), r.icp.converged ? 1 : 0);
             out.not_converged += r.icp.converged ? 0 : 1;
             out.translation_m.push_back(e.translation_m);
             out.rotation_deg.push_back(geometry::RadToDeg(e.rotation_rad));

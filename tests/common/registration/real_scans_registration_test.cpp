@@ -39,6 +39,15 @@ Eigen::Isometry3d Midpoint(const Eigen::Isometry3d& a, const Eigen::Isometry3d& 
     return T;
 }
 
+/// The free-space check's verdict on a correct registration (the margin to its limit is in
+/// docs/algorithms.md, "Free-space check").
+void PrintFreeSpace(const char* label, const IcpResult& icp) {
+    std::printf("%s: free-space contradiction %.4f (%zu of %zu visible target points, margin %.2f m)\n",
+                label, icp.free_space.contradiction, icp.free_space.violations,
+                icp.free_space.violations + icp.free_space.confirmed, icp.free_space.margin_m);
+    EXPECT_TRUE(icp.free_space.available) << label;
+}
+
 geometry::PoseError Print(const char* label, const Eigen::Isometry3d& reference,
                           const Eigen::Isometry3d& estimate) {
     const geometry::PoseError e = geometry::ComparePoses(reference, estimate);
@@ -62,6 +71,7 @@ TEST(RealScansRegistration, VelodynePairWithinTwoCentimetresAndQuarterDegree) {
     const PairRegistrationResult r =
         RegisterPair(source.cloud, target.cloud, Eigen::Isometry3d::Identity(), config);
     ASSERT_TRUE(r.icp.converged) << r.icp.message;
+    PrintFreeSpace("velodyne", r.icp);
     // The two published references (fast_gicp, small_gicp) differ by 0.23 deg / 1.9 cm: we test
     // against their midpoint with the brief's tolerance and print the distance to each.
     const Eigen::Isometry3d fast_gicp = ReadRowMajor(set / "relative.txt");
@@ -92,6 +102,7 @@ TEST(RealScansRegistration, LibpointmatcherCloud1To0FromIdentity) {
     const PairRegistrationResult r =
         RegisterPair(source.cloud, target.cloud, Eigen::Isometry3d::Identity(), config);
     ASSERT_TRUE(r.icp.converged) << r.icp.message;
+    PrintFreeSpace("lpm", r.icp);
     const geometry::PoseError e = Print("lpm cloud1 -> cloud0", reference, r.icp.T_target_source);
     EXPECT_LE(e.translation_m, 0.05);
     EXPECT_LE(geometry::RadToDeg(e.rotation_rad), 0.5);
@@ -168,6 +179,7 @@ TEST_F(ThreeDtkScans, Scan1ToScan0PairwiseWithinTheSlam6dSpread) {
     const PairRegistrationResult r =
         RegisterPair(scans_[1].cloud_scan, scans_[0].cloud_scan, Guess(1), config);
     ASSERT_TRUE(r.icp.converged) << r.icp.message;
+    PrintFreeSpace("3dtk scan001 -> scan000", r.icp);
     ExpectWithinSpread("3dtk scan001 -> scan000 pairwise", LoadReferences(tk_, "scan001"),
                        r.icp.T_target_source);
 }
@@ -191,6 +203,7 @@ TEST_F(ThreeDtkScans, Scans1And2ScanToMapLikeMetascanWithinTheSlam6dSpread) {
             registrar.AddScan(scans_[static_cast<std::size_t>(s)].cloud_scan, Guess(s));
         ASSERT_TRUE(r.registered) << r.message;
         const std::string scan = "scan00" + std::to_string(s);
+        PrintFreeSpace(("3dtk " + scan + " scan-to-map").c_str(), r.icp);
         ExpectWithinSpread(("3dtk " + scan + " scan-to-map").c_str(), LoadReferences(tk_, scan),
                            r.T_map_robot);
     }
