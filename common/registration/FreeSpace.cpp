@@ -11,6 +11,7 @@ std::vector<std::string> Validate(const FreeSpaceConfig& c) {
     if (!(c.bin_rad > 0.0 && c.bin_rad <= 0.2))
         errors.emplace_back("free_space.bin_rad must be in (0, 0.2] rad");
     if (!(c.min_range_m >= 0.0)) errors.emplace_back("free_space.min_range_m must be >= 0");
+    if (!(c.min_margin_m >= 0.0)) errors.emplace_back("free_space.min_margin_m must be >= 0");
     if (!(c.max_contradiction >= 0.0 && c.max_contradiction <= 1.0))
         errors.emplace_back("free_space.max_contradiction must be in [0, 1]");
     if (c.min_visible_points < 1)

@@ -9,17 +9,21 @@ namespace ariadne::registration {
 
 /// Settings of the free-space check of a registration (CheckFreeSpace, RejectIfContradicted).
 /// Its margin is the registration's final correspondence distance (IcpConfig::
-/// final_max_distance_m): the distance within which ICP itself calls two surfaces the same.
+/// final_max_distance_m), the distance within which ICP itself calls two surfaces the same, but
+/// at least min_margin_m.
 struct FreeSpaceConfig {
     bool enabled = true;  ///< off: no check (FreeSpaceCheck::available stays false)
     double bin_rad = 0.017453292519943295;  ///< direction bins of the source's range image, rad
     double min_range_m = 0.2;  ///< target points nearer than this to the source's scanner: ignored
+    /// Floor of the margin, m: real scans' noise and the scatter of correct poses (3DTK: 2 cm
+    /// RMSE, references 1-4 deg apart) put correct surfaces up to ~0.1 m in front of each other.
+    double min_margin_m = 0.1;
     /// The estimate is rejected (IcpStatus::kInconsistent) when more than this share of the
     /// target points the source could see contradicts it (FreeSpaceCheck::contradiction).
-    /// Measured (docs/algorithms.md, "Free-space check"): at most 0.053 at correct poses (real
-    /// indoor and outdoor pairs, synthetic scans), at least 0.130 at the wrong minima of the
-    /// two-rooms door case.
-    double max_contradiction = 0.08;
+    /// Measured (docs/algorithms.md, "Free-space check"): at most 0.039 at correct poses (real
+    /// indoor and outdoor pairs, synthetic scans, simulated missions), at least 0.062 at wrong
+    /// ones (a mission scan 0.41 m off; the two-rooms door case: at least 0.130).
+    double max_contradiction = 0.05;
     std::size_t min_visible_points = 50;  ///< fewer visible target points: no verdict
 };
 

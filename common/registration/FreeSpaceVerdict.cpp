@@ -1,5 +1,6 @@
 #include "registration/FreeSpaceVerdict.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace ariadne::registration {
@@ -13,7 +14,9 @@ void RejectIfContradicted(const SourceRangeImage& source_view,
                       result.status == IcpStatus::kMaxIterations;
     if (!kept || !config.free_space.enabled) return;
     result.free_space = CheckFreeSpace(source_view, target_points, target_normals,
-                                       result.T_target_source, config.final_max_distance_m,
+                                       result.T_target_source,
+                                       std::max(config.final_max_distance_m,
+                                                config.free_space.min_margin_m),
                                        config.free_space);
     const FreeSpaceCheck& c = result.free_space;
     if (!c.available || c.contradiction <= config.free_space.max_contradiction) return;

@@ -10,7 +10,8 @@
 namespace ariadne::registration {
 
 /// The last step of a registration whose estimate was kept (kConverged, kMaxIterations): the
-/// free-space check (config.free_space, margin config.final_max_distance_m) of
+/// free-space check (config.free_space, margin max(config.final_max_distance_m,
+/// FreeSpaceConfig::min_margin_m)) of
 /// result.T_target_source against the source's range image and the target's points (target
 /// frame, m) and normals (unit or zero; empty = all points count). Fills result.free_space; when
 /// the contradiction exceeds FreeSpaceConfig::max_contradiction the result becomes

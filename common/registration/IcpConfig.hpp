@@ -63,7 +63,8 @@ struct IcpConfig {
     bool facing_rule = true;
     double max_facing_angle_rad = 1.0471975511965976;  ///< 60 degrees, rad, in (0, pi]
     /// Free-space check of the estimate (RejectIfContradicted, run by RegisterPair and
-    /// ScanRegistrar, which know the source's scanner), margin final_max_distance_m.
+    /// ScanRegistrar, which know the source's scanner), margin max(final_max_distance_m,
+    /// free_space.min_margin_m).
     FreeSpaceConfig free_space;
 };
 

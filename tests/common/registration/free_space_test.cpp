@@ -86,7 +86,7 @@ TEST_F(FreeSpaceTest, RejectIfContradictedDemotesOnlyKeptEstimatesBeyondTheLimit
     EXPECT_EQ(ToString(r.status), "inconsistent");
     EXPECT_FALSE(r.converged);
     EXPECT_TRUE(r.T_target_source.isApprox(guess));
-    EXPECT_NE(r.message.find("limit 8.0%"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("limit 5.0%"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("converged after 5 iterations"), std::string::npos) << r.message;
 
     IcpResult ok;
@@ -117,7 +117,8 @@ TEST(FreeSpaceConfig, ValidateNamesEachProblem) {
     c.max_contradiction = 1.5;
     c.min_range_m = -1.0;
     c.min_visible_points = 0;
-    EXPECT_EQ(Validate(c).size(), 4u);
+    c.min_margin_m = -0.1;
+    EXPECT_EQ(Validate(c).size(), 5u);
     IcpConfig icp;
     icp.free_space.max_contradiction = -0.1;
     ASSERT_EQ(Validate(icp).size(), 1u);
