@@ -310,6 +310,8 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_SRC")) config.source_voxel_m = std::atof(e);
     if (const char* e = std::getenv("S2M_CERES")) config.icp.ceres_refinement = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
+    if (const char* e = std::getenv("S2M_FREE_SPACE"))  // the free-space check of each step
+        config.icp.free_space.enabled = std::atoi(e) != 0;
     std::printf(
         "\n| scan-to-map step (181 x 256, hall) | CPU ms | wall ms | source pts | map pts | "
         "initial error | final error | status |\n"

@@ -4,6 +4,7 @@
 // and to the truth with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -100,6 +101,9 @@ struct StartCounts {
     int with_rule = 0, without_rule = 0, fixed_kernel = 0;
     int wrong_converged = 0;
     int wrong_converged_unchecked = 0, flagged = 0;
+    /// Free-space contradiction of the kept estimates (all variants): the largest at the truth,
+    /// the smallest at a wrong pose.
+    double max_contradiction_at_truth = 0.0, min_contradiction_wrong = 1.0;
 };
 
 class TwoRoomsTest : public ::testing::Test {
@@ -196,6 +200,12 @@ class TwoRoomsTest : public ::testing::Test {
             int* good[3] = {&n.with_rule, &n.without_rule, &n.fixed_kernel};
             for (int v = 0; v < 3; ++v) {
                 const bool at_truth = AtTruth(results[v]);
+                const FreeSpaceCheck& c = results[v].free_space;
+                if (c.available && at_truth)
+                    n.max_contradiction_at_truth =
+                        std::max(n.max_contradiction_at_truth, c.contradiction);
+                if (c.available && !at_truth)
+                    n.min_contradiction_wrong = std::min(n.min_contradiction_wrong, c.contradiction);
                 *good[v] += results[v].converged && at_truth ? 1 : 0;
                 n.wrong_converged += results[v].converged && !at_truth ? 1 : 0;
                 EXPECT_FALSE(results[v].converged && !at_truth)
@@ -212,9 +222,11 @@ class TwoRoomsTest : public ::testing::Test {
         std::printf(
             "up to %.0f deg: %d of %d starts converged to the truth with the facing rule, %d "
             "without it, %d with the rule and a fixed kernel (d/3); wrong but converged: %d "
-            "(with the rule, without the free-space check: %d; flagged inconsistent: %d)\n",
+            "(with the rule, without the free-space check: %d; flagged inconsistent: %d); "
+            "free-space contradiction at most %.4f at the truth, at least %.4f at wrong poses\n",
             max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel, n.wrong_converged,
-            n.wrong_converged_unchecked, n.flagged);
+            n.wrong_converged_unchecked, n.flagged, n.max_contradiction_at_truth,
+            n.min_contradiction_wrong);
         return n;
     }
 
