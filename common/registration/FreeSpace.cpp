@@ -98,8 +98,7 @@ FreeSpaceCheck CheckFreeSpace(const SourceRangeImage& view,
     const std::size_t visible = check.violations + check.confirmed;
     check.available = visible >= config.min_visible_points;
     if (check.available)
-        check.contradiction =
-            static_cast<double>(check.violations) / static_cast<double>(visible);
+        check.contradiction = static_cast<double>(check.violations) / static_cast<double>(visible);
     return check;
 }
 

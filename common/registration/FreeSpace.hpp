@@ -57,8 +57,8 @@ class SourceRangeImage {
 
 /// Result of CheckFreeSpace.
 struct FreeSpaceCheck {
-    bool available = false;  ///< run, with at least min_visible_points visible target points
-    double margin_m = 0.0;   ///< the margin used, m
+    bool available = false;      ///< run, with at least min_visible_points visible target points
+    double margin_m = 0.0;       ///< the margin used, m
     std::size_t violations = 0;  ///< target points in the space the source saw through
     std::size_t confirmed = 0;   ///< target points on what the source saw (within the margin)
     /// violations / (violations + confirmed): the share of the target surfaces the source could

@@ -10,14 +10,12 @@ void RejectIfContradicted(const SourceRangeImage& source_view,
                           const std::vector<Eigen::Vector3d>& target_normals,
                           const Eigen::Isometry3d& guess, const IcpConfig& config,
                           IcpResult& result) {
-    const bool kept = result.status == IcpStatus::kConverged ||
-                      result.status == IcpStatus::kMaxIterations;
+    const bool kept =
+        result.status == IcpStatus::kConverged || result.status == IcpStatus::kMaxIterations;
     if (!kept || !config.free_space.enabled) return;
-    result.free_space = CheckFreeSpace(source_view, target_points, target_normals,
-                                       result.T_target_source,
-                                       std::max(config.final_max_distance_m,
-                                                config.free_space.min_margin_m),
-                                       config.free_space);
+    result.free_space = CheckFreeSpace(
+        source_view, target_points, target_normals, result.T_target_source,
+        std::max(config.final_max_distance_m, config.free_space.min_margin_m), config.free_space);
     const FreeSpaceCheck& c = result.free_space;
     if (!c.available || c.contradiction <= config.free_space.max_contradiction) return;
     char buffer[320];

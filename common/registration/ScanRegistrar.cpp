@@ -99,8 +99,9 @@ struct ScanRegistrar::Impl {
             const PointCloudTarget& target = TargetOf(scans[i]);
             IcpResult r = AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, target,
                                    guess, config.pair_icp);
-            if (view) RejectIfContradicted(*view, target.points(), target.normals(), guess,
-                                           config.pair_icp, r);
+            if (view)
+                RejectIfContradicted(*view, target.points(), target.normals(), guess,
+                                     config.pair_icp, r);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -160,7 +161,8 @@ struct ScanRegistrar::Impl {
                   const std::vector<Eigen::Vector3d>& source_normals) {
         out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
         if (config.icp.free_space.enabled) {  // the scan's view against the map's surfaces
-            const SourceRangeImage view(points, config.viewpoint_robot, config.icp.free_space.bin_rad);
+            const SourceRangeImage view(points, config.viewpoint_robot,
+                                        config.icp.free_space.bin_rad);
             RejectIfContradicted(view, map.Points(0), map.Normals(0), out.T_map_robot_guess,
                                  config.icp, out.icp);
         }

@@ -170,8 +170,7 @@ class TwoRoomsTest : public ::testing::Test {
         config.graduated_loss = graduated_loss;
         IcpResult r = AlignIcp(source_, source_normals_, exact_map_, guess, config);
         if (unchecked != nullptr) *unchecked = r;
-        RejectIfContradicted(*view_, exact_map_.Points(0), exact_map_.Normals(0), guess, config,
-                             r);
+        RejectIfContradicted(*view_, exact_map_.Points(0), exact_map_.Normals(0), guess, config, r);
         return r;
     }
 
@@ -195,8 +194,8 @@ class TwoRoomsTest : public ::testing::Test {
             perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
             const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
             IcpResult unchecked;
-            const IcpResult results[3] = {Align(guess, true, true, &unchecked),
-                                          Align(guess, false), Align(guess, true, false)};
+            const IcpResult results[3] = {Align(guess, true, true, &unchecked), Align(guess, false),
+                                          Align(guess, true, false)};
             int* good[3] = {&n.with_rule, &n.without_rule, &n.fixed_kernel};
             for (int v = 0; v < 3; ++v) {
                 const bool at_truth = AtTruth(results[v]);
@@ -205,7 +204,8 @@ class TwoRoomsTest : public ::testing::Test {
                     n.max_contradiction_at_truth =
                         std::max(n.max_contradiction_at_truth, c.contradiction);
                 if (c.available && !at_truth)
-                    n.min_contradiction_wrong = std::min(n.min_contradiction_wrong, c.contradiction);
+                    n.min_contradiction_wrong =
+                        std::min(n.min_contradiction_wrong, c.contradiction);
                 *good[v] += results[v].converged && at_truth ? 1 : 0;
                 n.wrong_converged += results[v].converged && !at_truth ? 1 : 0;
                 EXPECT_FALSE(results[v].converged && !at_truth)

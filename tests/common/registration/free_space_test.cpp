@@ -60,10 +60,10 @@ TEST_F(FreeSpaceTest, OnlyPlanarTargetPointsCountWhenNormalsAreGiven) {
     std::vector<Eigen::Vector3d> in_front, normals;
     Wall(3.0, in_front, &normals);
     for (std::size_t i = 0; i < normals.size(); i += 2) normals[i].setZero();  // e.g. foliage
-    const FreeSpaceCheck all = CheckFreeSpace(view, in_front, {}, Eigen::Isometry3d::Identity(),
-                                              0.1, config_);
-    const FreeSpaceCheck planar = CheckFreeSpace(view, in_front, normals,
-                                                 Eigen::Isometry3d::Identity(), 0.1, config_);
+    const FreeSpaceCheck all =
+        CheckFreeSpace(view, in_front, {}, Eigen::Isometry3d::Identity(), 0.1, config_);
+    const FreeSpaceCheck planar =
+        CheckFreeSpace(view, in_front, normals, Eigen::Isometry3d::Identity(), 0.1, config_);
     ASSERT_GT(all.violations, 100u);
     EXPECT_NEAR(static_cast<double>(planar.violations) / static_cast<double>(all.violations), 0.5,
                 0.05);

@@ -42,9 +42,10 @@ Eigen::Isometry3d Midpoint(const Eigen::Isometry3d& a, const Eigen::Isometry3d& 
 /// The free-space check's verdict on a correct registration (the margin to its limit is in
 /// docs/algorithms.md, "Free-space check").
 void PrintFreeSpace(const char* label, const IcpResult& icp) {
-    std::printf("%s: free-space contradiction %.4f (%zu of %zu visible target points, margin %.2f m)\n",
-                label, icp.free_space.contradiction, icp.free_space.violations,
-                icp.free_space.violations + icp.free_space.confirmed, icp.free_space.margin_m);
+    std::printf(
+        "%s: free-space contradiction %.4f (%zu of %zu visible target points, margin %.2f m)\n",
+        label, icp.free_space.contradiction, icp.free_space.violations,
+        icp.free_space.violations + icp.free_space.confirmed, icp.free_space.margin_m);
     EXPECT_TRUE(icp.free_space.available) << label;
 }
 
