@@ -34,6 +34,7 @@ SourceRangeImage::SourceRangeImage(const std::vector<Eigen::Vector3d>& points,
         const float r = static_cast<float>(range);
         if (nearest_[bin] < 0.0F || r < nearest_[bin]) nearest_[bin] = r;
         farthest_[bin] = std::max(farthest_[bin], r);
+        max_range_ = std::max(max_range_, range);
     }
     around_.assign(nearest_.size(), -1.0F);
     const auto at = [this](int row, int column) {
@@ -86,7 +87,8 @@ FreeSpaceCheck CheckFreeSpace(const SourceRangeImage& view,
         if (planar_only && target_normals[i].squaredNorm() < 0.5) continue;
         const Eigen::Vector3d v = T_source_target * target_points[i] - view.viewpoint();
         const double range = v.norm();
-        if (range < config.min_range_m) continue;
+        // Nearer than min_range_m: ignored; beyond every return: hidden (neither test can hold).
+        if (range < config.min_range_m || range > view.max_range() + margin_m) continue;
         const Eigen::Vector3d u = v / range;
         const double seen = view.NearestAround(u);
         if (seen < 0.0) continue;  // the source saw nothing there

@@ -40,6 +40,8 @@ class SourceRangeImage {
 
     /// The scanner's origin in the source frame, m.
     const Eigen::Vector3d& viewpoint() const { return viewpoint_; }
+    /// The farthest range of any return, m (0 without returns).
+    double max_range() const { return max_range_; }
     /// The nearest range over the bin of `direction` (unit, source frame) and its 8 neighbours,
     /// m; negative when that bin holds no return (nothing known there).
     double NearestAround(const Eigen::Vector3d& direction) const;
@@ -50,6 +52,7 @@ class SourceRangeImage {
     std::size_t Bin(const Eigen::Vector3d& direction) const;
     Eigen::Vector3d viewpoint_;
     double bin_rad_;
+    double max_range_ = 0.0;
     int rows_ = 0, columns_ = 0;
     std::vector<float> nearest_, farthest_;  // per bin, -1 = no return
     std::vector<float> around_;              // min of nearest_ over the bin and its neighbours
