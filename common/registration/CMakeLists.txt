@@ -11,6 +11,7 @@ ariadne_add_library(registration
     CeresRefinement.cpp
     FreeSpace.cpp
     FreeSpaceVerdict.cpp
+    CheckedAlign.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp

@@ -66,6 +66,9 @@ struct IcpConfig {
     /// ScanRegistrar, which know the source's scanner), margin max(final_max_distance_m,
     /// free_space.min_margin_m).
     FreeSpaceConfig free_space;
+    /// AlignIcpChecked: when the result is kInconsistent or kMaxIterations, once more without the
+    /// coarse phase (the two-rooms door case at 10 deg: 19 of 24 starts converge, 17 without).
+    bool retry_without_coarse_phase = true;
 };
 
 /// Checks an ICP configuration; one message per violated constraint (empty when valid).

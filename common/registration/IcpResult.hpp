@@ -54,6 +54,9 @@ struct IcpResult {
     /// The free-space check of the estimate (RejectIfContradicted; not run by AlignIcp itself):
     /// filled also when it rejected the estimate, for the record.
     FreeSpaceCheck free_space;
+    /// True when this is AlignIcpChecked's second attempt (without the coarse phase), taken
+    /// because the first ended kInconsistent or kMaxIterations.
+    bool retried = false;
     std::string message;  ///< one line for people: what happened and why
 };
 

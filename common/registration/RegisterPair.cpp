@@ -1,7 +1,8 @@
 #include "registration/RegisterPair.hpp"
 
-#include "registration/FreeSpaceVerdict.hpp"
-#include "registration/Icp.hpp"
+#include <optional>
+
+#include "registration/CheckedAlign.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/VoxelDownsample.hpp"
 
@@ -37,16 +38,14 @@ PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
         source_normals =
             EstimateNormals(source_points, tree, config.normals, config.source_viewpoint);
     }
-    result.icp =
-        AlignIcp(source_points, source_normals, prepared, T_target_source_guess, config.icp);
     // The source's own view of free space (its points seen from source_viewpoint) against the
     // target's planar points at the estimate: a wrong local minimum is reported, not returned.
-    if (config.icp.free_space.enabled) {
-        const SourceRangeImage view(source_points, config.source_viewpoint,
-                                    config.icp.free_space.bin_rad);
-        RejectIfContradicted(view, prepared.points(), prepared.normals(), T_target_source_guess,
-                             config.icp, result.icp);
-    }
+    std::optional<SourceRangeImage> view;
+    if (config.icp.free_space.enabled)
+        view.emplace(source_points, config.source_viewpoint, config.icp.free_space.bin_rad);
+    result.icp = AlignIcpChecked(source_points, source_normals,
+                                 {prepared, prepared.points(), prepared.normals()},
+                                 view ? &*view : nullptr, T_target_source_guess, config.icp);
     return result;
 }
 

@@ -5,8 +5,7 @@
 #include <optional>
 
 #include "geometry/Transform3.hpp"
-#include "registration/FreeSpaceVerdict.hpp"
-#include "registration/Icp.hpp"
+#include "registration/CheckedAlign.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
@@ -97,11 +96,10 @@ struct ScanRegistrar::Impl {
         for (const auto& [distance, i] : candidates) {
             const Eigen::Isometry3d guess = poses[i].inverse() * poses[j];
             const PointCloudTarget& target = TargetOf(scans[i]);
-            IcpResult r = AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, target,
-                                   guess, config.pair_icp);
-            if (view)
-                RejectIfContradicted(*view, target.points(), target.normals(), guess,
-                                     config.pair_icp, r);
+            const IcpResult r =
+                AlignIcpChecked(scans[j].source_robot, scans[j].source_normals_robot,
+                                {target, target.points(), target.normals()},
+                                view ? &*view : nullptr, guess, config.pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -159,13 +157,16 @@ struct ScanRegistrar::Impl {
     void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& points,
                   const std::vector<Eigen::Vector3d>& source,
                   const std::vector<Eigen::Vector3d>& source_normals) {
-        out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
-        if (config.icp.free_space.enabled) {  // the scan's view against the map's surfaces
-            const SourceRangeImage view(points, config.viewpoint_robot,
-                                        config.icp.free_space.bin_rad);
-            RejectIfContradicted(view, map.Points(0), map.Normals(0), out.T_map_robot_guess,
-                                 config.icp, out.icp);
+        // The scan's view of free space against the map's surfaces.
+        std::optional<SourceRangeImage> view;
+        std::vector<Eigen::Vector3d> map_points, map_normals;
+        if (config.icp.free_space.enabled) {
+            view.emplace(points, config.viewpoint_robot, config.icp.free_space.bin_rad);
+            map_points = map.Points(0);
+            map_normals = map.Normals(0);
         }
+        out.icp = AlignIcpChecked(source, source_normals, {map, map_points, map_normals},
+                                  view ? &*view : nullptr, out.T_map_robot_guess, config.icp);
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;

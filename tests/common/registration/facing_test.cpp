@@ -12,7 +12,7 @@
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
 #include "geometry/Transform3.hpp"
-#include "registration/FreeSpaceVerdict.hpp"
+#include "registration/CheckedAlign.hpp"
 #include "registration/Icp.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
@@ -93,14 +93,16 @@ TEST(Faces, FindersSkipTheOtherFaceOfAThinWall) {
 /// The castle_hall door case on the analytic two-room scene: a map from the near room (two scans
 /// into ScanRegistrar) and a scan from the far room, facing the door.
 /// Starts that converged to the truth (1 cm, 0.1 deg): with the facing rule on and off, and with
-/// the rule but without the graduated kernel. Wrong results (beyond 1 cm or 0.1 deg): reported as
+/// the rule but without the graduated kernel (these two without AlignIcpChecked's retry; the
+/// default with it, and first_attempt without). Wrong results (beyond 1 cm or 0.1 deg): reported as
 /// converged (any variant, with the free-space check), and with the rule and default kernel
 /// reported as converged without the check (the acceptance rule before it: a final inlier
 /// fraction of at least 0.2) and flagged kInconsistent by it.
 struct StartCounts {
     int with_rule = 0, without_rule = 0, fixed_kernel = 0;
+    int first_attempt = 0;  ///< with the rule, plain AlignIcp (no check, no retry)
     int wrong_converged = 0;
-    int wrong_converged_unchecked = 0, flagged = 0;
+    int wrong_converged_unchecked = 0, flagged = 0, rescued = 0;
     /// Free-space contradiction of the kept estimates (all variants): the largest at the truth,
     /// the smallest at a wrong pose.
     double max_contradiction_at_truth = 0.0, min_contradiction_wrong = 1.0;
@@ -164,14 +166,18 @@ class TwoRoomsTest : public ::testing::Test {
     /// free-space check as ScanRegistrar::AddScan runs it; `unchecked` receives the result
     /// before the check.
     IcpResult Align(const Eigen::Isometry3d& guess, bool facing_rule, bool graduated_loss = true,
-                    IcpResult* unchecked = nullptr) const {
+                    IcpResult* unchecked = nullptr, bool retry = true) const {
         IcpConfig config = registrar_.config().icp;
         config.facing_rule = facing_rule;
         config.graduated_loss = graduated_loss;
-        IcpResult r = AlignIcp(source_, source_normals_, exact_map_, guess, config);
-        if (unchecked != nullptr) *unchecked = r;
-        RejectIfContradicted(*view_, exact_map_.Points(0), exact_map_.Normals(0), guess, config, r);
-        return r;
+        if (unchecked != nullptr) {
+            *unchecked = AlignIcp(source_, source_normals_, exact_map_, guess, config);
+        }
+        const std::vector<Eigen::Vector3d> points = exact_map_.Points(0),
+                                           normals = exact_map_.Normals(0);
+        config.retry_without_coarse_phase = retry;
+        return AlignIcpChecked(source_, source_normals_, {exact_map_, points, normals}, &*view_,
+                               guess, config);
     }
 
     bool AtTruth(const IcpResult& r) const {
@@ -194,8 +200,9 @@ class TwoRoomsTest : public ::testing::Test {
             perturbation.translation().x() = dx;  // across the wall, in the far robot's frame
             const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
             IcpResult unchecked;
-            const IcpResult results[3] = {Align(guess, true, true, &unchecked), Align(guess, false),
-                                          Align(guess, true, false)};
+            const IcpResult results[3] = {Align(guess, true, true, &unchecked),
+                                          Align(guess, false, true, nullptr, false),
+                                          Align(guess, true, false, nullptr, false)};
             int* good[3] = {&n.with_rule, &n.without_rule, &n.fixed_kernel};
             for (int v = 0; v < 3; ++v) {
                 const bool at_truth = AtTruth(results[v]);
@@ -211,22 +218,28 @@ class TwoRoomsTest : public ::testing::Test {
                 EXPECT_FALSE(results[v].converged && !at_truth)
                     << "start " << k << " variant " << v << ": " << results[v].message;
             }
+            n.first_attempt += unchecked.converged && AtTruth(unchecked) ? 1 : 0;
             const bool wrong_unchecked = unchecked.converged && !AtTruth(unchecked);
             n.wrong_converged_unchecked += wrong_unchecked ? 1 : 0;
+            const bool rescued = results[0].retried && results[0].converged && AtTruth(results[0]);
             n.flagged += results[0].status == IcpStatus::kInconsistent ? 1 : 0;
+            n.rescued += rescued ? 1 : 0;
             if (wrong_unchecked) {  // the old rule accepted it; the check must not
                 EXPECT_GE(unchecked.inlier_fraction, unchecked_min_inlier_fraction_);
-                EXPECT_EQ(results[0].status, IcpStatus::kInconsistent) << results[0].message;
+                EXPECT_TRUE(results[0].status == IcpStatus::kInconsistent || rescued)
+                    << results[0].message;
             }
         }
         std::printf(
-            "up to %.0f deg: %d of %d starts converged to the truth with the facing rule, %d "
-            "without it, %d with the rule and a fixed kernel (d/3); wrong but converged: %d "
-            "(with the rule, without the free-space check: %d; flagged inconsistent: %d); "
+            "up to %.0f deg: %d of %d starts converged to the truth with the facing rule (%d at "
+            "the first attempt, before the retry), %d without it, %d with the rule and a fixed "
+            "kernel (d/3); wrong but converged: %d "
+            "(with the rule, without the free-space check: %d; flagged inconsistent: %d, rescued "
+            "by the retry: %d); "
             "free-space contradiction at most %.4f at the truth, at least %.4f at wrong poses\n",
-            max_deg, n.with_rule, starts, n.without_rule, n.fixed_kernel, n.wrong_converged,
-            n.wrong_converged_unchecked, n.flagged, n.max_contradiction_at_truth,
-            n.min_contradiction_wrong);
+            max_deg, n.with_rule, starts, n.first_attempt, n.without_rule, n.fixed_kernel,
+            n.wrong_converged, n.wrong_converged_unchecked, n.flagged, n.rescued,
+            n.max_contradiction_at_truth, n.min_contradiction_wrong);
         return n;
     }
 
@@ -319,7 +332,8 @@ TEST_F(TwoRoomsTest, ScanRegistrarKeepsTheGuessOfAnInconsistentScan) {
 /// inlier-fraction rule alone accepted and the free-space check flags.
 TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
     const StartCounts n = CountGoodStarts(3.0, 24, 17);
-    EXPECT_GE(n.with_rule, 22);
+    EXPECT_GE(n.first_attempt, 22);
+    EXPECT_GE(n.with_rule, n.first_attempt);
     EXPECT_LE(n.without_rule, 2);
     EXPECT_EQ(n.wrong_converged, 0);  // every wrong result is reported (also per start above)
     EXPECT_GE(n.wrong_converged_unchecked, 1);
@@ -331,14 +345,17 @@ TEST_F(TwoRoomsTest, PerturbedWallOnWallStartsConvergeOnlyWithTheRule) {
 /// keeps them while d shrinks. Measured (seed 17, 24 starts): 17 with it, 12 with the fixed one.
 /// Of the 7 others, 4 converged to wrong minima (0.32-1.08 m, 6-19 deg off, inlier fractions
 /// 0.25-0.31 above the limit of 0.2): without the free-space check they were reported converged.
+/// Retrying the inconsistent and unfinished ones on all points, without the coarse phase
+/// (AlignIcpChecked, the registrar's path), brings 2 more to the truth: 19.
 TEST_F(TwoRoomsTest, PerturbedStartsUpToTenDegreesNeedTheGraduatedKernel) {
     const StartCounts n = CountGoodStarts(10.0, 24, 17);
-    EXPECT_GE(n.with_rule, 16);
-    EXPECT_GE(n.with_rule, n.fixed_kernel + 3);
+    EXPECT_GE(n.first_attempt, 16);
+    EXPECT_GE(n.first_attempt, n.fixed_kernel + 3);
+    EXPECT_GE(n.with_rule, 18);  // the retry without the coarse phase: 19
     EXPECT_LE(n.without_rule, 2);
     EXPECT_EQ(n.wrong_converged, 0);
     EXPECT_GE(n.wrong_converged_unchecked, 3);
-    EXPECT_GE(n.flagged, n.wrong_converged_unchecked);
+    EXPECT_GE(n.flagged + n.rescued, n.wrong_converged_unchecked);
 }
 
 /// Without the facing rule the wall-on-wall start converges a wall's thickness off with 41 %
