@@ -9,6 +9,9 @@ ariadne_add_library(registration
     ConstraintAnalysis.cpp
     IcpSteps.cpp
     CeresRefinement.cpp
+    FreeSpace.cpp
+    FreeSpaceVerdict.cpp
+    CheckedAlign.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp

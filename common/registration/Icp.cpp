@@ -297,6 +297,8 @@ std::string ToString(IcpStatus status) {
             return "diverged";
         case IcpStatus::kInvalidConfig:
             return "invalid_config";
+        case IcpStatus::kInconsistent:
+            return "inconsistent";
     }
     return "unknown";
 }

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "geometry/Transform3.hpp"
-#include "registration/Icp.hpp"
+#include "registration/CheckedAlign.hpp"
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
@@ -89,10 +89,17 @@ struct ScanRegistrar::Impl {
         candidates.resize(
             std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
         std::size_t added = 0;
+        std::optional<SourceRangeImage> view;  // scan j's view of free space, for every pair
+        if (config.pair_icp.free_space.enabled && !candidates.empty())
+            view.emplace(scans[j].points_robot, config.viewpoint_robot,
+                         config.pair_icp.free_space.bin_rad);
         for (const auto& [distance, i] : candidates) {
+            const Eigen::Isometry3d guess = poses[i].inverse() * poses[j];
+            const PointCloudTarget& target = TargetOf(scans[i]);
             const IcpResult r =
-                AlignIcp(scans[j].source_robot, scans[j].source_normals_robot, TargetOf(scans[i]),
-                         poses[i].inverse() * poses[j], config.pair_icp);
+                AlignIcpChecked(scans[j].source_robot, scans[j].source_normals_robot,
+                                {target, target.points(), target.normals()},
+                                view ? &*view : nullptr, guess, config.pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -145,9 +152,21 @@ struct ScanRegistrar::Impl {
         return EstimateNormalsAt(source, points, tree, config.normals, config.viewpoint_robot);
     }
 
-    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& source,
+    /// Registers the source (with its normals) against the map; `points` are the scan's denser
+    /// points (insert_voxel_m), its view of free space for the consistency check.
+    void Register(ScanRegistration& out, const std::vector<Eigen::Vector3d>& points,
+                  const std::vector<Eigen::Vector3d>& source,
                   const std::vector<Eigen::Vector3d>& source_normals) {
-        out.icp = AlignIcp(source, source_normals, map, out.T_map_robot_guess, config.icp);
+        // The scan's view of free space against the map's surfaces.
+        std::optional<SourceRangeImage> view;
+        std::vector<Eigen::Vector3d> map_points, map_normals;
+        if (config.icp.free_space.enabled) {
+            view.emplace(points, config.viewpoint_robot, config.icp.free_space.bin_rad);
+            map_points = map.Points(0);
+            map_normals = map.Normals(0);
+        }
+        out.icp = AlignIcpChecked(source, source_normals, {map, map_points, map_normals},
+                                  view ? &*view : nullptr, out.T_map_robot_guess, config.icp);
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
@@ -181,7 +200,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
         out.registered = !points.empty();
         out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
     } else {
-        m.Register(out, source, source_normals);
+        m.Register(out, points, source, source_normals);
     }
     const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);
     m.poses.push_back(out.T_map_robot);

@@ -52,6 +52,7 @@ void RunTrials(const test::Scene& scene, const PairRegistrationConfig& config, i
     const geometry::ScannerGeometry g;  // 181 x 256, the paper's scanner
     PairRegistrationConfig with_viewpoint = config;
     with_viewpoint.target_viewpoint = test::SensorInRobot(g);
+    with_viewpoint.source_viewpoint = test::SensorInRobot(g);
     for (const test::ScanPair& pair : test::RandomScanPairs(scene, pairs, rng)) {
         const geometry::PointCloud target =
             test::SimulateCloud(scene, g, pair.T_world_target, 0.01, rng);
