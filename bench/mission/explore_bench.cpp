@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
     int max_unresolved = defaults.exhaustion.max_unresolved_views;
     const mission::MissionConfig mission_defaults;
     double clearance_m = mission_defaults.rollout.clearance_m;
+    double max_route_m = mission_defaults.max_route_m;
+    int returns = mission_defaults.return_obstacles.enabled ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
         else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
         else if (key == "--max-unresolved-views") max_unresolved = std::atoi(value.c_str());
         else if (key == "--clearance") clearance_m = std::atof(value.c_str());
+        else if (key == "--max-route") max_route_m = std::atof(value.c_str());
+        else if (key == "--returns") returns = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -96,6 +100,8 @@ int main(int argc, char** argv) {
                 config.mission.planning.exhaustion.max_unresolved_views = max_unresolved;
                 config.mission.rollout.clearance_m = clearance_m;
                 if (back_off == 0) config.mission.back_off.distances_m.clear();
+                config.mission.return_obstacles.enabled = returns != 0;
+                config.mission.max_route_m = max_route_m;
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "control/CollisionScene.hpp"
@@ -71,9 +72,27 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
     return goals;
 }
 
+bool CutRoute(const geometry::Pose2& T_map_robot, double max_route_m, ViewChoice* choice) {
+    if (!(max_route_m > 0.0)) return false;
+    Eigen::Vector2d at = T_map_robot.Translation();
+    double travelled_m = 0.0;
+    for (std::size_t i = 0; i + 1 < choice->goals.size(); ++i) {
+        travelled_m += (choice->goals[i].Translation() - at).norm();
+        at = choice->goals[i].Translation();
+        if (travelled_m < max_route_m) continue;
+        choice->goals.resize(i + 1);
+        char text[96];
+        std::snprintf(text, sizeof text, "; route cut at waypoint %zu after %.1f m (max_route_m)",
+                      i + 1, travelled_m);
+        choice->how += text;
+        return true;
+    }
+    return false;
+}
+
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
-      objects_(config.objects), unresolved_(config.planning.exhaustion) {}
+      objects_(config.objects), returns_(config.return_obstacles), unresolved_(config.planning.exhaustion) {}
 
 Explorer::~Explorer() = default;
 
@@ -83,27 +102,30 @@ std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
 
 planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
     const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
-    return MakeRolloutCheck(first, ObstacleBoxes(), T_map_robot, config_.rollout, config_.scene);
+    return MakeRolloutCheck(first, ObstacleBoxes(), T_map_robot, config_.rollout, config_.scene,
+                            returns_.Segments());
 }
 
 std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
     const mapping::SliceMap* first_slice, std::vector<geometry::OrientedBox> boxes,
-    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene_config) {
+    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene_config,
+    std::vector<geometry::LabeledSegment> extra_edges) {
     std::optional<geometry::LabeledPolygon> free_space;
     if (first_slice != nullptr) {
         if (const auto* p = PolygonAt(*first_slice, T_map_robot.Translation())) free_space = *p;
     }
     return std::make_shared<const control::CollisionScene>(
-        std::move(boxes), std::move(free_space), std::vector<geometry::LabeledSegment>{},
-        scene_config);
+        std::move(boxes), std::move(free_space), std::move(extra_edges), scene_config);
 }
 
 planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slice,
                                              std::vector<geometry::OrientedBox> boxes,
                                              const geometry::Pose2& T_map_robot,
                                              const control::RolloutConfig& rollout,
-                                             const control::SceneConfig& scene_config) {
-    auto scene = MakeCollisionScene(first_slice, std::move(boxes), T_map_robot, scene_config);
+                                             const control::SceneConfig& scene_config,
+                                             std::vector<geometry::LabeledSegment> extra_edges) {
+    auto scene = MakeCollisionScene(first_slice, std::move(boxes), T_map_robot, scene_config,
+                                    std::move(extra_edges));
     return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
         const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
         return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
@@ -153,6 +175,7 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                              config_.mapping.merge);
     }
     result.merges = map_.MergeScan(slices);
+    returns_.AddScan(result.cloud_map, result.T_map_robot.Translation());
     const auto views = ViewsInMap(processed, result.registration.T_map_robot);
     result.objects_in_scan = views.size();
     result.objects_merged = objects_.AddScanObjects(views);
@@ -193,7 +216,8 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     last_view_.reset();
     if (!result.finished) {
         last_drive_from_ = scan.T_odom_robot;
-        last_view_ = result.choice.T_map_view;
+        last_view_ = result.choice.goals.empty() ? result.choice.T_map_view
+                                                 : result.choice.goals.back();
     }
     result.ok = true;
     return result;
@@ -245,6 +269,7 @@ void Explorer::Plan(ScanCycleResult& result) {
     }
     if (result.choice.has_view) {
         back_offs_in_a_row_ = 0;
+        CutRoute(result.T_map_robot, config_.max_route_m, &result.choice);
     } else if (result.plan.status == planning::PlanStatus::kNoReachableView) {
         BackOffIfTrapped(result);
     }
@@ -262,7 +287,8 @@ void Explorer::BackOffIfTrapped(ScanCycleResult& result) {
     if (back_offs_in_a_row_ >= config_.back_off.max_in_a_row || stalled_drives_ > 0) return;
     const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
     const auto scene =
-        MakeCollisionScene(first, ObstacleBoxes(), result.T_map_robot, config_.scene);
+        MakeCollisionScene(first, ObstacleBoxes(), result.T_map_robot, config_.scene,
+                           returns_.Segments());
     const BackOffPlan b = PlanBackOff(config_.back_off, config_.rollout, *scene, result.T_map_robot);
     if (!b.T_map_goal) return;
     ++back_offs_in_a_row_;

@@ -13,6 +13,7 @@
 #include "mapping/MultiSliceMap.hpp"
 #include "mission/MissionConfig.hpp"
 #include "mission/ObjectMap.hpp"
+#include "mission/ReturnObstacles.hpp"
 #include "planning/PlanResult.hpp"
 #include "planning/Reachability.hpp"
 #include "planning/UnresolvedTargets.hpp"
@@ -99,6 +100,7 @@ class Explorer {
     registration::ScanRegistrar registrar_;
     mapping::MultiSliceMap map_;
     ObjectMap objects_;
+    ReturnObstacles returns_;
     geometry::Pose2 T_map_odom_;
     std::size_t scans_ = 0;
     std::optional<geometry::Pose2> last_drive_from_;  // odometry where the last drive started
@@ -114,7 +116,8 @@ class Explorer {
 /// that holds the robot (no slice or no such polygon: nothing constrains containment). Map frame.
 std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
     const mapping::SliceMap* first_slice, std::vector<geometry::OrientedBox> boxes,
-    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene);
+    const geometry::Pose2& T_map_robot, const control::SceneConfig& scene,
+    std::vector<geometry::LabeledSegment> extra_edges = {});
 
 /// The mission's reachability check from T_map_robot: the motor's controller rolled out
 /// (control::Rollout) over `boxes` inside the polygon of `first_slice` that holds the robot
@@ -124,10 +127,18 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              std::vector<geometry::OrientedBox> boxes,
                                              const geometry::Pose2& T_map_robot,
                                              const control::RolloutConfig& rollout,
-                                             const control::SceneConfig& scene);
+                                             const control::SceneConfig& scene,
+                                             std::vector<geometry::LabeledSegment> extra_edges = {});
 
 /// The polygon of the map slice that contains p (map frame), if any.
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p);
+
+/// Drives at most about max_route_m before the next scan: the goals after the first waypoint at
+/// which the straight distance through the goals from T_map_robot reaches max_route_m are
+/// dropped (the next scan is taken there and registration corrects the odometry drift; the
+/// planner may choose the same view again). A lone goal is kept whatever its distance;
+/// max_route_m <= 0 keeps every route. Returns whether it cut.
+bool CutRoute(const geometry::Pose2& T_map_robot, double max_route_m, ViewChoice* choice);
 
 /// Turns a route (points, the last one the view's position) into poses: each waypoint heads to
 /// the next one, the last takes the view's heading.

@@ -10,6 +10,7 @@
 #include "control/Rollout.hpp"
 #include "mapping/MappingConfig.hpp"
 #include "mission/BackOff.hpp"
+#include "mission/ReturnObstacles.hpp"
 #include "planning/PlanningConfig.hpp"
 #include "registration/ScanRegistrarConfig.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
@@ -83,6 +84,13 @@ struct MissionConfig {
     /// When no view is reachable because the robot stands touching an obstacle, it backs up
     /// straight out (reverse), scans there and plans again (BackOff.hpp).
     BackOffConfig back_off;
+    /// The rollout also keeps clear of every registered return in the robot's height band.
+    ReturnObstacleConfig return_obstacles;
+    /// Routes are cut at the first waypoint this far along (CutRoute): the drive between two
+    /// scans runs on odometry alone, and its error grows with the distance and the turns
+    /// (0.2-0.8 m after the 6-12 m routes that ended in every remaining collision,
+    /// docs/mission.md). <= 0 disables, m.
+    double max_route_m = 4.0;
 };
 
 /// Checks every part; one message per problem, naming the field.
