@@ -20,10 +20,11 @@ struct FreeSpaceConfig {
     double min_margin_m = 0.1;
     /// The estimate is rejected (IcpStatus::kInconsistent) when more than this share of the
     /// target points the source could see contradicts it (FreeSpaceCheck::contradiction).
-    /// Measured (docs/algorithms.md, "Free-space check"): at most 0.039 at correct poses (real
-    /// indoor and outdoor pairs, synthetic scans, simulated missions), at least 0.062 at wrong
-    /// ones (a mission scan 0.41 m off; the two-rooms door case: at least 0.130).
-    double max_contradiction = 0.05;
+    /// Measured (docs/algorithms.md, "Free-space check"): at most 0.053 at correct poses (the
+    /// mapper's replay of the real 3DTK scans; real pairs, synthetic scans and simulated
+    /// missions lower), at least 0.130 in the two-rooms door case; a few wrong simulated
+    /// mission estimates (0.062-0.067) lie below this limit and pass.
+    double max_contradiction = 0.08;
     std::size_t min_visible_points = 50;  ///< fewer visible target points: no verdict
 };
 

@@ -86,7 +86,7 @@ TEST_F(FreeSpaceTest, RejectIfContradictedDemotesOnlyKeptEstimatesBeyondTheLimit
     EXPECT_EQ(ToString(r.status), "inconsistent");
     EXPECT_FALSE(r.converged);
     EXPECT_TRUE(r.T_target_source.isApprox(guess));
-    EXPECT_NE(r.message.find("limit 5.0%"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("limit 8.0%"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("converged after 5 iterations"), std::string::npos) << r.message;
 
     IcpResult ok;
