@@ -4,6 +4,7 @@ ariadne_add_library(mission
     BoxGeometry.cpp
     ObjectMap.cpp
     BackOff.cpp
+    RouteCut.cpp
     ReturnObstacles.cpp
     StandingRegion.cpp
     Explorer.cpp

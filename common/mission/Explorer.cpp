@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "control/CollisionScene.hpp"
@@ -12,6 +11,7 @@
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
+#include "mission/RouteCut.hpp"
 #include "mission/StandingRegion.hpp"
 #include "planning/CandidateSampler.hpp"
 #include "planning/NextBestView.hpp"
@@ -72,24 +72,6 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
     return goals;
 }
 
-bool CutRoute(const geometry::Pose2& T_map_robot, double max_route_m, ViewChoice* choice) {
-    if (!(max_route_m > 0.0)) return false;
-    Eigen::Vector2d at = T_map_robot.Translation();
-    double travelled_m = 0.0;
-    for (std::size_t i = 0; i + 1 < choice->goals.size(); ++i) {
-        travelled_m += (choice->goals[i].Translation() - at).norm();
-        at = choice->goals[i].Translation();
-        if (travelled_m < max_route_m) continue;
-        choice->goals.resize(i + 1);
-        char text[96];
-        std::snprintf(text, sizeof text, "; route cut at waypoint %zu after %.1f m (max_route_m)",
-                      i + 1, travelled_m);
-        choice->how += text;
-        return true;
-    }
-    return false;
-}
-
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
       objects_(config.objects), returns_(config.return_obstacles), unresolved_(config.planning.exhaustion) {}
@@ -100,10 +82,15 @@ std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
     return config_.objects_as_obstacles ? objects_.Boxes() : std::vector<geometry::OrientedBox>{};
 }
 
-planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
+std::shared_ptr<const control::CollisionScene> Explorer::Scene(
+    const geometry::Pose2& T_map_robot) const {
     const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
-    return MakeRolloutCheck(first, ObstacleBoxes(), T_map_robot, config_.rollout, config_.scene,
-                            returns_.Segments());
+    return MakeCollisionScene(first, ObstacleBoxes(), T_map_robot, config_.scene,
+                              returns_.Segments());
+}
+
+planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
+    return RolloutCheckOn(Scene(T_map_robot), config_.rollout);
 }
 
 std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
@@ -124,9 +111,15 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              const control::RolloutConfig& rollout,
                                              const control::SceneConfig& scene_config,
                                              std::vector<geometry::LabeledSegment> extra_edges) {
-    auto scene = MakeCollisionScene(first_slice, std::move(boxes), T_map_robot, scene_config,
-                                    std::move(extra_edges));
-    return [scene, rollout](const geometry::Pose2& from, const geometry::Pose2& to) {
+    return RolloutCheckOn(MakeCollisionScene(first_slice, std::move(boxes), T_map_robot,
+                                             scene_config, std::move(extra_edges)),
+                          rollout);
+}
+
+planning::ReachabilityCheck RolloutCheckOn(std::shared_ptr<const control::CollisionScene> scene,
+                                           const control::RolloutConfig& rollout) {
+    return [scene = std::move(scene), rollout](const geometry::Pose2& from,
+                                               const geometry::Pose2& to) {
         const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
         return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
                                       r.total_rotation_rad};
@@ -285,10 +278,7 @@ void Explorer::BackOffIfTrapped(ScanCycleResult& result) {
     // After a drive that did not arrive (a collision the map did not predict) the map and the
     // world disagree here: a back-up checked on that map may hit the same unmapped obstacle.
     if (back_offs_in_a_row_ >= config_.back_off.max_in_a_row || stalled_drives_ > 0) return;
-    const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
-    const auto scene =
-        MakeCollisionScene(first, ObstacleBoxes(), result.T_map_robot, config_.scene,
-                           returns_.Segments());
+    const auto scene = Scene(result.T_map_robot);
     const BackOffPlan b = PlanBackOff(config_.back_off, config_.rollout, *scene, result.T_map_robot);
     if (!b.T_map_goal) return;
     ++back_offs_in_a_row_;

@@ -94,6 +94,8 @@ class Explorer {
     void Plan(ScanCycleResult& result);
     void BackOffIfTrapped(ScanCycleResult& result);
     std::vector<geometry::OrientedBox> ObstacleBoxes() const;
+    /// The collision scene at T_map_robot: boxes, the slice polygon holding the robot, returns.
+    std::shared_ptr<const control::CollisionScene> Scene(const geometry::Pose2& T_map_robot) const;
     void TrackUnresolved(const ScanCycleResult& result);
 
     MissionConfig config_;
@@ -130,15 +132,12 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              const control::SceneConfig& scene,
                                              std::vector<geometry::LabeledSegment> extra_edges = {});
 
+/// The mission's reachability check on a built scene (control::Rollout, forward drives).
+planning::ReachabilityCheck RolloutCheckOn(std::shared_ptr<const control::CollisionScene> scene,
+                                           const control::RolloutConfig& rollout);
+
 /// The polygon of the map slice that contains p (map frame), if any.
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p);
-
-/// Drives at most about max_route_m before the next scan: the goals after the first waypoint at
-/// which the straight distance through the goals from T_map_robot reaches max_route_m are
-/// dropped (the next scan is taken there and registration corrects the odometry drift; the
-/// planner may choose the same view again). A lone goal is kept whatever its distance;
-/// max_route_m <= 0 keeps every route. Returns whether it cut.
-bool CutRoute(const geometry::Pose2& T_map_robot, double max_route_m, ViewChoice* choice);
 
 /// Turns a route (points, the last one the view's position) into poses: each waypoint heads to
 /// the next one, the last takes the view's heading.

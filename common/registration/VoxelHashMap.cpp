@@ -173,28 +173,25 @@ void VoxelHashMap::FindFacingCorrespondences(const std::vector<Eigen::Vector3d>&
     Find(queries, &normals, max_distance_m, min_cos_angle, out);
 }
 
-std::vector<Eigen::Vector3d> VoxelHashMap::Points(int level) const {
+template <typename Field>
+std::vector<Eigen::Vector3d> VoxelHashMap::Collect(int level, Field field) const {
     if (level < 0 || level >= static_cast<int>(levels_.size())) return {};
     const Level& l = levels_[static_cast<std::size_t>(level)];
-    std::vector<Eigen::Vector3d> points;
-    points.reserve(l.num_points);
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(l.num_points);
     for (std::size_t v = 0; v < l.counts.size(); ++v) {
         for (std::size_t i = 0; i < l.counts[v]; ++i)
-            points.push_back(l.slots[v * l.capacity + i].p.cast<double>());
+            out.push_back(field(l.slots[v * l.capacity + i]).template cast<double>());
     }
-    return points;
+    return out;
+}
+
+std::vector<Eigen::Vector3d> VoxelHashMap::Points(int level) const {
+    return Collect(level, [](const auto& slot) { return slot.p; });
 }
 
 std::vector<Eigen::Vector3d> VoxelHashMap::Normals(int level) const {
-    if (level < 0 || level >= static_cast<int>(levels_.size())) return {};
-    const Level& l = levels_[static_cast<std::size_t>(level)];
-    std::vector<Eigen::Vector3d> normals;
-    normals.reserve(l.num_points);
-    for (std::size_t v = 0; v < l.counts.size(); ++v) {
-        for (std::size_t i = 0; i < l.counts[v]; ++i)
-            normals.push_back(l.slots[v * l.capacity + i].n.cast<double>());
-    }
-    return normals;
+    return Collect(level, [](const auto& slot) { return slot.n; });
 }
 
 std::size_t VoxelHashMap::NumVoxels(int level) const {

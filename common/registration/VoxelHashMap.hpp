@@ -99,6 +99,9 @@ class VoxelHashMap final : public CorrespondenceFinder {
     /// null); nullptr when there is none. d2 receives its squared distance.
     const MapPoint* Nearest(const Level& level, const Eigen::Vector3d& q, double max_distance_m,
                             const Eigen::Vector3f* n_q, float min_cos_angle, float& d2) const;
+    /// field(slot) of every stored point of `level`, in storage order (empty for a bad level).
+    template <typename Field>
+    std::vector<Eigen::Vector3d> Collect(int level, Field field) const;
     void Find(const std::vector<Eigen::Vector3d>& queries,
               const std::vector<Eigen::Vector3d>* normals, double max_distance_m,
               double min_cos_angle, std::vector<Correspondence>& out) const;
