@@ -62,8 +62,10 @@ int main(int argc, char** argv) {
     int max_unresolved = defaults.exhaustion.max_unresolved_views;
     const mission::MissionConfig mission_defaults;
     double clearance_m = mission_defaults.rollout.clearance_m;
-    double max_route_m = mission_defaults.max_route_m;
+    double max_route_m = mission_defaults.route_cut.max_route_m;
     int returns = mission_defaults.return_obstacles.enabled ? 1 : 0;
+    double min_inliers = mission_defaults.registration.icp.min_inlier_fraction;
+    int turns = mission_defaults.maneuver.turn_first ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -77,6 +79,8 @@ int main(int argc, char** argv) {
         else if (key == "--clearance") clearance_m = std::atof(value.c_str());
         else if (key == "--max-route") max_route_m = std::atof(value.c_str());
         else if (key == "--returns") returns = std::atoi(value.c_str());
+        else if (key == "--min-inliers") min_inliers = std::atof(value.c_str());
+        else if (key == "--turns") turns = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -101,7 +105,9 @@ int main(int argc, char** argv) {
                 config.mission.rollout.clearance_m = clearance_m;
                 if (back_off == 0) config.mission.back_off.distances_m.clear();
                 config.mission.return_obstacles.enabled = returns != 0;
-                config.mission.max_route_m = max_route_m;
+                config.mission.route_cut.max_route_m = max_route_m;
+                config.mission.registration.icp.min_inlier_fraction = min_inliers;
+                config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns != 0;
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
@@ -117,10 +123,18 @@ int main(int argc, char** argv) {
                 plan_s.push_back(plan_ms / 1000.0);
                 wall_s.push_back(r.wall_time_s);
                 collisions += r.collisions;
+                double worst_pose_m = 0.0;  // registered against true position, worst scan
+                for (const auto& s : r.scans) {
+                    if (!s.T_world_robot) continue;
+                    worst_pose_m = std::max(worst_pose_m, (s.T_map_robot.Translation() -
+                                                           s.T_world_robot->Translation()).norm());
+                }
                 std::fprintf(stderr,
-                             "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %zu collisions, %s, %.1f s\n",
+                             "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %zu collisions, %s, "
+                             "worst pose error %.3f m, %.1f s\n",
                              name.c_str(), planner.c_str(), seed, r.scans.size(), p,
-                             final_cov.back(), r.collisions, r.terminated.c_str(), r.wall_time_s);
+                             final_cov.back(), r.collisions, r.terminated.c_str(), worst_pose_m,
+                             r.wall_time_s);
             }
             const auto runs = static_cast<std::size_t>(seeds);
             std::printf("| %s | %s | %d | %s | %s | %s | %s | %s %% | %s | %s | %zu | %s | %s |\n",

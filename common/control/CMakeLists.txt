@@ -15,6 +15,7 @@ ariadne_add_library(control
     SimPacer.cpp
     CollisionScene.cpp
     Rollout.cpp
+    Maneuver.cpp
     SimulateDrive.cpp
   DEPS
     ariadne::geometry

@@ -47,6 +47,12 @@ std::vector<std::string> Validate(const RolloutConfig& config) {
     if (!(config.escape_distance_m >= 0.0)) {
         errors.push_back("rollout.escape_distance_m must be >= 0");
     }
+    if (!(config.drift_per_m >= 0.0 && config.drift_per_m < 1.0)) {
+        errors.push_back("rollout.drift_per_m must be in [0, 1)");
+    }
+    if (!(config.heading_drift_per_rad >= 0.0 && config.heading_drift_per_rad < 1.0)) {
+        errors.push_back("rollout.heading_drift_per_rad must be in [0, 1)");
+    }
     return errors;
 }
 
@@ -55,12 +61,20 @@ namespace {
 // Checks the grown footprint along one rollout and records the first contact.
 class Sweep {
   public:
-    Sweep(const RolloutConfig& config, const CollisionScene& scene, RolloutResult* result)
+    Sweep(const RolloutConfig& config, const CollisionScene& scene, const DriftState& drift,
+          RolloutResult* result)
         : config_(config),
           scene_(scene),
           result_(result),
-          inflation_m_(config.clearance_m + 0.5 * config.max_sweep_step_m),
+          base_m_(config.clearance_m + 0.5 * config.max_sweep_step_m),
+          inflation_m_(base_m_ + drift.margin_m),
           radius_m_(CornerRadius(config.footprint)) {}
+
+    // The clearance grows with the odometry's drift (RolloutConfig::drift_per_m). While the
+    // start's contacts are being left it stays as it was, so their depths compare.
+    void Grow(const DriftState& drift) {
+        if (contacts_.empty()) inflation_m_ = base_m_ + drift.margin_m;
+    }
 
     // The start must lie in the free space. What its body touches there it may only leave.
     bool Start(const geometry::Pose2& pose) {
@@ -135,6 +149,7 @@ class Sweep {
     const RolloutConfig& config_;
     const CollisionScene& scene_;
     RolloutResult* result_;
+    double base_m_;
     double inflation_m_;
     double radius_m_;
     std::vector<Contact> contacts_;  // obstacles the start touched and the drive has not left
@@ -146,11 +161,12 @@ class Sweep {
 
 RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
                       const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to,
-                      DriveDirection direction) {
+                      DriveDirection direction, const DriftState& drift) {
     RolloutResult result;
+    result.drift = drift;
     TrackingController controller(config.controller);
     const double dt = controller.PeriodS();
-    Sweep sweep(config, scene, &result);
+    Sweep sweep(config, scene, drift, &result);
     geometry::Pose2 pose = T_map_from;
     if (config.keep_path) result.path.push_back(pose);
     const int max_steps = static_cast<int>(std::ceil(config.max_duration_s / dt));
@@ -167,6 +183,10 @@ RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
         pose = IntegrateUnicycle(pose, v, w, dt);
         result.path_length_m += std::abs(v) * dt;
         result.total_rotation_rad += std::abs(w) * dt;
+        // Lateral drift: the heading error so far, per metre driven, plus scale and slip.
+        result.drift.heading_rad += config.heading_drift_per_rad * std::abs(w) * dt;
+        result.drift.margin_m += (config.drift_per_m + result.drift.heading_rad) * std::abs(v) * dt;
+        sweep.Grow(result.drift);
         result.duration_s = (k + 1) * dt;
         if (config.keep_path) result.path.push_back(pose);
     }

@@ -26,7 +26,22 @@ struct RolloutConfig {
     /// other contact, or a contact that ends and starts again, is a collision. 0: the start must
     /// touch nothing, m
     double escape_distance_m = 0.5;
+    /// The drive runs on odometry, whose error grows along it, so the clearance does too (the
+    /// body is checked grown by clearance_m + DriftState::margin_m, updated every period):
+    /// scale errors and slip add drift_per_m per metre driven, and a heading error of
+    /// heading_drift_per_rad per radian turned so far moves the robot sideways by that angle
+    /// per metre driven afterwards (a wheel base off by 1 % turns 1 % too far or too little).
+    /// 0: a perfect odometry. Unitless.
+    double drift_per_m = 0.0;
+    double heading_drift_per_rad = 0.0;  ///< rad of heading error per rad turned
     bool keep_path = false;          ///< return the pose after each control period
+};
+
+/// The odometry drift accumulated since the pose was last known (the last scan): carried from
+/// one goal of a route to the next.
+struct DriftState {
+    double margin_m = 0.0;       ///< extra clearance the body is checked with, m
+    double heading_rad = 0.0;    ///< heading error bound so far, rad
 };
 
 /// Empty when usable; otherwise one message per bad field.
@@ -54,6 +69,7 @@ struct RolloutResult {
     geometry::Pose2 T_map_final;      ///< last pose
     std::vector<geometry::Pose2> path;  ///< keep_path: the start, then one pose per period
     std::size_t start_contacts = 0;     ///< obstacles the grown body touched at the start
+    DriftState drift;                   ///< at the goal (or the hit)
 };
 
 /// Simulates the drive from T_map_from to T_map_to with the tracking controller at its rate and
@@ -67,7 +83,8 @@ struct RolloutResult {
 /// `direction` is the goal's (TrackingController::Step).
 RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
                       const geometry::Pose2& T_map_from, const geometry::Pose2& T_map_to,
-                      DriveDirection direction = DriveDirection::kForward);
+                      DriveDirection direction = DriveDirection::kForward,
+                      const DriftState& drift = {});
 
 /// A goal pre-check for the MotionExecutor: unreachable when the rollout on `scene` is not
 /// collision-free (the scene is shared, so the caller may swap in a newer map by a new check).

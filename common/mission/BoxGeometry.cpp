@@ -60,15 +60,14 @@ geometry::OrientedBox LeastAreaBox(const std::vector<Eigen::Vector2d>& points, d
     }
     geometry::OrientedBox best = BoundsAt(yaw_hint_rad, points, z_min_m, z_max_m);
     double best_area = geometry::FootprintArea(best);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        for (std::size_t j = i + 1; j < points.size(); ++j) {
-            const Eigen::Vector2d d = points[j] - points[i];
-            if (d.norm() < 1e-9) continue;
-            const geometry::OrientedBox c =
-                BoundsAt(std::atan2(d.y(), d.x()), points, z_min_m, z_max_m);
-            const double area = geometry::FootprintArea(c);
-            if (area < best_area * (1.0 - 1e-6)) best = c, best_area = area;
-        }
+    const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
+    if (hull.size() < 2) return best;
+    for (std::size_t i = 0; i < hull.size(); ++i) {  // one side lies along a hull edge
+        const Eigen::Vector2d d = hull[(i + 1) % hull.size()] - hull[i];
+        if (d.norm() < 1e-9) continue;
+        const geometry::OrientedBox c = BoundsAt(std::atan2(d.y(), d.x()), hull, z_min_m, z_max_m);
+        const double area = geometry::FootprintArea(c);
+        if (area < best_area * (1.0 - 1e-6)) best = c, best_area = area;
     }
     return best;
 }

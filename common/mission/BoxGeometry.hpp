@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geometry/OrientedBox.hpp"
+#include "mission/ConvexRegion.hpp"
 
 namespace ariadne::mission {
 

@@ -2,11 +2,13 @@ ariadne_add_library(mission
   SOURCES
     MissionConfig.cpp
     BoxGeometry.cpp
+    ConvexRegion.cpp
     ObjectMap.cpp
     BackOff.cpp
     RouteCut.cpp
     ReturnObstacles.cpp
     StandingRegion.cpp
+    ManeuverCheck.cpp
     Explorer.cpp
     Baselines.cpp
     MissionRecord.cpp

@@ -6,11 +6,14 @@
 #include <numbers>
 
 #include "control/CollisionScene.hpp"
+#include "control/Maneuver.hpp"
 #include "control/Rollout.hpp"
 #include "geometry/Angles.hpp"
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
+#include "mission/ManeuverCheck.hpp"
+#include "mission/BoxGeometry.hpp"
 #include "mission/RouteCut.hpp"
 #include "mission/StandingRegion.hpp"
 #include "planning/CandidateSampler.hpp"
@@ -42,12 +45,30 @@ geometry::OrientedBox LevelToMap(geometry::OrientedBox b, const Eigen::Isometry3
     return b;
 }
 
-std::vector<ObjectView> ViewsInMap(const scan_processing::ScanProcessingResult& r,
-                                   const Eigen::Isometry3d& T_map_robot) {
+/// The footprint hull of an object's returns in the map frame, grown by margin_m.
+std::vector<Eigen::Vector2d> ReturnsHull(const geometry::Scan3D& scan,
+                                         const scan_processing::SegmentedObject& o,
+                                         const Eigen::Isometry3d& T_map_robot, double margin_m) {
+    const auto per_slice = static_cast<std::uint32_t>(scan.geometry.points_per_slice);
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(o.cells.size());
+    for (const std::uint32_t cell : o.cells) {
+        const Eigen::Vector3d p = T_map_robot * geometry::CellPointInRobot(
+                                                     scan, static_cast<int>(cell / per_slice),
+                                                     static_cast<int>(cell % per_slice));
+        points.push_back(p.head<2>());
+    }
+    return GrownHull(ConvexHull(std::move(points)), margin_m);
+}
+
+std::vector<ObjectView> ViewsInMap(const geometry::Scan3D& scan,
+                                   const scan_processing::ScanProcessingResult& r,
+                                   const Eigen::Isometry3d& T_map_robot, double margin_m) {
     const Eigen::Isometry3d T_map_level = T_map_robot * r.floor.T_level_robot.inverse();
     std::vector<ObjectView> out;
     for (const scan_processing::SegmentedObject& o : r.objects) {
-        out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level)});
+        out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level),
+                       ReturnsHull(scan, o, T_map_robot, margin_m)});
     }
     return out;
 }
@@ -85,12 +106,22 @@ std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
 std::shared_ptr<const control::CollisionScene> Explorer::Scene(
     const geometry::Pose2& T_map_robot) const {
     const mapping::SliceMap* first = map_.slices().empty() ? nullptr : &map_.slices().front().data();
-    return MakeCollisionScene(first, ObstacleBoxes(), T_map_robot, config_.scene,
-                              returns_.Segments());
+    // Objects enter as their footprint polygons (ObjectMap::Footprints), tighter than their
+    // boxes; the rollout's sweep cannot pass into a polygon without touching an edge.
+    std::vector<geometry::LabeledSegment> edges = returns_.Segments();
+    if (config_.objects_as_obstacles) {
+        for (const ConvexRegion& region : objects_.Footprints(config_.scene.robot_height_m)) {
+            for (std::size_t i = 0; i < region.size(); ++i) {
+                edges.push_back({region[i], region[(i + 1) % region.size()],
+                                 geometry::EdgeLabel::kSeen});
+            }
+        }
+    }
+    return MakeCollisionScene(first, {}, T_map_robot, config_.scene, std::move(edges));
 }
 
 planning::ReachabilityCheck Explorer::MakeCheck(const geometry::Pose2& T_map_robot) const {
-    return RolloutCheckOn(Scene(T_map_robot), config_.rollout);
+    return RolloutCheckOn(Scene(T_map_robot), config_.rollout, config_.maneuver);
 }
 
 std::shared_ptr<const control::CollisionScene> MakeCollisionScene(
@@ -110,20 +141,34 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              const geometry::Pose2& T_map_robot,
                                              const control::RolloutConfig& rollout,
                                              const control::SceneConfig& scene_config,
-                                             std::vector<geometry::LabeledSegment> extra_edges) {
+                                             std::vector<geometry::LabeledSegment> extra_edges,
+                                             const control::ManeuverConfig& maneuver) {
     return RolloutCheckOn(MakeCollisionScene(first_slice, std::move(boxes), T_map_robot,
                                              scene_config, std::move(extra_edges)),
-                          rollout);
+                          rollout, maneuver);
 }
 
 planning::ReachabilityCheck RolloutCheckOn(std::shared_ptr<const control::CollisionScene> scene,
-                                           const control::RolloutConfig& rollout) {
-    return [scene = std::move(scene), rollout](const geometry::Pose2& from,
-                                               const geometry::Pose2& to) {
-        const control::RolloutResult r = control::Rollout(rollout, *scene, from, to);
-        return planning::Reachability{r.collision_free, r.reason, r.path_length_m,
-                                      r.total_rotation_rad};
-    };
+                                           const control::RolloutConfig& rollout,
+                                           const control::ManeuverConfig& maneuver) {
+    return ManeuverCheck(std::move(scene), rollout, maneuver).AsReachability();
+}
+
+void AddTurnsOnTheSpot(const ManeuverCheck& check, const geometry::Pose2& T_map_robot,
+                       ViewChoice* choice) {
+    if (choice->direction == control::DriveDirection::kReverse) return;
+    std::vector<geometry::Pose2> goals;
+    geometry::Pose2 from = T_map_robot;
+    for (const geometry::Pose2& to : choice->goals) {
+        const control::Maneuver m = check.Plan(from, to);
+        if (m.collision_free) {
+            goals.insert(goals.end(), m.goals.begin(), m.goals.end());
+        } else {
+            goals.push_back(to);  // not checked this way by the planner (e.g. a baseline): as is
+        }
+        from = to;
+    }
+    choice->goals = std::move(goals);
 }
 
 ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
@@ -169,7 +214,13 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     }
     result.merges = map_.MergeScan(slices);
     returns_.AddScan(result.cloud_map, result.T_map_robot.Translation());
-    const auto views = ViewsInMap(processed, result.registration.T_map_robot);
+    if (config_.standing_turning_disc && config_.standing_footprint_margin_m >= 0.0) {
+        objects_.AddFreeDisc(result.T_map_robot.Translation(),
+                             TurningRadius(config_.rollout.footprint,
+                                           config_.standing_footprint_margin_m));
+    }
+    const auto views = ViewsInMap(scan, processed, result.registration.T_map_robot,
+                                  config_.scan_processing.segmentation.box_margin_m);
     result.objects_in_scan = views.size();
     result.objects_merged = objects_.AddScanObjects(views);
     result.objects_total = objects_.objects().size();
@@ -243,7 +294,8 @@ void Explorer::Plan(ScanCycleResult& result) {
     }
     planning::PlanningConfig planning = config_.planning;
     planning.seed = planning::DeriveSeed(config_.seed, scans_);
-    const planning::ReachabilityCheck check = MakeCheck(result.T_map_robot);
+    const ManeuverCheck maneuvers(Scene(result.T_map_robot), config_.rollout, config_.maneuver);
+    const planning::ReachabilityCheck check = maneuvers.AsReachability();
     result.plan = planning::PlanNextBestView(input, planning, check);
     switch (config_.planner) {
         case PlannerKind::kNextBestView:
@@ -262,7 +314,11 @@ void Explorer::Plan(ScanCycleResult& result) {
     }
     if (result.choice.has_view) {
         back_offs_in_a_row_ = 0;
-        CutRoute(result.T_map_robot, config_.max_route_m, &result.choice);
+        const LegCheck leg_check = [&](const geometry::Pose2& from, const geometry::Pose2& to) {
+            return maneuvers.Plan(from, to).collision_free;
+        };
+        CutRoute(result.T_map_robot, config_.route_cut, leg_check, &result.choice);
+        AddTurnsOnTheSpot(maneuvers, result.T_map_robot, &result.choice);
     } else if (result.plan.status == planning::PlanStatus::kNoReachableView) {
         BackOffIfTrapped(result);
     }

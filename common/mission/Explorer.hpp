@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "control/CollisionScene.hpp"
+#include "control/Maneuver.hpp"
 #include "control/VelocityCommand.hpp"
 #include "geometry/PointCloud.hpp"
 #include "geometry/Pose2.hpp"
 #include "geometry/Scan3D.hpp"
 #include "mapping/MultiSliceMap.hpp"
+#include "mission/ManeuverCheck.hpp"
 #include "mission/MissionConfig.hpp"
 #include "mission/ObjectMap.hpp"
 #include "mission/ReturnObstacles.hpp"
@@ -130,11 +132,21 @@ planning::ReachabilityCheck MakeRolloutCheck(const mapping::SliceMap* first_slic
                                              const geometry::Pose2& T_map_robot,
                                              const control::RolloutConfig& rollout,
                                              const control::SceneConfig& scene,
-                                             std::vector<geometry::LabeledSegment> extra_edges = {});
+                                             std::vector<geometry::LabeledSegment> extra_edges = {},
+                                             const control::ManeuverConfig& maneuver = {});
 
-/// The mission's reachability check on a built scene (control::Rollout, forward drives).
+/// The mission's reachability check on a built scene: a forward maneuver (control::PlanManeuver:
+/// the controller's drive, with turns on the spot where that alone touches something).
 planning::ReachabilityCheck RolloutCheckOn(std::shared_ptr<const control::CollisionScene> scene,
-                                           const control::RolloutConfig& rollout);
+                                           const control::RolloutConfig& rollout,
+                                           const control::ManeuverConfig& maneuver = {});
+
+/// The chosen forward goals with the turns on the spot the check found them to need: each leg
+/// (from the robot, then from the previous goal) becomes the goals of its maneuver on the
+/// check's scene, the same computation as the planner's check, so the robot drives what was
+/// checked. A leg that is not free that way (not checked like this by its planner) is kept.
+void AddTurnsOnTheSpot(const ManeuverCheck& check, const geometry::Pose2& T_map_robot,
+                       ViewChoice* choice);
 
 /// The polygon of the map slice that contains p (map frame), if any.
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p);

@@ -37,9 +37,10 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     Append(errors, "mapping: ", mapping::Validate(config.mapping));
     Append(errors, "planning: ", planning::Validate(config.planning));
     Append(errors, "rollout: ", control::Validate(config.rollout));
+    Append(errors, "", control::Validate(config.maneuver));
     Append(errors, "", Validate(config.back_off));
     Append(errors, "", Validate(config.return_obstacles));
-    if (std::isnan(config.max_route_m)) errors.push_back("max_route_m must be a number");
+    Append(errors, "", Validate(config.route_cut));
     Append(errors, "scene: ", control::Validate(config.scene));
     if (!std::isfinite(config.standing_footprint_margin_m)) {
         errors.push_back("standing_footprint_margin_m must be finite");

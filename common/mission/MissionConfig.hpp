@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "control/CollisionScene.hpp"
+#include "control/Maneuver.hpp"
 #include "control/Rollout.hpp"
 #include "mapping/MappingConfig.hpp"
 #include "mission/BackOff.hpp"
 #include "mission/ReturnObstacles.hpp"
+#include "mission/RouteCutConfig.hpp"
 #include "planning/PlanningConfig.hpp"
 #include "registration/ScanRegistrarConfig.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
@@ -39,7 +41,17 @@ struct ObjectMapConfig {
 /// Everything one mission cycle needs: the configs of each module, the planner and the limits.
 struct MissionConfig {
     scan_processing::ScanProcessingConfig scan_processing;
-    registration::ScanRegistrarConfig registration;
+    /// Scan-to-map registration. An exploring robot's scan sees mostly what the map does not
+    /// hold yet (that is why it was taken), so the share of its points with a partner in the
+    /// map is low by design: the mission accepts 10 % (registration's default, 20 %, refused
+    /// views into a room through its door and along a corridor, whose walls the map held only
+    /// at grazing incidence; office_floor kept odometry for 13 scans in a row, docs/mission.md).
+    /// A wrong pose is still refused by the constraint and free-space checks.
+    registration::ScanRegistrarConfig registration = [] {
+        registration::ScanRegistrarConfig r;
+        r.icp.min_inlier_fraction = 0.1;
+        return r;
+    }();
     mapping::MappingConfig mapping;
     planning::PlanningConfig planning;
     /// The reachability check (must match the motor's controller). The mission asks for 3 cm
@@ -50,9 +62,18 @@ struct MissionConfig {
     control::RolloutConfig rollout = [] {
         control::RolloutConfig r;
         r.clearance_m = 0.03;
+        // The drive runs on odometry: the clearance grows with the drift the robot's odometry
+        // is specified for, here the simulated drive's (control::OdometryErrorModel: wheel
+        // base 1 % off, so 1 % of every turn becomes heading error; wheel radii 0.1 % and slip
+        // about 0.5 cm per sqrt(m), together under 1 cm per metre). A real robot sets its own.
+        r.drift_per_m = 0.01;
+        r.heading_drift_per_rad = 0.01;
         return r;
     }();
     control::SceneConfig scene;
+    /// Where the controller's own path touches something, the check (and the drive) may turn on
+    /// the spot before and after a leg (control::PlanManeuver).
+    control::ManeuverConfig maneuver;
     ObjectMapConfig objects;
     PlannerKind planner = PlannerKind::kNextBestView;
     int max_scans = 60;          ///< the mission ends after this many scans
@@ -86,11 +107,11 @@ struct MissionConfig {
     BackOffConfig back_off;
     /// The rollout also keeps clear of every registered return in the robot's height band.
     ReturnObstacleConfig return_obstacles;
-    /// Routes are cut at the first waypoint this far along (CutRoute): the drive between two
-    /// scans runs on odometry alone, and its error grows with the distance and the turns
-    /// (0.2-0.8 m after the 6-12 m routes that ended in every remaining collision,
-    /// docs/mission.md). <= 0 disables, m.
-    double max_route_m = 4.0;
+    /// Routes are cut after max_route_m (CutRoute), also a lone leg to a far view: the drive
+    /// between two scans runs on odometry alone, and its error grows with the distance and the
+    /// turns (0.2-0.8 m after the 6-12 m routes that ended in every remaining collision,
+    /// docs/mission.md).
+    RouteCutConfig route_cut;
 };
 
 /// Checks every part; one message per problem, naming the field.

@@ -1,5 +1,7 @@
 #include "mission/ObjectMap.hpp"
 
+#include "geometry/Polygon2.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -28,6 +30,21 @@ double FootprintOverlapRatio(const geometry::OrientedBox& a, const geometry::Ori
     return static_cast<double>(inside) / (kSamples * kSamples);
 }
 
+namespace {
+
+std::vector<Eigen::Vector2d> CornersOf(const geometry::OrientedBox& box) {
+    const auto corners = geometry::FootprintCorners(box);
+    return ConvexHull({corners.begin(), corners.end()});
+}
+
+/// The hull, or the box's corners where there is none.
+std::vector<Eigen::Vector2d> HullOf(const std::vector<Eigen::Vector2d>& hull,
+                                    const geometry::OrientedBox& box) {
+    return hull.size() >= 3 ? hull : CornersOf(box);
+}
+
+}  // namespace
+
 std::optional<MappedObject> ObjectMap::Merged(const MappedObject& kept,
                                               const ObjectView& view) const {
     if (!geometry::VerticalOverlap(kept.box, view.bound)) return std::nullopt;
@@ -35,14 +52,43 @@ std::optional<MappedObject> ObjectMap::Merged(const MappedObject& kept,
         return std::nullopt;
     }
     MappedObject out = kept;
-    out.observed = UnionBox(kept.observed, view.observed);
+    std::vector<Eigen::Vector2d> hull = HullOf(kept.observed_hull_m, kept.observed);
+    const std::vector<Eigen::Vector2d> seen = HullOf(view.observed_hull_m, view.observed);
+    hull.insert(hull.end(), seen.begin(), seen.end());
+    out.observed_hull_m = ConvexHull(std::move(hull));
+    const double seen_z_min = std::min(kept.observed.z_min_m, view.observed.z_min_m);
+    const double seen_z_max = std::max(kept.observed.z_max_m, view.observed.z_max_m);
+    out.observed = LeastAreaBox(out.observed_hull_m, kept.observed.yaw_rad, seen_z_min, seen_z_max);
     // Each view bounds what the object may occupy, so it lies in all of their bounds; what any
     // view measured is part of it. Views that contradict each other keep both bounds.
-    const auto both = IntersectionBox(kept.box, view.bound, out.observed);
-    out.box = both ? *both : UnionBox(UnionBox(kept.box, view.bound), out.observed);
+    const ConvexRegion bound = CornersOf(view.bound);
+    ConvexRegion both = IntersectConvex(kept.region_m, bound);
+    double z_min = std::max(kept.box.z_min_m, view.bound.z_min_m);
+    double z_max = std::min(kept.box.z_max_m, view.bound.z_max_m);
+    if (both.size() >= 3 && z_min <= z_max) {
+        both.insert(both.end(), out.observed_hull_m.begin(), out.observed_hull_m.end());
+    } else {
+        both = kept.region_m;
+        both.insert(both.end(), bound.begin(), bound.end());
+        both.insert(both.end(), out.observed_hull_m.begin(), out.observed_hull_m.end());
+        z_min = std::min(kept.box.z_min_m, view.bound.z_min_m);
+        z_max = std::max(kept.box.z_max_m, view.bound.z_max_m);
+    }
+    out.region_m = ConvexHull(std::move(both));
+    out.box = LeastAreaBox(out.region_m, kept.box.yaw_rad, std::min(z_min, seen_z_min),
+                           std::max(z_max, seen_z_max));
     if (2.0 * out.box.half_extent.maxCoeff() > config_.max_merged_extent_m) return std::nullopt;
     ++out.observations;
     return out;
+}
+
+MappedObject ObjectMap::NewObject(const ObjectView& view) {
+    MappedObject o{view.bound, view.observed, HullOf(view.observed_hull_m, view.observed), {}, 1};
+    ConvexRegion region = CornersOf(view.bound);
+    region.insert(region.end(), o.observed_hull_m.begin(), o.observed_hull_m.end());
+    o.region_m = ConvexHull(std::move(region));
+    o.box = LeastAreaBox(o.region_m, view.bound.yaw_rad, view.bound.z_min_m, view.bound.z_max_m);
+    return o;
 }
 
 std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) {
@@ -52,12 +98,16 @@ std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) 
         for (MappedObject& kept : objects_) {
             if (auto m = Merged(kept, view)) {
                 kept = *m;
+                Carve(kept);
                 ++merged;
                 done = true;
                 break;
             }
         }
-        if (!done) objects_.push_back({view.bound, view.observed, 1});
+        if (!done) {
+            objects_.push_back(NewObject(view));
+            Carve(objects_.back());
+        }
     }
     return merged;
 }
@@ -65,8 +115,35 @@ std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) 
 std::size_t ObjectMap::AddScanBoxes(const std::vector<geometry::OrientedBox>& boxes_map) {
     std::vector<ObjectView> views;
     views.reserve(boxes_map.size());
-    for (const geometry::OrientedBox& box : boxes_map) views.push_back({box, box});
+    for (const geometry::OrientedBox& box : boxes_map) views.push_back({box, box, {}});
     return AddScanObjects(views);
+}
+
+void ObjectMap::Carve(MappedObject& object) const {
+    if (free_discs_.empty()) return;
+    const std::vector<Eigen::Vector2d> hold = HullOf(object.observed_hull_m, object.observed);
+    const std::size_t before = object.region_m.size();
+    const double area_before = std::abs(geometry::SignedArea(object.region_m));
+    for (const auto& [center_m, radius_m] : free_discs_) {
+        object.region_m = CutDisc(object.region_m, center_m, radius_m, hold);
+    }
+    const double area_after = std::abs(geometry::SignedArea(object.region_m));
+    if (object.region_m.size() == before && area_after >= area_before) return;
+    object.box = LeastAreaBox(object.region_m, object.box.yaw_rad, object.box.z_min_m,
+                              object.box.z_max_m);
+}
+
+void ObjectMap::AddFreeDisc(const Eigen::Vector2d& center_m, double radius_m) {
+    free_discs_.emplace_back(center_m, radius_m);
+    for (MappedObject& object : objects_) Carve(object);
+}
+
+std::vector<ConvexRegion> ObjectMap::Footprints(double height_m) const {
+    std::vector<ConvexRegion> out;
+    for (const MappedObject& o : objects_) {
+        if (o.box.z_max_m > 0.0 && o.box.z_min_m < height_m) out.push_back(o.region_m);
+    }
+    return out;
 }
 
 std::vector<geometry::OrientedBox> ObjectMap::Boxes() const {

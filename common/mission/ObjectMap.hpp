@@ -2,10 +2,12 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "geometry/OrientedBox.hpp"
 #include "mission/BoxGeometry.hpp"
+#include "mission/ConvexRegion.hpp"
 #include "mission/MissionConfig.hpp"
 
 namespace ariadne::mission {
@@ -16,12 +18,23 @@ namespace ariadne::mission {
 struct ObjectView {
     geometry::OrientedBox bound;
     geometry::OrientedBox observed;
+    /// The convex hull of its returns' footprint, grown by the box margin (map frame, m);
+    /// empty: the observed box's corners stand for it.
+    std::vector<Eigen::Vector2d> observed_hull_m;
 };
 
 /// One object of the map: its box (map frame) and how many scans saw it.
 struct MappedObject {
     geometry::OrientedBox box;       ///< what it may occupy given every view, map frame, m
     geometry::OrientedBox observed;  ///< least-area box of every view's returns, map frame, m
+    /// Convex hull of every view's returns (ObjectView::observed_hull_m), map frame, m. Kept as
+    /// a hull, not a box: the box of boxes of views at other headings grows with every merge
+    /// (office_floor: a desk and chair of 1.6 x 1.5 m became a 2.3 x 2.0 m box 32 deg askew
+    /// over 4 views, closing over the robot, docs/mission.md).
+    std::vector<Eigen::Vector2d> observed_hull_m;
+    /// What it may occupy given every view, as a convex polygon (map frame, m): the overlap of
+    /// the views' bounds with the returns' hull, free discs cut off. `box` is its least-area box.
+    ConvexRegion region_m;
     int observations = 1;            ///< scans whose views were merged into it
 };
 
@@ -29,7 +42,8 @@ struct MappedObject {
 /// whose bound overlaps a kept object (footprint overlap of at least merge_overlap_ratio of the
 /// smaller footprint, and overlapping in z) is merged. The object lies inside every view's
 /// bound, and every view's returns are part of it, so the kept box becomes the least-area box
-/// holding the overlap of the two bounds and all returns seen so far (IntersectionBox): a view
+/// holding the overlap of the two bounds and the hull of all returns seen so far
+/// (IntersectionBox): a view
 /// from the side removes what a view from the front could not rule out behind the object. Where
 /// the bounds do not overlap (the views contradict each other) the box holds both (UnionBox). A
 /// merge that would exceed max_merged_extent_m is refused (both stay). Objects are never
@@ -43,17 +57,32 @@ class ObjectMap {
     std::size_t AddScanObjects(const std::vector<ObjectView>& views_map);
     /// The same for boxes known exactly (bound = observed).
     std::size_t AddScanBoxes(const std::vector<geometry::OrientedBox>& boxes_map);
+    /// A disc of the floor known free up to the robot's height (map frame, m): where the robot
+    /// stood to scan, with room to turn. What a box claims there only because no scan could
+    /// rule it out is cut off (CarveDisc, holding the object's observed box), now and from
+    /// every object added later: a box grown by a later view can no longer close over the
+    /// place the robot stands on (office_floor, docs/mission.md).
+    void AddFreeDisc(const Eigen::Vector2d& center_m, double radius_m);
 
     const std::vector<MappedObject>& objects() const { return objects_; }
     /// The boxes alone, map frame.
     std::vector<geometry::OrientedBox> Boxes() const;
+    /// The footprint polygon (MappedObject::region_m) of every object whose box overlaps the
+    /// height band (0, height_m), map frame.
+    std::vector<ConvexRegion> Footprints(double height_m) const;
 
   private:
     /// `kept` with `view` merged into it, or nothing when they are not one object.
     std::optional<MappedObject> Merged(const MappedObject& kept, const ObjectView& view) const;
 
+    /// The object of a view no kept object takes.
+    static MappedObject NewObject(const ObjectView& view);
+    /// `object`'s region (and box) with every free disc cut off.
+    void Carve(MappedObject& object) const;
+
     ObjectMapConfig config_;
     std::vector<MappedObject> objects_;
+    std::vector<std::pair<Eigen::Vector2d, double>> free_discs_;  // centre (map, m), radius (m)
 };
 
 /// Overlap of two footprints as a share of the smaller footprint's area (0..1), estimated on a

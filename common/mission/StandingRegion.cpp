@@ -8,12 +8,16 @@
 
 namespace ariadne::mission {
 
-geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
-                                     const geometry::Pose2& T_map_robot, double margin_m) {
+double TurningRadius(const control::RobotFootprint& f, double margin_m) {
     const double fx = std::abs(f.offset_x_m) + 0.5 * f.length_m;
     const double fy = std::abs(f.offset_y_m) + 0.5 * f.width_m;
+    return std::hypot(fx, fy) + margin_m;
+}
+
+geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
+                                     const geometry::Pose2& T_map_robot, double margin_m) {
     constexpr int kSides = 16;
-    const double r = (std::hypot(fx, fy) + margin_m) / std::cos(std::numbers::pi / kSides);
+    const double r = TurningRadius(f, margin_m) / std::cos(std::numbers::pi / kSides);
     geometry::LabeledPolygon polygon;
     for (int k = 0; k < kSides; ++k) {
         const double a = 2.0 * std::numbers::pi * k / kSides;

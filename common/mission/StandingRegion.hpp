@@ -8,8 +8,13 @@
 
 namespace ariadne::mission {
 
+/// Radius of the disc the robot sweeps turning on the spot about its axle midpoint, grown by
+/// margin_m, m.
+double TurningRadius(const control::RobotFootprint& f, double margin_m);
+
 /// The disc swept by the footprint turning about the robot origin (T_map_robot, map frame),
 /// grown by margin_m, as a CCW 16-gon (circumscribing the disc) with unseen edges.
+
 geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
                                      const geometry::Pose2& T_map_robot, double margin_m);
 

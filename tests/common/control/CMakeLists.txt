@@ -8,6 +8,7 @@ foreach(src
     sim_pacer_test.cpp
     collision_scene_test.cpp
     rollout_test.cpp
+    maneuver_test.cpp
     simulate_drive_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne::control)
 endforeach()

@@ -17,8 +17,8 @@ namespace ariadne::mission {
 namespace {
 
 // Views near the start face back (the region behind the start is what is unseen): reaching
-// one 2 m ahead, turned by 90 deg, needs a turn at once.
-planning::Reachability TurnCheck(bool turning_disc) {
+// one 2 m ahead, turned by 90 deg, on the controller's curve needs a turn at once.
+planning::Reachability TurnCheck(bool turning_disc, bool turns_on_the_spot) {
     const auto loaded =
         world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
     EXPECT_TRUE(loaded.ok()) << loaded.ErrorText();
@@ -26,6 +26,7 @@ planning::Reachability TurnCheck(bool turning_disc) {
     config.laser.geometry.slices = 128;
     config.laser.threads = 0;
     config.mission.standing_turning_disc = turning_disc;
+    config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns_on_the_spot;
     auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
     Explorer explorer(config.mission);
     const geometry::Pose2 start = loaded.world->robot_start;
@@ -37,10 +38,13 @@ planning::Reachability TurnCheck(bool turning_disc) {
 }
 
 TEST(Explorer, TheRobotCanTurnWhereItStands) {
-    const planning::Reachability disc = TurnCheck(true);
+    const planning::Reachability disc = TurnCheck(true, false);
     EXPECT_TRUE(disc.collision_free) << disc.reason;
     // With only the footprint united, the rear sits in a 5 cm pocket behind the fan.
-    EXPECT_FALSE(TurnCheck(false).collision_free);
+    EXPECT_FALSE(TurnCheck(false, false).collision_free);
+    // Driving straight out first and turning on the spot at the view avoids the pocket.
+    const planning::Reachability straight_then_turn = TurnCheck(false, true);
+    EXPECT_TRUE(straight_then_turn.collision_free) << straight_then_turn.reason;
 }
 
 // A robot whose drives leave it where it stands (each failed at its start, e.g. a collision the

@@ -116,8 +116,8 @@ TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
     const auto seen_west = Box(-0.55, 0, 0.05, 0.4);  // the west face's returns
     const auto seen_south = Box(0, -0.35, 0.6, 0.05);
     ObjectMap map;
-    map.AddScanObjects({{from_west, seen_west}});
-    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south}}), 1U);
+    map.AddScanObjects({{from_west, seen_west, {}}});
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, {}}}), 1U);
     ASSERT_EQ(map.objects().size(), 1U);
     const geometry::OrientedBox& box = map.objects()[0].box;
     EXPECT_TRUE(Holds(box, crate));
@@ -150,7 +150,7 @@ TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomVie
             bound.center_xy += 0.5 * (gx1 - gx0) * ax + 0.5 * (gy1 - gy0) * ay;
             bound.half_extent += 0.5 * Eigen::Vector2d(gx0 + gx1, gy0 + gy1);
             bounds.push_back(bound);
-            map.AddScanObjects({{bound, object}});
+            map.AddScanObjects({{bound, object, {}}});
         }
         ASSERT_EQ(map.objects().size(), 1U) << "trial " << trial;
         const geometry::OrientedBox& box = map.objects()[0].box;
@@ -159,6 +159,81 @@ TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomVie
         for (const auto& b : bounds) smallest = std::min(smallest, geometry::FootprintArea(b));
         EXPECT_LE(geometry::FootprintArea(box), smallest * (1.0 + 1e-5)) << "trial " << trial;
     }
+}
+
+// The returns of a desk (1.6 x 0.8 m) and a chair in front of it (0.5 m, turned 5 deg): an L.
+std::vector<Eigen::Vector2d> DeskAndChair(std::mt19937& rng, int count) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double c = std::cos(0.087), s = std::sin(0.087);
+    std::vector<Eigen::Vector2d> points;
+    for (int i = 0; i < count; ++i) {
+        if (i % 3 == 0) {
+            const Eigen::Vector2d q(0.5 * u(rng) - 0.25, 0.5 * u(rng) - 0.25);
+            points.push_back(Eigen::Vector2d(0.0, -0.6) + Eigen::Vector2d(c * q.x() - s * q.y(),
+                                                                          s * q.x() + c * q.y()));
+        } else {
+            points.push_back({1.6 * u(rng) - 0.8, 0.8 * u(rng) - 0.2});
+        }
+    }
+    return points;
+}
+
+TEST(ObjectMap, TheHullOfTheReturnsKeepsAnObjectSeenAtOtherHeadingsTightFromManyRandomViews) {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 30; ++trial) {
+        const std::vector<Eigen::Vector2d> all = DeskAndChair(rng, 400);
+        const geometry::OrientedBox truth = LeastAreaBox(all, 0.0, 0.0, 0.9);
+        ObjectMap map;
+        geometry::OrientedBox boxes_of_boxes;
+        for (int v = 0; v < 4; ++v) {
+            // Each view sees a random part of it (a partial view's box comes out askew).
+            std::vector<Eigen::Vector2d> seen;
+            const Eigen::Vector2d towards(std::cos(6.3 * u(rng)), std::sin(6.3 * u(rng)));
+            for (const auto& p : all) {
+                if (p.dot(towards) > -0.2 || v == 3) seen.push_back(p);
+            }
+            const geometry::OrientedBox observed = LeastAreaBox(seen, 0.0, 0.0, 0.9);
+            geometry::OrientedBox bound = observed;
+            bound.half_extent += Eigen::Vector2d(0.4, 0.4);
+            map.AddScanObjects({{bound, observed, ConvexHull(seen)}});
+            boxes_of_boxes = v == 0 ? observed : UnionBox(boxes_of_boxes, observed);
+        }
+        ASSERT_EQ(map.objects().size(), 1U);
+        const MappedObject& o = map.objects()[0];
+        // The kept returns' box is the least-area box of all of them, to rounding, while the
+        // box of the views' boxes grows.
+        EXPECT_NEAR(geometry::FootprintArea(o.observed), geometry::FootprintArea(truth), 1e-9);
+        EXPECT_GE(geometry::FootprintArea(boxes_of_boxes), geometry::FootprintArea(truth) - 1e-9);
+        for (const auto& p : all) {
+            EXPECT_TRUE(ContainsPoint(o.region_m, p) ||
+                        geometry::Contains(o.box, Eigen::Vector3d(p.x(), p.y(), 0.5), 1e-9));
+            EXPECT_TRUE(geometry::Contains(o.box, Eigen::Vector3d(p.x(), p.y(), 0.5), 1e-6));
+        }
+    }
+}
+
+TEST(ObjectMap, AFreeDiscCutsWhatNoScanCouldRuleOutButNeverTheReturns) {
+    // A crate's returns (its west face) and a bound reaching 1 m east behind it, over the spot
+    // where the robot (turning radius 0.55 m) later stands at (1.9, 0).
+    const auto seen_west = Box(-0.55, 0, 0.05, 0.4);
+    const auto from_west = Box(0.5, 0, 1.1, 0.4);  // x -0.6 .. 1.6
+    ObjectMap map;
+    map.AddScanObjects({{from_west, seen_west, {}}});
+    map.AddFreeDisc({1.9, 0.0}, 0.55);
+    const MappedObject& o = map.objects()[0];
+    EXPECT_NEAR(o.box.center_xy.x() + o.box.half_extent.x(), 1.35, 1e-9);  // the east side
+    EXPECT_TRUE(Holds(o.box, seen_west));
+    // Objects seen later are cut by the discs already known; a disc over the returns is not.
+    map.AddScanObjects({{Box(1.0, 3.0, 1.1, 0.4), Box(-0.05, 3.0, 0.05, 0.4), {}}});
+    map.AddFreeDisc({1.9, 3.0}, 0.55);
+    EXPECT_NEAR(map.objects()[1].box.center_xy.x() + map.objects()[1].box.half_extent.x(), 1.35,
+                1e-9);
+    ObjectMap touching;
+    touching.AddScanObjects({{from_west, seen_west, {}}});
+    touching.AddFreeDisc({-0.9, 0.0}, 0.55);  // reaches the returns at x = -0.6
+    EXPECT_NEAR(touching.objects()[0].box.center_xy.x() - touching.objects()[0].box.half_extent.x(),
+                -0.6, 1e-9);
 }
 
 TEST(MissionConfig, SliceListsAndPlannerNamesParseOrSayWhy) {
