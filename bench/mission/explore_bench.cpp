@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> worlds = {"small_room", "castle_hall", "office_floor",
                                        "cluttered_hall"};
     std::vector<std::string> planners = {"nbv", "random", "frontier"};
-    int seeds = 3, slices = 256, max_scans = 60;
+    int seeds = 3, first_seed = 1, slices = 256, max_scans = 60;
     const planning::PlanningConfig defaults;
     bool approach = defaults.approach.enabled;
     int max_unresolved = defaults.exhaustion.max_unresolved_views;
@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     double max_route_m = mission_defaults.route_cut.max_route_m;
     int returns = mission_defaults.return_obstacles.enabled ? 1 : 0;
     double min_inliers = mission_defaults.registration.icp.min_inlier_fraction;
+    int objects = mission_defaults.objects_as_obstacles ? 1 : 0;
     int turns = mission_defaults.maneuver.turn_first ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
         if (key == "--worlds") worlds = Split(value);
         else if (key == "--planners") planners = Split(value);
         else if (key == "--seeds") seeds = std::atoi(value.c_str());
+        else if (key == "--first-seed") first_seed = std::atoi(value.c_str());
         else if (key == "--slices") slices = std::atoi(value.c_str());
         else if (key == "--max-scans") max_scans = std::atoi(value.c_str());
         else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
         else if (key == "--max-route") max_route_m = std::atof(value.c_str());
         else if (key == "--returns") returns = std::atoi(value.c_str());
         else if (key == "--min-inliers") min_inliers = std::atof(value.c_str());
+        else if (key == "--objects") objects = std::atoi(value.c_str());
         else if (key == "--turns") turns = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
@@ -94,7 +97,7 @@ int main(int argc, char** argv) {
         for (const std::string& planner : planners) {
             std::vector<double> s90, p90, s95, p95, final_cov, scans, path, plan_s, wall_s;
             std::size_t collisions = 0;
-            for (int seed = 1; seed <= seeds; ++seed) {
+            for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
                 mission::SimulatedMissionConfig config;
                 config.mission.planner = *mission::ParsePlannerKind(planner);
                 config.mission.seed = config.robot.seed = config.laser.seed =
@@ -107,6 +110,7 @@ int main(int argc, char** argv) {
                 config.mission.return_obstacles.enabled = returns != 0;
                 config.mission.route_cut.max_route_m = max_route_m;
                 config.mission.registration.icp.min_inlier_fraction = min_inliers;
+                config.mission.objects_as_obstacles = objects != 0;
                 config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns != 0;
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;
                 config.laser.geometry.slices = slices;

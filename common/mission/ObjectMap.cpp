@@ -63,6 +63,9 @@ std::optional<MappedObject> ObjectMap::Merged(const MappedObject& kept,
     // view measured is part of it. Views that contradict each other keep both bounds.
     const ConvexRegion bound = CornersOf(view.bound);
     ConvexRegion both = IntersectConvex(kept.region_m, bound);
+    // The bound may miss the region but overlap its box (they were merged on the boxes): the
+    // overlap with the box then stands for it, as it did before the regions.
+    if (both.size() < 3) both = IntersectConvex(CornersOf(kept.box), bound);
     double z_min = std::max(kept.box.z_min_m, view.bound.z_min_m);
     double z_max = std::min(kept.box.z_max_m, view.bound.z_max_m);
     if (both.size() >= 3 && z_min <= z_max) {

@@ -63,7 +63,7 @@ class Approach {
     std::vector<RoutePoint> Positions(const std::vector<Eigen::Vector2d>& polyline) const;
     bool Admissible(const Eigen::Vector2d& p) const;
     bool Rate(const RoutePoint& at, Candidate& view);
-    bool Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view);
+    std::size_t Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view);
     bool TryTarget(std::size_t target);
 
     SlicePlan& plan_;
@@ -154,7 +154,8 @@ bool Approach::Rate(const RoutePoint& at, Candidate& view) {
 }
 
 // Checks each leg (waypoints head to the next one, the last leg ends at the view's heading).
-bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) {
+// Returns 0 when every leg is free, else the 1-based index of the first that is not.
+std::size_t Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) {
     double length = 0.0, rotation = 0.0;
     geometry::Pose2 from = robot_;
     for (std::size_t i = 0; i < legs.size(); ++i) {
@@ -165,7 +166,7 @@ bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) 
         }
         Reachability leg;
         if (check_) {
-            if (checks_ >= config_.approach.max_checks) return false;
+            if (checks_ >= config_.approach.max_checks) return i + 1;
             ++checks_;
             ++plan_.reachability_checks;
             leg = check_(from, to);
@@ -175,7 +176,7 @@ bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) 
                                          std::to_string(legs.size()) + ": " +
                                          (leg.reason.empty() ? "collision" : leg.reason);
                 }
-                return false;
+                return i + 1;
             }
         }
         length +=
@@ -190,7 +191,7 @@ bool Approach::Reach(const std::vector<Eigen::Vector2d>& legs, Candidate& view) 
         std::max(rotation, std::abs(geometry::AngleDiff(view.T_map_view.yaw_rad, robot_.yaw_rad)));
     view.score = Score(view.gain_rays, view.path_length_m, view.rotation_rad, config_.score);
     view.routed = legs.size() > 1;
-    return true;
+    return 0;
 }
 
 bool Approach::TryTarget(std::size_t target) {
@@ -202,16 +203,24 @@ bool Approach::TryTarget(std::size_t target) {
     }
     const std::vector<RoutePoint> positions = Positions(polyline);
     std::size_t tried = 0;
+    // A position on segment s is reached through the route's waypoints 1..s, each heading to
+    // the next, then itself: legs 1..s are the same for every position from segment s on. When
+    // leg k <= s is not free, no position on segments k and beyond can be reached, so the search
+    // goes on before waypoint k (in front of a door the drift margin does not let it pass, the
+    // robot scans, and registration resets the drift).
+    std::size_t below_segment = polyline.size();
     for (auto at = positions.rbegin();
          at != positions.rend() && tried < config_.approach.max_views_per_target; ++at) {
-        if (!Admissible(at->p_m)) continue;
+        if (at->segment >= below_segment || !Admissible(at->p_m)) continue;
         Candidate view;
         if (!Rate(*at, view)) continue;
         ++tried;
         std::vector<Eigen::Vector2d> legs(polyline.begin() + 1,
                                           polyline.begin() + static_cast<long>(at->segment) + 1);
         legs.push_back(at->p_m);
-        if (!Reach(legs, view)) continue;
+        const std::size_t failed = Reach(legs, view);
+        if (failed > 0 && failed <= at->segment) below_segment = failed;
+        if (failed > 0) continue;
         view.approach = true;
         view.status = CandidateStatus::kChosen;
         view.reason = "approach view " + FormatNumber(at->arc_m) + " m along the route to " +

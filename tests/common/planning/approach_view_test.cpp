@@ -89,5 +89,29 @@ TEST(ApproachView, AnUnreachableTargetGivesNoApproachView) {
     EXPECT_NE(plan.reason.find("approach:"), std::string::npos) << plan.reason;
 }
 
+// The leg to the waypoint at the corridor's bend is refused (as when the drift a route builds
+// up leaves too little clearance there): every position past the bend shares that leg, so
+// the approach view lies before the bend, where the robot scans and the drift starts anew.
+TEST(ApproachView, AWaypointLegThatIsNotFreeMovesTheApproachViewBeforeIt) {
+    PlanningInput input = test::OneSlice({RoomAndBentCorridor()}, {7.0, 3.0, 0.0});
+    input.scan_positions_m = {{7.0, 3.0}};
+    const auto straight = test::StraightSegmentCheck::For(input);
+    int refused = 0;
+    const ReachabilityCheck check = [&](const geometry::Pose2& from, const geometry::Pose2& to) {
+        // The waypoint at the bend, heading north (and, past it, anything heading north).
+        if (to.x_m > 9.5 && std::abs(to.yaw_rad - 0.5 * M_PI) < 0.5) {
+            ++refused;
+            return Reachability{false, "refused at the bend"};
+        }
+        return straight(from, to);
+    };
+    const NextBestViewPlan plan = PlanNextBestView(input, PlanningConfig{}, check);
+    ASSERT_TRUE(plan.has_view) << plan.reason;
+    EXPECT_TRUE(plan.approach) << plan.reason;
+    EXPECT_LT(plan.T_map_view.y_m, 4.0);  // in the east corridor, before the bend
+    EXPECT_GE(plan.T_map_view.x_m, 8.0 - 1e-9);  // at least min_progress_m along
+    EXPECT_GT(refused, 0);
+}
+
 }  // namespace
 }  // namespace ariadne::planning
