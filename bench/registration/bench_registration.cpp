@@ -3,7 +3,8 @@
 // Times are process CPU time (the machine is shared; CPU time is what one core spends) and wall
 // time, medians over repeats. With --export DIR the same downsampled inputs, initial guesses and
 // references are written for open3d_icp.py.
-//   bench_registration [--export DIR] [--repeat N] [--only pairs|s2m]
+//   bench_registration [--export DIR] [--repeat N] [--only pairs|s2m] [--pair NAME]
+// (--pair: only the real pairs whose name starts with NAME, e.g. velodyne, for profiling)
 #include <time.h>
 
 #include <algorithm>
@@ -194,7 +195,7 @@ void BenchAssociation(const PairCase& c, const PointCloudTarget& target,
 }
 
 void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
-                nlohmann::json& manifest) {
+                const std::string& only_pair, nlohmann::json& manifest) {
     std::printf(
         "\n| pair | ours | CPU ms | wall ms | iter | error vs reference | status "
         "|\n|---|---|---|---|---|---|---|\n");
@@ -208,6 +209,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     if (const char* e = std::getenv("PAIR_INC")) normals.max_incidence_deg = std::atof(e);
     if (const char* e = std::getenv("PAIR_VAR")) normals.max_surface_variation = std::atof(e);
     for (const PairCase& c : LoadPairs(dir)) {
+        if (c.name.rfind(only_pair, 0) != 0) continue;
         std::unique_ptr<PointCloudTarget> target;
         const Timing prep = Measure(
             repeat, [&] { target = std::make_unique<PointCloudTarget>(c.target, normals); });
@@ -363,7 +365,7 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
 int main(int argc, char** argv) {
     fs::path export_dir;
     int repeat = 5;
-    std::string only;
+    std::string only, only_pair;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string arg = argv[i];
         if (arg == "--export")
@@ -372,12 +374,14 @@ int main(int argc, char** argv) {
             repeat = std::max(1, std::atoi(argv[i + 1]));
         else if (arg == "--only")
             only = argv[i + 1];  // "pairs" or "s2m"
+        else if (arg == "--pair")
+            only_pair = argv[i + 1];
     }
     if (!export_dir.empty()) fs::create_directories(export_dir);
     nlohmann::json manifest;
     const fs::path dir = fs::path(ARIADNE_SHARED_DIR) / "data/real-scans";
     if (only != "s2m" && fs::is_directory(dir)) {
-        BenchPairs(dir, repeat, export_dir, manifest);
+        BenchPairs(dir, repeat, export_dir, only_pair, manifest);
     } else if (only != "s2m") {
         std::printf("no real scans at %s: skipping the pairs\n", dir.c_str());
     }
