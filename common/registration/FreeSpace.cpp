@@ -24,8 +24,16 @@ SourceRangeImage::SourceRangeImage(const std::vector<Eigen::Vector3d>& points,
     : viewpoint_(viewpoint), bin_rad_(bin_rad) {
     columns_ = static_cast<int>(std::ceil(2.0 * std::numbers::pi / bin_rad_));
     rows_ = static_cast<int>(std::ceil(std::numbers::pi / bin_rad_)) + 1;
-    nearest_.assign(static_cast<std::size_t>(rows_) * static_cast<std::size_t>(columns_), -1.0F);
-    farthest_ = nearest_;
+    Assign(points, viewpoint);
+}
+
+void SourceRangeImage::Assign(const std::vector<Eigen::Vector3d>& points,
+                              const Eigen::Vector3d& viewpoint) {
+    viewpoint_ = viewpoint;
+    max_range_ = 0.0;
+    const std::size_t bins = static_cast<std::size_t>(rows_) * static_cast<std::size_t>(columns_);
+    nearest_.assign(bins, -1.0F);  // same size: no reallocation after the first scan
+    farthest_.assign(bins, -1.0F);
     for (const Eigen::Vector3d& p : points) {
         const Eigen::Vector3d v = p - viewpoint_;
         const double range = v.norm();
@@ -36,6 +44,10 @@ SourceRangeImage::SourceRangeImage(const std::vector<Eigen::Vector3d>& points,
         farthest_[bin] = std::max(farthest_[bin], r);
         max_range_ = std::max(max_range_, range);
     }
+    NearestOfNeighbourhoods();
+}
+
+void SourceRangeImage::NearestOfNeighbourhoods() {
     around_.assign(nearest_.size(), -1.0F);
     const auto at = [this](int row, int column) {
         return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
@@ -73,6 +85,11 @@ double SourceRangeImage::Farthest(const Eigen::Vector3d& direction) const {
     return farthest_[Bin(direction)];
 }
 
+SourceRangeImage::Seen SourceRangeImage::Look(const Eigen::Vector3d& direction) const {
+    const std::size_t bin = Bin(direction);
+    return {around_[bin], farthest_[bin]};
+}
+
 FreeSpaceCheck CheckFreeSpace(const SourceRangeImage& view,
                               const std::vector<Eigen::Vector3d>& target_points,
                               const std::vector<Eigen::Vector3d>& target_normals,
@@ -89,12 +106,11 @@ FreeSpaceCheck CheckFreeSpace(const SourceRangeImage& view,
         const double range = v.norm();
         // Nearer than min_range_m: ignored; beyond every return: hidden (neither test can hold).
         if (range < config.min_range_m || range > view.max_range() + margin_m) continue;
-        const Eigen::Vector3d u = v / range;
-        const double seen = view.NearestAround(u);
-        if (seen < 0.0) continue;  // the source saw nothing there
-        if (range < seen - margin_m)
+        const SourceRangeImage::Seen seen = view.Look(v / range);
+        if (seen.nearest_around_m < 0.0) continue;  // the source saw nothing there
+        if (range < seen.nearest_around_m - margin_m)
             ++check.violations;
-        else if (range <= view.Farthest(u) + margin_m)
+        else if (range <= seen.farthest_m + margin_m)
             ++check.confirmed;
     }
     const std::size_t visible = check.violations + check.confirmed;

@@ -33,11 +33,19 @@ std::vector<std::string> Validate(const FreeSpaceConfig& config);
 
 /// What a scanner saw around its viewpoint: for each direction bin (azimuth x elevation, bin_rad
 /// each) the nearest and farthest range of its returns, m. Built from the scan's points in its
-/// own (source) frame and the scanner's origin there. Owns its data (3 floats per bin).
+/// own (source) frame and the scanner's origin there. Owns its data (3 floats per bin, ~65000
+/// bins at 1 deg), which Assign() reuses for the next scan.
 class SourceRangeImage {
   public:
     SourceRangeImage(const std::vector<Eigen::Vector3d>& points_source,
                      const Eigen::Vector3d& viewpoint_source, double bin_rad);
+
+    /// Rebuilds the image from another scan at the same bin_rad, reusing the bins' storage
+    /// (ScanRegistrar does this once per scan instead of allocating a new image).
+    void Assign(const std::vector<Eigen::Vector3d>& points_source,
+                const Eigen::Vector3d& viewpoint_source);
+    /// The bin size the image was built with, rad.
+    double bin_rad() const { return bin_rad_; }
 
     /// The scanner's origin in the source frame, m.
     const Eigen::Vector3d& viewpoint() const { return viewpoint_; }
@@ -48,9 +56,16 @@ class SourceRangeImage {
     double NearestAround(const Eigen::Vector3d& direction) const;
     /// The farthest range in the bin of `direction` alone, m; negative when it holds no return.
     double Farthest(const Eigen::Vector3d& direction) const;
+    /// NearestAround and Farthest of one direction, from a single bin computation.
+    struct Seen {
+        double nearest_around_m;  ///< negative: no return in the bin
+        double farthest_m;
+    };
+    Seen Look(const Eigen::Vector3d& direction) const;
 
   private:
     std::size_t Bin(const Eigen::Vector3d& direction) const;
+    void NearestOfNeighbourhoods();
     Eigen::Vector3d viewpoint_;
     double bin_rad_;
     double max_range_ = 0.0;

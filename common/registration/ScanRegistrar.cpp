@@ -34,11 +34,29 @@ struct ScanRegistrar::Impl {
     std::vector<Eigen::Isometry3d> poses;
     std::vector<KeptScan> scans;  // only when the graph is on
     std::vector<PoseGraphEdge> edges;
+    // The latest scan's view of free space: built once per scan, shared by its scan-to-map check
+    // and its graph pairs, and its bins' storage reused for the next scan.
+    std::optional<SourceRangeImage> view;
+    std::size_t view_scan = 0;
 
     explicit Impl(ScanRegistrarConfig c)
         : config(std::move(c)), config_errors(Validate(config)), map(config.map) {}
 
     bool KeepScans() const { return config.graph_mode != PoseGraphMode::kOff; }
+
+    /// The view of free space of scan `scan_index` (its points, robot frame) at bin_rad.
+    const SourceRangeImage& ViewOf(std::size_t scan_index,
+                                   const std::vector<Eigen::Vector3d>& points_robot,
+                                   double bin_rad) {
+        const bool same_bins = view && view->bin_rad() == bin_rad;
+        if (same_bins && view_scan == scan_index) return *view;
+        if (same_bins)
+            view->Assign(points_robot, config.viewpoint_robot);
+        else
+            view.emplace(points_robot, config.viewpoint_robot, bin_rad);
+        view_scan = scan_index;
+        return *view;
+    }
 
     /// Adds the points the map accepts; their normals are computed on demand (only for the
     /// points kept) unless given for all.
@@ -89,17 +107,16 @@ struct ScanRegistrar::Impl {
         candidates.resize(
             std::min(candidates.size(), static_cast<std::size_t>(config.graph_max_pairs_per_scan)));
         std::size_t added = 0;
-        std::optional<SourceRangeImage> view;  // scan j's view of free space, for every pair
+        const SourceRangeImage* view = nullptr;  // scan j's view of free space, for every pair
         if (config.pair_icp.free_space.enabled && !candidates.empty())
-            view.emplace(scans[j].points_robot, config.viewpoint_robot,
-                         config.pair_icp.free_space.bin_rad);
+            view = &ViewOf(j, scans[j].points_robot, config.pair_icp.free_space.bin_rad);
         for (const auto& [distance, i] : candidates) {
             const Eigen::Isometry3d guess = poses[i].inverse() * poses[j];
             const PointCloudTarget& target = TargetOf(scans[i]);
             const IcpResult r =
                 AlignIcpChecked(scans[j].source_robot, scans[j].source_normals_robot,
                                 {target, target.points(), target.normals()},
-                                view ? &*view : nullptr, guess, config.pair_icp);
+                                view, guess, config.pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -158,15 +175,15 @@ struct ScanRegistrar::Impl {
                   const std::vector<Eigen::Vector3d>& source,
                   const std::vector<Eigen::Vector3d>& source_normals) {
         // The scan's view of free space against the map's surfaces.
-        std::optional<SourceRangeImage> view;
+        const SourceRangeImage* view = nullptr;
         std::vector<Eigen::Vector3d> map_points, map_normals;
         if (config.icp.free_space.enabled) {
-            view.emplace(points, config.viewpoint_robot, config.icp.free_space.bin_rad);
+            view = &ViewOf(out.scan_index, points, config.icp.free_space.bin_rad);
             map_points = map.Points(0);
             map_normals = map.Normals(0);
         }
-        out.icp = AlignIcpChecked(source, source_normals, {map, map_points, map_normals},
-                                  view ? &*view : nullptr, out.T_map_robot_guess, config.icp);
+        out.icp = AlignIcpChecked(source, source_normals, {map, map_points, map_normals}, view,
+                                  out.T_map_robot_guess, config.icp);
         out.registered = out.icp.converged;
         out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
