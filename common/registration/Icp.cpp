@@ -25,6 +25,7 @@ struct IcpState {
     std::vector<Eigen::Vector3d> source_target;   // the source at T
     std::vector<Eigen::Vector3d> normals_target;  // its normals at T (facing rule only)
     std::vector<Correspondence> matches;
+    std::vector<Correspondence> previous_matches;  // the association before `matches`
     // What `matches` was computed for: an association is reused when nothing changed.
     const std::vector<Eigen::Vector3d>* associated_source = nullptr;
     Eigen::Matrix4d associated_T = Eigen::Matrix4d::Zero();
@@ -48,24 +49,27 @@ bool FacingApplies(const SourceView& source, const CorrespondenceFinder& target,
 /// oriented normal n_t satisfies (R n_s) . n_t >= cos(max_facing_angle) (Faces()).
 void DataAssociation(const SourceView& source, const CorrespondenceFinder& target,
                      const IcpConfig& config, IcpState& s) {
-    if (s.associated_source == &source.points && s.associated_distance_m == s.distance_m &&
-        s.associated_T == s.T.matrix()) {
+    const bool same_source = s.associated_source == &source.points;
+    if (same_source && s.associated_distance_m == s.distance_m && s.associated_T == s.T.matrix()) {
         return;  // e.g. the final analysis and statistics at an unchanged estimate
     }
+    // The last association of these points warm-starts this one (same result, less search).
+    std::swap(s.previous_matches, s.matches);
+    const std::vector<Correspondence>* previous = same_source ? &s.previous_matches : nullptr;
     s.associated_source = &source.points;
     s.associated_T = s.T.matrix();
     s.associated_distance_m = s.distance_m;
     s.source_target.resize(source.size());
     for (std::size_t i = 0; i < source.size(); ++i) s.source_target[i] = s.T * source.points[i];
     if (!FacingApplies(source, target, config)) {
-        target.FindCorrespondences(s.source_target, s.distance_m, s.matches);
+        target.FindCorrespondences(s.source_target, s.distance_m, s.matches, previous);
         return;
     }
     const Eigen::Matrix3d R = s.T.linear();
     s.normals_target.resize(source.size());
     for (std::size_t i = 0; i < source.size(); ++i) s.normals_target[i] = R * source.normals[i];
     target.FindFacingCorrespondences(s.source_target, s.normals_target, s.distance_m,
-                                     std::cos(config.max_facing_angle_rad), s.matches);
+                                     std::cos(config.max_facing_angle_rad), s.matches, previous);
 }
 
 ConstraintAnalysis Analyze(const LinearSystem& system, const IcpConfig& config) {

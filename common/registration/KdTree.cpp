@@ -1,5 +1,6 @@
 #include "registration/KdTree.hpp"
 
+#include <algorithm>
 #include <nanoflann.hpp>
 
 namespace ariadne::registration {
@@ -78,11 +79,23 @@ KdTree::Nearest KdTree::FindNearest(const Eigen::Vector3d& q) const {
     return out;
 }
 
-KdTree::Nearest KdTree::FindNearestWithin(const Eigen::Vector3d& q, double max_distance2) const {
+KdTree::Nearest KdTree::FindNearestWithin(const Eigen::Vector3d& q, double max_distance2,
+                                          std::int32_t hint) const {
     Nearest out;
     if (impl_->cloud.points.empty()) return out;
     const Eigen::Vector3f qf = q.cast<float>();
-    NearestWithinResultSet result(static_cast<float>(max_distance2));
+    float bound = static_cast<float>(max_distance2);
+    if (hint >= 0 && static_cast<std::size_t>(hint) < impl_->cloud.points.size()) {
+        // The hint's distance as nanoflann computes it (float, axis by axis); the margin of
+        // ~100 float ulps keeps the hint and any point as near inside the strict bound, so the
+        // nearest point (and, between equally near ones, the first the traversal meets) is the
+        // unbounded search's.
+        const Eigen::Vector3f& h = impl_->cloud.points[static_cast<std::size_t>(hint)];
+        float d2 = 0.0f;
+        for (int a = 0; a < 3; ++a) d2 += (qf[a] - h[a]) * (qf[a] - h[a]);
+        bound = std::min(bound, d2 * (1.0f + 1e-5f) + std::numeric_limits<float>::min());
+    }
+    NearestWithinResultSet result(bound);
     impl_->tree->findNeighbors(result, qf.data(), nanoflann::SearchParams(32, 0.0f, false));
     if (result.size() == 1) {
         out.index = static_cast<std::int32_t>(result.index());

@@ -28,8 +28,12 @@ class KdTree {
     Nearest FindNearest(const Eigen::Vector3d& q) const;
 
     /// Nearest point to q within sqrt(max_distance2) (m); index -1 when there is none. Faster than
-    /// FindNearest because the bound prunes the search from the start.
-    Nearest FindNearestWithin(const Eigen::Vector3d& q, double max_distance2) const;
+    /// FindNearest because the bound prunes the search from the start. `hint` (an index, or -1)
+    /// is a point believed near q, e.g. its nearest point at an earlier, nearby pose in ICP: the
+    /// search is then bounded by the distance to it as well (the tree's own float distance,
+    /// slightly enlarged), which prunes more; the result is the same with or without it.
+    Nearest FindNearestWithin(const Eigen::Vector3d& q, double max_distance2,
+                              std::int32_t hint = -1) const;
 
     /// The k nearest points to q within sqrt(max_distance2) (m), closest first (fewer when the
     /// tree is smaller or fewer are that close; the bound also prunes the search).

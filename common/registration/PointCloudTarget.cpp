@@ -1,6 +1,26 @@
 #include "registration/PointCloudTarget.hpp"
 
 namespace ariadne::registration {
+namespace {
+
+/// Walks an earlier association (in query order) alongside the queries 0, 1, 2, ...
+class PreviousMatches {
+  public:
+    explicit PreviousMatches(const std::vector<Correspondence>* previous) : previous_(previous) {}
+    /// The target index query i was matched to, or -1 (none, or no earlier association).
+    std::int32_t Of(std::size_t i) {
+        if (previous_ == nullptr) return -1;
+        const std::vector<Correspondence>& p = *previous_;
+        while (next_ < p.size() && p[next_].source_index < i) ++next_;
+        return next_ < p.size() && p[next_].source_index == i ? p[next_].target_index : -1;
+    }
+
+  private:
+    const std::vector<Correspondence>* previous_;
+    std::size_t next_ = 0;
+};
+
+}  // namespace
 
 PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
                                    const std::optional<NormalConfig>& normals,
@@ -17,14 +37,17 @@ PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
 
 void PointCloudTarget::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
                                            double max_distance_m,
-                                           std::vector<Correspondence>& out) const {
+                                           std::vector<Correspondence>& out,
+                                           const std::vector<Correspondence>* previous) const {
     out.clear();
     const double max_d2 = max_distance_m * max_distance_m;
+    PreviousMatches hints(previous);
     for (std::size_t i = 0; i < queries_target.size(); ++i) {
-        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2);
+        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2, hints.Of(i));
         if (nn.index < 0) continue;
         Correspondence c;
         c.source_index = static_cast<std::uint32_t>(i);
+        c.target_index = nn.index;
         c.target_point = points_[static_cast<std::size_t>(nn.index)];
         if (!normals_.empty()) c.target_normal = normals_[static_cast<std::size_t>(nn.index)];
         c.distance2 = nn.distance2;
@@ -35,18 +58,20 @@ void PointCloudTarget::FindCorrespondences(const std::vector<Eigen::Vector3d>& q
 void PointCloudTarget::FindFacingCorrespondences(
     const std::vector<Eigen::Vector3d>& queries_target,
     const std::vector<Eigen::Vector3d>& query_normals_target, double max_distance_m,
-    double min_cos_angle, std::vector<Correspondence>& out) const {
+    double min_cos_angle, std::vector<Correspondence>& out,
+    const std::vector<Correspondence>* previous) const {
     if (normals_.empty()) {  // nothing to refute a pair with
-        FindCorrespondences(queries_target, max_distance_m, out);
+        FindCorrespondences(queries_target, max_distance_m, out, previous);
         return;
     }
     out.clear();
     const double max_d2 = max_distance_m * max_distance_m;
     std::vector<std::uint32_t> indices;
     std::vector<float> distances2;
+    PreviousMatches hints(previous);
     for (std::size_t i = 0; i < queries_target.size(); ++i) {
         const Eigen::Vector3d& n_q = query_normals_target[i];
-        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2);
+        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2, hints.Of(i));
         if (nn.index < 0) continue;
         std::int64_t best = nn.index;
         double best_d2 = nn.distance2;
@@ -67,6 +92,7 @@ void PointCloudTarget::FindFacingCorrespondences(
         }
         Correspondence c;
         c.source_index = static_cast<std::uint32_t>(i);
+        c.target_index = static_cast<std::int32_t>(best);
         c.target_point = points_[static_cast<std::size_t>(best)];
         c.target_normal = normals_[static_cast<std::size_t>(best)];
         c.distance2 = best_d2;

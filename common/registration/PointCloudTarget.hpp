@@ -24,15 +24,21 @@ class PointCloudTarget final : public CorrespondenceFinder {
     /// Takes points with known normals (same size; zero vectors mean "no normal").
     PointCloudTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals);
 
+    /// With `previous`, each query's k-d tree search is bounded by its previous match
+    /// (KdTree::FindNearestWithin's hint): the same correspondences, found faster.
     void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
-                             double max_distance_m,
-                             std::vector<Correspondence>& out) const override;
+                             double max_distance_m, std::vector<Correspondence>& out,
+                             const std::vector<Correspondence>* previous = nullptr) const override;
     /// The nearest point within max_distance_m that faces the query (see Faces()): the nearest
     /// point, or, when it faces away, the nearest facing one among the kFacingCandidates nearest.
+    /// `previous` bounds the search for the nearest point as in FindCorrespondences (the nearest
+    /// is never farther than the previous match, facing or not).
     void FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
                                    const std::vector<Eigen::Vector3d>& query_normals_target,
                                    double max_distance_m, double min_cos_angle,
-                                   std::vector<Correspondence>& out) const override;
+                                   std::vector<Correspondence>& out,
+                                   const std::vector<Correspondence>* previous =
+                                       nullptr) const override;
     bool HasNormals() const override { return !normals_.empty(); }
 
     /// How many nearest points FindFacingCorrespondences examines when the nearest faces away.

@@ -161,15 +161,16 @@ void VoxelHashMap::Find(const std::vector<Eigen::Vector3d>& queries,
 }
 
 void VoxelHashMap::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries,
-                                       double max_distance_m,
-                                       std::vector<Correspondence>& out) const {
+                                       double max_distance_m, std::vector<Correspondence>& out,
+                                       const std::vector<Correspondence>* /*previous*/) const {
     Find(queries, nullptr, max_distance_m, -1.0, out);
 }
 
 void VoxelHashMap::FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries,
                                              const std::vector<Eigen::Vector3d>& normals,
                                              double max_distance_m, double min_cos_angle,
-                                             std::vector<Correspondence>& out) const {
+                                             std::vector<Correspondence>& out,
+                                             const std::vector<Correspondence>* /*previous*/) const {
     Find(queries, &normals, max_distance_m, min_cos_angle, out);
 }
 

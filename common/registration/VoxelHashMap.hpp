@@ -52,15 +52,19 @@ class VoxelHashMap final : public CorrespondenceFinder {
     bool WouldAccept(const Eigen::Vector3d& p_map) const;
 
     /// Nearest stored point within max_distance_m at the level chosen for that distance.
+    /// (`previous` is not used: the search visits the voxels of the ball either way.)
     void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_map, double max_distance_m,
-                             std::vector<Correspondence>& out) const override;
+                             std::vector<Correspondence>& out,
+                             const std::vector<Correspondence>* previous = nullptr) const override;
     /// The nearest stored point within max_distance_m that faces the query (see Faces()), at the
     /// level chosen for that distance: map points keep the normals they were added with,
     /// oriented towards the scanner of the scan that contributed them.
     void FindFacingCorrespondences(const std::vector<Eigen::Vector3d>& queries_map,
                                    const std::vector<Eigen::Vector3d>& query_normals_map,
                                    double max_distance_m, double min_cos_angle,
-                                   std::vector<Correspondence>& out) const override;
+                                   std::vector<Correspondence>& out,
+                                   const std::vector<Correspondence>* previous =
+                                       nullptr) const override;
     bool HasNormals() const override { return true; }
     /// Points at the finest level.
     std::size_t size() const override { return levels_.empty() ? 0 : levels_.front().num_points; }

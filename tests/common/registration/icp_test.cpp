@@ -145,6 +145,46 @@ TEST_F(IcpTest, FailuresAreReportedAndKeepTheGuess) {
     EXPECT_FALSE(r.converged);
 }
 
+/// PointCloudTarget's warm start: an association given the previous one (at a pose 2 cm and
+/// 0.5 deg away, as between ICP iterations) equals the one without, pair for pair.
+TEST(PointCloudTargetTest, PreviousAssociationChangesNoCorrespondence) {
+    std::mt19937 rng(3);
+    const test::Scene scene = test::OfficeScene();
+    const geometry::PointCloud cloud =
+        test::SimulateCloud(scene, geometry::ScannerGeometry{}, Eigen::Isometry3d::Identity(),
+                            0.01, rng);
+    const std::vector<Eigen::Vector3d> points = VoxelDownsample(cloud.points, 0.1);
+    const PointCloudTarget target(points);
+    const Eigen::Isometry3d step = geometry::FromXyzRpy(0.02, -0.01, 0.005, 0.0, 0.0,
+                                                        geometry::DegToRad(0.5));
+    std::vector<Eigen::Vector3d> before, after, normals;
+    for (std::size_t i = 0; i < points.size(); i += 3) {
+        before.push_back(points[i] + Eigen::Vector3d(0.03, 0.0, 0.0));
+        after.push_back(step * before.back());
+        normals.push_back(target.normals()[i]);
+    }
+    for (bool facing : {false, true}) {
+        std::vector<Correspondence> previous, cold, warm;
+        const auto find = [&](const std::vector<Eigen::Vector3d>& q, std::vector<Correspondence>& out,
+                              const std::vector<Correspondence>* hint) {
+            if (facing)
+                target.FindFacingCorrespondences(q, normals, 0.5, 0.5, out, hint);
+            else
+                target.FindCorrespondences(q, 0.5, out, hint);
+        };
+        find(before, previous, nullptr);
+        find(after, cold, nullptr);
+        find(after, warm, &previous);
+        ASSERT_GT(cold.size(), after.size() / 2);
+        ASSERT_EQ(warm.size(), cold.size());
+        for (std::size_t i = 0; i < cold.size(); ++i) {
+            ASSERT_EQ(warm[i].source_index, cold[i].source_index);
+            ASSERT_EQ(warm[i].target_index, cold[i].target_index);
+            ASSERT_EQ(warm[i].distance2, cold[i].distance2);
+        }
+    }
+}
+
 TEST(IcpConfigTest, ValidateNamesEachProblem) {
     IcpConfig c;
     EXPECT_TRUE(Validate(c).empty());

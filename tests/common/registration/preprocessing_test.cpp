@@ -66,6 +66,32 @@ TEST(KdTree, MatchesBruteForce) {
     }
 }
 
+/// A hint (any index, near or not) bounds the search but never changes its result, also with
+/// duplicated points (ties) and coordinates far from the origin (float rounding).
+TEST(KdTree, HintChangesNothing) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-2, 2);
+    std::vector<Eigen::Vector3d> points(3000);
+    const Eigen::Vector3d far(60.0, -40.0, 3.0);
+    for (auto& p : points) p = far + Eigen::Vector3d(u(rng), u(rng), 0.1 * u(rng));
+    for (std::size_t i = 0; i < 300; ++i) points[2000 + i] = points[i];  // exact duplicates
+    const KdTree tree(points);
+    std::uniform_int_distribution<int> any(0, static_cast<int>(points.size()) - 1);
+    for (int k = 0; k < 2000; ++k) {
+        const Eigen::Vector3d q =
+            k % 2 == 0 ? points[static_cast<std::size_t>(any(rng))]  // on a (duplicated) point
+                       : far + Eigen::Vector3d(u(rng), u(rng), u(rng));
+        for (double max_d : {0.05, 0.3, 10.0}) {
+            const KdTree::Nearest plain = tree.FindNearestWithin(q, max_d * max_d);
+            for (std::int32_t hint : {plain.index, any(rng), -1}) {
+                const KdTree::Nearest hinted = tree.FindNearestWithin(q, max_d * max_d, hint);
+                ASSERT_EQ(hinted.index, plain.index);
+                ASSERT_EQ(hinted.distance2, plain.distance2);
+            }
+        }
+    }
+}
+
 TEST(Normals, PlanesGetTheirNormalOrientedToTheViewpoint) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-2, 2);
