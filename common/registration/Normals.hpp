@@ -20,6 +20,7 @@ struct NormalConfig {
     /// Normals more than this from the viewing ray are rejected, degrees. Surfaces are never seen
     /// edge-on, but a neighbourhood taken from a single scan line lies in that line's plane, which
     /// contains the sensor: its fitted "normal" is the scan plane's, perpendicular to the ray.
+    /// (On the real 3DTK scans most rejected ones span several lines: docs/algorithms.md.)
     double max_incidence_deg = 87.0;
 };
 
