@@ -56,6 +56,10 @@ class NormalEstimator {
     /// The normal at any position p (same frame): of the neighbourhood of p among the points,
     /// oriented towards the viewpoint and checked as for the points themselves.
     Eigen::Vector3d At(const Eigen::Vector3d& p);
+    /// The neighbours of the last query (indices into the points, nearest first, within
+    /// max_radius_m; at most `neighbours`) and their squared distances (m^2, the tree's floats).
+    const std::vector<std::uint32_t>& neighbours() const { return indices_; }
+    const std::vector<float>& neighbour_distances2() const { return distances2_; }
 
   private:
     const std::vector<Eigen::Vector3d>& points_;

@@ -1,5 +1,7 @@
 #include "registration/PointCloudTarget.hpp"
 
+#include <cmath>
+
 namespace ariadne::registration {
 namespace {
 
@@ -20,19 +22,83 @@ class PreviousMatches {
     std::size_t next_ = 0;
 };
 
+/// Squared distance as nanoflann computes it (float, axis by axis).
+float Distance2(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+    float d2 = 0.0f;
+    for (int axis = 0; axis < 3; ++axis) d2 += (a[axis] - b[axis]) * (a[axis] - b[axis]);
+    return d2;
+}
+
 }  // namespace
 
 PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
                                    const std::optional<NormalConfig>& normals,
                                    const Eigen::Vector3d& viewpoint)
     : points_(std::move(points)), tree_(points_) {
-    if (normals) normals_ = EstimateNormals(points_, tree_, *normals, viewpoint);
+    if (!normals) return;
+    // EstimateNormals, keeping each point's nearest neighbours for the warm-started search.
+    const std::size_t n = points_.size(), k = kShellNeighbours;
+    normals_.resize(n);
+    points_f_.resize(n);
+    shell_neighbours_.resize(n * k);
+    shell_radius_.resize(n);
+    NormalEstimator estimate(points_, tree_, *normals, viewpoint);
+    const float max_d2 = static_cast<float>(normals->max_radius_m * normals->max_radius_m);
+    for (std::size_t i = 0; i < n; ++i) {
+        normals_[i] = estimate(i);
+        points_f_[i] = points_[i].cast<float>();
+        const std::vector<std::uint32_t>& near = estimate.neighbours();
+        const std::vector<float>& d2 = estimate.neighbour_distances2();
+        // The first k + 1 found (i itself among them): every point not among their first k is
+        // at least as far as the (k + 1)-th, or beyond the radius when fewer were found.
+        std::size_t used = 0;
+        for (std::size_t m = 0; m < near.size() && m < k && d2[m] < max_d2; ++m)
+            shell_neighbours_[i * k + used++] = near[m];
+        for (; used < k; ++used) shell_neighbours_[i * k + used] = static_cast<std::uint32_t>(i);
+        const bool full = near.size() > k && d2[k] < max_d2;
+        shell_radius_[i] = full ? std::sqrt(d2[k]) : std::sqrt(max_d2);
+    }
 }
 
 PointCloudTarget::PointCloudTarget(std::vector<Eigen::Vector3d> points,
                                    std::vector<Eigen::Vector3d> normals)
     : points_(std::move(points)), normals_(std::move(normals)), tree_(points_) {
     if (normals_.size() != points_.size()) normals_.clear();
+}
+
+KdTree::Nearest PointCloudTarget::Nearest(const Eigen::Vector3d& q, double max_d2,
+                                          std::int32_t hint) const {
+    if (hint < 0 || shell_radius_.empty()) return tree_.FindNearestWithin(q, max_d2, hint);
+    const Eigen::Vector3f qf = q.cast<float>();
+    const std::size_t h = static_cast<std::size_t>(hint);
+    const float to_hint2 = Distance2(qf, points_f_[h]);
+    std::uint32_t best = static_cast<std::uint32_t>(h);
+    float best2 = to_hint2;
+    bool tie = false;
+    for (std::size_t m = 0; m < kShellNeighbours; ++m) {
+        const std::uint32_t c = shell_neighbours_[h * kShellNeighbours + m];
+        if (c == best || c == h) continue;
+        const float d2 = Distance2(qf, points_f_[c]);
+        if (d2 < best2) {
+            best = c;
+            best2 = d2;
+            tie = false;
+        } else if (d2 == best2) {
+            tie = true;  // the tree's choice between equals depends on its traversal: ask it
+        }
+    }
+    // Any point outside the shell is at least shell - |q - hint| from q; 0.1 mm covers the
+    // float rounding of the distances (~1e-7 relative).
+    const double certain = static_cast<double>(shell_radius_[h]) -
+                           std::sqrt(static_cast<double>(to_hint2)) - 1e-4;
+    if (tie || !(std::sqrt(static_cast<double>(best2)) < certain))
+        return tree_.FindNearestWithin(q, max_d2, hint);
+    KdTree::Nearest out;
+    if (best2 < static_cast<float>(max_d2)) {  // the tree's strict bound
+        out.index = static_cast<std::int32_t>(best);
+        out.distance2 = static_cast<double>(best2);
+    }
+    return out;
 }
 
 void PointCloudTarget::FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
@@ -43,7 +109,7 @@ void PointCloudTarget::FindCorrespondences(const std::vector<Eigen::Vector3d>& q
     const double max_d2 = max_distance_m * max_distance_m;
     PreviousMatches hints(previous);
     for (std::size_t i = 0; i < queries_target.size(); ++i) {
-        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2, hints.Of(i));
+        const KdTree::Nearest nn = Nearest(queries_target[i], max_d2, hints.Of(i));
         if (nn.index < 0) continue;
         Correspondence c;
         c.source_index = static_cast<std::uint32_t>(i);
@@ -71,7 +137,7 @@ void PointCloudTarget::FindFacingCorrespondences(
     PreviousMatches hints(previous);
     for (std::size_t i = 0; i < queries_target.size(); ++i) {
         const Eigen::Vector3d& n_q = query_normals_target[i];
-        const KdTree::Nearest nn = tree_.FindNearestWithin(queries_target[i], max_d2, hints.Of(i));
+        const KdTree::Nearest nn = Nearest(queries_target[i], max_d2, hints.Of(i));
         if (nn.index < 0) continue;
         std::int64_t best = nn.index;
         double best_d2 = nn.distance2;

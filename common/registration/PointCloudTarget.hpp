@@ -51,10 +51,26 @@ class PointCloudTarget final : public CorrespondenceFinder {
     const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
     const KdTree& tree() const { return tree_; }
 
+    /// Candidates per point for the warm-started nearest-neighbour search (see Nearest()).
+    static constexpr std::size_t kShellNeighbours = 10;
+
   private:
+    /// Nearest point within max_d2 of q (the k-d tree's answer, exactly). With a hint (q's
+    /// previous match) and the hint's neighbours known, tries those first: when the nearest of
+    /// them is nearer than the hint's shell radius minus q's distance to the hint (no other
+    /// point can be nearer, by the triangle inequality) and unique, it is the answer; otherwise
+    /// the tree is searched, bounded by the hint.
+    KdTree::Nearest Nearest(const Eigen::Vector3d& q, double max_d2, std::int32_t hint) const;
+
     std::vector<Eigen::Vector3d> points_;
     std::vector<Eigen::Vector3d> normals_;
     KdTree tree_;
+    // From the normals' neighbourhoods (only when estimated here): per point its
+    // kShellNeighbours nearest others (padded with itself) and the shell radius within which
+    // every point is among them, m.
+    std::vector<Eigen::Vector3f> points_f_;
+    std::vector<std::uint32_t> shell_neighbours_;
+    std::vector<float> shell_radius_;
 };
 
 }  // namespace ariadne::registration

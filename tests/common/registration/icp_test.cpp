@@ -10,6 +10,8 @@
 #include "SyntheticScene.hpp"
 #include "geometry/Angles.hpp"
 #include "geometry/Transform3.hpp"
+#include "registration/KdTree.hpp"
+#include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
 #include "registration/VoxelDownsample.hpp"
 #include "support/PoseAssertions.hpp"
@@ -58,6 +60,32 @@ TEST_F(IcpTest, BothMethodsConvergeInARoom) {
                              tol_m);
         EXPECT_TRUE(r.information.isApprox(r.information.transpose()));
         EXPECT_GT(r.information.diagonal().minCoeff(), 0.0);
+    }
+}
+
+/// The warm-started search (a target that estimated its normals keeps their neighbourhoods)
+/// changes no result: the same registration against a target given the same points and normals
+/// (plain k-d tree searches) ends at the bit-identical pose, with the same statistics.
+TEST_F(IcpTest, WarmStartedSearchChangesNoResult) {
+    Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
+    const PointCloudTarget plain(target_->points(), target_->normals());
+    const Eigen::Isometry3d guess =
+        truth_ * geometry::FromXyzRpy(0.25, -0.15, 0.05, 0.03, -0.02, 0.12);
+    const KdTree source_tree(source_);
+    const std::vector<Eigen::Vector3d> source_normals =
+        EstimateNormals(source_, source_tree, NormalConfig{});
+    for (IcpMethod method : {IcpMethod::kPointToPlane, IcpMethod::kPointToPoint}) {
+        IcpConfig config;
+        config.method = method;
+        config.max_iterations = 80;
+        const IcpResult warm = AlignIcp(source_, source_normals, *target_, guess, config);
+        const IcpResult cold = AlignIcp(source_, source_normals, plain, guess, config);
+        ASSERT_EQ(warm.status, IcpStatus::kConverged) << warm.message;
+        EXPECT_EQ(warm.iterations, cold.iterations);
+        EXPECT_EQ(warm.num_inliers, cold.num_inliers);
+        EXPECT_EQ(warm.rmse_m, cold.rmse_m);
+        EXPECT_EQ(warm.T_target_source.matrix(), cold.T_target_source.matrix());
+        EXPECT_EQ(warm.information, cold.information);
     }
 }
 
@@ -146,14 +174,16 @@ TEST_F(IcpTest, FailuresAreReportedAndKeepTheGuess) {
 }
 
 /// PointCloudTarget's warm start: an association given the previous one (at a pose 2 cm and
-/// 0.5 deg away, as between ICP iterations) equals the one without, pair for pair.
+/// 0.5 deg away, as between ICP iterations) equals the one without, pair for pair, also where
+/// the target holds exact duplicates (equally near points, which the tree must arbitrate).
 TEST(PointCloudTargetTest, PreviousAssociationChangesNoCorrespondence) {
     std::mt19937 rng(3);
     const test::Scene scene = test::OfficeScene();
     const geometry::PointCloud cloud =
         test::SimulateCloud(scene, geometry::ScannerGeometry{}, Eigen::Isometry3d::Identity(),
                             0.01, rng);
-    const std::vector<Eigen::Vector3d> points = VoxelDownsample(cloud.points, 0.1);
+    std::vector<Eigen::Vector3d> points = VoxelDownsample(cloud.points, 0.1);
+    for (std::size_t i = 0, n = points.size(); i < n; i += 40) points.push_back(points[i]);
     const PointCloudTarget target(points);
     const Eigen::Isometry3d step = geometry::FromXyzRpy(0.02, -0.01, 0.005, 0.0, 0.0,
                                                         geometry::DegToRad(0.5));
