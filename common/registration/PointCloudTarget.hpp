@@ -16,7 +16,8 @@ namespace ariadne::registration {
 class PointCloudTarget final : public CorrespondenceFinder {
   public:
     /// Builds the tree; estimates normals (oriented towards `viewpoint`, the sensor origin in the
-    /// target frame) unless `normals` is nullopt.
+    /// target frame) unless `normals` is nullopt, keeping their neighbourhoods for the
+    /// warm-started search of FindCorrespondences.
     explicit PointCloudTarget(std::vector<Eigen::Vector3d> points,
                               const std::optional<NormalConfig>& normals = NormalConfig{},
                               const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
@@ -24,8 +25,8 @@ class PointCloudTarget final : public CorrespondenceFinder {
     /// Takes points with known normals (same size; zero vectors mean "no normal").
     PointCloudTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals);
 
-    /// With `previous`, each query's k-d tree search is bounded by its previous match
-    /// (KdTree::FindNearestWithin's hint): the same correspondences, found faster.
+    /// With `previous`, each query's search starts from its previous match (see Nearest()): the
+    /// same correspondences, found faster.
     void FindCorrespondences(const std::vector<Eigen::Vector3d>& queries_target,
                              double max_distance_m, std::vector<Correspondence>& out,
                              const std::vector<Correspondence>* previous = nullptr) const override;
@@ -65,9 +66,10 @@ class PointCloudTarget final : public CorrespondenceFinder {
     std::vector<Eigen::Vector3d> points_;
     std::vector<Eigen::Vector3d> normals_;
     KdTree tree_;
-    // From the normals' neighbourhoods (only when estimated here): per point its
-    // kShellNeighbours nearest others (padded with itself) and the shell radius within which
-    // every point is among them, m.
+    // From the normals' neighbourhoods (only when estimated here; 56 bytes per point): the
+    // points as the tree stores them, per point its kShellNeighbours nearest points (itself
+    // among them; padded with itself) and its shell radius, the distance of its next nearest
+    // (or the normals' radius when there is none), within which every point is among them, m.
     std::vector<Eigen::Vector3f> points_f_;
     std::vector<std::uint32_t> shell_neighbours_;
     std::vector<float> shell_radius_;
