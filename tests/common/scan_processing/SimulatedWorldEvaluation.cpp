@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "common/scan_processing/BoxCoverage.hpp"
 #include "geometry/Angles.hpp"
@@ -55,6 +56,8 @@ double DistanceToFootprint(const geometry::OrientedBox& box, const Eigen::Vector
 struct DenseSample {
     Eigen::Vector3d p_level;
     double range_m;
+    double pitch_rad;    ///< nominal pitch of its dense ray
+    double azimuth_rad;  ///< azimuth of its dense ray
 };
 
 std::vector<std::vector<DenseSample>> DenseSamples(const world::World& world,
@@ -67,6 +70,7 @@ std::vector<std::vector<DenseSample>> DenseSamples(const world::World& world,
     g.slices = (g.slices - 1) * factor + 1;
     const Eigen::Isometry3d T_world_robot3 = geometry::ToIsometry3(T_world_robot);
     std::vector<laser_sim::Ray> rays;
+    std::vector<std::pair<double, double>> pitch_azimuth;
     rays.reserve(static_cast<std::size_t>(g.points_per_slice) * static_cast<std::size_t>(g.slices));
     for (int s = 0; s < g.slices; ++s) {
         const double pitch = geometry::NominalSlicePitchRad(g, s);
@@ -76,6 +80,7 @@ std::vector<std::vector<DenseSample>> DenseSamples(const world::World& world,
             const Eigen::Vector3d d = T_world_robot3.linear() *
                                       geometry::RayDirectionInRobot(pitch, geometry::RayAzimuthRad(g, p));
             rays.push_back({origin, d.cast<float>(), static_cast<float>(g.max_range_m)});
+            pitch_azimuth.emplace_back(pitch, geometry::RayAzimuthRad(g, p));
         }
     }
     std::vector<laser_sim::RayHit> hits(rays.size());
@@ -88,14 +93,33 @@ std::vector<std::vector<DenseSample>> DenseSamples(const world::World& world,
         if (std::abs(h.normal.dot(rays[i].direction)) < min_sin) continue;
         const Eigen::Vector3f p = rays[i].origin + h.distance_m * rays[i].direction;
         samples[static_cast<std::size_t>(h.object_index)].push_back(
-            {T_level_world * p.cast<double>(), static_cast<double>(h.distance_m)});
+            {T_level_world * p.cast<double>(), static_cast<double>(h.distance_m),
+             pitch_azimuth[i].first, pitch_azimuth[i].second});
     }
     return samples;
+}
+
+// The object's resolution footprint, seen by its representative ray: that of the dense visible
+// sample nearest to the centroid of its dense visible samples.
+void SetResolution(WorldObjectCoverage& cov, const geometry::OrientedBox& truth_level,
+                   const std::vector<DenseSample>& samples, const geometry::ScannerGeometry& g,
+                   const Eigen::Matrix3d& R_level_robot, double margin_m) {
+    if (samples.empty()) return;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const DenseSample& s : samples) centroid += s.p_level;
+    centroid /= static_cast<double>(samples.size());
+    const auto rep = std::min_element(samples.begin(), samples.end(), [&](const auto& a, const auto& b) {
+        return (a.p_level - centroid).squaredNorm() < (b.p_level - centroid).squaredNorm();
+    });
+    cov.resolution_range_m = rep->range_m;
+    cov.resolution_area_m2 = ResolutionFootprintArea(truth_level, g, R_level_robot, rep->pitch_rad,
+                                                     rep->azimuth_rad, rep->range_m, margin_m);
 }
 
 WorldBoxVerdict Judge(const world::World& world, const SegmentedObject& o,
                       const laser_sim::SimulatedScan& scan,
                       const std::vector<std::vector<DenseSample>>& dense,
+                      const std::vector<WorldObjectCoverage>& coverage,
                       const Eigen::Isometry3d& T_level_world) {
     WorldBoxVerdict v;
     std::map<int, int> counts;
@@ -112,7 +136,7 @@ WorldBoxVerdict Judge(const world::World& world, const SegmentedObject& o,
         if (is_structure) structure += count;
     }
     v.structure_fraction = o.cells.empty() ? 0.0 : double(structure) / double(o.cells.size());
-    double true_area = 0.0;
+    double true_area = 0.0, resolution_area = 0.0;
     std::vector<geometry::OrientedBox> truths;
     for (std::size_t k = 0; k < dense.size(); ++k) {
         if (dense[k].empty() || IsStructure(world.objects[k].kind)) continue;
@@ -123,8 +147,13 @@ WorldBoxVerdict Judge(const world::World& world, const SegmentedObject& o,
         v.objects.push_back(static_cast<int>(k));
         truths.push_back(ToLevel(world.objects[k].bounding_box, T_level_world));
         true_area += geometry::FootprintArea(truths.back());
+        for (const WorldObjectCoverage& c : coverage) {
+            if (c.index == static_cast<int>(k)) resolution_area += c.resolution_area_m2;
+        }
     }
     v.area_ratio = true_area > 0.0 ? geometry::FootprintArea(o.box) / true_area : 0.0;
+    v.resolution_ratio =
+        resolution_area > 0.0 ? geometry::FootprintArea(o.box) / resolution_area : 0.0;
     for (const Eigen::Vector2d& corner : geometry::FootprintCorners(o.box)) {
         double nearest = truths.empty() ? 0.0 : std::numeric_limits<double>::infinity();
         for (const auto& t : truths) nearest = std::min(nearest, DistanceToFootprint(t, corner));
@@ -135,6 +164,28 @@ WorldBoxVerdict Judge(const world::World& world, const SegmentedObject& o,
 
 }  // namespace
 
+double ResolutionFootprintArea(const geometry::OrientedBox& footprint_level,
+                               const geometry::ScannerGeometry& g,
+                               const Eigen::Matrix3d& R_level_robot, double pitch_rad,
+                               double azimuth_rad, double range_m, double margin_m) {
+    const double azimuth_step = geometry::DegToRad(g.fan_deg) / (g.points_per_slice - 1);
+    const double pitch_step = geometry::DegToRad(g.pitch_max_deg - g.pitch_min_deg) / (g.slices - 1);
+    const Eigen::Vector3d d = geometry::RayDirectionInRobot(pitch_rad, azimuth_rad);
+    const Eigen::Vector3d gap_azimuth =
+        R_level_robot * (range_m * (geometry::RayDirectionInRobot(pitch_rad, azimuth_rad + azimuth_step) - d));
+    const Eigen::Vector3d gap_pitch =
+        R_level_robot * (range_m * (geometry::RayDirectionInRobot(pitch_rad + pitch_step, azimuth_rad) - d));
+    const double c = std::cos(footprint_level.yaw_rad), s = std::sin(footprint_level.yaw_rad);
+    const Eigen::Vector2d axes[2] = {{c, s}, {-s, c}};
+    double area = 1.0;
+    for (int k = 0; k < 2; ++k) {
+        const double grow = margin_m + std::abs(gap_azimuth.head<2>().dot(axes[k])) +
+                            std::abs(gap_pitch.head<2>().dot(axes[k]));
+        area *= 2.0 * (footprint_level.half_extent[k] + grow);
+    }
+    return area;
+}
+
 bool IsStructure(world::ObjectKind kind) {
     return kind == world::ObjectKind::kWalls || kind == world::ObjectKind::kFloor ||
            kind == world::ObjectKind::kCeiling;
@@ -142,7 +193,8 @@ bool IsStructure(world::ObjectKind kind) {
 
 WorldEvaluation EvaluateWorld(const world::World& world, const laser_sim::LaserSimulator& sim,
                               const laser_sim::SimulatedScan& scan,
-                              const ScanProcessingResult& result, int dense_factor) {
+                              const ScanProcessingResult& result, int dense_factor,
+                              double box_margin_m) {
     const Eigen::Isometry3d T_level_world =
         result.floor.T_level_robot * geometry::ToIsometry3(scan.T_world_robot).inverse();
     const auto dense = DenseSamples(world, sim, scan.T_world_robot, T_level_world, dense_factor);
@@ -172,6 +224,8 @@ WorldEvaluation EvaluateWorld(const world::World& world, const laser_sim::LaserS
             }
         }
         const geometry::OrientedBox truth = ToLevel(object.bounding_box, T_level_world);
+        SetResolution(cov, truth, dense[k], sim.config().geometry,
+                      result.floor.T_level_robot.linear(), box_margin_m);
         cov.footprint_in_one_box = FootprintInOneBox(result, truth);
         if (object.kind == world::ObjectKind::kTable) {
             std::array<bool, 4> corner_seen{};
@@ -189,7 +243,7 @@ WorldEvaluation EvaluateWorld(const world::World& world, const laser_sim::LaserS
         eval.objects.push_back(cov);
     }
     for (const SegmentedObject& o : result.objects)
-        eval.boxes.push_back(Judge(world, o, scan, dense, T_level_world));
+        eval.boxes.push_back(Judge(world, o, scan, dense, eval.objects, T_level_world));
     return eval;
 }
 

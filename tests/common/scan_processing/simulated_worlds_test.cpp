@@ -3,8 +3,9 @@
 // cell with the world object its ray hit, so the ground truth is exact: every object that
 // overlaps the robot's height (0..0.9 m) and lies within 8 m of the scanner has >= 98 % of its
 // returns and of its dense visible samples (4x finer rays, grazing >= 5 deg) inside boxes; no
-// box is mostly wall, floor or ceiling; boxes stay close to the objects they hold; a table's
-// box covers the full footprint of its top from the floor up.
+// box is mostly wall, floor or ceiling; boxes stay close to the objects they hold (no corner
+// more than 1.2 m off, at most 4 times their resolution footprint); a table's box covers the
+// full footprint of its top from the floor up.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,11 +32,20 @@ constexpr int kDenseFactor = 4;
 // Objects the scan saw with fewer returns cannot be told from noise (segmentation drops clusters
 // of fewer than min_object_points = 5 returns as clutter); they are reported, not required.
 constexpr int kMinReturns = 10;
-// Box size bounds, as for the synthetic scenes: a box reaches at most max_shadow_extension_m
-// (1 m) behind a top seen at grazing incidence and max_edge_extension_m (0.5 m) beside an edge
-// into unobserved space, plus a ray spacing and the margin.
+// Box size bounds. In absolute terms, as for the synthetic scenes: a box reaches at most
+// max_shadow_extension_m (1 m) behind a top seen at grazing incidence and max_edge_extension_m
+// (0.5 m) beside an edge into unobserved space, plus a ray spacing and the margin.
 constexpr double kMaxExcessM = 1.2;
-constexpr double kMaxAreaRatio = 6.0;
+// Relative to the object: not to its true footprint (a box cannot be narrower than the object
+// plus the margins plus the unobserved gap to the neighbouring ray on each side: 0.17 m a side
+// at 9.5 m with 1 deg rays: seen at 45 deg, a ratio of 2.8 for a 0.4 m box and 7.7 for a
+// 1.5 x 0.05 m sign before anything else), but to its resolution footprint (ResolutionFootprintArea): the smallest box
+// this scan's ray spacing at the object's range can justify. What a box may hold beyond that
+// is what the scan cannot rule out further off (a line's extension or the wedge up to a farther
+// hit, <= 0.5 m a side; the shadow behind a top, <= 1 m on the far side) and the least-area
+// rectangle of an object seen obliquely. The bound: on average (geometric mean) no side of a
+// box is more than twice as long as the resolution justifies, a ratio of 2 x 2 = 4.
+constexpr double kMaxResolutionRatio = 4.0;
 
 struct Case {
     std::string world;
@@ -83,7 +93,7 @@ std::string Describe(const Case& c, const geometry::Pose2& pose) {
 // Measured numbers over every case, printed once at the end for the report.
 struct Totals {
     double min_scan = 1.0, min_dense = 1.0, min_top_columns = 1.0;
-    std::vector<double> ratios, excess;
+    std::vector<double> ratios, resolution_ratios, excess;
     int required = 0, tables = 0, boxes = 0;
 };
 Totals totals;
@@ -93,6 +103,7 @@ class SegmentationOnSimulatedWorlds : public ::testing::TestWithParam<Case> {
     static void TearDownTestSuite() {
         if (totals.ratios.empty()) return;
         std::sort(totals.ratios.begin(), totals.ratios.end());
+        std::sort(totals.resolution_ratios.begin(), totals.resolution_ratios.end());
         std::sort(totals.excess.begin(), totals.excess.end());
         std::printf(
             "[ totals   ] %d required objects (%d tables): returns covered >= %.2f %%, dense "
@@ -100,10 +111,12 @@ class SegmentationOnSimulatedWorlds : public ::testing::TestWithParam<Case> {
             totals.required, totals.tables, 100.0 * totals.min_scan, 100.0 * totals.min_dense,
             100.0 * totals.min_top_columns);
         std::printf(
-            "[ totals   ] %d boxes: area ratio median %.2f max %.2f; excess median %.2f m max "
-            "%.2f m\n",
+            "[ totals   ] %d boxes: area ratio median %.2f max %.2f; to the resolution footprint "
+            "median %.2f max %.2f; excess median %.2f m max %.2f m\n",
             totals.boxes, totals.ratios[totals.ratios.size() / 2], totals.ratios.back(),
-            totals.excess[totals.excess.size() / 2], totals.excess.back());
+            totals.resolution_ratios[totals.resolution_ratios.size() / 2],
+            totals.resolution_ratios.back(), totals.excess[totals.excess.size() / 2],
+            totals.excess.back());
     }
 };
 
@@ -117,9 +130,9 @@ void CheckObjects(const world::World& world, const WorldEvaluation& eval,
         const bool table = o.kind == world::ObjectKind::kTable;
         std::printf(
             "[ object   ] %-18s returns %5d covered %6.2f %%  dense %6d covered %6.2f %%  nearest "
-            "%5.2f m%s%s\n",
+            "%5.2f m  resolution %5.2f m^2 at %5.2f m%s%s\n",
             o.name.c_str(), o.scan_returns, 100.0 * o.ScanFraction(), o.dense_samples,
-            100.0 * o.DenseFraction(), o.nearest_m, required ? "" : "  (not required)",
+            100.0 * o.DenseFraction(), o.nearest_m, o.resolution_area_m2, o.resolution_range_m, required ? "" : "  (not required)",
             table ? (o.footprint_in_one_box ? "  top in one box" : "  top NOT in one box") : "");
         if (table) {
             std::printf("[ top      ] %-18s %d top samples, columns covered %6.2f %%, corners %s\n",
@@ -155,10 +168,10 @@ void CheckBoxes(const world::World& world, const WorldEvaluation& eval,
                 ? world.objects[static_cast<std::size_t>(v.majority_object)].name
                 : "nothing";
         std::printf(
-            "[ box      ] %2zu %-18s structure %5.1f %%  objects %zu  area ratio %.2f  excess "
-            "%.2f m  %.2f x %.2f m, z %.2f..%.2f\n",
+            "[ box      ] %2zu %-18s structure %5.1f %%  objects %zu  area ratio %5.2f  to "
+            "resolution %4.2f  excess %.2f m  %.2f x %.2f m, z %.2f..%.2f\n",
             b, name.c_str(), 100.0 * v.structure_fraction, v.objects.size(), v.area_ratio,
-            v.excess_m, 2 * box.half_extent.x(), 2 * box.half_extent.y(), box.z_min_m,
+            v.resolution_ratio, v.excess_m, 2 * box.half_extent.x(), 2 * box.half_extent.y(), box.z_min_m,
             box.z_max_m);
         EXPECT_FALSE(v.majority_is_structure) << "box " << b << " is mostly " << name << " in "
                                               << where;
@@ -166,9 +179,11 @@ void CheckBoxes(const world::World& world, const WorldEvaluation& eval,
         if (v.majority_is_structure || v.objects.empty()) continue;
         ++totals.boxes;
         totals.ratios.push_back(v.area_ratio);
+        totals.resolution_ratios.push_back(v.resolution_ratio);
         totals.excess.push_back(v.excess_m);
         EXPECT_LE(v.excess_m, kMaxExcessM) << "box " << b << " (" << name << ") in " << where;
-        EXPECT_LE(v.area_ratio, kMaxAreaRatio) << "box " << b << " (" << name << ") in " << where;
+        EXPECT_LE(v.resolution_ratio, kMaxResolutionRatio)
+            << "box " << b << " (" << name << ") in " << where;
     }
 }
 
@@ -190,9 +205,33 @@ TEST_P(SegmentationOnSimulatedWorlds, CoversObjectsWithoutWallsAndTightBoxes) {
     EXPECT_NEAR(result.floor.height_at_origin_m, 0.0, 0.01);
     std::printf("[ scene    ] %s: %zu boxes, %zu surfaces, %zu lines\n", where.c_str(),
                 result.objects.size(), result.surfaces.size(), result.lines.size());
-    const WorldEvaluation eval = EvaluateWorld(world, *created.simulator, sim, result, kDenseFactor);
+    const WorldEvaluation eval = EvaluateWorld(world, *created.simulator, sim, result, kDenseFactor,
+                                               ScanProcessingConfig{}.segmentation.box_margin_m);
     CheckObjects(world, eval, where);
     CheckBoxes(world, eval, result, where);
+}
+
+// A 1.0 x 0.4 m footprint seen face-on straight ahead 10 m away by a level scanner with 1 deg
+// rays: its 1 m side widens by two margins and the gap to the neighbouring ray on each side
+// (10 m * 1 deg = 0.175 m), its depth only by the margins (both neighbouring rays run nearly
+// along it: 10 m * (1 - cos 1 deg) = 1.5 mm, within the 1 cm^2 tolerance); turned by 90 deg,
+// its 0.4 m side faces the scanner and widens instead.
+TEST(ResolutionFootprint, GrowsByTheMarginAndTheGapToTheNeighbouringRay) {
+    geometry::ScannerGeometry g;  // 181 rays over 180 deg
+    geometry::OrientedBox face_on;
+    face_on.center_xy = {10.0, 0.0};
+    face_on.half_extent = {0.2, 0.5};  // 0.4 m deep along the ray, 1 m wide across it
+    const double gap = 10.0 * geometry::DegToRad(1.0), margin = 0.02;
+    const Eigen::Matrix3d level = Eigen::Matrix3d::Identity();
+    EXPECT_NEAR(ResolutionFootprintArea(face_on, g, level, 0.0, 0.0, 10.0, margin),
+                (0.4 + 2 * margin) * (1.0 + 2 * (margin + gap)), 0.01);
+    geometry::OrientedBox turned = face_on;
+    turned.yaw_rad = M_PI / 2;
+    EXPECT_NEAR(ResolutionFootprintArea(turned, g, level, 0.0, 0.0, 10.0, margin),
+                (1.0 + 2 * margin) * (0.4 + 2 * (margin + gap)), 0.01);
+    // Half the range, half the gap.
+    EXPECT_NEAR(ResolutionFootprintArea(face_on, g, level, 0.0, 0.0, 5.0, margin),
+                (0.4 + 2 * margin) * (1.0 + 2 * (margin + gap / 2)), 0.01);
 }
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
@@ -203,9 +242,10 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 // Poses: each world's start pose (0) and the first seeded random poses where the robot fits.
 INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
                          ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
-                                           Case{"castle_hall", 3}, Case{"small_room", 0},
-                                           Case{"small_room", 1}, Case{"small_room", 2},
-                                           Case{"cluttered_hall", 3},
+                                           Case{"castle_hall", 2}, Case{"castle_hall", 3},
+                                           Case{"small_room", 0}, Case{"small_room", 1},
+                                           Case{"small_room", 2}, Case{"cluttered_hall", 1},
+                                           Case{"cluttered_hall", 2}, Case{"cluttered_hall", 3},
                                            Case{"cluttered_hall", 4, 721}),
                          CaseName);
 
@@ -216,7 +256,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // grazing incidence (cluttered_hall 1), wall strips seen through openings between occluders
 // (cluttered_hall 2, castle_hall 0), standing tables' top corners beside a leg (castle_hall 0,
 // 2), wall strips far away linked to an object across a depth jump (castle_hall 0, 1: split off
-// as the cluster's dominant vertical plane). Defects left:
+// as the cluster's dominant vertical plane), the area ratio of objects small or thin for their
+// range (hanging_sign 9.9-13, box_small_2 7.8, box_small_1 6.5, chair_2_back 6.0 times their
+// true footprint; cluttered_hall 0, 1, 2, castle_hall 2: the bound is now on the ratio to the
+// resolution footprint, 1.1-2.6 for them). Defects left:
 // - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
 //   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
 //   leg, so top and far leg stay apart (dense samples 94 %, top columns 83 % < 98 %). The top is
@@ -225,15 +268,6 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   slices 123-125 of ray 61 pass it (hit a column 13.8 m away). So the far leg lies two rays
 //   beside the top's seen part, outside every shadow behind it: merging a top with the first
 //   lower grounded cluster its uncapped shadow reaches (tried) does not join them.
-// - Area ratio > 6 of objects that are small or thin for their range: hanging_sign (1.5 x
-//   0.05 m, cluttered_hall 0, 1, 2: 9.9-13), box_small_2 at 9.9 m (cluttered_hall 0: 7.8),
-//   box_small_1 at 9.5 m (cluttered_hall 2: 6.5), chair_2_back (castle_hall 2: 6.0). A box
-//   cannot be narrower than the object + 2 box margins + the unobserved gap to the neighbouring
-//   ray on each side (0.17 m at 9.5 m with 1 deg rays): for a 0.4 m box at 9.5 m that alone is
-//   a ratio of 3.7, for a 5 cm thin sign about 5, before any extension towards the neighbouring
-//   ray's farther hit (up to max_edge_extension_m). The bound is unreasonable for them; it is
-//   kept as it is until it is restated in terms of the ray spacing (none of these is required:
-//   the excess bound, 1.2 m, holds for all of them).
 // - castle_hall 4: a piece of wall that still becomes a box: the jamb of the salon door in
 //   hall_north_wall, 23 m to the side, is all the scan saw of that wall (1166 returns of the
 //   sideways rays, z 0.47-1.62 m between the bottom and the top of the field of view). It is
@@ -243,12 +277,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   scan of the map, can tell. (Fixed: a spot of the salon's east wall 28 m away seen through
 //   that door, 115 nearly identical returns no plane fits, lies on the plane of the hall's east
 //   wall beyond its seen extent and is taken as that wall.)
-INSTANTIATE_TEST_SUITE_P(
-    DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
-    ::testing::Values(Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
-                      Case{"cluttered_hall", 2}, Case{"castle_hall", 2},
-                      Case{"castle_hall", 4, 721}),
-    CaseName);
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
+                         ::testing::Values(Case{"cluttered_hall", 0},
+                                           Case{"castle_hall", 4, 721}),
+                         CaseName);
 
 }  // namespace
 }  // namespace ariadne::scan_processing::test
