@@ -73,6 +73,29 @@ Eigen::Vector2d BesideEdge(const Eigen::Vector3d& point, double range,
     return point.head<2>() + (reach.norm() > spacing.norm() ? reach : spacing);
 }
 
+// A top cell whose shadow is longer than the cap: the top may run on unseen along its own ray
+// and along the rays beside it in its slice that are not part of the cluster (they pass the
+// cell at its height, and further on below or above a thin top: slices 0.47 deg apart are
+// 6.6 cm apart 8 m away and can pass under and over a 4 cm top), for the shadow's full length.
+void AddOpenShadows(Cluster& cluster, std::uint32_t cell, const Eigen::Vector3d& point,
+                    double range, double length, std::vector<int>& parent,
+                    const SegmentationInput& in) {
+    const int rays = in.rays.PointsPerSlice();
+    const int s = static_cast<int>(cell) / rays, p = static_cast<int>(cell) % rays;
+    const Eigen::Vector3d origin = in.T_level_robot * in.rays.Origin(s);
+    for (int np : {p, p - 1, p + 1}) {
+        if (np < 0 || np >= rays) continue;
+        const int n = s * rays + np;
+        if (np != p && parent[static_cast<std::size_t>(n)] >= 0 &&
+            FindRoot(parent, n) == cluster.label)
+            continue;
+        const Eigen::Vector3d dir = in.T_level_robot.linear() * in.rays.Direction(s, np);
+        const Eigen::Vector2d from = (origin + range * dir).head<2>();
+        const Eigen::Vector2d along = dir.head<2>().normalized();
+        cluster.open_shadows.push_back({from, from + length * along, point.z()});
+    }
+}
+
 void ExtendCell(Cluster& cluster, std::uint32_t cell, std::vector<int>& parent,
                 const std::vector<Eigen::Vector3d>& pts, const SegmentationInput& in,
                 const SegmentationConfig& c) {
@@ -112,8 +135,10 @@ void ExtendCell(Cluster& cluster, std::uint32_t cell, std::vector<int>& parent,
         if (hit_range <= range) continue;  // an occluder in front: this ray says nothing here
         Eigen::Vector2d reach =
             (origin + std::min(t_down, hit_range) * dir).head<2>() - point.head<2>();
-        if (reach.norm() > c.max_shadow_extension_m)
+        if (reach.norm() > c.max_shadow_extension_m) {
+            AddOpenShadows(cluster, cell, point, range, reach.norm(), parent, in);
             reach *= c.max_shadow_extension_m / reach.norm();
+        }
         cluster.shadows.emplace_back(point.head<2>(), point.head<2>() + reach);
         cluster.footprint.push_back(point.head<2>() + reach);
     }
@@ -192,6 +217,53 @@ std::vector<int> GroupByFootprint(const std::vector<Cluster>& clusters, double c
     return group;
 }
 
+// Grounded clusters standing wholly below a top (z_max under the top cell): candidates for
+// what holds the top up, by footprint raster cell.
+using SupportCells = std::unordered_map<std::uint64_t, std::vector<int>>;
+
+SupportCells GroundedCells(const std::vector<Cluster>& clusters, double cell_m) {
+    SupportCells cells;
+    for (std::size_t k = 0; k < clusters.size(); ++k) {
+        if (!clusters[k].grounded) continue;
+        for (std::uint64_t key : RasterCells(clusters[k], cell_m))
+            cells[key].push_back(static_cast<int>(k));
+    }
+    return cells;
+}
+
+// The first cluster lower than the top that the open shadow reaches, walking from its start
+// in half raster cells, or -1.
+int FirstSupport(const OpenShadow& shadow, int top, const std::vector<Cluster>& clusters,
+                 const SupportCells& cells, double cell_m) {
+    const double length = (shadow.to - shadow.from).norm();
+    const int steps = static_cast<int>(std::ceil(length / (0.5 * cell_m)));
+    for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector2d xy =
+            shadow.from + (shadow.to - shadow.from) * (k / static_cast<double>(std::max(steps, 1)));
+        const auto it = cells.find(CellKey(xy, cell_m));
+        if (it == cells.end()) continue;
+        for (int other : it->second) {
+            if (other != top && clusters[static_cast<std::size_t>(other)].z_max_m < shadow.z_m)
+                return other;
+        }
+    }
+    return -1;
+}
+
+// A top whose shadow the cap cut off rests on something under its unseen part: join it to the
+// first lower grounded cluster each of its open shadows reaches.
+void JoinSupports(const std::vector<Cluster>& clusters, double cell_m, std::vector<int>& group) {
+    const SupportCells cells = GroundedCells(clusters, cell_m);
+    for (std::size_t k = 0; k < clusters.size(); ++k) {
+        for (const OpenShadow& shadow : clusters[k].open_shadows) {
+            const int support = FirstSupport(shadow, static_cast<int>(k), clusters, cells, cell_m);
+            if (support < 0) continue;
+            const int a = FindRoot(group, static_cast<int>(k)), b = FindRoot(group, support);
+            if (a != b) group[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+        }
+    }
+}
+
 // An object being assembled from its clusters.
 struct ObjectBuild {
     SegmentedObject object;
@@ -244,6 +316,7 @@ std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& cluste
                                               const SegmentationInput& in,
                                               const SegmentationConfig& c) {
     std::vector<int> group = GroupByFootprint(clusters, c.footprint_cell_m);
+    JoinSupports(clusters, c.footprint_cell_m, group);
     std::vector<ObjectBuild> builds;
     std::vector<int> build_of_root(clusters.size(), -1);
     for (std::size_t k = 0; k < clusters.size(); ++k) {

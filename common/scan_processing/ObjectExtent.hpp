@@ -9,6 +9,15 @@
 
 namespace ariadne::scan_processing {
 
+/// Unobserved space behind a top whose shadow the cap cut off: along the ray over the top
+/// cell, or along a ray beside it in the same slice (which passes that cell at its own height
+/// and says nothing about the top's height band further on), from the cell's range on to where
+/// the ray over the top comes down to its height or hits something (uncapped), xy, m.
+struct OpenShadow {
+    Eigen::Vector2d from, to;
+    double z_m = 0.0;  ///< height of the top cell it starts at, m
+};
+
 /// Steps of SegmentObjects after linking (level frame, m). Exposed for tests.
 struct Cluster {
     int label = -1;                           ///< union-find root cell
@@ -19,6 +28,7 @@ struct Cluster {
     std::vector<Eigen::Vector2d> returns_xy;  ///< its returns, xy
     std::vector<Eigen::Vector2d> footprint;   ///< extension points bounding what was not seen, xy
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> shadows;  ///< extensions behind tops
+    std::vector<OpenShadow> open_shadows;  ///< shadows longer than max_shadow_extension_m
     double z_top_m = 0.0, z_bottom_m = 0.0;  ///< z range including the neighbouring rays
 };
 
@@ -39,7 +49,9 @@ void ExtendIntoUnobserved(std::vector<Cluster>& clusters, std::vector<int>& pare
                           const SegmentationInput& input, const SegmentationConfig& config);
 
 /// Merges grounded clusters whose footprints (returns and shadow extensions, rasterised at
-/// footprint_cell_m) share a cell, and fits one box to each merged object.
+/// footprint_cell_m) share a cell; joins each top with an open shadow to the first grounded
+/// cluster lying wholly below the top that each open shadow reaches (what holds a top up stands
+/// under it); fits one box to each merged object.
 std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& clusters,
                                               const SegmentationInput& input,
                                               const SegmentationConfig& config);

@@ -244,7 +244,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
                          ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
                                            Case{"castle_hall", 2}, Case{"castle_hall", 3},
                                            Case{"small_room", 0}, Case{"small_room", 1},
-                                           Case{"small_room", 2}, Case{"cluttered_hall", 1},
+                                           Case{"small_room", 2}, Case{"cluttered_hall", 0},
+                                           Case{"cluttered_hall", 1},
                                            Case{"cluttered_hall", 2}, Case{"cluttered_hall", 3},
                                            Case{"cluttered_hall", 4, 721}),
                          CaseName);
@@ -259,15 +260,11 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // as the cluster's dominant vertical plane), the area ratio of objects small or thin for their
 // range (hanging_sign 9.9-13, box_small_2 7.8, box_small_1 6.5, chair_2_back 6.0 times their
 // true footprint; cluttered_hall 0, 1, 2, castle_hall 2: the bound is now on the ratio to the
-// resolution footprint, 1.1-2.6 for them). Defects left:
-// - cluttered_hall 0: table_1 at 7.8 m (24 returns: one slice of its top, two legs one ray
-//   wide): its top reaches more than max_shadow_extension_m (1 m) beyond the seen edge to the far
-//   leg, so top and far leg stay apart (dense samples 94 %, top columns 83 % < 98 %). The top is
-//   seen by slice 125 only, rays 54-59 (7.8-8.0 m, its near edge); slice 126 passes over it and
-//   ray 60 of slice 125 passes beside it. The far leg is ray 61, slices 116-122 (z 0.10-0.49 m);
-//   slices 123-125 of ray 61 pass it (hit a column 13.8 m away). So the far leg lies two rays
-//   beside the top's seen part, outside every shadow behind it: merging a top with the first
-//   lower grounded cluster its uncapped shadow reaches (tried) does not join them.
+// resolution footprint, 1.1-2.6 for them), table_1 at 7.8 m whose top and far leg stayed apart
+// (cluttered_hall 0: 24 returns, the top's near edge seen by slice 125 only, rays 54-59, the
+// far leg by ray 61 at 9.1 m; slices 125 and 126, 6.6 cm apart there, pass just under and just
+// over its 4 cm top, so its shadow is open beyond the 1 m cap, and the open shadow along ray 60
+// beside it reaches the leg: joined as what holds the top up). Defect left:
 // - castle_hall 4: a piece of wall that still becomes a box: the jamb of the salon door in
 //   hall_north_wall, 23 m to the side, is all the scan saw of that wall (1166 returns of the
 //   sideways rays, z 0.47-1.62 m between the bottom and the top of the field of view). It is
@@ -278,8 +275,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 //   that door, 115 nearly identical returns no plane fits, lies on the plane of the hall's east
 //   wall beyond its seen extent and is taken as that wall.)
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
-                         ::testing::Values(Case{"cluttered_hall", 0},
-                                           Case{"castle_hall", 4, 721}),
+                         ::testing::Values(Case{"castle_hall", 4, 721}),
                          CaseName);
 
 }  // namespace
