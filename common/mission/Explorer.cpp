@@ -49,6 +49,10 @@ std::vector<ObjectView> ViewsInMap(const scan_processing::ScanProcessingResult& 
     for (const scan_processing::SegmentedObject& o : r.objects) {
         out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level)});
     }
+    for (const scan_processing::SegmentedObject& o : r.far_objects) {
+        out.push_back(
+            {LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level), true});
+    }
     return out;
 }
 

@@ -57,7 +57,7 @@ std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) 
                 break;
             }
         }
-        if (!done) objects_.push_back({view.bound, view.observed, 1});
+        if (!done && !view.refine_only) objects_.push_back({view.bound, view.observed, 1});
     }
     return merged;
 }

@@ -16,6 +16,9 @@ namespace ariadne::mission {
 struct ObjectView {
     geometry::OrientedBox bound;
     geometry::OrientedBox observed;
+    /// A view from beyond the scan's object range (scan_processing far_objects): it may narrow
+    /// a kept object it overlaps, never add one.
+    bool refine_only = false;
 };
 
 /// One object of the map: its box (map frame) and how many scans saw it.

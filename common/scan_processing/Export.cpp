@@ -63,6 +63,7 @@ json ObjectJson(const SegmentedObject& o, int id) {
             {"num_points", o.num_points},
             {"observed_z_min_m", o.observed_z_min_m},
             {"observed_z_max_m", o.observed_z_max_m},
+            {"min_range_m", o.min_range_m},
             {"max_range_m", o.max_range_m},
             {"surfaces", o.surfaces}};
 }
@@ -91,6 +92,8 @@ json StatsJson(const ScanProcessingResult& r) {
             {"below_floor", s.below_floor},
             {"ceiling_band", s.ceiling_band},
             {"wall_band", s.wall_band},
+            {"far_objects", s.far_objects},
+            {"beyond_object_range", s.beyond_object_range},
             {"residual", s.residual},
             {"clusters", s.clusters},
             {"wall_clusters", s.wall_clusters},

@@ -170,7 +170,9 @@ std::vector<Cluster> CollectClusters(std::vector<int>& parent,
         cluster.z_max_m = std::max(cluster.z_max_m, pts[i].z());
         const Eigen::Vector3d origin =
             in.T_level_robot * in.rays.Origin(static_cast<int>(i) / rays);
-        cluster.max_range_m = std::max(cluster.max_range_m, (pts[i] - origin).norm());
+        const double range = (pts[i] - origin).norm();
+        cluster.min_range_m = cluster.cells.size() == 1 ? range : std::min(cluster.min_range_m, range);
+        cluster.max_range_m = std::max(cluster.max_range_m, range);
         cluster.returns_xy.push_back(pts[i].head<2>());
     }
     std::vector<Cluster> kept;
@@ -279,6 +281,7 @@ void AddCluster(ObjectBuild& build, const Cluster& cl) {
     object.num_points += static_cast<int>(cl.cells.size());
     object.observed_z_min_m = std::min(object.observed_z_min_m, cl.z_min_m);
     object.observed_z_max_m = std::max(object.observed_z_max_m, cl.z_max_m);
+    object.min_range_m = std::min(object.min_range_m, cl.min_range_m);
     object.max_range_m = std::max(object.max_range_m, cl.max_range_m);
     object.cells.insert(object.cells.end(), cl.cells.begin(), cl.cells.end());
     build.footprint.insert(build.footprint.end(), cl.footprint.begin(), cl.footprint.end());
@@ -325,6 +328,7 @@ std::vector<SegmentedObject> MergeAndFitBoxes(const std::vector<Cluster>& cluste
             build_of_root[root] = static_cast<int>(builds.size());
             builds.emplace_back();
             builds.back().object.observed_z_min_m = std::numeric_limits<double>::infinity();
+            builds.back().object.min_range_m = std::numeric_limits<double>::infinity();
             builds.back().object.observed_z_max_m = -std::numeric_limits<double>::infinity();
         }
         AddCluster(builds[static_cast<std::size_t>(build_of_root[root])], clusters[k]);

@@ -23,6 +23,7 @@ struct Cluster {
     int label = -1;                           ///< union-find root cell
     std::vector<std::uint32_t> cells;         ///< its cells, slice-major scan index
     double z_min_m = 0.0, z_max_m = 0.0;      ///< of its returns
+    double min_range_m = 0.0;                 ///< nearest return
     double max_range_m = 0.0;                 ///< farthest return
     bool grounded = false;                    ///< z_min below extend_to_floor_below_m
     std::vector<Eigen::Vector2d> returns_xy;  ///< its returns, xy

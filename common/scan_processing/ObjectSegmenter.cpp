@@ -58,6 +58,21 @@ void LinkNeighbours(const SegmentationInput& in, const SegmentationConfig& c,
     }
 }
 
+// Objects whose nearest return lies beyond max_object_range_m are left for a closer scan.
+void SetFarObjectsApart(SegmentationResult& result, const SegmentationConfig& c) {
+    std::vector<SegmentedObject> near;
+    for (SegmentedObject& o : result.objects) {
+        if (o.min_range_m <= c.max_object_range_m) {
+            near.push_back(std::move(o));
+            continue;
+        }
+        result.stats.beyond_object_range += o.num_points;
+        ++result.stats.far_objects;
+        result.far_objects.push_back(std::move(o));
+    }
+    result.objects = std::move(near);
+}
+
 }  // namespace
 
 SegmentationResult SegmentObjects(const SegmentationInput& in, const SegmentationConfig& config) {
@@ -93,6 +108,11 @@ SegmentationResult SegmentObjects(const SegmentationInput& in, const Segmentatio
     }
     ExtendIntoUnobserved(clusters, parent, level_points, in, config);
     result.objects = MergeAndFitBoxes(clusters, in, config);
+    SetFarObjectsApart(result, config);
+    if (result.objects.empty()) {
+        result.note = "every object lies beyond max_object_range_m (" +
+                      std::to_string(config.max_object_range_m) + " m)";
+    }
     return result;
 }
 

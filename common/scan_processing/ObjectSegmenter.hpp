@@ -25,6 +25,7 @@ struct SegmentedObject {
     int num_points = 0;                ///< returns on the object
     double observed_z_min_m = 0.0;     ///< lowest return, m
     double observed_z_max_m = 0.0;     ///< highest return, m
+    double min_range_m = 0.0;          ///< nearest return from the scanner, m
     double max_range_m = 0.0;          ///< farthest return from the scanner, m
     std::vector<std::uint32_t> cells;  ///< its cells, slice-major scan index
     std::vector<int> surfaces;         ///< 'other' surfaces its returns lie on
@@ -37,6 +38,8 @@ struct SegmentationStats {
     int below_floor = 0;            ///< below the floor band (holes, steps down, noise)
     int ceiling_band = 0;           ///< within the ceiling band
     int wall_band = 0;              ///< within the band of a wall
+    int far_objects = 0;            ///< objects set apart: nearest return beyond max_object_range_m
+    int beyond_object_range = 0;    ///< their returns
     int residual = 0;               ///< left for clustering
     int clusters = 0;               ///< clusters of at least min_object_points, not walls
     int wall_clusters = 0;          ///< planar clusters the wall rules took for wall pieces
@@ -47,6 +50,7 @@ struct SegmentationStats {
 /// Objects and statistics; `note` says why there are no objects when there are none.
 struct SegmentationResult {
     std::vector<SegmentedObject> objects;
+    std::vector<SegmentedObject> far_objects;  ///< nearest return beyond max_object_range_m
     SegmentationStats stats;
     std::string note;
 };

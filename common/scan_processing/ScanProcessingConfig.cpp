@@ -111,6 +111,7 @@ void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.NonNegative(c.max_shadow_extension_m, "segmentation.max_shadow_extension_m");
     check.NonNegative(c.max_edge_extension_m, "segmentation.max_edge_extension_m");
     check.NonNegative(c.box_margin_m, "segmentation.box_margin_m");
+    check.Positive(c.max_object_range_m, "segmentation.max_object_range_m");
 }
 
 }  // namespace

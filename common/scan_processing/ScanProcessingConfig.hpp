@@ -92,6 +92,10 @@ struct SegmentationConfig {
     double max_shadow_extension_m = 1.0;   ///< longest extension into unobserved shadow, m
     double max_edge_extension_m = 0.5;     ///< longest extension of a line to the next ray, m
     double box_margin_m = 0.02;            ///< added on every side of a box (noise), m
+    /// Objects whose nearest return lies farther than this are left for a closer scan
+    /// (docs/algorithms.md, "Segmentation", step 7). Matches the range up to which the view
+    /// planner counts what a scan saw as seen (planning::LaserConfig::max_range_m), m
+    double max_object_range_m = 15.0;
 };
 
 /// Voxel reduction of the scan handed to registration and mapping.

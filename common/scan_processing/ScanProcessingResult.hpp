@@ -37,6 +37,10 @@ struct ScanProcessingResult {
     std::vector<SliceLine> lines;          ///< every line of every slice; line.surface or -1
     std::vector<Surface> surfaces;         ///< planar patches with class and extent
     std::vector<SegmentedObject> objects;  ///< boxes of everything but floor, ceiling and walls
+    /// Segmented like `objects` but with their nearest return beyond max_object_range_m: no
+    /// objects of this scan (a closer scan segments them); a map may let them narrow an object
+    /// it holds (each still bounds what its scan cannot rule out), never add one.
+    std::vector<SegmentedObject> far_objects;
     SegmentationStats segmentation;        ///< where the returns went
     std::string objects_note;              ///< why there are no objects, when there are none
     ReducedCloud reduced_robot;            ///< voxel-reduced valid returns, robot frame

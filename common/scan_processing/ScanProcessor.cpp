@@ -146,6 +146,7 @@ ScanProcessingResult ScanProcessor::Finish(const geometry::Scan3D& scan) {
                                   config_.classification};
     SegmentationResult segmentation = SegmentObjects(input, config_.segmentation);
     result.objects = std::move(segmentation.objects);
+    result.far_objects = std::move(segmentation.far_objects);
     result.segmentation = segmentation.stats;
     result.objects_note =
         stats_.valid_returns == 0 ? "the scan holds no valid returns" : segmentation.note;

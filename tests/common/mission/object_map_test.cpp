@@ -128,6 +128,27 @@ TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
     EXPECT_TRUE(Holds(map.objects()[0].observed, seen_south));
 }
 
+TEST(ObjectMap, ViewsFromBeyondTheObjectRangeNarrowKeptObjectsButAddNone) {
+    // The crate of the test above, seen from the west within the object range and from the
+    // south from beyond it (scan_processing far_objects): the far view still bounds the crate
+    // and cuts away what the near one could not rule out; a far view of nothing kept adds nothing.
+    const auto crate = Box(0, 0, 0.6, 0.4);
+    const auto from_west = Box(0.5, 0, 1.1, 0.4);
+    const auto from_south = Box(0, 0.5, 0.6, 0.9);
+    const auto seen_west = Box(-0.55, 0, 0.05, 0.4);
+    const auto seen_south = Box(0, -0.35, 0.6, 0.05);
+    ObjectMap map;
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, true}}), 0U);
+    EXPECT_TRUE(map.objects().empty());
+    map.AddScanObjects({{from_west, seen_west}});
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, true}, {Box(9, 9, 0.3, 0.3),
+                                                                    Box(9, 9, 0.3, 0.3), true}}),
+              1U);
+    ASSERT_EQ(map.objects().size(), 1U);
+    EXPECT_TRUE(Holds(map.objects()[0].box, crate));
+    EXPECT_NEAR(geometry::FootprintArea(map.objects()[0].box), geometry::FootprintArea(crate), 1e-4);
+}
+
 TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomViews) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0), grow(0.0, 0.8);

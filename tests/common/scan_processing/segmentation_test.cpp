@@ -209,7 +209,9 @@ TEST(Segmentation, WallStripSeenThroughASlotIsNoObject) {
 // 0.8 m box 1 m in front of it. Neighbouring rays (1 deg) are 0.45 m apart there, so box and
 // strip link into one cluster that no vertical plane explains (without the split its box holds
 // 34 wall returns and 8 of the box). The strip is the cluster's dominant vertical plane, meets
-// the box only across depth jumps and has no edge of its own: it is wall; the box stays.
+// the box only across depth jumps and has no edge of its own: it is wall; the box stays. (The
+// default max_object_range_m, 15 m, leaves both to a closer scan; the split matters wherever
+// objects are segmented this far, so the range is raised here.)
 TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
     SyntheticScene scene;
     scene.AddRoom(-2.0, 26.0, -4.0, 4.0, 3.0);
@@ -219,7 +221,9 @@ TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
     const geometry::ScannerGeometry geometry;
     std::vector<int> labels;
     const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 5u, &labels);
-    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ScanProcessingConfig config;
+    config.segmentation.max_object_range_m = 30.0;
+    const ScanProcessingResult result = ProcessScan(scan, config);
     ASSERT_TRUE(result.ok) << result.errors.front();
     EXPECT_GT(ReturnsLabelled(scan, labels, kLabelWall, 25.0), 20)
         << "the door shows the back wall";
@@ -228,6 +232,59 @@ TEST(Segmentation, WallStripLinkedToAnObjectInFrontIsSplitOff) {
     std::printf("[ chair    ] %d returns, %d in boxes\n", chair_returns, chair_boxed);
     EXPECT_GE(chair_returns, 8);
     EXPECT_GE(chair_boxed, chair_returns * 4 / 5);
+}
+
+/// Valid returns labelled `label` inside some box, and how many boxes hold any of them.
+std::pair<int, int> ReturnsInBoxes(const geometry::Scan3D& scan, const std::vector<int>& labels,
+                                   int label, const ScanProcessingResult& result) {
+    int inside = 0;
+    std::vector<bool> holds(result.objects.size(), false);
+    for (std::size_t c = 0; c < labels.size(); ++c) {
+        if (!scan.valid[c] || labels[c] != label) continue;
+        const Eigen::Vector3d p =
+            result.floor.T_level_robot *
+            geometry::CellPointInRobot(scan, static_cast<int>(c) / scan.geometry.points_per_slice,
+                                       static_cast<int>(c) % scan.geometry.points_per_slice);
+        inside += InSomeBox(result, p) ? 1 : 0;
+        for (std::size_t k = 0; k < result.objects.size(); ++k)
+            holds[k] = holds[k] || geometry::Contains(result.objects[k].box, p, kToleranceM);
+    }
+    return {inside, static_cast<int>(std::count(holds.begin(), holds.end(), true))};
+}
+
+// Objects are segmented up to max_object_range_m (15 m) from the scanner: a crate 20 m ahead is
+// left for a closer scan (counted as a far object), a crate 8 m ahead is boxed, and a 4 m
+// cupboard standing diagonally from 13 to 16 m stays whole (its nearest return counts). With the
+// range raised to 25 m the far crate is boxed too.
+TEST(Segmentation, ObjectsBeyondTheObjectRangeAreLeftForACloserScan) {
+    SyntheticScene scene;
+    scene.AddRoom(-2.0, 26.0, -4.0, 4.0, 3.0);
+    const int near = scene.AddBox("near crate", {8.0, 1.5}, {0.8, 0.8}, 0.0, 0.0, 0.8);
+    const int far = scene.AddBox("far crate", {20.0, 1.5}, {1.0, 1.0}, 0.0, 0.0, 0.8);
+    const int cupboard = scene.AddBox("cupboard", {14.5, -1.5}, {4.0, 0.4},
+                                      geometry::DegToRad(45.0), 0.0, 1.2);
+    const geometry::ScannerGeometry geometry;
+    std::vector<int> labels;
+    const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 9u, &labels);
+    ASSERT_GE(ReturnsLabelled(scan, labels, far), 10);
+    ASSERT_GT(ReturnsLabelled(scan, labels, cupboard, 15.2), 10) << "it reaches beyond 15 m";
+    const ScanProcessingResult result = ProcessScan(scan, ScanProcessingConfig{});
+    ASSERT_TRUE(result.ok) << result.errors.front();
+    EXPECT_EQ(ReturnsInBoxes(scan, labels, far, result).first, 0);
+    EXPECT_GE(result.segmentation.far_objects, 1);
+    EXPECT_GE(result.segmentation.beyond_object_range, ReturnsLabelled(scan, labels, far) / 2);
+    EXPECT_GE(ReturnsInBoxes(scan, labels, near, result).first,
+              ReturnsLabelled(scan, labels, near) * 98 / 100);
+    const auto [cupboard_boxed, cupboard_boxes] = ReturnsInBoxes(scan, labels, cupboard, result);
+    EXPECT_GE(cupboard_boxed, ReturnsLabelled(scan, labels, cupboard) * 98 / 100);
+    EXPECT_EQ(cupboard_boxes, 1);
+    for (const SegmentedObject& o : result.objects) EXPECT_LE(o.min_range_m, 15.0);
+
+    ScanProcessingConfig farther;
+    farther.segmentation.max_object_range_m = 25.0;
+    const ScanProcessingResult wide = ProcessScan(scan, farther);
+    EXPECT_GE(ReturnsInBoxes(scan, labels, far, wide).first,
+              ReturnsLabelled(scan, labels, far) * 98 / 100);
 }
 
 // A wall's plane runs on beyond what its surfaces showed: through a 0.3 x 0.3 m hatch in a

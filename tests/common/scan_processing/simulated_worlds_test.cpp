@@ -240,20 +240,9 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 }
 
 // Poses: each world's start pose (0) and the first seeded random poses where the robot fits.
-INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
-                         ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
-                                           Case{"castle_hall", 2}, Case{"castle_hall", 3},
-                                           Case{"small_room", 0}, Case{"small_room", 1},
-                                           Case{"small_room", 2}, Case{"cluttered_hall", 0},
-                                           Case{"cluttered_hall", 1},
-                                           Case{"cluttered_hall", 2}, Case{"cluttered_hall", 3},
-                                           Case{"cluttered_hall", 4, 721}),
-                         CaseName);
-
-// NOT YET: these views of the same seeded sequence fail today; they are kept (run them with
-// --gtest_also_run_disabled_tests) until the segmentation handles them. Fixed so far: shelf_w
-// beside the robot taken for a wall by rule 4 (cluttered_hall 2, 3), low_box climbed by the
-// floor growth (cluttered_hall 4) and missing a corner (cluttered_hall 0), counter_n split at
+// These views failed once and were fixed (the segmentation rule or the test bound named):
+// shelf_w beside the robot taken for a wall by rule 4 (cluttered_hall 2, 3), low_box climbed by
+// the floor growth (cluttered_hall 4) and missing a corner (cluttered_hall 0), counter_n split at
 // grazing incidence (cluttered_hall 1), wall strips seen through openings between occluders
 // (cluttered_hall 2, castle_hall 0), standing tables' top corners beside a leg (castle_hall 0,
 // 2), wall strips far away linked to an object across a depth jump (castle_hall 0, 1: split off
@@ -264,18 +253,21 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
 // (cluttered_hall 0: 24 returns, the top's near edge seen by slice 125 only, rays 54-59, the
 // far leg by ray 61 at 9.1 m; slices 125 and 126, 6.6 cm apart there, pass just under and just
 // over its 4 cm top, so its shadow is open beyond the 1 m cap, and the open shadow along ray 60
-// beside it reaches the leg: joined as what holds the top up). Defect left:
-// - castle_hall 4: a piece of wall that still becomes a box: the jamb of the salon door in
-//   hall_north_wall, 23 m to the side, is all the scan saw of that wall (1166 returns of the
-//   sideways rays, z 0.47-1.62 m between the bottom and the top of the field of view). It is
-//   0.4 m deep, narrower than wall_min_width_m (0.6 m), and the rays passed both its ends (22 %
-//   of its boundary is an edge of its own): from this one view it cannot be told from the facet
-//   of a 0.4 m square pillar, which must stay an object. Only the wall's face, seen in another
-//   scan of the map, can tell. (Fixed: a spot of the salon's east wall 28 m away seen through
-//   that door, 115 nearly identical returns no plane fits, lies on the plane of the hall's east
-//   wall beyond its seen extent and is taken as that wall.)
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownDefects, SegmentationOnSimulatedWorlds,
-                         ::testing::Values(Case{"castle_hall", 4, 721}),
+// beside it reaches the leg: joined as what holds the top up), the jamb of the salon door in
+// hall_north_wall 23 m to the side, all the scan saw of that wall (castle_hall 4: 1166 returns,
+// 0.4 m deep, which one view cannot tell from the facet of a 0.4 m square pillar: objects are
+// now segmented up to max_object_range_m = 15 m only, and a closer scan sees the wall's face),
+// and a spot of the salon's east wall 28 m away seen through that door (castle_hall 4: on the
+// plane of the hall's east wall beyond its seen extent, taken as that wall). All thirteen views
+// pass; none is kept disabled.
+INSTANTIATE_TEST_SUITE_P(ShippedWorlds, SegmentationOnSimulatedWorlds,
+                         ::testing::Values(Case{"castle_hall", 0}, Case{"castle_hall", 1},
+                                           Case{"castle_hall", 2}, Case{"castle_hall", 3},
+                                           Case{"castle_hall", 4, 721}, Case{"small_room", 0},
+                                           Case{"small_room", 1}, Case{"small_room", 2},
+                                           Case{"cluttered_hall", 0}, Case{"cluttered_hall", 1},
+                                           Case{"cluttered_hall", 2}, Case{"cluttered_hall", 3},
+                                           Case{"cluttered_hall", 4, 721}),
                          CaseName);
 
 }  // namespace
