@@ -171,7 +171,8 @@ std::vector<Cluster> CollectClusters(std::vector<int>& parent,
         const Eigen::Vector3d origin =
             in.T_level_robot * in.rays.Origin(static_cast<int>(i) / rays);
         const double range = (pts[i] - origin).norm();
-        cluster.min_range_m = cluster.cells.size() == 1 ? range : std::min(cluster.min_range_m, range);
+        cluster.min_range_m =
+            cluster.cells.size() == 1 ? range : std::min(cluster.min_range_m, range);
         cluster.max_range_m = std::max(cluster.max_range_m, range);
         cluster.returns_xy.push_back(pts[i].head<2>());
     }

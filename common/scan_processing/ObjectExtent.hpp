@@ -29,7 +29,7 @@ struct Cluster {
     std::vector<Eigen::Vector2d> returns_xy;  ///< its returns, xy
     std::vector<Eigen::Vector2d> footprint;   ///< extension points bounding what was not seen, xy
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> shadows;  ///< extensions behind tops
-    std::vector<OpenShadow> open_shadows;  ///< shadows longer than max_shadow_extension_m
+    std::vector<OpenShadow> open_shadows;    ///< shadows longer than max_shadow_extension_m
     double z_top_m = 0.0, z_bottom_m = 0.0;  ///< z range including the neighbouring rays
 };
 

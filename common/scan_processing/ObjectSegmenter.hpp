@@ -72,8 +72,10 @@ struct SegmentationInput {
 /// grid), links neighbouring cells of the organised grid that lie on one surface (close, or no
 /// depth jump between them), takes wall pieces out of clusters that hold a wall strip linked to an
 /// object across a depth jump, drops planar clusters the wall rules call walls, merges grounded
-/// clusters whose footprints overlap (the legs and the top of a table), and fits a floor-plane
-/// box to each, extended up to the neighbouring rays that bound what the scan saw of the object.
+/// clusters whose footprints overlap (the legs and the top of a table) and tops with the first
+/// lower grounded cluster their open shadows reach (what holds them up), fits a floor-plane box
+/// to each, extended up to the neighbouring rays that bound what the scan saw of the object, and
+/// sets apart as far_objects those whose nearest return lies beyond max_object_range_m.
 SegmentationResult SegmentObjects(const SegmentationInput& input, const SegmentationConfig& config);
 
 }  // namespace ariadne::scan_processing

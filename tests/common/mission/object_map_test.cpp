@@ -141,12 +141,13 @@ TEST(ObjectMap, ViewsFromBeyondTheObjectRangeNarrowKeptObjectsButAddNone) {
     EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, true}}), 0U);
     EXPECT_TRUE(map.objects().empty());
     map.AddScanObjects({{from_west, seen_west}});
-    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, true}, {Box(9, 9, 0.3, 0.3),
-                                                                    Box(9, 9, 0.3, 0.3), true}}),
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, true},
+                                  {Box(9, 9, 0.3, 0.3), Box(9, 9, 0.3, 0.3), true}}),
               1U);
     ASSERT_EQ(map.objects().size(), 1U);
     EXPECT_TRUE(Holds(map.objects()[0].box, crate));
-    EXPECT_NEAR(geometry::FootprintArea(map.objects()[0].box), geometry::FootprintArea(crate), 1e-4);
+    EXPECT_NEAR(geometry::FootprintArea(map.objects()[0].box), geometry::FootprintArea(crate),
+                1e-4);
 }
 
 TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomViews) {

@@ -108,9 +108,10 @@ void SetResolution(WorldObjectCoverage& cov, const geometry::OrientedBox& truth_
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const DenseSample& s : samples) centroid += s.p_level;
     centroid /= static_cast<double>(samples.size());
-    const auto rep = std::min_element(samples.begin(), samples.end(), [&](const auto& a, const auto& b) {
-        return (a.p_level - centroid).squaredNorm() < (b.p_level - centroid).squaredNorm();
-    });
+    const auto rep =
+        std::min_element(samples.begin(), samples.end(), [&](const auto& a, const auto& b) {
+            return (a.p_level - centroid).squaredNorm() < (b.p_level - centroid).squaredNorm();
+        });
     cov.resolution_range_m = rep->range_m;
     cov.resolution_area_m2 = ResolutionFootprintArea(truth_level, g, R_level_robot, rep->pitch_rad,
                                                      rep->azimuth_rad, rep->range_m, margin_m);
@@ -169,12 +170,15 @@ double ResolutionFootprintArea(const geometry::OrientedBox& footprint_level,
                                const Eigen::Matrix3d& R_level_robot, double pitch_rad,
                                double azimuth_rad, double range_m, double margin_m) {
     const double azimuth_step = geometry::DegToRad(g.fan_deg) / (g.points_per_slice - 1);
-    const double pitch_step = geometry::DegToRad(g.pitch_max_deg - g.pitch_min_deg) / (g.slices - 1);
+    const double pitch_step =
+        geometry::DegToRad(g.pitch_max_deg - g.pitch_min_deg) / (g.slices - 1);
     const Eigen::Vector3d d = geometry::RayDirectionInRobot(pitch_rad, azimuth_rad);
     const Eigen::Vector3d gap_azimuth =
-        R_level_robot * (range_m * (geometry::RayDirectionInRobot(pitch_rad, azimuth_rad + azimuth_step) - d));
+        R_level_robot *
+        (range_m * (geometry::RayDirectionInRobot(pitch_rad, azimuth_rad + azimuth_step) - d));
     const Eigen::Vector3d gap_pitch =
-        R_level_robot * (range_m * (geometry::RayDirectionInRobot(pitch_rad + pitch_step, azimuth_rad) - d));
+        R_level_robot *
+        (range_m * (geometry::RayDirectionInRobot(pitch_rad + pitch_step, azimuth_rad) - d));
     const double c = std::cos(footprint_level.yaw_rad), s = std::sin(footprint_level.yaw_rad);
     const Eigen::Vector2d axes[2] = {{c, s}, {-s, c}};
     double area = 1.0;

@@ -29,7 +29,7 @@ struct WorldObjectCoverage {
     /// The smallest footprint this scan can justify for the object (ResolutionFootprintArea),
     /// m^2; 0 when it has no dense visible sample.
     double resolution_area_m2 = 0.0;
-    double resolution_range_m = 0.0;  ///< range of the representative ray that sets it, m
+    double resolution_range_m = 0.0;    ///< range of the representative ray that sets it, m
     bool footprint_in_one_box = false;  ///< bounding_box corners at z = 0 and its top in one box
     // Tables: dense samples on the top (within 6 cm of its height) and how many of them have
     // their whole column, from the floor up to the sample, inside one box.

@@ -261,8 +261,8 @@ TEST(Segmentation, ObjectsBeyondTheObjectRangeAreLeftForACloserScan) {
     scene.AddRoom(-2.0, 26.0, -4.0, 4.0, 3.0);
     const int near = scene.AddBox("near crate", {8.0, 1.5}, {0.8, 0.8}, 0.0, 0.0, 0.8);
     const int far = scene.AddBox("far crate", {20.0, 1.5}, {1.0, 1.0}, 0.0, 0.0, 0.8);
-    const int cupboard = scene.AddBox("cupboard", {14.5, -1.5}, {4.0, 0.4},
-                                      geometry::DegToRad(45.0), 0.0, 1.2);
+    const int cupboard =
+        scene.AddBox("cupboard", {14.5, -1.5}, {4.0, 0.4}, geometry::DegToRad(45.0), 0.0, 1.2);
     const geometry::ScannerGeometry geometry;
     std::vector<int> labels;
     const geometry::Scan3D scan = scene.Scan(geometry, {0.0, 0.0, 0.0}, kNoiseM, 9u, &labels);

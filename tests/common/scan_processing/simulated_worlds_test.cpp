@@ -39,12 +39,13 @@ constexpr double kMaxExcessM = 1.2;
 // Relative to the object: not to its true footprint (a box cannot be narrower than the object
 // plus the margins plus the unobserved gap to the neighbouring ray on each side: 0.17 m a side
 // at 9.5 m with 1 deg rays: seen at 45 deg, a ratio of 2.8 for a 0.4 m box and 7.7 for a
-// 1.5 x 0.05 m sign before anything else), but to its resolution footprint (ResolutionFootprintArea): the smallest box
-// this scan's ray spacing at the object's range can justify. What a box may hold beyond that
-// is what the scan cannot rule out further off (a line's extension or the wedge up to a farther
-// hit, <= 0.5 m a side; the shadow behind a top, <= 1 m on the far side) and the least-area
-// rectangle of an object seen obliquely. The bound: on average (geometric mean) no side of a
-// box is more than twice as long as the resolution justifies, a ratio of 2 x 2 = 4.
+// 1.5 x 0.05 m sign before anything else), but to its resolution footprint
+// (ResolutionFootprintArea): the smallest box this scan's ray spacing at the object's range can
+// justify. What a box may hold beyond that is what the scan cannot rule out further off (a line's
+// extension or the wedge up to a farther hit, <= 0.5 m a side; the shadow behind a top, <= 1 m on
+// the far side) and the least-area rectangle of an object seen obliquely. The bound: on average
+// (geometric mean) no side of a box is more than twice as long as the resolution justifies, a ratio
+// of 2 x 2 = 4.
 constexpr double kMaxResolutionRatio = 4.0;
 
 struct Case {
@@ -132,7 +133,8 @@ void CheckObjects(const world::World& world, const WorldEvaluation& eval,
             "[ object   ] %-18s returns %5d covered %6.2f %%  dense %6d covered %6.2f %%  nearest "
             "%5.2f m  resolution %5.2f m^2 at %5.2f m%s%s\n",
             o.name.c_str(), o.scan_returns, 100.0 * o.ScanFraction(), o.dense_samples,
-            100.0 * o.DenseFraction(), o.nearest_m, o.resolution_area_m2, o.resolution_range_m, required ? "" : "  (not required)",
+            100.0 * o.DenseFraction(), o.nearest_m, o.resolution_area_m2, o.resolution_range_m,
+            required ? "" : "  (not required)",
             table ? (o.footprint_in_one_box ? "  top in one box" : "  top NOT in one box") : "");
         if (table) {
             std::printf("[ top      ] %-18s %d top samples, columns covered %6.2f %%, corners %s\n",
@@ -171,8 +173,8 @@ void CheckBoxes(const world::World& world, const WorldEvaluation& eval,
             "[ box      ] %2zu %-18s structure %5.1f %%  objects %zu  area ratio %5.2f  to "
             "resolution %4.2f  excess %.2f m  %.2f x %.2f m, z %.2f..%.2f\n",
             b, name.c_str(), 100.0 * v.structure_fraction, v.objects.size(), v.area_ratio,
-            v.resolution_ratio, v.excess_m, 2 * box.half_extent.x(), 2 * box.half_extent.y(), box.z_min_m,
-            box.z_max_m);
+            v.resolution_ratio, v.excess_m, 2 * box.half_extent.x(), 2 * box.half_extent.y(),
+            box.z_min_m, box.z_max_m);
         EXPECT_FALSE(v.majority_is_structure) << "box " << b << " is mostly " << name << " in "
                                               << where;
         EXPECT_LE(v.structure_fraction, 0.2) << "box " << b << " in " << where;
