@@ -68,7 +68,11 @@ std::vector<ObjectView> ViewsInMap(const geometry::Scan3D& scan,
     std::vector<ObjectView> out;
     for (const scan_processing::SegmentedObject& o : r.objects) {
         out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level),
-                       ReturnsHull(scan, o, T_map_robot, margin_m)});
+                       ReturnsHull(scan, o, T_map_robot, margin_m), false});
+    }
+    for (const scan_processing::SegmentedObject& o : r.far_objects) {
+        out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level),
+                       ReturnsHull(scan, o, T_map_robot, margin_m), true});
     }
     return out;
 }

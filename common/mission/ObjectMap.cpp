@@ -107,7 +107,7 @@ std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) 
                 break;
             }
         }
-        if (!done) {
+        if (!done && !view.refine_only) {
             objects_.push_back(NewObject(view));
             Carve(objects_.back());
         }
@@ -118,7 +118,7 @@ std::size_t ObjectMap::AddScanObjects(const std::vector<ObjectView>& views_map) 
 std::size_t ObjectMap::AddScanBoxes(const std::vector<geometry::OrientedBox>& boxes_map) {
     std::vector<ObjectView> views;
     views.reserve(boxes_map.size());
-    for (const geometry::OrientedBox& box : boxes_map) views.push_back({box, box, {}});
+    for (const geometry::OrientedBox& box : boxes_map) views.push_back({box, box, {}, false});
     return AddScanObjects(views);
 }
 

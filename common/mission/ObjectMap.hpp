@@ -21,6 +21,9 @@ struct ObjectView {
     /// The convex hull of its returns' footprint, grown by the box margin (map frame, m);
     /// empty: the observed box's corners stand for it.
     std::vector<Eigen::Vector2d> observed_hull_m;
+    /// A view from beyond the scan's object range (scan_processing far_objects): it may narrow
+    /// a kept object it overlaps, never add one.
+    bool refine_only = false;
 };
 
 /// One object of the map: its box (map frame) and how many scans saw it.

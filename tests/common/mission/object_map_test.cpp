@@ -116,8 +116,8 @@ TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
     const auto seen_west = Box(-0.55, 0, 0.05, 0.4);  // the west face's returns
     const auto seen_south = Box(0, -0.35, 0.6, 0.05);
     ObjectMap map;
-    map.AddScanObjects({{from_west, seen_west, {}}});
-    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, {}}}), 1U);
+    map.AddScanObjects({{from_west, seen_west, {}, false}});
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, {}, false}}), 1U);
     ASSERT_EQ(map.objects().size(), 1U);
     const geometry::OrientedBox& box = map.objects()[0].box;
     EXPECT_TRUE(Holds(box, crate));
@@ -126,6 +126,28 @@ TEST(ObjectMap, ViewsFromTwoSidesCutAwayWhatEachCouldNotRuleOut) {
     EXPECT_NEAR(geometry::FootprintArea(UnionBox(from_west, from_south)), 2.2 * 1.8, 1e-9);
     EXPECT_TRUE(Holds(map.objects()[0].observed, seen_west));
     EXPECT_TRUE(Holds(map.objects()[0].observed, seen_south));
+}
+
+TEST(ObjectMap, ViewsFromBeyondTheObjectRangeNarrowKeptObjectsButAddNone) {
+    // The crate of the test above, seen from the west within the object range and from the
+    // south from beyond it (scan_processing far_objects): the far view still bounds the crate
+    // and cuts away what the near one could not rule out; a far view of nothing kept adds nothing.
+    const auto crate = Box(0, 0, 0.6, 0.4);
+    const auto from_west = Box(0.5, 0, 1.1, 0.4);
+    const auto from_south = Box(0, 0.5, 0.6, 0.9);
+    const auto seen_west = Box(-0.55, 0, 0.05, 0.4);
+    const auto seen_south = Box(0, -0.35, 0.6, 0.05);
+    ObjectMap map;
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, {}, true}}), 0U);
+    EXPECT_TRUE(map.objects().empty());
+    map.AddScanObjects({{from_west, seen_west, {}, false}});
+    EXPECT_EQ(map.AddScanObjects({{from_south, seen_south, {}, true},
+                                  {Box(9, 9, 0.3, 0.3), Box(9, 9, 0.3, 0.3), {}, true}}),
+              1U);
+    ASSERT_EQ(map.objects().size(), 1U);
+    EXPECT_TRUE(Holds(map.objects()[0].box, crate));
+    EXPECT_NEAR(geometry::FootprintArea(map.objects()[0].box), geometry::FootprintArea(crate),
+                1e-4);
 }
 
 TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomViews) {
@@ -150,7 +172,7 @@ TEST(ObjectMap, TheMergedBoxHoldsEveryReturnAndLiesInEveryBoundFromManyRandomVie
             bound.center_xy += 0.5 * (gx1 - gx0) * ax + 0.5 * (gy1 - gy0) * ay;
             bound.half_extent += 0.5 * Eigen::Vector2d(gx0 + gx1, gy0 + gy1);
             bounds.push_back(bound);
-            map.AddScanObjects({{bound, object, {}}});
+            map.AddScanObjects({{bound, object, {}, false}});
         }
         ASSERT_EQ(map.objects().size(), 1U) << "trial " << trial;
         const geometry::OrientedBox& box = map.objects()[0].box;
@@ -196,7 +218,7 @@ TEST(ObjectMap, TheHullOfTheReturnsKeepsAnObjectSeenAtOtherHeadingsTightFromMany
             const geometry::OrientedBox observed = LeastAreaBox(seen, 0.0, 0.0, 0.9);
             geometry::OrientedBox bound = observed;
             bound.half_extent += Eigen::Vector2d(0.4, 0.4);
-            map.AddScanObjects({{bound, observed, ConvexHull(seen)}});
+            map.AddScanObjects({{bound, observed, ConvexHull(seen), false}});
             boxes_of_boxes = v == 0 ? observed : UnionBox(boxes_of_boxes, observed);
         }
         ASSERT_EQ(map.objects().size(), 1U);
@@ -219,18 +241,18 @@ TEST(ObjectMap, AFreeDiscCutsWhatNoScanCouldRuleOutButNeverTheReturns) {
     const auto seen_west = Box(-0.55, 0, 0.05, 0.4);
     const auto from_west = Box(0.5, 0, 1.1, 0.4);  // x -0.6 .. 1.6
     ObjectMap map;
-    map.AddScanObjects({{from_west, seen_west, {}}});
+    map.AddScanObjects({{from_west, seen_west, {}, false}});
     map.AddFreeDisc({1.9, 0.0}, 0.55);
     const MappedObject& o = map.objects()[0];
     EXPECT_NEAR(o.box.center_xy.x() + o.box.half_extent.x(), 1.35, 1e-9);  // the east side
     EXPECT_TRUE(Holds(o.box, seen_west));
     // Objects seen later are cut by the discs already known; a disc over the returns is not.
-    map.AddScanObjects({{Box(1.0, 3.0, 1.1, 0.4), Box(-0.05, 3.0, 0.05, 0.4), {}}});
+    map.AddScanObjects({{Box(1.0, 3.0, 1.1, 0.4), Box(-0.05, 3.0, 0.05, 0.4), {}, false}});
     map.AddFreeDisc({1.9, 3.0}, 0.55);
     EXPECT_NEAR(map.objects()[1].box.center_xy.x() + map.objects()[1].box.half_extent.x(), 1.35,
                 1e-9);
     ObjectMap touching;
-    touching.AddScanObjects({{from_west, seen_west, {}}});
+    touching.AddScanObjects({{from_west, seen_west, {}, false}});
     touching.AddFreeDisc({-0.9, 0.0}, 0.55);  // reaches the returns at x = -0.6
     EXPECT_NEAR(touching.objects()[0].box.center_xy.x() - touching.objects()[0].box.half_extent.x(),
                 -0.6, 1e-9);
