@@ -135,15 +135,20 @@ TEST(DeployProfiles, BadAddressesAreRefusedWithTheReason) {
     }
 }
 
-TEST(DeployProfiles, ABrokenGeneratedFileFailsWithFileAndReason) {
-    const fs::path good = Generate("to_break.xml", "discovery-client 10.1.2.3");
+// One broken file per test: ctest runs each test in its own process, so Fast DDS's XML
+// profile manager (a process-wide singleton) never holds two files that declare the same
+// transport, which made the process crash at exit now and then (after the test had passed).
+std::string GoodXml(const std::string& name) {
+    const fs::path good = Generate(name, "discovery-client 10.1.2.3");
     std::ifstream in(good);
     std::stringstream text;
     text << in.rdbuf();
-    std::string xml = text.str();
+    return text.str();
+}
 
+TEST(DeployProfiles, ABrokenGeneratedFileFailsWithFileAndReason) {
     // A hand edit that Fast DDS's parser refuses: a port that is not a number.
-    std::string bad_port = xml;
+    std::string bad_port = GoodXml("to_break_port.xml");
     bad_port.replace(bad_port.find("<port>11811</port>"), 18, "<port>eleven</port>");
     const fs::path bad_port_file = OutDir() / "bad_port.xml";
     std::ofstream(bad_port_file) << bad_port;
@@ -154,8 +159,10 @@ TEST(DeployProfiles, ABrokenGeneratedFileFailsWithFileAndReason) {
         EXPECT_THAT(e.what(), HasSubstr(bad_port_file.string()));
         EXPECT_THAT(e.what(), HasSubstr("rejected by Fast DDS's XML parser"));
     }
+}
 
-    // Truncated XML: the file and line of the problem.
+TEST(DeployProfiles, ATruncatedFileFailsWithFileAndLine) {
+    const std::string xml = GoodXml("to_break_cut.xml");
     const fs::path cut_file = OutDir() / "truncated.xml";
     std::ofstream(cut_file) << xml.substr(0, xml.find("</discoveryServersList>"));
     try {
@@ -165,8 +172,11 @@ TEST(DeployProfiles, ABrokenGeneratedFileFailsWithFileAndReason) {
         EXPECT_THAT(e.what(), HasSubstr(cut_file.string() + ":"));
         EXPECT_THAT(e.what(), HasSubstr("malformed XML"));
     }
+}
 
+TEST(DeployProfiles, AProfileMissingFromItsFileFailsAndNamesTheOnesThere) {
     // The profile a host's environment file names must exist in the file it names.
+    const fs::path good = Generate("to_break_profile.xml", "discovery-client 10.1.2.3");
     try {
         Create(good, "unicast");
         ADD_FAILURE() << "a missing profile was accepted";
