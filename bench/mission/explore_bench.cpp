@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
     int returns = mission_defaults.return_obstacles.enabled ? 1 : 0;
     double min_inliers = mission_defaults.registration.icp.min_inlier_fraction;
     int objects = mission_defaults.objects_as_obstacles ? 1 : 0;
+    double path_radius = mission_defaults.driven_path_free_radius_m;
     int turns = mission_defaults.maneuver.turn_first ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
         else if (key == "--returns") returns = std::atoi(value.c_str());
         else if (key == "--min-inliers") min_inliers = std::atof(value.c_str());
         else if (key == "--objects") objects = std::atoi(value.c_str());
+        else if (key == "--path-radius") path_radius = std::atof(value.c_str());
         else if (key == "--turns") turns = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
                 config.mission.return_obstacles.enabled = returns != 0;
                 config.mission.route_cut.max_route_m = max_route_m;
                 config.mission.registration.icp.min_inlier_fraction = min_inliers;
+                config.mission.driven_path_free_radius_m = path_radius;
                 config.mission.objects_as_obstacles = objects != 0;
                 config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns != 0;
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;

@@ -223,6 +223,7 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                              TurningRadius(config_.rollout.footprint,
                                            config_.standing_footprint_margin_m));
     }
+    FreeDrivenPath(result.T_map_robot);
     const auto views = ViewsInMap(scan, processed, result.registration.T_map_robot,
                                   config_.scan_processing.segmentation.box_margin_m);
     result.objects_in_scan = views.size();
@@ -262,13 +263,32 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     }
     last_drive_from_.reset();
     last_view_.reset();
+    last_route_m_.clear();
     if (!result.finished) {
         last_drive_from_ = scan.T_odom_robot;
         last_view_ = result.choice.goals.empty() ? result.choice.T_map_view
                                                  : result.choice.goals.back();
+        last_route_m_.push_back(result.T_map_robot.Translation());
+        for (const geometry::Pose2& g : result.choice.goals) last_route_m_.push_back(g.Translation());
     }
     result.ok = true;
     return result;
+}
+
+void Explorer::FreeDrivenPath(const geometry::Pose2& T_map_robot) {
+    constexpr double kArrivedM = 0.15, kStepM = 0.2;
+    const double radius_m = config_.driven_path_free_radius_m;
+    if (radius_m < 0.0 || last_route_m_.size() < 2 ||
+        (last_route_m_.back() - T_map_robot.Translation()).norm() > kArrivedM) {
+        return;
+    }
+    for (std::size_t i = 0; i + 1 < last_route_m_.size(); ++i) {
+        const Eigen::Vector2d a = last_route_m_[i], d = last_route_m_[i + 1] - a;
+        const int steps = static_cast<int>(std::ceil(d.norm() / kStepM));
+        for (int k = 0; k <= steps; ++k) {
+            objects_.AddFreeDisc(a + (steps > 0 ? double(k) / steps : 0.0) * d, radius_m);
+        }
+    }
 }
 
 // The scan just merged was taken at the last planned view (if the drive got there and the scan

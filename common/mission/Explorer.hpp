@@ -99,6 +99,9 @@ class Explorer {
     /// The collision scene at T_map_robot: boxes, the slice polygon holding the robot, returns.
     std::shared_ptr<const control::CollisionScene> Scene(const geometry::Pose2& T_map_robot) const;
     void TrackUnresolved(const ScanCycleResult& result);
+    /// Cuts the route driven since the last scan off the objects (driven_path_free_radius_m),
+    /// when the robot arrived at its end.
+    void FreeDrivenPath(const geometry::Pose2& T_map_robot);
 
     MissionConfig config_;
     registration::ScanRegistrar registrar_;
@@ -111,6 +114,7 @@ class Explorer {
     std::optional<geometry::Pose2> last_view_;        // the view the last drive was sent to
     int stalled_drives_ = 0;  // drives in a row that did not move or did not arrive
     int back_offs_in_a_row_ = 0;  // back-offs since the last view was chosen
+    std::vector<Eigen::Vector2d> last_route_m_;  // from the last scan through its goals, map
     planning::UnresolvedTargets unresolved_;          // unseen points views failed to resolve
     std::optional<geometry::Pose2> aimed_view_;       // the last nbv view with its targets
     std::vector<Eigen::Vector2d> aimed_targets_m_;

@@ -41,6 +41,9 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     Append(errors, "", Validate(config.back_off));
     Append(errors, "", Validate(config.return_obstacles));
     Append(errors, "", Validate(config.route_cut));
+    if (std::isnan(config.driven_path_free_radius_m)) {
+        errors.push_back("driven_path_free_radius_m must be a number");
+    }
     Append(errors, "scene: ", control::Validate(config.scene));
     if (!std::isfinite(config.standing_footprint_margin_m)) {
         errors.push_back("standing_footprint_margin_m must be finite");

@@ -91,6 +91,13 @@ struct MissionConfig {
     /// view that needs a turn at the start collides with the pocket at once (office_floor: 32
     /// of 32 checks).
     bool standing_turning_disc = true;
+    /// The floor the robot drove over since the last scan is free up to its height too: after a
+    /// drive that arrived (within 0.15 m of its last goal), discs of this radius every 0.2 m
+    /// along the planned route are cut off the objects (ObjectMap::AddFreeDisc; what was
+    /// measured is never cut). Half the body's width less 3 cm for the drift, m; < 0 disables.
+    /// Door jambs' boxes grown into a door the robot had come through locked it in the room
+    /// (office_floor, docs/mission.md).
+    double driven_path_free_radius_m = 0.27;
     /// The mission ends ("stuck") when this many drives in a row left the robot where it was
     /// (odometry moved less than 1 cm and 0.5 deg between the scans): each failed at its start,
     /// so the map and the world disagree there (a collision where the map shows free space) and

@@ -122,23 +122,28 @@ std::size_t ObjectMap::AddScanBoxes(const std::vector<geometry::OrientedBox>& bo
     return AddScanObjects(views);
 }
 
-void ObjectMap::Carve(MappedObject& object) const {
-    if (free_discs_.empty()) return;
+void ObjectMap::Carve(MappedObject& object) const { CarveWith(object, free_discs_); }
+
+void ObjectMap::CarveWith(MappedObject& object,
+                          const std::vector<std::pair<Eigen::Vector2d, double>>& discs) {
+    if (discs.empty()) return;
     const std::vector<Eigen::Vector2d> hold = HullOf(object.observed_hull_m, object.observed);
-    const std::size_t before = object.region_m.size();
-    const double area_before = std::abs(geometry::SignedArea(object.region_m));
-    for (const auto& [center_m, radius_m] : free_discs_) {
+    const double reach_m = object.box.half_extent.norm();
+    bool cut = false;
+    for (const auto& [center_m, radius_m] : discs) {
+        if ((center_m - object.box.center_xy).norm() >= reach_m + radius_m) continue;  // apart
+        const double area_before = geometry::SignedArea(object.region_m);
         object.region_m = CutDisc(object.region_m, center_m, radius_m, hold);
+        cut = cut || geometry::SignedArea(object.region_m) < area_before;
     }
-    const double area_after = std::abs(geometry::SignedArea(object.region_m));
-    if (object.region_m.size() == before && area_after >= area_before) return;
+    if (!cut) return;
     object.box = LeastAreaBox(object.region_m, object.box.yaw_rad, object.box.z_min_m,
                               object.box.z_max_m);
 }
 
 void ObjectMap::AddFreeDisc(const Eigen::Vector2d& center_m, double radius_m) {
     free_discs_.emplace_back(center_m, radius_m);
-    for (MappedObject& object : objects_) Carve(object);
+    for (MappedObject& object : objects_) CarveWith(object, {free_discs_.back()});
 }
 
 std::vector<ConvexRegion> ObjectMap::Footprints(double height_m) const {

@@ -82,6 +82,9 @@ class ObjectMap {
     static MappedObject NewObject(const ObjectView& view);
     /// `object`'s region (and box) with every free disc cut off.
     void Carve(MappedObject& object) const;
+    /// The same with the given discs (centre, radius; map frame, m).
+    static void CarveWith(MappedObject& object,
+                          const std::vector<std::pair<Eigen::Vector2d, double>>& discs);
 
     ObjectMapConfig config_;
     std::vector<MappedObject> objects_;
