@@ -282,12 +282,8 @@ void Explorer::FreeDrivenPath(const geometry::Pose2& T_map_robot) {
         (last_route_m_.back() - T_map_robot.Translation()).norm() > kArrivedM) {
         return;
     }
-    for (std::size_t i = 0; i + 1 < last_route_m_.size(); ++i) {
-        const Eigen::Vector2d a = last_route_m_[i], d = last_route_m_[i + 1] - a;
-        const int steps = static_cast<int>(std::ceil(d.norm() / kStepM));
-        for (int k = 0; k <= steps; ++k) {
-            objects_.AddFreeDisc(a + (steps > 0 ? double(k) / steps : 0.0) * d, radius_m);
-        }
+    for (const Eigen::Vector2d& p : PointsAlong(last_route_m_, kStepM)) {
+        objects_.AddFreeDisc(p, radius_m);
     }
 }
 

@@ -1,5 +1,6 @@
 #include "mission/StandingRegion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -12,6 +13,20 @@ double TurningRadius(const control::RobotFootprint& f, double margin_m) {
     const double fx = std::abs(f.offset_x_m) + 0.5 * f.length_m;
     const double fy = std::abs(f.offset_y_m) + 0.5 * f.width_m;
     return std::hypot(fx, fy) + margin_m;
+}
+
+std::vector<Eigen::Vector2d> PointsAlong(const std::vector<Eigen::Vector2d>& polyline,
+                                         double step_m) {
+    std::vector<Eigen::Vector2d> out;
+    if (polyline.empty()) return out;
+    out.push_back(polyline.front());
+    for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+        const Eigen::Vector2d a = polyline[i], d = polyline[i + 1] - a;
+        const int steps = std::max(1, static_cast<int>(std::ceil(d.norm() / step_m)));
+        for (int k = 1; k < steps; ++k) out.push_back(a + (static_cast<double>(k) / steps) * d);
+        out.push_back(polyline[i + 1]);
+    }
+    return out;
 }
 
 geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "control/Footprint.hpp"
 #include "geometry/Polygon2.hpp"
 #include "geometry/Pose2.hpp"
@@ -11,6 +13,11 @@ namespace ariadne::mission {
 /// Radius of the disc the robot sweeps turning on the spot about its axle midpoint, grown by
 /// margin_m, m.
 double TurningRadius(const control::RobotFootprint& f, double margin_m);
+
+/// Points along the polyline no farther than step_m apart, both ends and every vertex
+/// included (each segment split evenly), m. Empty for an empty polyline.
+std::vector<Eigen::Vector2d> PointsAlong(const std::vector<Eigen::Vector2d>& polyline,
+                                         double step_m);
 
 /// The disc swept by the footprint turning about the robot origin (T_map_robot, map frame),
 /// grown by margin_m, as a CCW 16-gon (circumscribing the disc) with unseen edges.
