@@ -5,6 +5,7 @@ ariadne_add_library(geometry
     Transform3.cpp
     OrientedBox.cpp
     Polygon2.cpp
+    ConvexHull.cpp
     Scan3D.cpp
   DEPS
     Eigen3::Eigen

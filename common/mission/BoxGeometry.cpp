@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgproc.hpp>
+
+#include "geometry/ConvexHull.hpp"
 
 namespace ariadne::mission {
 namespace {
@@ -40,14 +41,6 @@ std::vector<Eigen::Vector2d> CornersOf(const geometry::OrientedBox& a,
     return corners;
 }
 
-cv::RotatedRect ToRotatedRect(const geometry::OrientedBox& box, const Eigen::Vector2d& origin) {
-    const Eigen::Vector2d c = box.center_xy - origin;
-    return cv::RotatedRect(cv::Point2f(static_cast<float>(c.x()), static_cast<float>(c.y())),
-                           cv::Size2f(static_cast<float>(2.0 * box.half_extent.x()),
-                                      static_cast<float>(2.0 * box.half_extent.y())),
-                           static_cast<float>(box.yaw_rad * 180.0 / 3.14159265358979323846));
-}
-
 }  // namespace
 
 geometry::OrientedBox LeastAreaBox(const std::vector<Eigen::Vector2d>& points, double yaw_hint_rad,
@@ -60,7 +53,7 @@ geometry::OrientedBox LeastAreaBox(const std::vector<Eigen::Vector2d>& points, d
     }
     geometry::OrientedBox best = BoundsAt(yaw_hint_rad, points, z_min_m, z_max_m);
     double best_area = geometry::FootprintArea(best);
-    const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
+    const std::vector<Eigen::Vector2d> hull = geometry::ConvexHull(points);
     if (hull.size() < 2) return best;
     for (std::size_t i = 0; i < hull.size(); ++i) {  // one side lies along a hull edge
         const Eigen::Vector2d d = hull[(i + 1) % hull.size()] - hull[i];
@@ -81,28 +74,6 @@ geometry::OrientedBox UnionInFrameOf(const geometry::OrientedBox& a,
 geometry::OrientedBox UnionBox(const geometry::OrientedBox& a, const geometry::OrientedBox& b) {
     return LeastAreaBox(CornersOf(a, b), a.yaw_rad, std::min(a.z_min_m, b.z_min_m),
                         std::max(a.z_max_m, b.z_max_m));
-}
-
-std::vector<Eigen::Vector2d> FootprintIntersection(const geometry::OrientedBox& a,
-                                                   const geometry::OrientedBox& b) {
-    std::vector<cv::Point2f> region;
-    const int kind = cv::rotatedRectangleIntersection(ToRotatedRect(a, a.center_xy),
-                                                      ToRotatedRect(b, a.center_xy), region);
-    std::vector<Eigen::Vector2d> out;
-    if (kind == cv::INTERSECT_NONE) return out;
-    for (const cv::Point2f& p : region) out.push_back(a.center_xy + Eigen::Vector2d(p.x, p.y));
-    return out;
-}
-
-std::optional<geometry::OrientedBox> IntersectionBox(const geometry::OrientedBox& a,
-                                                     const geometry::OrientedBox& b,
-                                                     const geometry::OrientedBox& hold) {
-    std::vector<Eigen::Vector2d> points = FootprintIntersection(a, b);
-    const double z_min = std::max(a.z_min_m, b.z_min_m), z_max = std::min(a.z_max_m, b.z_max_m);
-    if (points.size() < 3 || z_min > z_max) return std::nullopt;
-    for (const Eigen::Vector2d& c : geometry::FootprintCorners(hold)) points.push_back(c);
-    return LeastAreaBox(points, a.yaw_rad, std::min(z_min, hold.z_min_m),
-                        std::max(z_max, hold.z_max_m));
 }
 
 }  // namespace ariadne::mission

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "geometry/ConvexHull.hpp"
+
 namespace ariadne::mission {
 
 namespace {
@@ -25,7 +27,7 @@ ConvexRegion ClipHalfPlane(const ConvexRegion& region, const Eigen::Vector2d& n,
         if (dp >= 0.0) out.push_back(p);
         if ((dp >= 0.0) != (dq >= 0.0)) out.push_back(p + dp / (dp - dq) * (q - p));
     }
-    return out.size() >= 3 ? ConvexHull(std::move(out)) : ConvexRegion{};
+    return out.size() >= 3 ? geometry::ConvexHull(std::move(out)) : ConvexRegion{};
 }
 
 /// The point of segment [a, b] nearest to p.
@@ -39,32 +41,8 @@ Eigen::Vector2d NearestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d
 
 }  // namespace
 
-ConvexRegion ConvexHull(std::vector<Eigen::Vector2d> points) {
-    std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
-        return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-    });
-    points.erase(std::unique(points.begin(), points.end()), points.end());
-    if (points.size() < 3) return points;
-    const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a,
-                          const Eigen::Vector2d& b) {
-        return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-    };
-    std::vector<Eigen::Vector2d> hull(2 * points.size());
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < points.size(); ++i) {  // lower chain
-        while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-        hull[k++] = points[i];
-    }
-    for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
-        while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-        hull[k++] = points[i];
-    }
-    hull.resize(k - 1);
-    return hull;
-}
-
 ConvexRegion GrownHull(const std::vector<Eigen::Vector2d>& points, double margin_m) {
-    if (!(margin_m > 0.0)) return ConvexHull(points);
+    if (!(margin_m > 0.0)) return geometry::ConvexHull(points);
     constexpr int kSides = 8;
     const double r = margin_m / std::cos(std::numbers::pi / kSides);
     std::vector<Eigen::Vector2d> grown;
@@ -75,7 +53,7 @@ ConvexRegion GrownHull(const std::vector<Eigen::Vector2d>& points, double margin
             grown.push_back(p + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
         }
     }
-    return ConvexHull(std::move(grown));
+    return geometry::ConvexHull(std::move(grown));
 }
 
 ConvexRegion IntersectConvex(const ConvexRegion& a, const ConvexRegion& b) {
@@ -99,14 +77,13 @@ bool ContainsPoint(const ConvexRegion& region, const Eigen::Vector2d& p) {
 }
 
 ConvexRegion CutDisc(const ConvexRegion& region, const Eigen::Vector2d& center_m, double radius_m,
-                     const std::vector<Eigen::Vector2d>& hold) {
+                     const ConvexRegion& hold) {
     if (region.size() < 3) return region;
     // The cut is perpendicular to the direction from the centre to the nearest measured point
     // (or, with nothing measured, the region's nearest point): every measured point lies on the
     // kept side of it, since the nearest point of a convex set separates it from the centre.
-    const ConvexRegion held = ConvexHull(hold);
-    const ConvexRegion& towards = held.empty() ? region : held;
-    if (held.empty() && ContainsPoint(region, center_m)) return region;
+    const ConvexRegion& towards = hold.empty() ? region : hold;
+    if (hold.empty() && ContainsPoint(region, center_m)) return region;
     if (towards.size() >= 3 && ContainsPoint(towards, center_m)) return region;
     Eigen::Vector2d nearest = towards.front();
     for (std::size_t i = 0; i < towards.size(); ++i) {
@@ -118,7 +95,7 @@ ConvexRegion CutDisc(const ConvexRegion& region, const Eigen::Vector2d& center_m
     if (distance_m <= 0.0) return region;
     const Eigen::Vector2d n = (nearest - center_m) / distance_m;
     // Never past a measured point.
-    const double offset_m = held.empty() ? radius_m : std::min(radius_m, distance_m);
+    const double offset_m = hold.empty() ? radius_m : std::min(radius_m, distance_m);
     double lowest_m = std::numeric_limits<double>::infinity();  // the region's near side
     for (const Eigen::Vector2d& v : region) lowest_m = std::min(lowest_m, n.dot(v - center_m));
     if (offset_m <= lowest_m) return region;  // the disc does not reach into it this way

@@ -8,10 +8,6 @@ namespace ariadne::mission {
 /// A convex polygon of the floor plane as counter-clockwise vertices, m (fewer than 3: empty).
 using ConvexRegion = std::vector<Eigen::Vector2d>;
 
-/// The convex hull of the points (counter-clockwise, no repeated or collinear vertices;
-/// Andrew's monotone chain), m.
-ConvexRegion ConvexHull(std::vector<Eigen::Vector2d> points);
-
 /// The convex hull of the points grown by margin_m (each point replaced by the 8 corners of the
 /// octagon circumscribing its disc of radius margin_m), m.
 ConvexRegion GrownHull(const std::vector<Eigen::Vector2d>& points, double margin_m);
@@ -26,9 +22,9 @@ ConvexRegion IntersectConvex(const ConvexRegion& a, const ConvexRegion& b);
 /// the region's nearest point, and only for a centre outside the region) removes the side
 /// towards the centre up to the disc's tangent, or up to that nearest measured point if it lies
 /// nearer. The region itself when the disc does not reach into it that way or the centre lies
-/// inside `hold`'s hull.
+/// inside `hold`. `hold` is a convex hull (geometry::ConvexHull; fewer than 3 points allowed).
 ConvexRegion CutDisc(const ConvexRegion& region, const Eigen::Vector2d& center_m, double radius_m,
-                     const std::vector<Eigen::Vector2d>& hold);
+                     const ConvexRegion& hold);
 
 /// Whether p lies inside or on the convex region.
 bool ContainsPoint(const ConvexRegion& region, const Eigen::Vector2d& p);

@@ -9,11 +9,13 @@
 #include "control/Maneuver.hpp"
 #include "control/Rollout.hpp"
 #include "geometry/Angles.hpp"
+#include "geometry/ConvexHull.hpp"
 #include "mapping/LabeledUnion.hpp"
 #include "mapping/ScanMapping.hpp"
 #include "mission/Baselines.hpp"
-#include "mission/ManeuverCheck.hpp"
 #include "mission/BoxGeometry.hpp"
+#include "mission/ConvexRegion.hpp"
+#include "mission/ManeuverCheck.hpp"
 #include "mission/RouteCut.hpp"
 #include "mission/StandingRegion.hpp"
 #include "planning/CandidateSampler.hpp"
@@ -58,7 +60,7 @@ std::vector<Eigen::Vector2d> ReturnsHull(const geometry::Scan3D& scan,
                                                      static_cast<int>(cell % per_slice));
         points.push_back(p.head<2>());
     }
-    return GrownHull(ConvexHull(std::move(points)), margin_m);
+    return GrownHull(geometry::ConvexHull(std::move(points)), margin_m);
 }
 
 std::vector<ObjectView> ViewsInMap(const geometry::Scan3D& scan,
@@ -314,7 +316,8 @@ void Explorer::Plan(ScanCycleResult& result) {
     }
     planning::PlanningConfig planning = config_.planning;
     planning.seed = planning::DeriveSeed(config_.seed, scans_);
-    const ManeuverCheck maneuvers(Scene(result.T_map_robot), config_.rollout, config_.maneuver);
+    const auto scene = Scene(result.T_map_robot);
+    const ManeuverCheck maneuvers(scene, config_.rollout, config_.maneuver);
     const planning::ReachabilityCheck check = maneuvers.AsReachability();
     result.plan = planning::PlanNextBestView(input, planning, check);
     switch (config_.planner) {
@@ -340,7 +343,7 @@ void Explorer::Plan(ScanCycleResult& result) {
         CutRoute(result.T_map_robot, config_.route_cut, leg_check, &result.choice);
         AddTurnsOnTheSpot(maneuvers, result.T_map_robot, &result.choice);
     } else if (result.plan.status == planning::PlanStatus::kNoReachableView) {
-        BackOffIfTrapped(result);
+        BackOffIfTrapped(*scene, result);
     }
     if (!result.choice.has_view) {
         result.finished = true;
@@ -350,12 +353,11 @@ void Explorer::Plan(ScanCycleResult& result) {
 
 // No view is reachable: if that is because the robot stands touching something, back up out
 // of it (reverse), scan there and plan again (BackOff.hpp).
-void Explorer::BackOffIfTrapped(ScanCycleResult& result) {
+void Explorer::BackOffIfTrapped(const control::CollisionScene& scene, ScanCycleResult& result) {
     // After a drive that did not arrive (a collision the map did not predict) the map and the
     // world disagree here: a back-up checked on that map may hit the same unmapped obstacle.
     if (back_offs_in_a_row_ >= config_.back_off.max_in_a_row || stalled_drives_ > 0) return;
-    const auto scene = Scene(result.T_map_robot);
-    const BackOffPlan b = PlanBackOff(config_.back_off, config_.rollout, *scene, result.T_map_robot);
+    const BackOffPlan b = PlanBackOff(config_.back_off, config_.rollout, scene, result.T_map_robot);
     if (!b.T_map_goal) return;
     ++back_offs_in_a_row_;
     result.choice = ViewChoice{};

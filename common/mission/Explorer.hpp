@@ -94,7 +94,8 @@ class Explorer {
 
   private:
     void Plan(ScanCycleResult& result);
-    void BackOffIfTrapped(ScanCycleResult& result);
+    /// `scene`: the plan's collision scene at the robot (Scene).
+    void BackOffIfTrapped(const control::CollisionScene& scene, ScanCycleResult& result);
     std::vector<geometry::OrientedBox> ObstacleBoxes() const;
     /// The collision scene at T_map_robot: boxes, the slice polygon holding the robot, returns.
     std::shared_ptr<const control::CollisionScene> Scene(const geometry::Pose2& T_map_robot) const;

@@ -1,11 +1,12 @@
 #include "mission/ObjectMap.hpp"
 
-#include "geometry/Polygon2.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
+
+#include "geometry/ConvexHull.hpp"
+#include "geometry/Polygon2.hpp"
 
 namespace ariadne::mission {
 
@@ -34,7 +35,7 @@ namespace {
 
 std::vector<Eigen::Vector2d> CornersOf(const geometry::OrientedBox& box) {
     const auto corners = geometry::FootprintCorners(box);
-    return ConvexHull({corners.begin(), corners.end()});
+    return geometry::ConvexHull({corners.begin(), corners.end()});
 }
 
 /// The hull, or the box's corners where there is none.
@@ -55,7 +56,7 @@ std::optional<MappedObject> ObjectMap::Merged(const MappedObject& kept,
     std::vector<Eigen::Vector2d> hull = HullOf(kept.observed_hull_m, kept.observed);
     const std::vector<Eigen::Vector2d> seen = HullOf(view.observed_hull_m, view.observed);
     hull.insert(hull.end(), seen.begin(), seen.end());
-    out.observed_hull_m = ConvexHull(std::move(hull));
+    out.observed_hull_m = geometry::ConvexHull(std::move(hull));
     const double seen_z_min = std::min(kept.observed.z_min_m, view.observed.z_min_m);
     const double seen_z_max = std::max(kept.observed.z_max_m, view.observed.z_max_m);
     out.observed = LeastAreaBox(out.observed_hull_m, kept.observed.yaw_rad, seen_z_min, seen_z_max);
@@ -77,7 +78,7 @@ std::optional<MappedObject> ObjectMap::Merged(const MappedObject& kept,
         z_min = std::min(kept.box.z_min_m, view.bound.z_min_m);
         z_max = std::max(kept.box.z_max_m, view.bound.z_max_m);
     }
-    out.region_m = ConvexHull(std::move(both));
+    out.region_m = geometry::ConvexHull(std::move(both));
     out.box = LeastAreaBox(out.region_m, kept.box.yaw_rad, std::min(z_min, seen_z_min),
                            std::max(z_max, seen_z_max));
     if (2.0 * out.box.half_extent.maxCoeff() > config_.max_merged_extent_m) return std::nullopt;
@@ -89,7 +90,7 @@ MappedObject ObjectMap::NewObject(const ObjectView& view) {
     MappedObject o{view.bound, view.observed, HullOf(view.observed_hull_m, view.observed), {}, 1};
     ConvexRegion region = CornersOf(view.bound);
     region.insert(region.end(), o.observed_hull_m.begin(), o.observed_hull_m.end());
-    o.region_m = ConvexHull(std::move(region));
+    o.region_m = geometry::ConvexHull(std::move(region));
     o.box = LeastAreaBox(o.region_m, view.bound.yaw_rad, view.bound.z_min_m, view.bound.z_max_m);
     return o;
 }

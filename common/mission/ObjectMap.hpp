@@ -44,13 +44,12 @@ struct MappedObject {
 /// The 3D objects of every scan in the map frame (docs/algorithms.md, "Object map"). A new view
 /// whose bound overlaps a kept object (footprint overlap of at least merge_overlap_ratio of the
 /// smaller footprint, and overlapping in z) is merged. The object lies inside every view's
-/// bound, and every view's returns are part of it, so the kept box becomes the least-area box
-/// holding the overlap of the two bounds and the hull of all returns seen so far
-/// (IntersectionBox): a view
-/// from the side removes what a view from the front could not rule out behind the object. Where
-/// the bounds do not overlap (the views contradict each other) the box holds both (UnionBox). A
-/// merge that would exceed max_merged_extent_m is refused (both stay). Objects are never
-/// removed: the robot must avoid everything any scan saw.
+/// bound, and every view's returns are part of it, so the kept region becomes the hull of the
+/// overlap of the region with the new bound and of all returns seen so far, and the box its
+/// least-area box: a view from the side removes what a view from the front could not rule out
+/// behind the object. Where the bound misses the region and the box (the views contradict each
+/// other) the region holds both. A merge that would exceed max_merged_extent_m is refused
+/// (both stay). Free discs cut what no scan could rule out; objects are never removed.
 class ObjectMap {
   public:
     explicit ObjectMap(const ObjectMapConfig& config = {}) : config_(config) {}

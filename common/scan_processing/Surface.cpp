@@ -5,33 +5,10 @@
 #include <limits>
 
 #include "geometry/Angles.hpp"
+#include "geometry/ConvexHull.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
-
-double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Andrew's monotone chain; counter-clockwise, without repeated first vertex.
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
-    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
-    if (pts.size() < 3) return pts;
-    std::vector<Eigen::Vector2d> hull(2 * pts.size());
-    std::size_t k = 0;
-    for (const auto& p : pts) {
-        while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
-        hull[k++] = p;
-    }
-    for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-        while (k >= lower && Cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
-        hull[k++] = pts[i];
-    }
-    hull.resize(k - 1);
-    return hull;
-}
 
 double PolygonArea(const std::vector<Eigen::Vector2d>& ring) {
     double twice = 0.0;
@@ -114,7 +91,7 @@ void Measure(Surface& s, const std::vector<SliceLine>& lines) {
     s.half_extent_minor_m = 0.5 * (hi.y() - lo.y());
     const Eigen::Vector2d mid = 0.5 * (lo + hi);
     s.center_m = s.centroid_m + mid.x() * s.major_axis + mid.y() * s.minor_axis;
-    const auto hull = ConvexHull(uv);
+    const auto hull = geometry::ConvexHull(uv);
     s.area_m2 = PolygonArea(hull);
     s.outline.reserve(hull.size());
     for (const auto& q : hull)

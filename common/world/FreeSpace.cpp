@@ -4,6 +4,7 @@
 #include <cmath>
 #include <polyclipping/clipper.hpp>
 
+#include "geometry/ConvexHull.hpp"
 #include "world/Solids.hpp"
 #include "world/WorldBuilder.hpp"
 
@@ -67,7 +68,7 @@ void AddMeshCuts(const World& world, const WorldObject& object, const FreeSpaceC
         const auto& tri = m.triangles[t];
         auto xy = TriangleInBand({m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]}, c);
         if (xy.empty()) continue;
-        const cl::Path hull = ToPath(ConvexHull(xy));
+        const cl::Path hull = ToPath(geometry::ConvexHull(xy));
         if (hull.empty()) continue;
         if (hull.size() >= 3) areas.push_back(hull);
         // The outline widened on both sides: vertical faces project onto lines without area.

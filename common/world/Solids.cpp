@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "geometry/ConvexHull.hpp"
+
 namespace ariadne::world {
 namespace {
 
@@ -18,10 +20,6 @@ Eigen::Vector2d InBoxFrame(const geometry::OrientedBox& box, const Eigen::Vector
 
 bool ZOverlap(double a_min, double a_max, double b_min, double b_max) {
     return a_min <= b_max && b_min <= a_max;
-}
-
-double Cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
 // Projects the triangle and the box onto an axis; true when the intervals are disjoint.
@@ -130,34 +128,13 @@ geometry::Ring2 CirclePolygon(const Eigen::Vector2d& center_xy, double radius_m,
     return ring;
 }
 
-geometry::Ring2 ConvexHull(std::vector<Eigen::Vector2d> points) {
-    // Andrew's monotone chain.
-    std::sort(points.begin(), points.end(), [](const auto& p, const auto& q) {
-        return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-    });
-    points.erase(std::unique(points.begin(), points.end()), points.end());
-    if (points.size() < 3) return points;
-    geometry::Ring2 hull(2 * points.size());
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        while (k >= 2 && Cross2(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-        hull[k++] = points[i];
-    }
-    for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
-        while (k >= lower && Cross2(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0) --k;
-        hull[k++] = points[i - 1];
-    }
-    hull.resize(k - 1);
-    return hull;
-}
-
 geometry::OrientedBox MinAreaBox(const std::vector<Eigen::Vector2d>& points, double z_min_m,
                                  double z_max_m) {
     geometry::OrientedBox best;
     best.z_min_m = z_min_m;
     best.z_max_m = z_max_m;
     if (points.empty()) return best;
-    const geometry::Ring2 hull = ConvexHull(points);
+    const geometry::Ring2 hull = geometry::ConvexHull(points);
     if (hull.size() < 3) {
         Eigen::Vector2d lo = points.front(), hi = points.front();
         for (const auto& p : points) {

@@ -39,7 +39,5 @@ geometry::Ring2 CirclePolygon(const Eigen::Vector2d& center_xy, double radius_m,
 geometry::OrientedBox MinAreaBox(const std::vector<Eigen::Vector2d>& points, double z_min_m,
                                  double z_max_m);
 
-/// Convex hull, counter-clockwise, without collinear points.
-geometry::Ring2 ConvexHull(std::vector<Eigen::Vector2d> points);
 
 }  // namespace ariadne::world

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/ConvexHull.hpp"
 #include "geometry/Polygon2.hpp"
 
 namespace ariadne::mission {
@@ -28,32 +29,7 @@ bool InsideWithin(const ConvexRegion& r, const Eigen::Vector2d& p, double tol_m)
     return true;
 }
 
-TEST(ConvexHull, HoldsEveryPointIsConvexAndCounterClockwiseFromManyRandomSets) {
-    std::mt19937 rng(11);
-    std::normal_distribution<double> n(0.0, 1.0);
-    for (int round = 0; round < 200; ++round) {
-        std::vector<Eigen::Vector2d> points;
-        const int count = 3 + round % 40;
-        for (int i = 0; i < count; ++i) points.push_back({n(rng), 0.3 * n(rng)});
-        points.push_back(points.front());  // a repeated point
-        const ConvexRegion hull = ConvexHull(points);
-        ASSERT_GE(hull.size(), 3u);
-        EXPECT_GT(Area(hull), 0.0);
-        for (std::size_t i = 0; i < hull.size(); ++i) {  // strictly convex turns
-            const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()],
-                                  c = hull[(i + 2) % hull.size()];
-            EXPECT_GT((b - a).x() * (c - b).y() - (b - a).y() * (c - b).x(), 0.0);
-        }
-        for (const Eigen::Vector2d& p : points) {
-            // Inside up to rounding: move the point a hair towards the centroid.
-            Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-            for (const auto& h : hull) centroid += h / static_cast<double>(hull.size());
-            EXPECT_TRUE(ContainsPoint(hull, p + 1e-9 * (centroid - p)));
-        }
-    }
-}
-
-TEST(ConvexHull, GrownHullOfASquareIsTheSquareGrownByTheMargin) {
+TEST(GrownHull, OfASquareIsTheSquareGrownByTheMargin) {
     const ConvexRegion grown = GrownHull(Square(0, 0, 1, 1), 0.1);
     // The octagons circumscribe the discs: between the rounded (1.2^2 - (4 - pi) 0.01) and the
     // square (1.44) grown by 0.1.
@@ -85,12 +61,12 @@ TEST(CutDisc, RemovesTheCapTheDiscReachesButKeepsWhatWasMeasured) {
     EXPECT_NEAR(Area(held), 1.9 * 2.0, 1e-12);
     // A robot standing inside what the box could not rule out, its returns at x > 2.5: the
     // box is cut to x >= 2.0 + 0.5.
-    const ConvexRegion inside = CutDisc(box, {2.0, 0.0}, 0.5, {{2.6, -0.9}, {2.6, 0.9}, {3, 0}});
+    const ConvexRegion inside = CutDisc(box, {2.0, 0.0}, 0.5, geometry::ConvexHull({{2.6, -0.9}, {2.6, 0.9}, {3, 0}}));
     EXPECT_NEAR(Area(inside), 0.5 * 2.0, 1e-12);
     // Out of reach, the centre inside without returns, or inside the returns: unchanged.
     EXPECT_NEAR(Area(CutDisc(box, {0.0, 0.0}, 0.5, {})), 4.0, 1e-12);
     EXPECT_NEAR(Area(CutDisc(box, {2.0, 0.0}, 0.5, {})), 4.0, 1e-12);
-    EXPECT_NEAR(Area(CutDisc(box, {2.0, 0.0}, 0.5, {{1.5, -1}, {2.5, -1}, {2, 1}})), 4.0, 1e-12);
+    EXPECT_NEAR(Area(CutDisc(box, {2.0, 0.0}, 0.5, geometry::ConvexHull({{1.5, -1}, {2.5, -1}, {2, 1}}))), 4.0, 1e-12);
 }
 
 TEST(CutDisc, NoPointOfTheDiscStaysInsideAndMeasuredPointsStayFromManyRandomCases) {
@@ -99,7 +75,7 @@ TEST(CutDisc, NoPointOfTheDiscStaysInsideAndMeasuredPointsStayFromManyRandomCase
     for (int round = 0; round < 300; ++round) {
         std::vector<Eigen::Vector2d> points;
         for (int i = 0; i < 12; ++i) points.push_back({u(rng), u(rng)});
-        const ConvexRegion region = ConvexHull(points);
+        const ConvexRegion region = geometry::ConvexHull(points);
         const Eigen::Vector2d c(2.0 * u(rng), 2.0 * u(rng));
         const double r = 0.2 + 0.5 * (u(rng) + 1.0);
         if (ContainsPoint(region, c)) continue;

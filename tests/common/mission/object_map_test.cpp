@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/ConvexHull.hpp"
 #include "mission/MissionConfig.hpp"
 #include "mission/ObjectMap.hpp"
 
@@ -218,7 +219,7 @@ TEST(ObjectMap, TheHullOfTheReturnsKeepsAnObjectSeenAtOtherHeadingsTightFromMany
             const geometry::OrientedBox observed = LeastAreaBox(seen, 0.0, 0.0, 0.9);
             geometry::OrientedBox bound = observed;
             bound.half_extent += Eigen::Vector2d(0.4, 0.4);
-            map.AddScanObjects({{bound, observed, ConvexHull(seen), false}});
+            map.AddScanObjects({{bound, observed, geometry::ConvexHull(seen), false}});
             boxes_of_boxes = v == 0 ? observed : UnionBox(boxes_of_boxes, observed);
         }
         ASSERT_EQ(map.objects().size(), 1U);
