@@ -121,7 +121,8 @@ nlohmann::json ToJson(const ScanProcessingResult& r, const ExportConfig& config)
     out["statistics"] = StatsJson(r);
     out["floor"] = FloorJson(r.floor);
     out["ceiling"] = {{"found", r.classification.ceiling_found},
-                      {"z_m", r.classification.ceiling_z_m}};
+                      {"z_m", r.classification.ceiling_z_m},
+                      {"assumed", r.classification.ceiling_assumed}};
     out["surfaces"] = json::array();
     for (std::size_t i = 0; i < r.surfaces.size(); ++i)
         out["surfaces"].push_back(SurfaceJson(r.surfaces[i], int(i)));
@@ -200,7 +201,9 @@ std::vector<std::string> Summarize(const ScanProcessingResult& r) {
     for (const WallGroup& g : r.classification.groups) walls += g.is_wall ? 1 : 0;
     std::snprintf(buf, sizeof buf, "ceiling: %s; walls: %d",
                   r.classification.ceiling_found
-                      ? (std::to_string(r.classification.ceiling_z_m) + " m").c_str()
+                      ? (std::to_string(r.classification.ceiling_z_m) +
+                         (r.classification.ceiling_assumed ? " m (assumed)" : " m"))
+                            .c_str()
                       : "not found",
                   walls);
     lines.emplace_back(buf);

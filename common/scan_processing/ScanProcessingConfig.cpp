@@ -28,6 +28,11 @@ class Checker {
         if (!(std::isfinite(value) && value >= 0.0 && value <= 1.0))
             errors_.push_back(std::string(field) + " must be in [0, 1]");
     }
+    void NaNOrAtLeast(double value, double min, const char* field, const char* min_field) {
+        if (!std::isnan(value) && !(std::isfinite(value) && value >= min)) {
+            errors_.push_back(std::string(field) + " must be NaN (none) or >= " + min_field);
+        }
+    }
     void AtLeast(int value, int min, const char* field) {
         if (value < min)
             errors_.push_back(std::string(field) + " must be >= " + std::to_string(min));
@@ -86,7 +91,8 @@ void CheckClassification(const ClassificationConfig& c, Checker& check) {
     check.Positive(c.wall_fov_min_top_m, "classification.wall_fov_min_top_m");
     check.AtLeast(c.fov_top_slices, 1, "classification.fov_top_slices");
     check.Positive(c.wall_fov_top_gap_m, "classification.wall_fov_top_gap_m");
-}
+    check.NaNOrAtLeast(c.assumed_ceiling_z_m, c.ceiling_min_z_m, "classification.assumed_ceiling_z_m",
+                       "classification.ceiling_min_z_m");}
 
 void CheckSegmentation(const SegmentationConfig& c, Checker& check) {
     check.NonNegative(c.floor_band_m, "segmentation.floor_band_m");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ struct ClassificationConfig {
     int fov_top_slices = 3;  ///< rule 4: lines within this many slices of the last one
     double wall_fov_top_gap_m =
         0.15;  ///< rule 4: and its top within this of the field of view's top over its extent, m
+    /// The ceiling height to take when no surface of the scan is ceiling (level frame, m; NaN:
+    /// none). A scan close in front of a wall sees too little ceiling to fit a surface, yet the
+    /// ceiling it saw through a door must still fall in the ceiling band (the mission sets it from
+    /// the nearest earlier scan that found one).
+    double assumed_ceiling_z_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Grouping the unexplained points into objects and fitting their boxes (level frame).

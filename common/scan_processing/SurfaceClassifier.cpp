@@ -190,6 +190,11 @@ ClassificationResult ClassifySurfaces(std::vector<Surface>& surfaces, const Fiel
                                       const ClassificationConfig& config) {
     ClassificationResult result;
     ClassifyHorizontal(surfaces, config, result);
+    if (!result.ceiling_found && std::isfinite(config.assumed_ceiling_z_m)) {
+        result.ceiling_found = true;
+        result.ceiling_assumed = true;
+        result.ceiling_z_m = config.assumed_ceiling_z_m;
+    }
     for (auto& members : GroupCoplanarVertical(surfaces, config)) {
         WallGroup group = DescribeGroup(surfaces, std::move(members));
         ApplyWallRules(group, result, fov, config);

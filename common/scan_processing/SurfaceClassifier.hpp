@@ -33,12 +33,13 @@ struct WallGroup {
 struct ClassificationResult {
     bool ceiling_found = false;
     double ceiling_z_m = 0.0;       ///< height of the best supported ceiling surface, m
+    bool ceiling_assumed = false;   ///< no surface was ceiling: ceiling_z_m is assumed_ceiling_z_m
     std::vector<WallGroup> groups;  ///< every coplanar vertical group, walls and others
 };
 
 /// Sets surface_class and wall_group of every surface (level frame):
 /// floor: horizontal, facing up, within floor_max_abs_z_m of z = 0;
-/// ceiling: horizontal, facing down, above ceiling_min_z_m;
+/// ceiling: horizontal, facing down, above ceiling_min_z_m (none: assumed_ceiling_z_m, if set);
 /// wall: member of a coplanar vertical group that (1) reaches within wall_ceiling_gap_m of the
 /// ceiling and is at least wall_min_height_m tall, or (2) reaches above wall_min_top_m and is at
 /// least wall_min_height_tall_m tall, or (3) is at least wall_min_length_m long and reaches above

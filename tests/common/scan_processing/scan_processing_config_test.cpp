@@ -29,5 +29,19 @@ TEST(ScanProcessingConfig, EveryBrokenFieldIsNamed) {
     EXPECT_EQ(errors[5], "reduction.voxel_size_m must be >= 0");
 }
 
+TEST(ScanProcessingConfig, AnAssumedCeilingIsNoneOrAboveTheCeilingMinimum) {
+    ScanProcessingConfig c;
+    c.classification.assumed_ceiling_z_m = 2.8;
+    EXPECT_TRUE(Validate(c).empty());
+    for (double bad : {1.0, -2.8, static_cast<double>(INFINITY)}) {
+        c.classification.assumed_ceiling_z_m = bad;
+        const auto errors = Validate(c);
+        ASSERT_EQ(errors.size(), 1u) << bad;
+        EXPECT_EQ(errors[0],
+                  "classification.assumed_ceiling_z_m must be NaN (none) or >= "
+                  "classification.ceiling_min_z_m");
+    }
+}
+
 }  // namespace
 }  // namespace ariadne::scan_processing

@@ -113,6 +113,30 @@ TEST(SurfaceClassifier, RulesWithoutCeiling) {
                 0.37, 0.01);
 }
 
+TEST(SurfaceClassifier, AnAssumedCeilingStandsInOnlyWhenNoneIsFound) {
+    // A 1 m wide panel from 1.9 to 2.7 m, 6 m away (the field of view passes far above it): no
+    // rule without a ceiling makes it a wall; with the ceiling at 2.8 m, rule 1 does.
+    std::vector<SliceLine> lines;
+    std::vector<Surface> surfaces = {Front(6.0, 0.0, 1.0, 1.9, 2.7, lines)};
+    ClassificationConfig config;
+    const ClassificationResult none = ClassifySurfaces(surfaces, Fov(), config);
+    EXPECT_FALSE(none.ceiling_found);
+    EXPECT_EQ(surfaces[0].surface_class, SurfaceClass::kOther);
+
+    config.assumed_ceiling_z_m = 2.8;
+    const ClassificationResult assumed = ClassifySurfaces(surfaces, Fov(), config);
+    ASSERT_TRUE(assumed.ceiling_found);
+    EXPECT_TRUE(assumed.ceiling_assumed);
+    EXPECT_DOUBLE_EQ(assumed.ceiling_z_m, 2.8);
+    EXPECT_EQ(surfaces[0].surface_class, SurfaceClass::kWall);
+
+    surfaces.push_back(Ceiling(lines));  // a ceiling of its own at 2.7 m wins
+    const ClassificationResult found = ClassifySurfaces(surfaces, Fov(), config);
+    ASSERT_TRUE(found.ceiling_found);
+    EXPECT_FALSE(found.ceiling_assumed);
+    EXPECT_NEAR(found.ceiling_z_m, 2.7, 1e-9);
+}
+
 TEST(SurfaceClassifier, FieldOfViewTopFollowsTheLastFan) {
     const FieldOfViewTop fov = Fov();
     // Origin of the last slice (pitch 60 deg): mount (0.15, 0, 0.80) + 5 cm optical offset.
