@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
     int objects = mission_defaults.objects_as_obstacles ? 1 : 0;
     double path_radius = mission_defaults.driven_path_free_radius_m;
     int turns = mission_defaults.maneuver.turn_first ? 1 : 0;
+    int ceiling = mission_defaults.ceiling_from_earlier_scans ? 1 : 0;
+    double walls_m = mission_defaults.mapped_structure.tolerance_m;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
         else if (key == "--objects") objects = std::atoi(value.c_str());
         else if (key == "--path-radius") path_radius = std::atof(value.c_str());
         else if (key == "--turns") turns = std::atoi(value.c_str());
+        else if (key == "--ceiling") ceiling = std::atoi(value.c_str());
+        else if (key == "--walls") walls_m = std::atof(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -116,6 +120,8 @@ int main(int argc, char** argv) {
                 config.mission.objects_as_obstacles = objects != 0;
                 config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns != 0;
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;
+                config.mission.ceiling_from_earlier_scans = ceiling != 0;
+                config.mission.mapped_structure.tolerance_m = walls_m;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =

@@ -4,6 +4,7 @@ ariadne_add_library(mission
     BoxGeometry.cpp
     ConvexRegion.cpp
     ObjectMap.cpp
+    MappedStructure.cpp
     BackOff.cpp
     RouteCut.cpp
     ReturnObstacles.cpp

@@ -16,6 +16,7 @@
 #include "mission/BoxGeometry.hpp"
 #include "mission/ConvexRegion.hpp"
 #include "mission/ManeuverCheck.hpp"
+#include "mission/MappedStructure.hpp"
 #include "mission/RouteCut.hpp"
 #include "mission/StandingRegion.hpp"
 #include "planning/CandidateSampler.hpp"
@@ -47,10 +48,10 @@ geometry::OrientedBox LevelToMap(geometry::OrientedBox b, const Eigen::Isometry3
     return b;
 }
 
-/// The footprint hull of an object's returns in the map frame, grown by margin_m.
-std::vector<Eigen::Vector2d> ReturnsHull(const geometry::Scan3D& scan,
-                                         const scan_processing::SegmentedObject& o,
-                                         const Eigen::Isometry3d& T_map_robot, double margin_m) {
+/// The footprint of an object's returns in the map frame.
+std::vector<Eigen::Vector2d> ReturnsInMap(const geometry::Scan3D& scan,
+                                          const scan_processing::SegmentedObject& o,
+                                          const Eigen::Isometry3d& T_map_robot) {
     const auto per_slice = static_cast<std::uint32_t>(scan.geometry.points_per_slice);
     std::vector<Eigen::Vector2d> points;
     points.reserve(o.cells.size());
@@ -60,22 +61,31 @@ std::vector<Eigen::Vector2d> ReturnsHull(const geometry::Scan3D& scan,
                                                      static_cast<int>(cell % per_slice));
         points.push_back(p.head<2>());
     }
-    return GrownHull(geometry::ConvexHull(std::move(points)), margin_m);
+    return points;
 }
 
+/// The scan's objects as views in the map frame, with the hull of their returns grown by
+/// margin_m; objects whose returns lie on the map's seen edges (`walls`, MappedStructure) are
+/// left out and counted in `on_walls`.
 std::vector<ObjectView> ViewsInMap(const geometry::Scan3D& scan,
                                    const scan_processing::ScanProcessingResult& r,
-                                   const Eigen::Isometry3d& T_map_robot, double margin_m) {
+                                   const Eigen::Isometry3d& T_map_robot, double margin_m,
+                                   const SeenEdges* walls, double min_share,
+                                   std::size_t& on_walls) {
     const Eigen::Isometry3d T_map_level = T_map_robot * r.floor.T_level_robot.inverse();
     std::vector<ObjectView> out;
-    for (const scan_processing::SegmentedObject& o : r.objects) {
+    const auto add = [&](const scan_processing::SegmentedObject& o, bool refine_only) {
+        std::vector<Eigen::Vector2d> returns = ReturnsInMap(scan, o, T_map_robot);
+        if (walls && walls->ShareOn(returns) >= min_share) {
+            ++on_walls;
+            return;
+        }
         out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level),
-                       ReturnsHull(scan, o, T_map_robot, margin_m), false});
-    }
-    for (const scan_processing::SegmentedObject& o : r.far_objects) {
-        out.push_back({LevelToMap(o.box, T_map_level), LevelToMap(o.observed_box, T_map_level),
-                       ReturnsHull(scan, o, T_map_robot, margin_m), true});
-    }
+                       GrownHull(geometry::ConvexHull(std::move(returns)), margin_m),
+                       refine_only});
+    };
+    for (const scan_processing::SegmentedObject& o : r.objects) add(o, false);
+    for (const scan_processing::SegmentedObject& o : r.far_objects) add(o, true);
     return out;
 }
 
@@ -177,13 +187,27 @@ void AddTurnsOnTheSpot(const ManeuverCheck& check, const geometry::Pose2& T_map_
     choice->goals = std::move(goals);
 }
 
+scan_processing::ScanProcessingConfig Explorer::ProcessingConfigAt(
+    const geometry::Pose2& T_map_robot) const {
+    scan_processing::ScanProcessingConfig config = config_.scan_processing;
+    if (!config_.ceiling_from_earlier_scans || ceilings_m_.empty()) return config;
+    const Eigen::Vector2d xy = T_map_robot.Translation();
+    const auto nearest = std::min_element(
+        ceilings_m_.begin(), ceilings_m_.end(), [&](const auto& a, const auto& b) {
+            return (a.template head<2>() - xy).squaredNorm() <
+                   (b.template head<2>() - xy).squaredNorm();
+        });
+    config.classification.assumed_ceiling_z_m = nearest->z();
+    return config;
+}
+
 ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     ScanCycleResult result;
     result.scan_index = scans_;
     result.T_odom_robot = scan.T_odom_robot;
     auto t0 = Clock::now();
-    const scan_processing::ScanProcessingResult processed =
-        scan_processing::ProcessScan(scan, config_.scan_processing);
+    const scan_processing::ScanProcessingResult processed = scan_processing::ProcessScan(
+        scan, ProcessingConfigAt(geometry::Compose(T_map_odom_, scan.T_odom_robot)));
     result.times.processing_ms = MsSince(t0);
     if (!processed.ok) {
         result.error = "scan processing: " + (processed.errors.empty() ? std::string("failed")
@@ -202,6 +226,11 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     }
     result.T_map_odom = T_map_odom_;
     result.times.registration_ms = MsSince(t0);
+    const auto& found = processed.classification;
+    if (found.ceiling_found && !found.ceiling_assumed) {
+        const Eigen::Vector2d xy = result.T_map_robot.Translation();
+        ceilings_m_.emplace_back(xy.x(), xy.y(), found.ceiling_z_m);
+    }
 
     // Mapping: slices of the registered cloud, merged polygon by polygon; objects in the map.
     t0 = Clock::now();
@@ -226,8 +255,13 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                                            config_.standing_footprint_margin_m));
     }
     FreeDrivenPath(result.T_map_robot);
+    std::optional<SeenEdges> walls;
+    if (config_.mapped_structure.tolerance_m >= 0.0 && !map_.slices().empty())
+        walls.emplace(map_.slices().front().data(), config_.mapped_structure.tolerance_m);
     const auto views = ViewsInMap(scan, processed, result.registration.T_map_robot,
-                                  config_.scan_processing.segmentation.box_margin_m);
+                                  config_.scan_processing.segmentation.box_margin_m,
+                                  walls ? &*walls : nullptr, config_.mapped_structure.min_share,
+                                  result.objects_on_walls);
     result.objects_in_scan = views.size();
     result.objects_merged = objects_.AddScanObjects(views);
     result.objects_total = objects_.objects().size();

@@ -52,7 +52,8 @@ struct ScanCycleResult {
     geometry::Pose2 T_map_robot;    ///< registered pose
     geometry::Pose2 T_map_odom;     ///< correction after this scan: T_map_robot * T_odom_robot^-1
     registration::ScanRegistration registration;
-    std::size_t objects_in_scan = 0;
+    std::size_t objects_in_scan = 0;   ///< the scan's objects that entered the object map
+    std::size_t objects_on_walls = 0;  ///< the scan's objects on the map's seen edges (left out)
     std::size_t objects_merged = 0;
     std::size_t objects_total = 0;
     std::vector<mapping::MergeStats> merges;  ///< one per map slice
@@ -103,6 +104,9 @@ class Explorer {
     /// Cuts the route driven since the last scan off the objects (driven_path_free_radius_m),
     /// when the robot arrived at its end.
     void FreeDrivenPath(const geometry::Pose2& T_map_robot);
+    /// The scan processing config for a scan taken at about T_map_robot: with the ceiling of the
+    /// nearest earlier scan that found one assumed (ceiling_from_earlier_scans).
+    scan_processing::ScanProcessingConfig ProcessingConfigAt(const geometry::Pose2& T_map_robot) const;
 
     MissionConfig config_;
     registration::ScanRegistrar registrar_;
@@ -119,6 +123,7 @@ class Explorer {
     planning::UnresolvedTargets unresolved_;          // unseen points views failed to resolve
     std::optional<geometry::Pose2> aimed_view_;       // the last nbv view with its targets
     std::vector<Eigen::Vector2d> aimed_targets_m_;
+    std::vector<Eigen::Vector3d> ceilings_m_;  // (x, y) of each scan that found a ceiling, its z
 };
 
 /// The mission's collision scene at T_map_robot: `boxes` inside the polygon of `first_slice`

@@ -11,6 +11,7 @@
 #include "control/Rollout.hpp"
 #include "mapping/MappingConfig.hpp"
 #include "mission/BackOff.hpp"
+#include "mission/MappedStructure.hpp"
 #include "mission/ReturnObstacles.hpp"
 #include "mission/RouteCutConfig.hpp"
 #include "planning/PlanningConfig.hpp"
@@ -98,6 +99,15 @@ struct MissionConfig {
     /// Door jambs' boxes grown into a door the robot had come through locked it in the room
     /// (office_floor, docs/mission.md).
     double driven_path_free_radius_m = 0.27;
+    /// A scan that finds no ceiling surface takes the ceiling of the nearest earlier scan that
+    /// found one (ClassificationConfig::assumed_ceiling_z_m), so that the ceiling returns it saw
+    /// through a door fall in the ceiling band. office_floor (seed 2): a scan 0.7 m in front of a
+    /// wall found none, and the corridor's ceiling seen through the door, chained to the far
+    /// wall's foot, became an 8 m object across the corridor.
+    bool ceiling_from_earlier_scans = true;
+    /// Objects whose returns lie on the first slice's seen edges are the map's walls and stay
+    /// out of the object map (MappedStructure.hpp). office_floor: door jambs seen through doors.
+    MappedStructureConfig mapped_structure;
     /// The mission ends ("stuck") when this many drives in a row left the robot where it was
     /// (odometry moved less than 1 cm and 0.5 deg between the scans): each failed at its start,
     /// so the map and the world disagree there (a collision where the map shows free space) and

@@ -68,6 +68,7 @@ ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, do
     row.free_area_m2 = cycle.free_area_m2;
     row.unseen_length_m = cycle.unseen_length_m;
     row.objects_total = cycle.objects_total;
+    row.objects_on_walls = cycle.objects_on_walls;
     row.times = cycle.times;
     return row;
 }
@@ -110,6 +111,7 @@ nlohmann::json ReportToJson(const MissionRecord& record) {
                          {"free_area_m2", s.free_area_m2},
                          {"unseen_length_m", s.unseen_length_m},
                          {"objects", s.objects_total},
+                         {"objects_on_walls", s.objects_on_walls},
                          {"map_free_area_coverage", OptionalNumber(s.map_coverage)},
                          {"times_ms",
                           {{"processing", s.times.processing_ms},

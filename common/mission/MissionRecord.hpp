@@ -50,6 +50,7 @@ struct ScanRecord {
     double free_area_m2 = 0.0;
     double unseen_length_m = 0.0;
     std::size_t objects_total = 0;
+    std::size_t objects_on_walls = 0;  ///< of this scan, left out as the map's walls
     std::optional<double> map_coverage;  ///< share of the true free space in the map (simulation)
     CycleTimes times;
     DriveRecord drive;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "laser_sim/LaserSimulator.hpp"
@@ -102,6 +103,57 @@ TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
     });
     EXPECT_FALSE(arriving[2].finished) << arriving[2].termination;
     EXPECT_FALSE(arriving[3].finished) << arriving[3].termination;
+}
+
+// Scans 0-4 of office_floor seed 9 (their true poses): from the corridor, then from inside the
+// north-west office, the last looking at the door (x 3-4 m, y 8.5 m) from 3.4 m. That scan sees
+// the wall's end at the door's west jamb as a patch the wall rules cannot judge (74 returns,
+// z 0.82-0.85 m) and makes an object of it whose box is grown across the door. Its returns lie
+// on the seen edges the corridor scans mapped there, so it is the map's wall and stays out.
+TEST(Explorer, AJambOnTheMapsWallsIsNoObject) {
+    const auto loaded =
+        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+    SimulatedMissionConfig config;
+    config.laser.threads = 0;
+    auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
+    ASSERT_TRUE(laser.simulator);
+    const std::vector<geometry::Pose2> poses = {{2.0, 7.25, 0.0},
+                                                {3.31, 7.35, 2.351},
+                                                {3.62, 9.05, 3.059},
+                                                {4.0, 9.81, -0.647},
+                                                {0.96, 11.24, 0.62}};
+    // The boxes reaching into the door's opening (x 3.0-4.0 m at the wall, y 8.425-8.575 m).
+    const auto boxes_in_door = [](const Explorer& explorer) {
+        int in_door = 0;
+        for (const geometry::OrientedBox& box : explorer.objects().Boxes()) {
+            // The box's reach along the wall: its extent projected on the x axis.
+            const double reach_x = std::abs(std::cos(box.yaw_rad)) * box.half_extent.x() +
+                                   std::abs(std::sin(box.yaw_rad)) * box.half_extent.y();
+            const bool near_wall = std::abs(box.center_xy.y() - 8.5) < 0.5;
+            const bool into_opening = box.center_xy.x() + reach_x > 3.05 &&
+                                      box.center_xy.x() - reach_x < 3.95;
+            in_door += near_wall && into_opening ? 1 : 0;
+        }
+        return in_door;
+    };
+    const auto run = [&](double tolerance_m, std::size_t& on_walls) {
+        config.mission.mapped_structure.tolerance_m = tolerance_m;
+        Explorer explorer(config.mission);
+        on_walls = 0;
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const auto shot = laser.simulator->Simulate(poses[i], poses[i], i, 0.0);
+            const ScanCycleResult cycle = explorer.OnScan(shot.scan);
+            EXPECT_TRUE(cycle.ok) << cycle.error;
+            on_walls += cycle.objects_on_walls;
+        }
+        return boxes_in_door(explorer);
+    };
+    std::size_t on_walls = 0;
+    EXPECT_EQ(run(0.05, on_walls), 0);
+    EXPECT_GE(on_walls, 1u);
+    EXPECT_GE(run(-1.0, on_walls), 1) << "without the rule the jamb's box narrows the door";
+    EXPECT_EQ(on_walls, 0u);
 }
 
 }  // namespace
