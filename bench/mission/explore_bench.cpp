@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
     int turns = mission_defaults.maneuver.turn_first ? 1 : 0;
     int ceiling = mission_defaults.ceiling_from_earlier_scans ? 1 : 0;
     double walls_m = mission_defaults.mapped_structure.tolerance_m;
+    int disc_returns = mission_defaults.standing_disc_clear_of_returns ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
         else if (key == "--turns") turns = std::atoi(value.c_str());
         else if (key == "--ceiling") ceiling = std::atoi(value.c_str());
         else if (key == "--walls") walls_m = std::atof(value.c_str());
+        else if (key == "--disc-returns") disc_returns = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
                 config.mission.back_off.also_when_not_trapped = back_off_untrapped != 0;
                 config.mission.ceiling_from_earlier_scans = ceiling != 0;
                 config.mission.mapped_structure.tolerance_m = walls_m;
+                config.mission.standing_disc_clear_of_returns = disc_returns != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "control/CollisionScene.hpp"
@@ -241,11 +242,18 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     if (config_.standing_footprint_margin_m >= 0.0) {
         const auto& f = config_.rollout.footprint;
         const double margin = config_.standing_footprint_margin_m;
-        AddStandingFootprint(slices,
-                             config_.standing_turning_disc
-                                 ? TurningDisc(f, result.T_map_robot, margin)
-                                 : StandingFootprint(f, result.T_map_robot, margin),
-                             config_.mapping.merge);
+        const double nearest =
+            config_.standing_disc_clear_of_returns
+                ? NearestInBand(result.cloud_map, result.T_map_robot.Translation(),
+                                config_.scan_processing.segmentation.floor_band_m,
+                                config_.scene.robot_height_m)
+                : std::numeric_limits<double>::infinity();
+        const std::vector<geometry::LabeledPolygon> standing =
+            config_.standing_turning_disc
+                ? StandingRegion(f, result.T_map_robot, margin, nearest)
+                : std::vector{StandingFootprint(f, result.T_map_robot, margin)};
+        for (const geometry::LabeledPolygon& region : standing)
+            AddStandingFootprint(slices, region, config_.mapping.merge);
     }
     result.merges = map_.MergeScan(slices);
     returns_.AddScan(result.cloud_map, result.T_map_robot.Translation());

@@ -92,6 +92,10 @@ struct MissionConfig {
     /// view that needs a turn at the start collides with the pocket at once (office_floor: 32
     /// of 32 checks).
     bool standing_turning_disc = true;
+    /// The turning disc shrinks to the scan's nearest return over the robot's height, the
+    /// footprint stays (StandingRegion): a door jamb within the disc of a view next to it had
+    /// been taken for free floor, 9 cm into the jamb (office_floor seed 2).
+    bool standing_disc_clear_of_returns = true;
     /// The floor the robot drove over since the last scan is free up to its height too: after a
     /// drive that arrived (within 0.15 m of its last goal), discs of this radius every 0.2 m
     /// along the planned route are cut off the objects (ObjectMap::AddFreeDisc; what was

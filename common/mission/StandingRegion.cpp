@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -29,10 +30,9 @@ std::vector<Eigen::Vector2d> PointsAlong(const std::vector<Eigen::Vector2d>& pol
     return out;
 }
 
-geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
-                                     const geometry::Pose2& T_map_robot, double margin_m) {
+geometry::LabeledPolygon Disc(const geometry::Pose2& T_map_robot, double radius_m) {
     constexpr int kSides = 16;
-    const double r = TurningRadius(f, margin_m) / std::cos(std::numbers::pi / kSides);
+    const double r = radius_m / std::cos(std::numbers::pi / kSides);
     geometry::LabeledPolygon polygon;
     for (int k = 0; k < kSides; ++k) {
         const double a = 2.0 * std::numbers::pi * k / kSides;
@@ -41,6 +41,33 @@ geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
     }
     polygon.outer.labels.assign(kSides, geometry::EdgeLabel::kUnseen);
     return polygon;
+}
+
+geometry::LabeledPolygon TurningDisc(const control::RobotFootprint& f,
+                                     const geometry::Pose2& T_map_robot, double margin_m) {
+    return Disc(T_map_robot, TurningRadius(f, margin_m));
+}
+
+double NearestInBand(const geometry::PointCloud& cloud_map, const Eigen::Vector2d& centre,
+                     double z_min_m, double z_max_m) {
+    double nearest2 = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : cloud_map.points) {
+        if (!(p.z() > z_min_m && p.z() <= z_max_m)) continue;
+        nearest2 = std::min(nearest2, (p.head<2>() - centre).squaredNorm());
+    }
+    return std::sqrt(nearest2);
+}
+
+std::vector<geometry::LabeledPolygon> StandingRegion(const control::RobotFootprint& f,
+                                                     const geometry::Pose2& T_map_robot,
+                                                     double margin_m, double nearest_return_m) {
+    if (nearest_return_m - margin_m >= TurningRadius(f, margin_m))
+        return {TurningDisc(f, T_map_robot, margin_m)};
+    std::vector<geometry::LabeledPolygon> region = {StandingFootprint(f, T_map_robot, margin_m)};
+    // The 16-gon circumscribes its disc: its corners reach 2 % farther than the radius.
+    const double r = (nearest_return_m - margin_m) * std::cos(std::numbers::pi / 16);
+    if (r > 0.0) region.push_back(Disc(T_map_robot, r));
+    return region;
 }
 
 geometry::LabeledPolygon StandingFootprint(const control::RobotFootprint& f,

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "geometry/Polygon2.hpp"
@@ -55,6 +56,54 @@ TEST(PointsAlong, DiscsAlongADrivenRouteCutAJambBoxOutOfTheDoor) {
     const geometry::OrientedBox& box = map.objects()[0].box;
     EXPECT_NEAR(box.center_xy.x() + box.half_extent.x(), 3.5 - 0.27, 1e-9);
     EXPECT_NEAR(box.center_xy.x() - box.half_extent.x(), 2.8, 1e-9);
+}
+
+// The farthest vertex of the polygons from `centre`, m.
+double Reach(const std::vector<geometry::LabeledPolygon>& region, const Eigen::Vector2d& centre) {
+    double reach = 0.0;
+    for (const auto& polygon : region) {
+        for (const Eigen::Vector2d& v : polygon.outer.vertices)
+            reach = std::max(reach, (v - centre).norm());
+    }
+    return reach;
+}
+
+TEST(StandingRegion, TheTurningDiscStopsShortOfTheScansNearestReturn) {
+    const control::RobotFootprint f;  // 0.8 x 0.6 m
+    const double margin = 0.05, turning = TurningRadius(f, margin);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> xy(-3.0, 3.0), yaw(-3.14, 3.14), range(0.2, 1.5);
+    for (int round = 0; round < 100; ++round) {
+        const geometry::Pose2 T_map_robot{xy(rng), xy(rng), yaw(rng)};
+        const Eigen::Vector2d centre = T_map_robot.Translation();
+        // A jamb at a random distance and bearing: two returns in the robot's height band,
+        // one on the floor nearer still, one above the robot.
+        const double d = range(rng), bearing = yaw(rng);
+        const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
+        geometry::PointCloud cloud;
+        cloud.points = {{centre.x() + d * dir.x(), centre.y() + d * dir.y(), 0.5},
+                        {centre.x() + (d + 0.3) * dir.x(), centre.y() + (d + 0.3) * dir.y(), 0.8},
+                        {centre.x() + 0.1 * dir.x(), centre.y() + 0.1 * dir.y(), 0.01},
+                        {centre.x() - 0.1 * dir.x(), centre.y() - 0.1 * dir.y(), 1.5}};
+        const double nearest = NearestInBand(cloud, centre, 0.05, 0.9);
+        ASSERT_NEAR(nearest, d, 1e-9) << "the floor return and the one above do not count";
+        const auto region = StandingRegion(f, T_map_robot, margin, nearest);
+        if (d - margin >= turning) {
+            ASSERT_EQ(region.size(), 1u);
+            EXPECT_NEAR(Reach(region, centre), turning / std::cos(std::numbers::pi / 16), 1e-9);
+            continue;
+        }
+        // The footprint always, and a disc no farther than the return less the margin.
+        const auto footprint = StandingFootprint(f, T_map_robot, margin);
+        ASSERT_GE(region.size(), 1u);
+        EXPECT_EQ(region[0].outer.vertices, footprint.outer.vertices);
+        if (region.size() == 2) {
+            EXPECT_LE(Reach({region[1]}, centre), d - margin + 1e-9);
+        }
+        EXPECT_EQ(region.size() == 2, d > margin);
+    }
+    const geometry::PointCloud none;
+    EXPECT_TRUE(std::isinf(NearestInBand(none, Eigen::Vector2d::Zero(), 0.05, 0.9)));
 }
 
 }  // namespace
