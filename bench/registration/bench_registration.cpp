@@ -97,12 +97,20 @@ void WriteXyz(const fs::path& path, const std::vector<Eigen::Vector3d>& points) 
     std::fclose(f);
 }
 
+/// A published reference transform of a pair (README of real-scans: other tools' outputs).
+struct NamedReference {
+    std::string name;
+    Eigen::Isometry3d T_target_source;
+};
+
 /// One real pair, downsampled like the README's Open3D baseline.
 struct PairCase {
     std::string name;
     std::vector<Eigen::Vector3d> source, target;  // downsampled
-    Eigen::Isometry3d guess, reference;
+    Eigen::Isometry3d guess, reference;           // reference: the one the tables' rows use
     double voxel_m = 0.1, max_distance_m = 1.0, final_distance_m = 1.0;
+    std::vector<NamedReference> references;  // every reference the README lists for the pair
+    std::vector<Eigen::Vector3d> source_full, target_full;  // before downsampling (exported)
 };
 
 std::vector<PairCase> LoadPairs(const fs::path& dir) {
@@ -121,7 +129,10 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
                         ReadRowMajor(velodyne / "small_gicp_T_target_source.txt")),
                0.25,
                1.0,
-               0.25};
+               0.25,
+               {},
+               {},
+               {}};
     PairCase l{"lpm cloud1->0",
                io::ReadVtk(lpm / "cloud.00001.vtk").cloud.points,
                io::ReadVtk(lpm / "cloud.00000.vtk").cloud.points,
@@ -129,7 +140,10 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
                ReadRowMajor(lpm / "icp_data/defaultIdentityDataPointsFilter.ref_trans"),
                0.1,
                1.0,
-               0.5};
+               0.5,
+               {},
+               {},
+               {}};
     std::vector<io::UosScan> s;
     for (const char* n : {"scan000.3d", "scan001.3d", "scan002.3d"})
         s.push_back(io::ReadUosScan(tk / n, io::Uos3dtkDatRangeFilter()));
@@ -143,7 +157,10 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
                 frames("scan001.frames"),
                 0.05,
                 0.25,
-                0.1};
+                0.1,
+                {},
+                {},
+                {}};
     PairCase t2{"3dtk scan002->001",
                 s[2].cloud_scan.points,
                 s[1].cloud_scan.points,
@@ -151,8 +168,28 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
                 frames("scan001.frames").inverse() * frames("scan002.frames"),
                 0.05,
                 0.25,
-                0.1};
+                0.1,
+                {},
+                {},
+                {}};
+    v.references = {{"fast_gicp relative.txt", ReadRowMajor(velodyne / "relative.txt")},
+                    {"small_gicp T_target_source",
+                     ReadRowMajor(velodyne / "small_gicp_T_target_source.txt")},
+                    {"midpoint of the two", v.reference}};
+    l.references = {{"lpm defaultIdentity ref_trans", l.reference}};
+    // The four slam6d runs of frames-history; 89ad9082 equals the .pose files, i.e. the guess.
+    for (const char* run : {"4cc29d4c", "1604b63b", "cf17522d", "89ad9082"}) {
+        const auto last = [&](const char* scan) {
+            return io::ReadUosFrames(tk / "frames-history" / run / scan).T_world_scan.back();
+        };
+        const std::string label = std::string("slam6d ") + run;
+        t1.references.push_back({label, last("scan001.frames")});
+        t2.references.push_back(
+            {label, last("scan001.frames").inverse() * last("scan002.frames")});
+    }
     for (PairCase c : {v, l, t1, t2}) {
+        c.source_full = c.source;
+        c.target_full = c.target;
         c.source = VoxelDownsample(c.source, c.voxel_m);
         c.target = VoxelDownsample(c.target, c.voxel_m);
         cases.push_back(std::move(c));
@@ -202,7 +239,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     // Experiment switches (defaults = the library's defaults): PAIR_K normals' k, PAIR_LIN
     // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV
     // convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its angle, PAIR_COARSE stride,
-    // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1.
+    // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1, PAIR_STEP step control 0/1.
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
     if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
@@ -227,6 +264,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                     c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
                     source_prep.wall_ms);
         BenchAssociation(c, *target, source_normals, repeat);
+        nlohmann::json ours;  // each variant's T_target_source, for evaluate_registration.py
         struct Variant {
             const char* label;
             IcpMethod method;
@@ -255,10 +293,12 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             if (const char* e = std::getenv("PAIR_LOSS"))  // 0 none, 1 Huber, 2 Cauchy
                 config.loss = static_cast<RobustLoss>(std::atoi(e));
             if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
+            if (const char* e = std::getenv("PAIR_STEP")) config.step_control = std::atoi(e) != 0;
             IcpResult r;
             const Timing t = Measure(
                 repeat, [&] { r = AlignIcp(c.source, source_normals, *target, c.guess, config); });
             PrintRow(c.name.c_str(), v.label, t, r, c.reference);
+            ours[v.label] = Json(r.T_target_source);
         }
         if (export_dir.empty()) continue;
         const std::string stem = c.name.substr(0, c.name.find(' '));
@@ -267,11 +307,20 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                                                                                    : "");
         WriteXyz(export_dir / (id + "_source.xyz"), c.source);
         WriteXyz(export_dir / (id + "_target.xyz"), c.target);
+        WriteXyz(export_dir / (id + "_source_full.xyz"), c.source_full);
+        WriteXyz(export_dir / (id + "_target_full.xyz"), c.target_full);
+        nlohmann::json references = nlohmann::json::array();
+        for (const NamedReference& ref : c.references)
+            references.push_back({{"name", ref.name}, {"T", Json(ref.T_target_source)}});
         manifest["pairs"].push_back({{"name", c.name},
                                      {"source", id + "_source.xyz"},
                                      {"target", id + "_target.xyz"},
+                                     {"source_full", id + "_source_full.xyz"},
+                                     {"target_full", id + "_target_full.xyz"},
                                      {"guess", Json(c.guess)},
                                      {"reference", Json(c.reference)},
+                                     {"references", references},
+                                     {"ours", ours},
                                      {"max_distance_m", c.max_distance_m},
                                      {"voxel_m", c.voxel_m}});
     }

@@ -5,9 +5,10 @@ Same downsampled clouds, same initial guesses, same (fixed) maximum corresponden
 the README's Open3D baseline: registration_icp with max 100 iterations and relative fitness/RMSE
 1e-7; target normals by hybrid search (radius 1 m, at most 20 neighbours: the neighbourhood our
 NormalConfig uses). Times are process CPU time and wall time of the registration_icp call
-(median of --repeat runs), normals separately. Set OMP_NUM_THREADS=1 for one core.
+(median of --repeat runs), normals separately. Set OMP_NUM_THREADS=1 for one core. With --save
+the transforms are written to EXPORT_DIR/open3d_results.json, for evaluate_registration.py.
 
-usage: OMP_NUM_THREADS=1 /usr/bin/python3 open3d_icp.py EXPORT_DIR [--repeat N]
+usage: OMP_NUM_THREADS=1 /usr/bin/python3 open3d_icp.py EXPORT_DIR [--repeat N] [--save]
 """
 import json
 import math
@@ -55,7 +56,7 @@ def icp(source, target, case, estimation, repeat):
                                                       estimation, criteria))
 
 
-def run_pairs(directory, cases, repeat):
+def run_pairs(directory, cases, repeat, results):
     print("\n| pair | Open3D (%s threads) | CPU ms | wall ms | iter | error vs reference |" %
           os.environ.get("OMP_NUM_THREADS", "all"))
     print("|---|---|---|---|---|---|")
@@ -69,6 +70,7 @@ def run_pairs(directory, cases, repeat):
                                   ("point-to-plane", reg.TransformationEstimationPointToPlane())):
             cpu, wall, result = icp(source, target, case, estimation, repeat)
             angle, cm = pose_error(reference, result.transformation)
+            results.setdefault(case["name"], {})[label] = result.transformation.tolist()
             # Open3D 0.16 does not report iterations; fitness = inlier fraction.
             print("| %s | %s, fixed d = %.2f m | %.1f | %.1f | - | %.3f deg / %.2f cm (fitness %.3f) |" %
                   (case["name"], label, case["max_distance_m"], cpu, wall, angle, cm, result.fitness))
@@ -97,7 +99,11 @@ def main():
     repeat = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv else 5
     with open(os.path.join(directory, "manifest.json")) as f:
         manifest = json.load(f)
-    run_pairs(directory, manifest.get("pairs", []), repeat)
+    results = {}
+    run_pairs(directory, manifest.get("pairs", []), repeat, results)
+    if "--save" in sys.argv:
+        with open(os.path.join(directory, "open3d_results.json"), "w") as f:
+            json.dump(results, f, indent=1)
     run_scan_to_map(directory, manifest.get("scan_to_map", []), repeat)
 
 

@@ -32,6 +32,9 @@ struct IcpConfig {
     double distance_shrink_factor = 0.7;      ///< per-iteration factor of the shrinking (0, 1]
     double convergence_translation_m = 1e-4;  ///< converged when a step moves less than this, m
     double convergence_rotation_rad = 1e-4;   ///< ... and turns less than this, rad
+    /// Step control at the final distance (ControlStep: halve reversals, extrapolate steady
+    /// steps); false applies every raw step as it is, like plain ICP (Open3D).
+    bool step_control = true;
     int coarse_stride = 4;                 ///< coarse phase uses every n-th source point (1 = off)
     std::size_t coarse_min_points = 500;   ///< no coarse phase when it would have fewer points
     double coarse_looseness = 10.0;        ///< coarse phase stops at this times the thresholds
