@@ -89,6 +89,30 @@ TEST_F(IcpTest, WarmStartedSearchChangesNoResult) {
     }
 }
 
+/// Without the step control (plain ICP: every raw step applied, as Open3D does) both methods
+/// still converge, to the fixed point the controlled steps reach.
+TEST_F(IcpTest, PlainStepsReachTheSameFixedPoint) {
+    Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
+    const Eigen::Isometry3d guess =
+        truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
+    for (IcpMethod method : {IcpMethod::kPointToPlane, IcpMethod::kPointToPoint}) {
+        IcpConfig config;
+        config.method = method;
+        config.max_iterations = 200;
+        config.ceres_refinement = false;
+        const IcpResult controlled = AlignIcp(source_, *target_, guess, config);
+        config.step_control = false;
+        const IcpResult plain = AlignIcp(source_, *target_, guess, config);
+        ASSERT_EQ(controlled.status, IcpStatus::kConverged) << controlled.message;
+        ASSERT_EQ(plain.status, IcpStatus::kConverged) << plain.message;
+        const bool plane = method == IcpMethod::kPointToPlane;
+        test::ExpectPoseNear(truth_, plain.T_target_source,
+                             geometry::DegToRad(plane ? 0.1 : 0.5), plane ? 0.005 : 0.03);
+        test::ExpectPoseNear(controlled.T_target_source, plain.T_target_source,
+                             geometry::DegToRad(plane ? 0.02 : 0.1), plane ? 0.002 : 0.01);
+    }
+}
+
 TEST_F(IcpTest, RobustLossCopesWithOutliers) {
     Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
     std::mt19937 rng(5);
