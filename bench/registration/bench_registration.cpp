@@ -240,7 +240,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV
     // convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its angle, PAIR_COARSE stride,
     // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1, PAIR_STEP step control 0/1,
-    // PAIR_SCALE a fixed kernel scale (m; 0 = automatic), PAIR_RSCALE the residual scale 0/1.
+    // PAIR_SCALE a fixed kernel scale (m; 0 = automatic).
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
     if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
@@ -296,7 +296,6 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
             if (const char* e = std::getenv("PAIR_STEP")) config.step_control = std::atoi(e) != 0;
             if (const char* e = std::getenv("PAIR_SCALE")) config.loss_scale_m = std::atof(e);
-            if (const char* e = std::getenv("PAIR_RSCALE")) config.residual_scale = std::atoi(e);
             IcpResult r;
             const Timing t = Measure(
                 repeat, [&] { r = AlignIcp(c.source, source_normals, *target, c.guess, config); });
@@ -364,7 +363,6 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_SRC")) config.source_voxel_m = std::atof(e);
     if (const char* e = std::getenv("S2M_CERES")) config.icp.ceres_refinement = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
-    if (const char* e = std::getenv("S2M_RSCALE")) config.icp.residual_scale = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_FREE_SPACE"))  // the free-space check of each step
         config.icp.free_space.enabled = std::atoi(e) != 0;
     std::printf(

@@ -1,6 +1,5 @@
 #include "registration/Icp.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -33,21 +32,11 @@ struct IcpState {
     double associated_distance_m = -1.0;
 };
 
-/// Tuning constant of the kernel for 95 % efficiency at Gaussian residuals (in units of sigma).
-double TuningConstant(RobustLoss loss) { return loss == RobustLoss::kCauchy ? 2.385 : 1.345; }
-
-/// The robust kernel's scale at the current correspondence distance d (IcpConfig::graduated_loss,
-/// IcpConfig::residual_scale); the latter reads the state's current association.
-double KernelScale(const IcpConfig& config, const IcpState& s) {
+/// The robust kernel's scale at correspondence distance d (IcpConfig::graduated_loss).
+double KernelScale(const IcpConfig& config, double distance_m) {
     if (config.loss_scale_m > 0.0) return config.loss_scale_m;
-    const bool shrinking = s.distance_m > config.final_max_distance_m;
-    if (config.graduated_loss && shrinking) return s.distance_m;
-    const double gate = s.distance_m / 3.0;
-    if (!config.residual_scale || shrinking || config.loss == RobustLoss::kNone) return gate;
-    const double c = TuningConstant(config.loss);
-    const double sigma = ResidualSigma(s.source_target, s.matches,
-                                       config.method == IcpMethod::kPointToPlane);
-    return std::clamp(c * sigma, std::min(gate, c * config.min_residual_sigma_m), gate);
+    const bool shrinking = distance_m > config.final_max_distance_m;
+    return config.graduated_loss && shrinking ? distance_m : distance_m / 3.0;
 }
 
 /// True when the facing rule applies: on, with source and target normals.
@@ -93,7 +82,7 @@ ConstraintAnalysis Analyze(const LinearSystem& system, const IcpConfig& config) 
 Vector6d ComputeStep(const IcpState& s, bool has_normals, const IcpConfig& config,
                      const ConstraintAnalysis* locked) {
     const Eigen::Vector3d c = s.T.translation();
-    const double scale = KernelScale(config, s);
+    const double scale = KernelScale(config, s.distance_m);
     LinearSystem system;
     if (has_normals)
         system = BuildPointToPlaneSystem(s.source_target, s.matches, c, config.loss, scale);
@@ -143,7 +132,7 @@ void FinalStatistics(const SourceView& source, const CorrespondenceFinder& targe
     if (!target.HasNormals()) return;
     const LinearSystem system =
         BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                KernelScale(config, s));
+                                KernelScale(config, s.distance_m));
     if (system.used < 6) return;
     result.constraint = Analyze(system, config);
     // Information for a right perturbation T Exp([e_t; e_r]): the increment of IcpSteps.hpp is
@@ -253,7 +242,7 @@ ConstraintAnalysis FinalAnalysis(const SourceView& source, const CorrespondenceF
     DataAssociation(source, target, config, s);
     const LinearSystem system =
         BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                KernelScale(config, s));
+                                KernelScale(config, s.distance_m));
     return system.used >= 6 ? Analyze(system, config) : ConstraintAnalysis{};
 }
 
@@ -279,7 +268,7 @@ void Refine(const SourceView& source, const CorrespondenceFinder& target, const 
         DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) return;
         const CeresRefinementResult refined = RefineWithCeres(
-            s.source_target, s.matches, s.T, locked, config, KernelScale(config, s));
+            s.source_target, s.matches, s.T, locked, config, KernelScale(config, s.distance_m));
         if (!refined.solved) return;
         s.T = refined.T_target_source;
         ++result.ceres_rounds;

@@ -46,12 +46,6 @@ struct IcpConfig {
     /// kernel would discount, narrowing the basin. At the final distance it is d/3 (robust near
     /// the solution). false: d/3 throughout.
     bool graduated_loss = true;
-    /// Residual scale at the final distance (with loss_scale_m = 0): the kernel scale is
-    /// c * sigma, sigma = ResidualSigma of the current association (1.4826 * median |r|),
-    /// c = 1.345 (Huber) or 2.385 (Cauchy), the constants of 95 % efficiency at Gaussian
-    /// residuals; within [c * min_residual_sigma_m, d/3]. false: d/3 (the scale adapts to the
-    /// gate, not to the sensor's noise).
-    bool residual_scale = false;
     bool ceres_refinement = true;          ///< refine the pose with Ceres after the iterations
     int ceres_rounds = 1;                  ///< re-associate + Ceres solve, this many times
     int ceres_max_iterations = 10;         ///< Levenberg-Marquardt iterations per round

@@ -84,22 +84,6 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
     return delta;
 }
 
-double ResidualSigma(const std::vector<Eigen::Vector3d>& source_target,
-                     const std::vector<Correspondence>& matches, bool point_to_plane) {
-    if (matches.empty()) return 0.0;
-    std::vector<double> r(matches.size());
-    for (std::size_t i = 0; i < matches.size(); ++i) {
-        const Correspondence& m = matches[i];
-        const Eigen::Vector3d d = source_target[m.source_index] - m.target_point;
-        r[i] = point_to_plane && m.target_normal.squaredNorm() > 0.5
-                   ? std::abs(m.target_normal.dot(d))
-                   : std::sqrt(m.distance2);
-    }
-    const auto middle = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
-    std::nth_element(r.begin(), middle, r.end());
-    return 1.4826 * *middle;
-}
-
 ControlledStep ControlStep(const Vector6d& raw, const Vector6d& previous_raw, double previous_scale,
                            bool at_final_distance) {
     const auto scaled = [&raw](double scale) { return ControlledStep{scale * raw, scale}; };

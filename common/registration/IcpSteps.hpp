@@ -46,12 +46,6 @@ Eigen::Isometry3d SolvePointToPoint(const std::vector<Eigen::Vector3d>& source_t
                                     const std::vector<Correspondence>& matches, RobustLoss loss,
                                     double loss_scale_m);
 
-/// Robust sigma of an association's residuals, m: 1.4826 * median |r_i| (the normal-consistent
-/// median absolute deviation of residuals centred on zero), r_i = n_i . (q_i - p_i) for pairs
-/// with a target normal and |q_i - p_i| for the others. 0 for no pairs.
-double ResidualSigma(const std::vector<Eigen::Vector3d>& source_target,
-                     const std::vector<Correspondence>& matches, bool point_to_plane);
-
 /// A controlled step: the increment to apply and the factor it is of the raw step.
 struct ControlledStep {
     Vector6d delta = Vector6d::Zero();
