@@ -7,7 +7,7 @@ clouds, initial guesses, every reference the data's README lists, and our result
 EXPORT_DIR/open3d_results.json (open3d_icp.py --save). For every transform T_target_source:
 
 1. its error against each reference: rotation angle of inv(T_ref) T and the norm of its
-   translation (deg / cm);
+   translation (deg / cm), both rotations first projected onto SO(3) (rigid());
 2. a reference-free measure: the full-resolution source (not downsampled) moved by T against the
    full-resolution target, and the full-resolution target moved by T^-1 against the source, the
    two directions pooled. Each moved point is paired with its nearest point of the other cloud;
@@ -63,10 +63,23 @@ def target_normals(target, index):
     return normals, planar
 
 
+def rigid(T):
+    """T with its rotation projected onto SO(3): the published references are printed to six
+    digits, about 1e-6 from orthonormal, which shifts an acos-of-trace angle by up to 0.006 deg."""
+    u, _, vt = np.linalg.svd(T[:3, :3])
+    out = np.array(T, dtype=float)
+    out[:3, :3] = u @ np.diag([1.0, 1.0, np.linalg.det(u @ vt)]) @ vt
+    return out
+
+
 def pose_error(reference, estimate):
-    delta = np.linalg.inv(reference) @ estimate
-    cos = max(-1.0, min(1.0, (np.trace(delta[:3, :3]) - 1.0) / 2.0))
-    return math.degrees(math.acos(cos)), 100.0 * np.linalg.norm(delta[:3, 3])
+    """Rotation angle (deg, from the axis-angle's sine and cosine) and translation (cm) of
+    rigid(reference)^-1 rigid(estimate)."""
+    delta = np.linalg.inv(rigid(reference)) @ rigid(estimate)
+    R = delta[:3, :3]
+    sine = 0.5 * np.linalg.norm([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    cosine = 0.5 * (np.trace(R) - 1.0)
+    return math.degrees(math.atan2(sine, cosine)), 100.0 * np.linalg.norm(delta[:3, 3])
 
 
 class Cloud:
