@@ -172,10 +172,10 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
                 {},
                 {},
                 {}};
-    v.references = {{"fast_gicp relative.txt", ReadRowMajor(velodyne / "relative.txt")},
-                    {"small_gicp T_target_source",
-                     ReadRowMajor(velodyne / "small_gicp_T_target_source.txt")},
-                    {"midpoint of the two", v.reference}};
+    v.references = {
+        {"fast_gicp relative.txt", ReadRowMajor(velodyne / "relative.txt")},
+        {"small_gicp T_target_source", ReadRowMajor(velodyne / "small_gicp_T_target_source.txt")},
+        {"midpoint of the two", v.reference}};
     l.references = {{"lpm defaultIdentity ref_trans", l.reference}};
     // The four slam6d runs of frames-history; 89ad9082 equals the .pose files, i.e. the guess.
     for (const char* run : {"4cc29d4c", "1604b63b", "cf17522d", "89ad9082"}) {
@@ -184,8 +184,7 @@ std::vector<PairCase> LoadPairs(const fs::path& dir) {
         };
         const std::string label = std::string("slam6d ") + run;
         t1.references.push_back({label, last("scan001.frames")});
-        t2.references.push_back(
-            {label, last("scan001.frames").inverse() * last("scan002.frames")});
+        t2.references.push_back({label, last("scan001.frames").inverse() * last("scan002.frames")});
     }
     for (PairCase c : {v, l, t1, t2}) {
         c.source_full = c.source;

@@ -185,10 +185,10 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
                                static_cast<double>(s.matches.size()), s.distance_m, k));
         }
         const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
-        const ControlledStep step =
-            config.step_control ? ControlStep(raw, previous_raw, previous_scale,
-                                              s.distance_m <= config.final_max_distance_m)
-                                : ControlledStep{raw, 1.0};
+        const ControlledStep step = config.step_control
+                                        ? ControlStep(raw, previous_raw, previous_scale,
+                                                      s.distance_m <= config.final_max_distance_m)
+                                        : ControlledStep{raw, 1.0};
         const Vector6d& delta = step.delta;
         previous_raw = raw;
         previous_scale = step.scale;

@@ -106,8 +106,8 @@ TEST_F(IcpTest, PlainStepsReachTheSameFixedPoint) {
         ASSERT_EQ(controlled.status, IcpStatus::kConverged) << controlled.message;
         ASSERT_EQ(plain.status, IcpStatus::kConverged) << plain.message;
         const bool plane = method == IcpMethod::kPointToPlane;
-        test::ExpectPoseNear(truth_, plain.T_target_source,
-                             geometry::DegToRad(plane ? 0.1 : 0.5), plane ? 0.005 : 0.03);
+        test::ExpectPoseNear(truth_, plain.T_target_source, geometry::DegToRad(plane ? 0.1 : 0.5),
+                             plane ? 0.005 : 0.03);
         test::ExpectPoseNear(controlled.T_target_source, plain.T_target_source,
                              geometry::DegToRad(plane ? 0.02 : 0.1), plane ? 0.002 : 0.01);
     }
