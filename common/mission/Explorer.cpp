@@ -294,12 +294,15 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                 config_.max_arrival_error_m;
         stalled_drives_ = moved && arrived ? 0 : stalled_drives_ + 1;
     }
-    t0 = Clock::now();
-    Plan(result);
-    result.times.planning_ms = MsSince(t0);
-    if (!result.finished && stalled_drives_ >= config_.max_stalled_drives) {
-        result.finished = true;
-        result.termination = "stuck";
+    if (config_.plan_views) {
+        t0 = Clock::now();
+        Plan(result);
+        result.planned = true;
+        result.times.planning_ms = MsSince(t0);
+        if (!result.finished && stalled_drives_ >= config_.max_stalled_drives) {
+            result.finished = true;
+            result.termination = "stuck";
+        }
     }
     if (!result.finished && static_cast<int>(scans_) >= config_.max_scans) {
         result.finished = true;
@@ -308,7 +311,7 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     last_drive_from_.reset();
     last_view_.reset();
     last_route_m_.clear();
-    if (!result.finished) {
+    if (!result.finished && config_.plan_views) {
         last_drive_from_ = scan.T_odom_robot;
         last_view_ = result.choice.goals.empty() ? result.choice.T_map_view
                                                  : result.choice.goals.back();

@@ -59,6 +59,7 @@ struct ScanCycleResult {
     std::vector<mapping::MergeStats> merges;  ///< one per map slice
     double free_area_m2 = 0.0;                ///< free area of the first slice after the merge
     double unseen_length_m = 0.0;             ///< unseen edge length of the first slice
+    bool planned = false;                     ///< the planner ran (MissionConfig::plan_views)
     planning::NextBestViewPlan plan;          ///< the next-best-view planner's full answer
     ViewChoice choice;                        ///< what the configured planner chose
     bool finished = false;                    ///< nothing reachable left unseen, or scan limit

@@ -78,6 +78,9 @@ struct MissionConfig {
     ObjectMapConfig objects;
     PlannerKind planner = PlannerKind::kNextBestView;
     int max_scans = 60;          ///< the mission ends after this many scans
+    /// false: map only (ariadne-mapper --no-plan, recorded scans): each scan is processed,
+    /// registered and merged, nothing is planned and no drive is judged; only max_scans ends it.
+    bool plan_views = true;
     std::uint64_t seed = 1;      ///< seeds the planners' candidate draws (per scan derived)
     bool objects_as_obstacles = true;  ///< the planner and rollout avoid the segmented boxes
     /// The floor under the robot is free (it stands there): each scan's slice polygons are

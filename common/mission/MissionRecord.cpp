@@ -63,7 +63,7 @@ ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, do
     row.T_odom_robot = cycle.T_odom_robot;
     row.T_map_robot = cycle.T_map_robot;
     row.icp = IcpJson(cycle.registration);
-    row.plan = planning::PlanToJson(cycle.plan, false);
+    row.plan = cycle.planned ? planning::PlanToJson(cycle.plan, false) : nlohmann::json(nullptr);
     row.choice = cycle.choice.how;
     row.free_area_m2 = cycle.free_area_m2;
     row.unseen_length_m = cycle.unseen_length_m;
@@ -172,10 +172,11 @@ std::vector<std::string> CheckReportSchema(const nlohmann::json& report) {
     for (std::size_t i = 0; i < report.at("scans").size(); ++i) {
         const J& row = report.at("scans")[i];
         const std::string where = "/scans/" + std::to_string(i);
-        for (const char* key : {"odometry_pose", "registered_pose", "icp", "plan", "drive"}) {
+        for (const char* key : {"odometry_pose", "registered_pose", "icp", "drive"}) {
             need(row, where, key, &J::is_object, false);
         }
         need(row, where, "true_pose", &J::is_object, true);
+        need(row, where, "plan", &J::is_object, true);  // null: nothing planned (map-only)
     }
     return errors;
 }

@@ -62,7 +62,7 @@ void Publish(MapperNode& node, const mission::ScanCycleResult& cycle,
     const double stamp = scan.scan.stamp_end_s;
     node.PublishCorrection({stamp, cycle.scan_index, cycle.T_odom_robot, cycle.T_map_robot});
     node.PublishMap(ToMapUpdate(explorer.map().Snapshot(), cycle.scan_index, explorer.scans(), stamp));
-    node.PublishPlan(ToPlanUpdate(cycle, cycle.scan_index, stamp));
+    if (explorer.config().plan_views) node.PublishPlan(ToPlanUpdate(cycle, cycle.scan_index, stamp));
     node.PublishObjects(ToObjectsUpdate(explorer.objects().Boxes(), cycle.scan_index,
                                         cycle.scan_index, stamp));
 }
@@ -90,6 +90,7 @@ mission::MissionRecord RunMapperMission(
     const auto wall0 = Clock::now();
     mission::MissionRecord record = mission::MakeMissionRecord(
         config.world_label, config.mission, config.points_per_slice, config.slices);
+    const bool map_only = !config.mission.plan_views;
     mission::Explorer explorer(config.mission);
     geometry::PointCloud cloud_all;
     double path_m = 0.0;
@@ -99,9 +100,9 @@ mission::MissionRecord RunMapperMission(
                       path_m, node.Now(), doing});
         }
     };
-    report(config.map_only ? "waiting for ariadne-sensor"
+    report(map_only ? "waiting for ariadne-sensor"
                            : "waiting for ariadne-sensor and ariadne-motor");
-    if (std::string e = node.WaitForComponents(!config.map_only); !e.empty()) {
+    if (std::string e = node.WaitForComponents(!map_only); !e.empty()) {
         record.terminated = e == "interrupted" ? e : "startup_failed: " + e;
     }
     while (record.terminated.empty()) {
@@ -132,7 +133,7 @@ mission::MissionRecord RunMapperMission(
             if (output_errors) output_errors->push_back(std::move(e));
         }
         // Map-only: nothing drives the plan, so only the scan limit ends the run early.
-        if (cycle.finished && (!config.map_only || cycle.termination == "max_scans")) {
+        if (cycle.finished && (!map_only || cycle.termination == "max_scans")) {
             record.terminated = cycle.termination;
             record.scans.push_back(std::move(row));
             break;
@@ -142,7 +143,7 @@ mission::MissionRecord RunMapperMission(
             record.scans.push_back(std::move(row));
             break;
         }
-        if (config.map_only) {
+        if (map_only) {
             record.scans.push_back(std::move(row));
             continue;
         }

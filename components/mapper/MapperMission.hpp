@@ -19,11 +19,10 @@ struct MapperMissionConfig {
     int slices = 256;
     std::string world_label = "unknown";  ///< report.json's "world" (a label: never opened)
     double trajectory_period_s = 0.1;     ///< trajectory.csv sample period, sim s
-    /// Map-only mode (--no-plan): no motor, no drive. Each scan is requested where the sensor
-    /// is (for the replay backend: the next recorded one), registered and merged into the map;
-    /// the run ends when the sensor says "end of recording" (end_of_recording) or at max_scans.
-    /// The Explorer still computes its plan (published on ariadne/plan); nothing drives it.
-    bool map_only = false;
+    // Map-only mode (--no-plan) is mission.plan_views = false: no motor, no drive, no plan. Each
+    // scan is requested where the sensor is (for the replay backend: the next recorded one),
+    // registered and merged into the map; the run ends when the sensor says "end of recording"
+    // (end_of_recording) or at max_scans. Nothing is published on ariadne/plan.
 };
 
 /// The cycle of the paper over DDS, as mission::RunSimulatedMission runs it in one process:

@@ -85,7 +85,7 @@ std::string MakeConfig(const Flags& f, mapper::MapperMissionConfig* config) {
     config->mission.max_scans = f.max_scans;
     config->mission.seed = f.seed;
     config->world_label = f.world_name;
-    config->map_only = f.no_plan;
+    config->mission.plan_views = !f.no_plan;
     if (!ParseResolution(f.resolution, &config->points_per_slice, &config->slices)) {
         return "--resolution: '" + f.resolution +
                "' is not <points>x<slices> with points 181/361/721 and slices 128/256";

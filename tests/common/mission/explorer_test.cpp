@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "laser_sim/LaserSimulator.hpp"
+#include "mission/MissionRecord.hpp"
 #include "mission/SimulatedMission.hpp"
 #include "support/TestPaths.hpp"
 #include "world/WorldLoader.hpp"
@@ -103,6 +104,39 @@ TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
     });
     EXPECT_FALSE(arriving[2].finished) << arriving[2].termination;
     EXPECT_FALSE(arriving[3].finished) << arriving[3].termination;
+}
+
+// Map only (MissionConfig::plan_views = false, ariadne-mapper --no-plan): every scan is mapped,
+// nothing is planned, a robot that never moves is not "stuck", and only max_scans ends it.
+TEST(Explorer, MapOnlyPlansNothingAndEndsAtTheScanLimit) {
+    const auto loaded =
+        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+    SimulatedMissionConfig config;
+    config.laser.geometry.slices = 128;
+    config.laser.threads = 0;
+    config.mission.plan_views = false;
+    config.mission.max_scans = 4;
+    ASSERT_LT(config.mission.max_stalled_drives, 4);
+    auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
+    ASSERT_TRUE(laser.simulator);
+    Explorer explorer(config.mission);
+    const geometry::Pose2 start = loaded.world->robot_start;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const auto shot = laser.simulator->Simulate(start, start, i, 0.0);
+        const ScanCycleResult cycle = explorer.OnScan(shot.scan);
+        ASSERT_TRUE(cycle.ok) << cycle.error;
+        EXPECT_FALSE(cycle.planned);
+        EXPECT_FALSE(cycle.choice.has_view);
+        EXPECT_EQ(cycle.times.planning_ms, 0.0);
+        EXPECT_GT(cycle.free_area_m2, 1.0) << "mapped";
+        EXPECT_EQ(cycle.finished, i == 3) << cycle.termination;
+        if (i == 3) {
+            EXPECT_EQ(cycle.termination, "max_scans");
+        }
+        EXPECT_TRUE(MakeScanRecord(cycle, 0.0, 1.0).plan.is_null());
+    }
+    EXPECT_EQ(explorer.scans(), 4u);
 }
 
 // Scans 0-4 of office_floor seed 9 (their true poses): from the corridor, then from inside the
