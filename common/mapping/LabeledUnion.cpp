@@ -82,6 +82,49 @@ bool Execute(cl::ClipType op, const cl::Paths& subject, const cl::Paths& clip, c
     return true;
 }
 
+/// True when the paths' bounding box is wider (x) than tall (y).
+bool WiderThanTall(const cl::Paths& paths) {
+    cl::cInt x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    bool first = true;
+    for (const cl::Path& path : paths) {
+        for (const cl::IntPoint& p : path) {
+            if (first) {
+                x0 = x1 = p.X;
+                y0 = y1 = p.Y;
+                first = false;
+            }
+            x0 = std::min(x0, p.X);
+            x1 = std::max(x1, p.X);
+            y0 = std::min(y0, p.Y);
+            y1 = std::max(y1, p.Y);
+        }
+    }
+    return x1 - x0 > y1 - y0;
+}
+
+/// Turns the paths by +90° about the origin, (x, y) -> (-y, x): exact on the grid, orientation kept.
+void TurnLeft(cl::Paths& paths) {
+    for (cl::Path& path : paths) {
+        for (cl::IntPoint& p : path) p = cl::IntPoint(-p.Y, p.X);
+    }
+}
+
+/// Turns every contour of the tree back by -90°, (x, y) -> (y, -x).
+void TurnRight(cl::PolyTree& tree) {
+    for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
+        for (cl::IntPoint& p : node->Contour) p = cl::IntPoint(p.Y, -p.X);
+    }
+}
+
+/// The global union. Vatti's sweep costs scanbeams x active edges; a sweep line along the shorter
+/// side of the rings' box meets fewer edges, so wide inputs are turned by 90° and back.
+void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResult& result) {
+    result.sweep_turned = turn_wide && WiderThanTall(paths);
+    if (result.sweep_turned) TurnLeft(paths);
+    result.strictly_simple_pass |= Execute(cl::ctUnion, paths, {}, tree);
+    if (result.sweep_turned) TurnRight(tree);
+}
+
 double Perimeter(const cl::Path& path) {
     double sum = 0.0;
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -287,7 +330,7 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     }
 
     cl::PolyTree tree;
-    result.strictly_simple_pass |= Execute(cl::ctUnion, global, {}, tree);
+    GlobalUnion(global, config.sweep_along_longer_side, tree, result);
     if (config.clean_distance_m > 0.0) {
         for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
             cl::CleanPolygon(node->Contour, config.clean_distance_m * s);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -259,6 +260,131 @@ TEST(LabeledUnion, ScanPolygonsOfARoomUniteWithTheirLabels) {
         }
     }
     EXPECT_GT(checked, 50);
+}
+
+/// Maps of a hall wider than tall (pillars and boxes), each the union of 25 random scans.
+std::vector<geometry::LabeledPolygon> WideHallMaps(std::mt19937& rng, int maps) {
+    test::Scene scene;
+    test::AddLoop(scene, {{0, 0}, {24, 0}, {24, 16}, {0, 16}});
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double x = 3; x < 24; x += 3) {
+        for (double y = 3; y < 16; y += 3)
+            test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
+    }
+    for (int i = 0; i < 40; ++i)
+        test::AddPillar(scene, {1 + 22 * u(rng), 1 + 14 * u(rng)},
+                        {0.05 + 0.2 * u(rng), 0.05 + 0.2 * u(rng)});
+    std::vector<geometry::LabeledPolygon> out;
+    for (int m = 0; m < maps; ++m) {
+        std::vector<geometry::LabeledPolygon> scans;
+        for (int k = 0; k < 25; ++k) {
+            const SliceViewpoint v{{1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
+            const auto lines =
+                DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
+            const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
+            if (polygon.valid) scans.push_back(polygon.polygon);
+        }
+        for (auto& p : LabeledUnion(scans, UnionConfig{}).polygons) out.push_back(std::move(p));
+    }
+    return out;
+}
+
+std::size_t HoleCount(const UnionResult& r) {
+    std::size_t n = 0;
+    for (const auto& p : r.polygons) n += p.holes.size();
+    return n;
+}
+
+/// The turned sweep gives the plain sweep's union: Clipper rounds crossings to the grid in the
+/// turned frame, so a crossing vertex may move by one unit (0.1 mm), which bounds the area
+/// difference by the perimeter times 1e-4 m; rings, slivers and label lengths must agree.
+void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
+    ExpectValid(turned);
+    EXPECT_EQ(turned.polygons.size(), plain.polygons.size());
+    EXPECT_EQ(HoleCount(turned), HoleCount(plain));
+    const double perimeter = plain.seen_length_m + plain.unseen_length_m;
+    EXPECT_NEAR(turned.area_m2, plain.area_m2, perimeter * 1e-4);
+    EXPECT_NEAR(turned.seen_length_m, plain.seen_length_m, 0.01);
+    EXPECT_NEAR(turned.unseen_length_m, plain.unseen_length_m, 0.01);
+    EXPECT_EQ(turned.slivers_removed, plain.slivers_removed);
+    // Same place: every vertex of each lies on the other's boundary. CleanPolygon's choice of
+    // vertices depends on where Clipper starts a ring, so the bound is the cleaning distance plus
+    // two grid units.
+    const UnionConfig c;
+    const double bound = c.clean_distance_m + 2.0 / c.scale_per_m;
+    const auto all_edges = [](const UnionResult& r) {
+        std::vector<geometry::LabeledSegment> edges;
+        for (const auto& p : r.polygons) {
+            for (const auto& e : geometry::Edges(p)) edges.push_back(e);
+        }
+        return edges;
+    };
+    const auto off_boundary = [&](const UnionResult& from, const UnionResult& to) {
+        const EdgeIndex index(all_edges(to), 1e-3);
+        std::vector<std::size_t> near;
+        double worst = 0.0;
+        for (const auto& e : all_edges(from)) {
+            index.Near(e.a, e.a, near);
+            double d = std::numeric_limits<double>::infinity();
+            for (std::size_t k : near) {
+                d = std::min(d, geometry::DistanceToSegment(e.a, index.edges()[k].a,
+                                                            index.edges()[k].b));
+            }
+            worst = std::max(worst, d);
+        }
+        return worst;
+    };
+    EXPECT_LE(off_boundary(turned, plain), bound);
+    EXPECT_LE(off_boundary(plain, turned), bound);
+}
+
+TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnHallMaps) {
+    std::mt19937 rng(31);
+    UnionConfig plain;
+    plain.sweep_along_longer_side = false;
+    for (int round = 0; round < 3; ++round) {
+        const auto maps = WideHallMaps(rng, 2);
+        const UnionResult a = LabeledUnion(maps, UnionConfig{});
+        const UnionResult b = LabeledUnion(maps, plain);
+        EXPECT_TRUE(a.sweep_turned);
+        EXPECT_FALSE(b.sweep_turned);
+        EXPECT_GT(HoleCount(a), 5u);
+        ExpectSameUnion(a, b);
+    }
+}
+
+/// Random rounds: overlapping labelled rectangles with rectangular holes, wide and tall sets.
+TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnRandomRectangles) {
+    std::mt19937 rng(32);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    UnionConfig plain;
+    plain.sweep_along_longer_side = false;
+    int turned = 0;
+    for (int round = 0; round < 40; ++round) {
+        const double w = round % 2 == 0 ? 30.0 : 8.0, h = round % 2 == 0 ? 8.0 : 30.0;
+        std::vector<geometry::LabeledPolygon> inputs;
+        for (int k = 0; k < 12; ++k) {
+            const double x = w * u(rng), y = h * u(rng);
+            const double dx = 0.5 + 4 * u(rng), dy = 0.5 + 4 * u(rng);
+            auto p = Rect(x, y, x + dx, y + dy,
+                          {u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U,
+                           u(rng) < 0.5 ? S : U});
+            if (dx > 1.0 && dy > 1.0) {  // a pillar inside, CW
+                const double cx = x + dx * (0.3 + 0.4 * u(rng)), cy = y + dy * (0.3 + 0.4 * u(rng));
+                const double r = 0.05 + 0.15 * u(rng);
+                p.holes.push_back({{{cx - r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r},
+                                    {cx + r, cy - r}},
+                                   {S, S, S, S}});
+            }
+            inputs.push_back(std::move(p));
+        }
+        const UnionResult a = LabeledUnion(inputs, UnionConfig{});
+        const UnionResult b = LabeledUnion(inputs, plain);
+        turned += a.sweep_turned;
+        EXPECT_EQ(a.sweep_turned, round % 2 == 0) << round;
+        ExpectSameUnion(a, b);
+    }
+    EXPECT_EQ(turned, 20);
 }
 
 /// Holes resolved locally give the same union as the plain global sweep: maps of a hall full of
