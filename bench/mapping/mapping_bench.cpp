@@ -173,6 +173,13 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["local_clusters"] = static_cast<double>(r.local_clusters);
     state.counters["global_holes"] = static_cast<double>(r.global_holes);
     state.counters["strict_rerun"] = r.strictly_simple_pass;
+    state.counters["seen_m"] = r.seen_length_m;
+    state.counters["unseen_m"] = r.unseen_length_m;
+    state.counters["turned"] = r.sweep_turned;
+    std::size_t holes_out = 0;
+    for (const auto& p : r.polygons) holes_out += p.holes.size();
+    state.counters["holes_out"] = static_cast<double>(holes_out);
+    state.counters["slivers"] = static_cast<double>(r.slivers_removed);
 }
 BENCHMARK(BM_UnionOfTwoMaps)->Arg(10000)->Unit(benchmark::kMillisecond);
 

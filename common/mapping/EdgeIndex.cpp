@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace ariadne::mapping {
 namespace {
@@ -66,17 +67,22 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     cols_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.x() / cell_m_)));
     rows_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.y() / cell_m_)));
 
+    // The cells of every edge are walked once; a counting sort by cell keeps each cell's edges in
+    // ascending order.
     const auto cells = static_cast<std::size_t>(cols_ * rows_);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> cell_edge;  // (cell, edge)
+    cell_edge.reserve(4 * edges_.size());
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+        ForEachCell(edges_[i].a, edges_[i].b, [&](std::size_t c) {
+            cell_edge.emplace_back(static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(i));
+        });
+    }
     cell_start_.assign(cells + 1, 0);
-    for (const auto& e : edges_)
-        ForEachCell(e.a, e.b, [&](std::size_t c) { ++cell_start_[c + 1]; });
+    for (const auto& [c, i] : cell_edge) ++cell_start_[c + 1];
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_edges_.resize(cell_start_.back());
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < edges_.size(); ++i) {
-        ForEachCell(edges_[i].a, edges_[i].b,
-                    [&](std::size_t c) { cell_edges_[fill[c]++] = static_cast<std::uint32_t>(i); });
-    }
+    for (const auto& [c, i] : cell_edge) cell_edges_[fill[c]++] = i;
 }
 
 void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
