@@ -126,6 +126,8 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
     const double max_sin = std::sin(config.label_max_angle_rad);
     std::vector<std::size_t> near;
     std::vector<Interval> seen, unseen;
+    out.ring.vertices.reserve(ring.size());
+    out.ring.labels.reserve(ring.size());
     for (std::size_t i = 0; i < ring.size(); ++i) {
         const Eigen::Vector2d& p = ring[i];
         const Eigen::Vector2d& q = ring[(i + 1) % ring.size()];

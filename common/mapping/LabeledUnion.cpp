@@ -57,9 +57,10 @@ void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>&
 }
 
 /// Weakly simple output (a ring touching itself or another at a vertex) shows as a repeated vertex.
-bool HasRepeatedVertex(const cl::Paths& paths) {
+bool HasRepeatedVertex(const cl::PolyTree& tree) {
     cl::Path all;
-    for (const cl::Path& p : paths) all.insert(all.end(), p.begin(), p.end());
+    for (const cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext())
+        all.insert(all.end(), node->Contour.begin(), node->Contour.end());
     std::sort(all.begin(), all.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
         return a.X != b.X ? a.X < b.X : a.Y < b.Y;
     });
@@ -75,9 +76,7 @@ bool Execute(cl::ClipType op, const cl::Paths& subject, const cl::Paths& clip, c
         if (!clip.empty()) clipper.AddPaths(clip, cl::ptClip, true);
         tree.Clear();
         clipper.Execute(op, tree, cl::pftNonZero, cl::pftNonZero);
-        cl::Paths out;
-        cl::PolyTreeToPaths(tree, out);
-        if (strict || !HasRepeatedVertex(out)) return strict;
+        if (strict || !HasRepeatedVertex(tree)) return strict;
     }
     return true;
 }
