@@ -29,7 +29,10 @@ struct UnionResult {
 /// islands smaller than config.min_island_area_m2; then every result edge is labelled from the
 /// input edges it lies on (seen if any covering input edge is seen). Holes away from every outer
 /// ring are resolved locally instead of in the global sweep (UnionPlan.hpp); the result is the
-/// same. Input rings may have either orientation; rings with fewer than three vertices are ignored.
+/// same. A global sweep wider than tall runs turned by 90° (config.sweep_along_longer_side); the
+/// result is the same up to Clipper's rounding of crossings and CleanPolygon's choice of vertices
+/// (within config.clean_distance_m). Input rings may have either orientation; rings with fewer
+/// than three vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
 

@@ -86,8 +86,9 @@ struct UnionConfig {
     double min_island_area_m2 = 0.0025;  ///< smaller separate free-space rings go, m^2
     bool local_holes = true;  ///< resolve holes away from outer rings locally (same result)
     /// Turn the global sweep by 90° (exactly, on the integer grid) when its rings are wider than
-    /// tall, so that the sweep line runs along the shorter side: fewer active edges per scanbeam,
-    /// the same union up to Clipper's rounding of crossings (0.1 mm).
+    /// tall, so that the sweep line runs along the shorter side: fewer active edges per scanbeam;
+    /// the same union up to Clipper's rounding of crossings (0.1 mm) and CleanPolygon's choice of
+    /// vertices (within clean_distance_m).
     bool sweep_along_longer_side = true;
 };
 
