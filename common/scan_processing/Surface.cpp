@@ -6,21 +6,9 @@
 
 #include "geometry/Angles.hpp"
 #include "geometry/ConvexHull.hpp"
+#include "geometry/Polygon2.hpp"
 
 namespace ariadne::scan_processing {
-namespace {
-
-double PolygonArea(const std::vector<Eigen::Vector2d>& ring) {
-    double twice = 0.0;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-        const auto& a = ring[i];
-        const auto& b = ring[(i + 1) % ring.size()];
-        twice += a.x() * b.y() - b.x() * a.y();
-    }
-    return 0.5 * std::abs(twice);
-}
-
-}  // namespace
 
 std::string_view ToString(SurfaceClass surface_class) {
     switch (surface_class) {
@@ -92,7 +80,7 @@ void Measure(Surface& s, const std::vector<SliceLine>& lines) {
     const Eigen::Vector2d mid = 0.5 * (lo + hi);
     s.center_m = s.centroid_m + mid.x() * s.major_axis + mid.y() * s.minor_axis;
     const auto hull = geometry::ConvexHull(uv);
-    s.area_m2 = PolygonArea(hull);
+    s.area_m2 = std::abs(geometry::SignedArea(hull));
     s.outline.reserve(hull.size());
     for (const auto& q : hull)
         s.outline.push_back(s.centroid_m + q.x() * s.major_axis + q.y() * s.minor_axis);
