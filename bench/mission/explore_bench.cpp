@@ -1,6 +1,7 @@
 // bench_mission_explore [--worlds a,b] [--planners nbv,random,frontier] [--seeds N]
 //                       [--slices 256] [--max-scans N] [--approach 0|1]
 //                       [--max-unresolved-views N]
+//                       [--heading-drift-per-m X] [--heading-walk X]  (RolloutConfig drift terms)
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
 // (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
     int max_unresolved = defaults.exhaustion.max_unresolved_views;
     const mission::MissionConfig mission_defaults;
     double clearance_m = mission_defaults.rollout.clearance_m;
+    double heading_per_m = mission_defaults.rollout.heading_drift_per_m;
+    double heading_walk = mission_defaults.rollout.heading_walk_per_sqrt_m;
     double max_route_m = mission_defaults.route_cut.max_route_m;
     int returns = mission_defaults.return_obstacles.enabled ? 1 : 0;
     double min_inliers = mission_defaults.registration.icp.min_inlier_fraction;
@@ -83,6 +86,8 @@ int main(int argc, char** argv) {
         else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
         else if (key == "--max-unresolved-views") max_unresolved = std::atoi(value.c_str());
         else if (key == "--clearance") clearance_m = std::atof(value.c_str());
+        else if (key == "--heading-drift-per-m") heading_per_m = std::atof(value.c_str());
+        else if (key == "--heading-walk") heading_walk = std::atof(value.c_str());
         else if (key == "--max-route") max_route_m = std::atof(value.c_str());
         else if (key == "--returns") returns = std::atoi(value.c_str());
         else if (key == "--min-inliers") min_inliers = std::atof(value.c_str());
@@ -114,6 +119,8 @@ int main(int argc, char** argv) {
                 config.mission.planning.approach.enabled = approach;
                 config.mission.planning.exhaustion.max_unresolved_views = max_unresolved;
                 config.mission.rollout.clearance_m = clearance_m;
+                config.mission.rollout.heading_drift_per_m = heading_per_m;
+                config.mission.rollout.heading_walk_per_sqrt_m = heading_walk;
                 if (back_off == 0) config.mission.back_off.distances_m.clear();
                 config.mission.return_obstacles.enabled = returns != 0;
                 config.mission.route_cut.max_route_m = max_route_m;

@@ -53,6 +53,12 @@ std::vector<std::string> Validate(const RolloutConfig& config) {
     if (!(config.heading_drift_per_rad >= 0.0 && config.heading_drift_per_rad < 1.0)) {
         errors.push_back("rollout.heading_drift_per_rad must be in [0, 1)");
     }
+    if (!(config.heading_drift_per_m >= 0.0 && config.heading_drift_per_m < 1.0)) {
+        errors.push_back("rollout.heading_drift_per_m must be in [0, 1)");
+    }
+    if (!(config.heading_walk_per_sqrt_m >= 0.0 && config.heading_walk_per_sqrt_m < 1.0)) {
+        errors.push_back("rollout.heading_walk_per_sqrt_m must be in [0, 1)");
+    }
     return errors;
 }
 
@@ -184,7 +190,12 @@ RolloutResult Rollout(const RolloutConfig& config, const CollisionScene& scene,
         result.path_length_m += std::abs(v) * dt;
         result.total_rotation_rad += std::abs(w) * dt;
         // Lateral drift: the heading error so far, per metre driven, plus scale and slip.
-        result.drift.heading_rad += config.heading_drift_per_rad * std::abs(w) * dt;
+        const double s0 = result.drift.distance_m;
+        result.drift.distance_m += std::abs(v) * dt;
+        result.drift.heading_rad +=
+            config.heading_drift_per_rad * std::abs(w) * dt +
+            config.heading_drift_per_m * std::abs(v) * dt +
+            config.heading_walk_per_sqrt_m * (std::sqrt(result.drift.distance_m) - std::sqrt(s0));
         result.drift.margin_m += (config.drift_per_m + result.drift.heading_rad) * std::abs(v) * dt;
         sweep.Grow(result.drift);
         result.duration_s = (k + 1) * dt;

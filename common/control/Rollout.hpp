@@ -30,10 +30,18 @@ struct RolloutConfig {
     /// body is checked grown by clearance_m + DriftState::margin_m, updated every period):
     /// scale errors and slip add drift_per_m per metre driven, and a heading error of
     /// heading_drift_per_rad per radian turned so far moves the robot sideways by that angle
-    /// per metre driven afterwards (a wheel base off by 1 % turns 1 % too far or too little).
+    /// per metre driven afterwards (a wheel base off by 1 % turns 1 % too far or too little);
+    /// the heading error also grows with the distance driven (heading_drift_per_m, and
+    /// heading_walk_per_sqrt_m times its square root).
     /// 0: a perfect odometry. Unitless.
     double drift_per_m = 0.0;
     double heading_drift_per_rad = 0.0;  ///< rad of heading error per rad turned
+    /// Heading error per metre driven, rad/m: wheel radii off by e_l and e_r turn the robot by
+    /// (e_l - e_r) / b per metre (b the wheel base) while the odometry sees it go straight.
+    double heading_drift_per_m = 0.0;
+    /// Heading error from wheel slip, a random walk: this times the square root of the distance
+    /// driven, rad/sqrt(m). Slip of variance k^2 d on each wheel gives sqrt(2) k / b (one sigma).
+    double heading_walk_per_sqrt_m = 0.0;
     bool keep_path = false;          ///< return the pose after each control period
 };
 
@@ -42,6 +50,7 @@ struct RolloutConfig {
 struct DriftState {
     double margin_m = 0.0;       ///< extra clearance the body is checked with, m
     double heading_rad = 0.0;    ///< heading error bound so far, rad
+    double distance_m = 0.0;     ///< driven so far, m
 };
 
 /// Empty when usable; otherwise one message per bad field.

@@ -24,6 +24,7 @@ control::Maneuver ManeuverCheck::Plan(const geometry::Pose2& from,
         control::DriftState& kept = (*drift_at_)[{to.x_m, to.y_m, to.yaw_rad}];
         kept.margin_m = std::max(kept.margin_m, m.drift.margin_m);
         kept.heading_rad = std::max(kept.heading_rad, m.drift.heading_rad);
+        kept.distance_m = std::max(kept.distance_m, m.drift.distance_m);
     }
     return m;
 }
