@@ -64,15 +64,15 @@ struct MissionConfig {
         control::RolloutConfig r;
         r.clearance_m = 0.03;
         // The drive runs on odometry: the clearance grows with the drift the robot's odometry
-        // is specified for, here the simulated drive's (control::OdometryErrorModel: wheel
-        // base 1 % off, so 1 % of every turn becomes heading error), and 1 cm per metre. A real
-        // robot sets its own. This is no bound of the simulated odometry: its wheel radii
-        // (+-0.1 %) and slip (0.5 cm per sqrt(m)) turn the heading by 0.004 rad/m and a random
-        // walk of 0.0141 rad/sqrt(m), which heading_drift_per_m and heading_walk_per_sqrt_m
-        // would model; left off, since they cost coverage (docs/mission.md, "Issue 9:
-        // office_floor seed 5's collision").
+        // is specified for, here the simulated drive's (control::OdometryErrorModel, wheel base
+        // b = 0.5 m): the wheel base 1 % off, so 1 % of every turn becomes heading error; the
+        // wheel radii +-0.1 %, a heading error of 0.002 / b per metre; slip of 0.5 cm per
+        // sqrt(m) on each wheel, a heading random walk of sqrt(2) 0.005 / b per sqrt(m) (one
+        // sigma); 1 cm per metre for the rest. A real robot sets its own.
         r.drift_per_m = 0.01;
         r.heading_drift_per_rad = 0.01;
+        r.heading_drift_per_m = 0.004;
+        r.heading_walk_per_sqrt_m = 0.0141;
         return r;
     }();
     control::SceneConfig scene;

@@ -28,6 +28,10 @@ planning::Reachability TurnCheck(bool turning_disc, bool turns_on_the_spot) {
     config.laser.threads = 0;
     config.mission.standing_turning_disc = turning_disc;
     config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns_on_the_spot;
+    // The pocket is what this checks, not the drift: with the heading's drift per metre and
+    // walk the grown body touches the first fan's edge 0.56 m along the straight drive out.
+    config.mission.rollout.heading_drift_per_m = 0.0;
+    config.mission.rollout.heading_walk_per_sqrt_m = 0.0;
     auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
     Explorer explorer(config.mission);
     const geometry::Pose2 start = loaded.world->robot_start;
