@@ -64,11 +64,15 @@ struct MissionConfig {
         control::RolloutConfig r;
         r.clearance_m = 0.03;
         // The drive runs on odometry: the clearance grows with the drift the robot's odometry
-        // is specified for, here the simulated drive's (control::OdometryErrorModel: wheel
-        // base 1 % off, so 1 % of every turn becomes heading error; wheel radii 0.1 % and slip
-        // about 0.5 cm per sqrt(m), together under 1 cm per metre). A real robot sets its own.
+        // is specified for, here the simulated drive's (control::OdometryErrorModel, wheel base
+        // b = 0.5 m): the wheel base 1 % off, so 1 % of every turn becomes heading error; the
+        // wheel radii +-0.1 %, a heading error of 0.002 / b per metre; slip of 0.5 cm per
+        // sqrt(m) on each wheel, a heading random walk of sqrt(2) 0.005 / b per sqrt(m) (one
+        // sigma); 1 cm per metre for the rest. A real robot sets its own.
         r.drift_per_m = 0.01;
         r.heading_drift_per_rad = 0.01;
+        r.heading_drift_per_m = 0.004;
+        r.heading_walk_per_sqrt_m = 0.0141;
         return r;
     }();
     control::SceneConfig scene;
