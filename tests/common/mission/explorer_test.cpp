@@ -18,15 +18,27 @@
 namespace ariadne::mission {
 namespace {
 
+// The office world the tests run in, loaded once.
+const world::WorldLoadResult& Office() {
+    static const world::WorldLoadResult loaded =
+        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    return loaded;
+}
+
+// A simulated mission's configuration with a single-threaded laser of `slices` slices.
+SimulatedMissionConfig FastConfig(int slices) {
+    SimulatedMissionConfig config;
+    config.laser.geometry.slices = slices;
+    config.laser.threads = 0;
+    return config;
+}
+
 // Views near the start face back (the region behind the start is what is unseen): reaching
 // one 2 m ahead, turned by 90 deg, on the controller's curve needs a turn at once.
 planning::Reachability TurnCheck(bool turning_disc, bool turns_on_the_spot) {
-    const auto loaded =
-        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    const auto& loaded = Office();
     EXPECT_TRUE(loaded.ok()) << loaded.ErrorText();
-    SimulatedMissionConfig config;
-    config.laser.geometry.slices = 128;
-    config.laser.threads = 0;
+    SimulatedMissionConfig config = FastConfig(128);
     config.mission.standing_turning_disc = turning_disc;
     config.mission.maneuver.turn_first = config.mission.maneuver.turn_last = turns_on_the_spot;
     // The pocket is what this checks, not the drift: with the heading's drift per metre and
@@ -59,12 +71,9 @@ TEST(Explorer, TheRobotCanTurnWhereItStands) {
 // far (> max_arrival_error_m) from the view they were sent to (stopped on the way); a drive
 // that arrives resets the count.
 TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
-    const auto loaded =
-        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    const auto& loaded = Office();
     ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
-    SimulatedMissionConfig config;
-    config.laser.geometry.slices = 128;
-    config.laser.threads = 0;
+    SimulatedMissionConfig config = FastConfig(128);
     ASSERT_EQ(config.mission.max_stalled_drives, 2);
     auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
     ASSERT_TRUE(laser.simulator);
@@ -113,12 +122,9 @@ TEST(Explorer, DrivesThatDoNotMoveTheRobotEndTheMissionAsStuck) {
 // Map only (MissionConfig::plan_views = false, ariadne-mapper --no-plan): every scan is mapped,
 // nothing is planned, a robot that never moves is not "stuck", and only max_scans ends it.
 TEST(Explorer, MapOnlyPlansNothingAndEndsAtTheScanLimit) {
-    const auto loaded =
-        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    const auto& loaded = Office();
     ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
-    SimulatedMissionConfig config;
-    config.laser.geometry.slices = 128;
-    config.laser.threads = 0;
+    SimulatedMissionConfig config = FastConfig(128);
     config.mission.plan_views = false;
     config.mission.max_scans = 4;
     ASSERT_LT(config.mission.max_stalled_drives, 4);
@@ -149,11 +155,9 @@ TEST(Explorer, MapOnlyPlansNothingAndEndsAtTheScanLimit) {
 // z 0.82-0.85 m) and makes an object of it whose box is grown across the door. Its returns lie
 // on the seen edges the corridor scans mapped there, so it is the map's wall and stays out.
 TEST(Explorer, AJambOnTheMapsWallsIsNoObject) {
-    const auto loaded =
-        world::LoadWorldFile(test::SourceDir() / "deploy" / "worlds" / "office_floor.yaml");
+    const auto& loaded = Office();
     ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
-    SimulatedMissionConfig config;
-    config.laser.threads = 0;
+    SimulatedMissionConfig config = FastConfig(256);
     auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
     ASSERT_TRUE(laser.simulator);
     const std::vector<geometry::Pose2> poses = {{2.0, 7.25, 0.0},

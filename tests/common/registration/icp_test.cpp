@@ -34,15 +34,19 @@ class IcpTest : public ::testing::Test {
             VoxelDownsample(test::SimulateCloud(scene, g, T_world_source, 0.01, rng).points, 0.1);
         truth_ = T_world_target.inverse() * T_world_source;
     }
+    // The office seen from two poses 0.8 m apart; returns a guess 18 cm and 5 deg off the truth.
+    Eigen::Isometry3d OfficePair() {
+        Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2),
+             test::PlanarPose(-0.2, 0.3, 0.5));
+        return truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
+    }
     std::unique_ptr<PointCloudTarget> target_;
     std::vector<Eigen::Vector3d> source_;
     Eigen::Isometry3d truth_ = Eigen::Isometry3d::Identity();
 };
 
 TEST_F(IcpTest, BothMethodsConvergeInARoom) {
-    Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
-    const Eigen::Isometry3d guess =
-        truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
+    const Eigen::Isometry3d guess = OfficePair();
     for (IcpMethod method : {IcpMethod::kPointToPlane, IcpMethod::kPointToPoint}) {
         IcpConfig config;
         config.method = method;
@@ -92,9 +96,7 @@ TEST_F(IcpTest, WarmStartedSearchChangesNoResult) {
 /// Without the step control (plain ICP: every raw step applied, as Open3D does) both methods
 /// still converge, to the fixed point the controlled steps reach.
 TEST_F(IcpTest, PlainStepsReachTheSameFixedPoint) {
-    Scan(test::OfficeScene(), test::PlanarPose(-1.0, 0.5, 0.2), test::PlanarPose(-0.2, 0.3, 0.5));
-    const Eigen::Isometry3d guess =
-        truth_ * geometry::FromXyzRpy(0.15, -0.1, 0.05, 0.02, -0.02, 0.08);
+    const Eigen::Isometry3d guess = OfficePair();
     for (IcpMethod method : {IcpMethod::kPointToPlane, IcpMethod::kPointToPoint}) {
         IcpConfig config;
         config.method = method;
