@@ -13,13 +13,6 @@ std::vector<geometry::LabeledSegment> SeenOnly(const mapping::SliceMap& map) {
     return edges;
 }
 
-double DistanceToSegment(const Eigen::Vector2d& p, const geometry::LabeledSegment& s) {
-    const Eigen::Vector2d d = s.b - s.a;
-    const double length2 = d.squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp((p - s.a).dot(d) / length2, 0.0, 1.0) : 0.0;
-    return (s.a + t * d - p).norm();
-}
-
 }  // namespace
 
 std::vector<std::string> Validate(const MappedStructureConfig& config) {
@@ -32,19 +25,13 @@ std::vector<std::string> Validate(const MappedStructureConfig& config) {
 }
 
 SeenEdges::SeenEdges(const mapping::SliceMap& map, double tolerance_m)
-    : index_(SeenOnly(map), tolerance_m), tolerance_m_(tolerance_m) {}
+    : grid_(SeenOnly(map)), tolerance_m_(tolerance_m) {}
 
 double SeenEdges::ShareOn(const std::vector<Eigen::Vector2d>& points_m) const {
     if (points_m.empty()) return 0.0;
-    std::vector<std::size_t> near;
-    std::size_t on = 0;
-    for (const Eigen::Vector2d& p : points_m) {
-        index_.Near(p, p, near);
-        const bool hit = std::any_of(near.begin(), near.end(), [&](std::size_t i) {
-            return DistanceToSegment(p, index_.edges()[i]) <= tolerance_m_;
-        });
-        on += hit ? 1 : 0;
-    }
+    const auto on = std::count_if(points_m.begin(), points_m.end(), [&](const Eigen::Vector2d& p) {
+        return grid_.AnyEdgeWithin(p, tolerance_m_);
+    });
     return static_cast<double>(on) / static_cast<double>(points_m.size());
 }
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "mapping/EdgeIndex.hpp"
 #include "mapping/LabeledMap.hpp"
+#include "planning/EdgeGrid.hpp"
 
 namespace ariadne::mission {
 
@@ -25,16 +25,17 @@ struct MappedStructureConfig {
 /// Field-named messages for every invalid value; empty when valid.
 std::vector<std::string> Validate(const MappedStructureConfig& config);
 
-/// The seen edges of a slice map, indexed for OnSeenEdges.
+/// The seen edges of a slice map, indexed for ShareOn.
 class SeenEdges {
   public:
     SeenEdges(const mapping::SliceMap& map, double tolerance_m);
 
-    /// The share of `points_m` (map frame) within tolerance_m of a seen edge; 0 for no points.
+    /// The share of `points_m` (map frame) nearer than tolerance_m to a seen edge; 0 for no
+    /// points.
     double ShareOn(const std::vector<Eigen::Vector2d>& points_m) const;
 
   private:
-    mapping::EdgeIndex index_;
+    planning::EdgeGrid grid_;
     double tolerance_m_;
 };
 
