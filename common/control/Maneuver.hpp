@@ -37,6 +37,10 @@ struct Maneuver {
     double total_rotation_rad = 0.0;  ///< of the free maneuver (or of the direct try), rad
     int turns = 0;                    ///< turns on the spot in `goals`
     DriftState drift;                 ///< at the end of the free maneuver (RolloutConfig)
+    /// The goals end at a stop on the way, where the robot scans and registration resets the
+    /// odometry drift; the rest of the way to `to` was checked from there with no drift
+    /// (mission::ManeuverCheck). path_length_m and total_rotation_rad cover the whole way.
+    bool stop_over = false;
 };
 
 /// The first collision-free of: the direct drive; a turn on the spot to face `to`'s position,

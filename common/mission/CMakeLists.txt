@@ -8,6 +8,7 @@ ariadne_add_library(mission
     BackOff.cpp
     RouteCut.cpp
     ReturnObstacles.cpp
+    SeenFreeSpace.cpp
     StandingRegion.cpp
     ManeuverCheck.cpp
     Explorer.cpp

@@ -112,7 +112,8 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
 
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
-      objects_(config.objects), returns_(config.return_obstacles), unresolved_(config.planning.exhaustion) {}
+      objects_(config.objects), returns_(config.return_obstacles), seen_free_(config.seen_free),
+      unresolved_(config.planning.exhaustion) {}
 
 Explorer::~Explorer() = default;
 
@@ -180,6 +181,10 @@ void AddTurnsOnTheSpot(const ManeuverCheck& check, const geometry::Pose2& T_map_
         const control::Maneuver m = check.Plan(from, to);
         if (m.collision_free) {
             goals.insert(goals.end(), m.goals.begin(), m.goals.end());
+            if (m.stop_over) {  // the next scan is taken there; the next plan goes on
+                choice->how += "; " + m.reason;
+                break;
+            }
         } else {
             goals.push_back(to);  // not checked this way by the planner (e.g. a baseline): as is
         }
@@ -272,6 +277,12 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
                                   result.objects_on_walls);
     result.objects_in_scan = views.size();
     result.objects_merged = objects_.AddScanObjects(views);
+    if (config_.seen_free.enabled) {
+        seen_free_.AddScan(scan, result.registration.T_map_robot);
+        result.objects_cut_free = objects_.CarveSeenFree(
+            seen_free_, config_.seen_free.cell_m,
+            config_.scan_processing.segmentation.floor_band_m, config_.scene.robot_height_m);
+    }
     result.objects_total = objects_.objects().size();
     if (!map_.slices().empty()) {
         result.free_area_m2 = map_.slices().front().area_m2();
@@ -362,7 +373,7 @@ void Explorer::Plan(ScanCycleResult& result) {
     planning::PlanningConfig planning = config_.planning;
     planning.seed = planning::DeriveSeed(config_.seed, scans_);
     const auto scene = Scene(result.T_map_robot);
-    const ManeuverCheck maneuvers(scene, config_.rollout, config_.maneuver);
+    const ManeuverCheck maneuvers(scene, config_.rollout, config_.maneuver, config_.stop_over);
     const planning::ReachabilityCheck check = maneuvers.AsReachability();
     result.plan = planning::PlanNextBestView(input, planning, check);
     switch (config_.planner) {

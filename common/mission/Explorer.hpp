@@ -15,6 +15,7 @@
 #include "mission/ManeuverCheck.hpp"
 #include "mission/MissionConfig.hpp"
 #include "mission/ObjectMap.hpp"
+#include "mission/SeenFreeSpace.hpp"
 #include "mission/ReturnObstacles.hpp"
 #include "planning/PlanResult.hpp"
 #include "planning/Reachability.hpp"
@@ -55,6 +56,7 @@ struct ScanCycleResult {
     std::size_t objects_in_scan = 0;   ///< the scan's objects that entered the object map
     std::size_t objects_on_walls = 0;  ///< the scan's objects on the map's seen edges (left out)
     std::size_t objects_merged = 0;
+    std::size_t objects_cut_free = 0;  ///< kept objects whose region the scans' free space cut
     std::size_t objects_total = 0;
     std::vector<mapping::MergeStats> merges;  ///< one per map slice
     double free_area_m2 = 0.0;                ///< free area of the first slice after the merge
@@ -114,6 +116,7 @@ class Explorer {
     mapping::MultiSliceMap map_;
     ObjectMap objects_;
     ReturnObstacles returns_;
+    SeenFreeSpace seen_free_;
     geometry::Pose2 T_map_odom_;
     std::size_t scans_ = 0;
     std::optional<geometry::Pose2> last_drive_from_;  // odometry where the last drive started
@@ -155,7 +158,8 @@ planning::ReachabilityCheck RolloutCheckOn(std::shared_ptr<const control::Collis
 /// The chosen forward goals with the turns on the spot the check found them to need: each leg
 /// (from the robot, then from the previous goal) becomes the goals of its maneuver on the
 /// check's scene, the same computation as the planner's check, so the robot drives what was
-/// checked. A leg that is not free that way (not checked like this by its planner) is kept.
+/// checked. A leg that is not free that way (not checked like this by its planner) is kept. A
+/// leg that stops on the way (Maneuver::stop_over) ends the goals there.
 void AddTurnsOnTheSpot(const ManeuverCheck& check, const geometry::Pose2& T_map_robot,
                        ViewChoice* choice);
 

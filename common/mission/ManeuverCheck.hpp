@@ -2,12 +2,14 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "control/CollisionScene.hpp"
 #include "control/Maneuver.hpp"
 #include "control/Rollout.hpp"
 #include "geometry/Pose2.hpp"
+#include "mission/StopOverConfig.hpp"
 #include "planning/Reachability.hpp"
 
 namespace ariadne::mission {
@@ -18,10 +20,18 @@ namespace ariadne::mission {
 /// a later leg from that pose starts with it (the largest, if several legs ended there); a leg
 /// from anywhere else starts without drift (the robot's pose, just registered). Copies share
 /// what they remember. Not thread-safe.
+///
+/// A stop-over (StopOverConfig): a leg that is free for a robot that knows where it is (the
+/// rollout without drift) but not with the drift grown along it, typically a door at the end of
+/// a long leg, may stop on the way: at the farthest point of the leg's straight line that the
+/// drive reaches free with the drift (found to step_m by bisection), or one step before it,
+/// when the rest is free from there starting without drift. The robot scans there (Maneuver::stop_over),
+/// registration resets the drift, and the next plan goes on.
 class ManeuverCheck {
   public:
     ManeuverCheck(std::shared_ptr<const control::CollisionScene> scene,
-                  const control::RolloutConfig& rollout, const control::ManeuverConfig& maneuver);
+                  const control::RolloutConfig& rollout, const control::ManeuverConfig& maneuver,
+                  const StopOverConfig& stop_over = StopOverConfig{.enabled = false});
 
     /// The maneuver from `from` to `to`; remembers its drift at `to` when it is free.
     control::Maneuver Plan(const geometry::Pose2& from, const geometry::Pose2& to) const;
@@ -30,10 +40,16 @@ class ManeuverCheck {
     planning::ReachabilityCheck AsReachability() const;
 
   private:
+    /// The stop-over of a leg the drift alone blocks, if there is one.
+    std::optional<control::Maneuver> StopOver(const geometry::Pose2& from,
+                                              const geometry::Pose2& to,
+                                              const control::DriftState& drift) const;
+
     using Key = std::tuple<double, double, double>;
     std::shared_ptr<const control::CollisionScene> scene_;
     control::RolloutConfig rollout_;
     control::ManeuverConfig maneuver_;
+    StopOverConfig stop_over_;
     std::shared_ptr<std::map<Key, control::DriftState>> drift_at_;
 };
 

@@ -41,6 +41,8 @@ std::vector<std::string> Validate(const MissionConfig& config) {
     Append(errors, "", Validate(config.back_off));
     Append(errors, "", Validate(config.return_obstacles));
     Append(errors, "", Validate(config.route_cut));
+    Append(errors, "", Validate(config.stop_over));
+    Append(errors, "", Validate(config.seen_free));
     Append(errors, "", Validate(config.mapped_structure));
     if (std::isnan(config.driven_path_free_radius_m)) {
         errors.push_back("driven_path_free_radius_m must be a number");

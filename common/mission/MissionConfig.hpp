@@ -14,6 +14,8 @@
 #include "mission/MappedStructure.hpp"
 #include "mission/ReturnObstacles.hpp"
 #include "mission/RouteCutConfig.hpp"
+#include "mission/SeenFreeSpace.hpp"
+#include "mission/StopOverConfig.hpp"
 #include "planning/PlanningConfig.hpp"
 #include "registration/ScanRegistrarConfig.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
@@ -140,6 +142,10 @@ struct MissionConfig {
     /// turns (0.2-0.8 m after the 6-12 m routes that ended in every remaining collision,
     /// docs/mission.md).
     RouteCutConfig route_cut;
+    /// Legs the odometry drift alone blocks stop on the way to re-localise (ManeuverCheck).
+    StopOverConfig stop_over;
+    /// What the scans saw through is cut from the object regions (ObjectMap::CarveSeenFree).
+    SeenFreeConfig seen_free;
 };
 
 /// Checks every part; one message per problem, naming the field.

@@ -69,6 +69,7 @@ ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, do
     row.unseen_length_m = cycle.unseen_length_m;
     row.objects_total = cycle.objects_total;
     row.objects_on_walls = cycle.objects_on_walls;
+    row.objects_cut_free = cycle.objects_cut_free;
     row.times = cycle.times;
     return row;
 }
@@ -112,6 +113,7 @@ nlohmann::json ReportToJson(const MissionRecord& record) {
                          {"unseen_length_m", s.unseen_length_m},
                          {"objects", s.objects_total},
                          {"objects_on_walls", s.objects_on_walls},
+                         {"objects_cut_free", s.objects_cut_free},
                          {"map_free_area_coverage", OptionalNumber(s.map_coverage)},
                          {"times_ms",
                           {{"processing", s.times.processing_ms},

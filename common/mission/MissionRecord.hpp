@@ -51,6 +51,7 @@ struct ScanRecord {
     double unseen_length_m = 0.0;
     std::size_t objects_total = 0;
     std::size_t objects_on_walls = 0;  ///< of this scan, left out as the map's walls
+    std::size_t objects_cut_free = 0;  ///< kept objects whose region this scan's free space cut
     std::optional<double> map_coverage;  ///< share of the true free space in the map (simulation)
     CycleTimes times;
     DriveRecord drive;

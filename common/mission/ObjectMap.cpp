@@ -1,6 +1,7 @@
 #include "mission/ObjectMap.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -42,6 +43,47 @@ std::vector<Eigen::Vector2d> CornersOf(const geometry::OrientedBox& box) {
 std::vector<Eigen::Vector2d> HullOf(const std::vector<Eigen::Vector2d>& hull,
                                     const geometry::OrientedBox& box) {
     return hull.size() >= 3 ? hull : CornersOf(box);
+}
+
+/// The corners of the square cell of width 2 h around c.
+std::array<Eigen::Vector2d, 4> CellCorners(const Eigen::Vector2d& c, double h) {
+    return {Eigen::Vector2d(c.x() - h, c.y() - h), Eigen::Vector2d(c.x() + h, c.y() - h),
+            Eigen::Vector2d(c.x() + h, c.y() + h), Eigen::Vector2d(c.x() - h, c.y() + h)};
+}
+
+/// Whether the square cell touches the convex region (its centre or a corner inside).
+bool CellTouches(const ConvexRegion& region, const Eigen::Vector2d& c,
+                 const std::array<Eigen::Vector2d, 4>& corners) {
+    if (ContainsPoint(region, c)) return true;
+    return std::any_of(corners.begin(), corners.end(),
+                       [&](const Eigen::Vector2d& p) { return ContainsPoint(region, p); });
+}
+
+/// `region` cut to the hull of `hold` and of its cells (cell_m) whose column [z_min_m, z_max_m]
+/// was not seen free; nothing when no cell was free.
+std::optional<ConvexRegion> WithoutSeenFree(const ConvexRegion& region,
+                                            const std::vector<Eigen::Vector2d>& hold,
+                                            const SeenFreeSpace& seen, double cell_m,
+                                            double z_min_m, double z_max_m) {
+    Eigen::AlignedBox2d bounds;
+    for (const Eigen::Vector2d& v : region) bounds.extend(v);
+    const double h = 0.5 * cell_m;
+    std::vector<Eigen::Vector2d> kept = hold;
+    bool any_free = false;
+    for (double x = bounds.min().x() + h; x < bounds.max().x() + h; x += cell_m) {
+        for (double y = bounds.min().y() + h; y < bounds.max().y() + h; y += cell_m) {
+            const Eigen::Vector2d c(x, y);
+            const auto corners = CellCorners(c, h);
+            if (!CellTouches(region, c, corners)) continue;
+            if (!ContainsPoint(hold, c) && seen.ColumnFree(c, z_min_m, z_max_m)) {
+                any_free = true;
+            } else {
+                kept.insert(kept.end(), corners.begin(), corners.end());
+            }
+        }
+    }
+    if (!any_free) return std::nullopt;
+    return IntersectConvex(region, geometry::ConvexHull(std::move(kept)));
 }
 
 }  // namespace
@@ -145,6 +187,28 @@ void ObjectMap::CarveWith(MappedObject& object,
 void ObjectMap::AddFreeDisc(const Eigen::Vector2d& center_m, double radius_m) {
     free_discs_.emplace_back(center_m, radius_m);
     for (MappedObject& object : objects_) CarveWith(object, {free_discs_.back()});
+}
+
+std::size_t ObjectMap::CarveSeenFree(const SeenFreeSpace& seen, double cell_m, double z_min_m,
+                                     double z_max_m) {
+    std::size_t shrunk = 0;
+    for (MappedObject& object : objects_) {
+        const double bottom = std::max(object.box.z_min_m, z_min_m);
+        const double top = std::min(object.box.z_max_m, z_max_m);
+        if (object.region_m.size() < 3 || !(top > bottom)) continue;
+        const auto cut =
+            WithoutSeenFree(object.region_m, HullOf(object.observed_hull_m, object.observed), seen,
+                            cell_m, bottom, top);
+        if (!cut || cut->size() < 3 ||
+            geometry::SignedArea(*cut) >= geometry::SignedArea(object.region_m) - 1e-9) {
+            continue;
+        }
+        object.region_m = *cut;
+        object.box = LeastAreaBox(object.region_m, object.box.yaw_rad, object.box.z_min_m,
+                                  object.box.z_max_m);
+        ++shrunk;
+    }
+    return shrunk;
 }
 
 std::vector<ConvexRegion> ObjectMap::Footprints(double height_m) const {

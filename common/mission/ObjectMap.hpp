@@ -9,6 +9,7 @@
 #include "mission/BoxGeometry.hpp"
 #include "mission/ConvexRegion.hpp"
 #include "mission/MissionConfig.hpp"
+#include "mission/SeenFreeSpace.hpp"
 
 namespace ariadne::mission {
 
@@ -65,6 +66,16 @@ class ObjectMap {
     /// every object added later: a box grown by a later view can no longer close over the
     /// place the robot stands on (office_floor, docs/mission.md).
     void AddFreeDisc(const Eigen::Vector2d& center_m, double radius_m);
+
+    /// Cuts from every object's region what the scans saw through (SeenFreeSpace): the square
+    /// cells (cell_m wide) of the region outside its returns' hull whose column, from the higher
+    /// of z_min_m and the object's bottom to the lower of z_max_m and its top, was seen free.
+    /// The region becomes its overlap with the hull of the returns and the cells left, the box
+    /// that overlap's least-area box: a view from beyond a door jamb can no longer claim the
+    /// doorway that a view through the door saw empty. Objects are never removed. Returns how
+    /// many regions shrank.
+    std::size_t CarveSeenFree(const SeenFreeSpace& seen, double cell_m, double z_min_m,
+                              double z_max_m);
 
     const std::vector<MappedObject>& objects() const { return objects_; }
     /// The boxes alone, map frame.
