@@ -16,6 +16,7 @@ std::vector<std::string> Validate(const StopOverConfig& config) {
     if (!(config.min_first_leg_m >= 0.0) || !std::isfinite(config.min_first_leg_m)) {
         errors.push_back("stop_over.min_first_leg_m must be finite and >= 0");
     }
+
     return errors;
 }
 
@@ -84,11 +85,11 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
             hi = mid;
         }
     }
-    for (const double at_m : {lo, lo - stop_over_.step_m}) {
-        if (at_m < stop_over_.min_first_leg_m) break;
-        if (at_m != lo) first = first_leg(at_m);
-        if (!first.collision_free) break;
+    // Back from there in steps, the first stop whose rest is free.
+    for (double at_m = lo; at_m >= stop_over_.min_first_leg_m; at_m -= stop_over_.step_m) {
         const geometry::Pose2 stop = stop_at(at_m);
+        if (at_m != lo) first = first_leg(at_m);
+        if (!first.collision_free) continue;
         const control::Maneuver rest = control::PlanManeuver(rollout_, maneuver_, *scene_, stop, to);
         if (!rest.collision_free) continue;
         first.stop_over = true;

@@ -24,8 +24,8 @@ namespace ariadne::mission {
 /// A stop-over (StopOverConfig): a leg that is free for a robot that knows where it is (the
 /// rollout without drift) but not with the drift grown along it, typically a door at the end of
 /// a long leg, may stop on the way: at the farthest point of the leg's straight line that the
-/// drive reaches free with the drift (found to step_m by bisection), or one step before it,
-/// when the rest is free from there starting without drift. The robot scans there (Maneuver::stop_over),
+/// drive reaches free with the drift (found to step_m by bisection), or back from there in
+/// steps of step_m, the first stop from which the rest is free starting without drift. The robot scans there (Maneuver::stop_over),
 /// registration resets the drift, and the next plan goes on.
 class ManeuverCheck {
   public:
