@@ -1,8 +1,12 @@
 #include "registration/Icp.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "geometry/Transform3.hpp"
 #include "registration/CeresRefinement.hpp"
@@ -169,6 +173,48 @@ bool CheckInputs(const SourceView& source, const CorrespondenceFinder& target,
     return true;
 }
 
+/// The association's fingerprint: its pairs (source index, target point), hashed.
+std::uint64_t AssociationFingerprint(const std::vector<Correspondence>& matches) {
+    std::uint64_t h = 1469598103934665603ULL ^ matches.size();
+    const auto mix = [&h](std::uint64_t v) {
+        h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    };
+    for (const Correspondence& m : matches) {
+        mix(m.source_index);
+        for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint64_t>(m.target_point[k]));
+    }
+    return h;
+}
+
+/// The associations and estimates of the last iterations at the final distance
+/// (IcpConfig::cycle_window): finds the period of an association cycle.
+class CycleDetector {
+  public:
+    explicit CycleDetector(const IcpConfig& config) : config_(config) {}
+
+    /// Records this iteration's association (at estimate T); returns the lag (>= 2) of an
+    /// earlier iteration with the same association and the same estimate, or 0.
+    int Record(const std::vector<Correspondence>& matches, const Eigen::Isometry3d& T) {
+        if (config_.cycle_window < 2) return 0;
+        const std::uint64_t fingerprint = AssociationFingerprint(matches);
+        int period = 0;
+        const int n = static_cast<int>(history_.size());
+        for (int lag = 2; lag <= std::min(n, config_.cycle_window) && period == 0; ++lag) {
+            const auto& [f, T_then] = history_[static_cast<std::size_t>(n - lag)];
+            const geometry::PoseError e = geometry::ComparePoses(T_then, T);
+            if (f == fingerprint && e.translation_m < config_.convergence_translation_m &&
+                e.rotation_rad < config_.convergence_rotation_rad)
+                period = lag;
+        }
+        history_.emplace_back(fingerprint, T);
+        return period;
+    }
+
+  private:
+    const IcpConfig& config_;
+    std::vector<std::pair<std::uint64_t, Eigen::Isometry3d>> history_;
+};
+
 /// Steps 1-3; returns false (result filled) on failure.
 /// `looseness` multiplies the convergence thresholds (the coarse phase stops early).
 bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
@@ -177,12 +223,21 @@ bool Iterate(const SourceView& source, const CorrespondenceFinder& target,
              double looseness = 1.0) {
     Vector6d previous_raw = Vector6d::Zero();
     double previous_scale = 1.0;
+    CycleDetector cycles(config);
+    result.association_cycle = 0;
     for (int k = 0; k < config.max_iterations; ++k) {
         DataAssociation(source, target, config, s);
         if (s.matches.size() < config.min_correspondences) {
             return Fail(result, IcpStatus::kTooFewCorrespondences,
                         Format("only %.0f correspondences within %.3f m at iteration %.0f",
                                static_cast<double>(s.matches.size()), s.distance_m, k));
+        }
+        if (s.distance_m <= config.final_max_distance_m) {
+            result.association_cycle = cycles.Record(s.matches, s.T);
+            if (result.association_cycle > 0) {
+                result.status = IcpStatus::kConverged;  // the steps would only repeat the cycle
+                return true;
+            }
         }
         const Vector6d raw = ComputeStep(s, target.HasNormals(), config, locked);  // step 2
         const ControlledStep step = config.step_control
@@ -280,6 +335,10 @@ std::string Describe(const IcpResult& r) {
                                                   r.iterations, r.ceres_rounds);
     msg += Format(": %.0f inliers (%.0f%%), rmse %.4f m", static_cast<double>(r.num_inliers),
                   100.0 * r.inlier_fraction, r.rmse_m);
+    if (r.association_cycle > 0) {
+        msg += Format("; the association cycled with period %.0f at the final distance",
+                      r.association_cycle);
+    }
     if (r.kept_guess_in_degenerate_directions) {
         msg += "; degenerate geometry: kept the initial guess along " +
                r.constraint.DescribeDegenerate();

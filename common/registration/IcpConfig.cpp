@@ -34,6 +34,7 @@ std::vector<std::string> Validate(const IcpConfig& c) {
             "icp.distance_shrink_factor must be in (0, 1]");
     require(c.convergence_translation_m > 0.0, "icp.convergence_translation_m must be > 0");
     require(c.convergence_rotation_rad > 0.0, "icp.convergence_rotation_rad must be > 0");
+    require(c.cycle_window >= 0, "icp.cycle_window must be >= 0");
     require(c.coarse_stride >= 1, "icp.coarse_stride must be at least 1");
     require(c.coarse_looseness >= 1.0, "icp.coarse_looseness must be >= 1");
     require(c.loss_scale_m >= 0.0, "icp.loss_scale_m must be >= 0 (0 = automatic)");

@@ -32,6 +32,13 @@ struct IcpConfig {
     double distance_shrink_factor = 0.7;      ///< per-iteration factor of the shrinking (0, 1]
     double convergence_translation_m = 1e-4;  ///< converged when a step moves less than this, m
     double convergence_rotation_rad = 1e-4;   ///< ... and turns less than this, rad
+    /// Association cycles at the final distance: when the association (the set of pairs) and
+    /// the estimate (within the convergence thresholds) repeat those of an iteration at most
+    /// this many iterations back (and at least 2), the iterations cycle among the same few
+    /// associations for good (pairs at the gate's edge switching in and out), and the estimate
+    /// is taken as converged (IcpResult::association_cycle); 0 = off (such a case then ends
+    /// kMaxIterations).
+    int cycle_window = 12;
     /// Step control at the final distance (ControlStep: halve reversals, extrapolate steady
     /// steps); false applies every raw step as it is, like plain ICP (Open3D).
     bool step_control = true;

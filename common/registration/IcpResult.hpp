@@ -35,6 +35,9 @@ struct IcpResult {
     bool converged = false;  ///< status == kConverged
     int iterations = 0;      ///< closed-form/Gauss-Newton iterations done
     int ceres_rounds = 0;    ///< Ceres refinement rounds done
+    /// The period (iterations) of the association cycle the fine iterations ended in
+    /// (IcpConfig::cycle_window); 0 when they converged by the step thresholds or did not end.
+    int association_cycle = 0;
     std::size_t num_source_points = 0;
     std::size_t num_inliers = 0;   ///< correspondences within final_max_distance_m at the estimate
     double inlier_fraction = 0.0;  ///< num_inliers / num_source_points

@@ -107,6 +107,42 @@ TEST(ScanRegistrar, FailedRegistrationKeepsTheGuessAndIsNotMapped) {
         lenient.AddScan(test::SimulateCloud(scene, g, pose, 0.01, rng), far_guess).added_to_map);
 }
 
+/// An office pair whose fine iterations end in a cycle of two associations (a few pairs at the
+/// 0.1 m gate switching in and out, the estimate moving by less than a millimetre): converged
+/// by the cycle rule, within 1 cm / 0.1 deg; without it (cycle_window 0) the same starts end at
+/// the iteration limit and keep the guess (office_floor seed 3's scan 17 did so with period 6).
+TEST(ScanRegistrar, AnAssociationCycleAtTheFinalDistanceCountsAsConverged) {
+    const test::Scene scene = test::OfficeScene();
+    const geometry::ScannerGeometry g;
+    std::mt19937 pair_rng(5);
+    const test::ScanPair pair = test::RandomScanPairs(scene, 3, pair_rng)[2];
+    const Eigen::Isometry3d a = pair.T_world_target, b = pair.T_world_source;
+    std::mt19937 rng(102);
+    const geometry::PointCloud cloud_a = test::SimulateCloud(scene, g, a, 0.01, rng);
+    const geometry::PointCloud cloud_b = test::SimulateCloud(scene, g, b, 0.01, rng);
+    int cycles = 0, limit_without = 0;
+    for (int k = 0; k < 6; ++k) {
+        const Eigen::Isometry3d guess = b * test::RandomPerturbation(0.3, 0.1, rng);
+        ScanRegistrarConfig config;
+        config.icp.min_inlier_fraction = 0.1;
+        ScanRegistrar with(config);
+        with.AddScan(cloud_a, a);
+        const ScanRegistration r = with.AddScan(cloud_b, guess);
+        ASSERT_TRUE(r.registered) << r.message;
+        test::ExpectPoseNear(b, r.T_map_robot, geometry::DegToRad(0.1), 0.01);
+        if (r.icp.association_cycle == 0) continue;
+        ++cycles;
+        EXPECT_THAT(r.message, HasSubstr("the association cycled with period"));
+        config.icp.cycle_window = 0;
+        ScanRegistrar without(config);
+        without.AddScan(cloud_a, a);
+        const ScanRegistration old = without.AddScan(cloud_b, guess);
+        limit_without += old.icp.status == IcpStatus::kMaxIterations && !old.registered;
+    }
+    EXPECT_GE(cycles, 3);
+    EXPECT_EQ(limit_without, cycles);
+}
+
 TEST(ScanRegistrar, DefaultConfigurationsAreValid) {
     EXPECT_TRUE(Validate(ScanRegistrarConfig{}).empty());
     EXPECT_TRUE(Validate(ScanToMapIcpDefaults()).empty());
