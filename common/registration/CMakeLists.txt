@@ -12,6 +12,8 @@ ariadne_add_library(registration
     FreeSpace.cpp
     FreeSpaceVerdict.cpp
     CheckedAlign.cpp
+    GuessUncertainty.cpp
+    PoseRecovery.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp

@@ -38,6 +38,9 @@ struct ScanRegistrar::Impl {
     // and its graph pairs, and its bins' storage reused for the next scan.
     std::optional<SourceRangeImage> view;
     std::size_t view_scan = 0;
+    // Odometry since the last registered scan: the guesses' increments, summed.
+    double unregistered_distance_m = 0.0;
+    double unregistered_turn_rad = 0.0;
 
     explicit Impl(ScanRegistrarConfig c)
         : config(std::move(c)), config_errors(Validate(config)), map(config.map) {}
@@ -182,11 +185,42 @@ struct ScanRegistrar::Impl {
             map_points = map.Points(0);
             map_normals = map.Normals(0);
         }
-        out.icp = AlignIcpChecked(source, source_normals, {map, map_points, map_normals}, view,
-                                  out.T_map_robot_guess, config.icp);
+        const CheckedTarget target{map, map_points, map_normals};
+        out.icp = AlignIcpChecked(source, source_normals, target, view, out.T_map_robot_guess,
+                                  config.icp);
         out.registered = out.icp.converged;
-        out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
+        if (!out.registered && Recoverable(out.icp.status)) {
+            const GuessBound bound = BoundGuessError(
+                unregistered_distance_m, unregistered_turn_rad, config.recovery.odometry);
+            out.recovery = RecoverPose(source, source_normals, target, view,
+                                       out.T_map_robot_guess, bound, config.icp, config.recovery);
+            if (out.recovery.recovered) {
+                out.message = "registered (recovered): " + out.recovery.icp.message +
+                              "; after: " + out.icp.message + "; " + out.recovery.message;
+                out.icp = out.recovery.icp;
+                out.registered = true;
+            } else {
+                out.message += "; recovery: " + out.recovery.message;
+            }
+        }
+        out.T_map_robot = out.registered ? out.icp.T_target_source : out.T_map_robot_guess;
+    }
+
+    /// True when the wide search may help: the registration ran and ended without a pose.
+    bool Recoverable(IcpStatus status) const {
+        if (!config.recovery.enabled) return false;
+        return status == IcpStatus::kMaxIterations || status == IcpStatus::kTooFewCorrespondences ||
+               status == IcpStatus::kInconsistent || status == IcpStatus::kDiverged;
+    }
+
+    /// Adds the odometry from the previous scan's pose to this guess to the drift since the
+    /// last registered scan (the guess is that pose composed with the odometry increment).
+    void AccumulateOdometry(const Eigen::Isometry3d& guess) {
+        if (poses.empty()) return;
+        const Eigen::Isometry3d step = poses.back().inverse() * guess;
+        unregistered_distance_m += step.translation().head<2>().norm();
+        unregistered_turn_rad += std::abs(std::atan2(step.linear()(1, 0), step.linear()(0, 0)));
     }
 };
 
@@ -217,8 +251,10 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
         out.registered = !points.empty();
         out.message = out.registered ? "first scan: defines the map" : "first scan is empty";
     } else {
+        m.AccumulateOdometry(guess);
         m.Register(out, points, source, source_normals);
     }
+    if (out.registered) m.unregistered_distance_m = m.unregistered_turn_rad = 0.0;
     const bool insert = !points.empty() && (out.registered || m.config.insert_unregistered_scans);
     m.poses.push_back(out.T_map_robot);
     if (m.KeepScans()) {

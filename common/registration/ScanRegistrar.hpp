@@ -27,6 +27,9 @@ struct ScanRegistration {
     /// left-multiplies its odometry poses with it. Identity when registration failed.
     Eigen::Isometry3d T_correction = Eigen::Isometry3d::Identity();
     IcpResult icp;                  ///< the scan-to-map registration (default for the first scan)
+    /// The wide search, when the registration from the guess failed (`recovery.attempted`); when
+    /// it recovered the pose, `icp` is its accepted result.
+    PoseRecovery recovery;
     std::size_t source_points = 0;  ///< points registered (after downsampling)
     std::size_t map_points_added = 0;  ///< points the map's finest level took from this scan
     std::size_t map_points = 0;        ///< points at the map's finest level after this scan
@@ -42,7 +45,10 @@ struct ScanRegistration {
 /// an incrementally grown VoxelHashMap, and then added to that map. Optionally a pose graph over
 /// overlapping scan pairs (pairwise ICP edges weighted by their Hessians, first pose fixed) is
 /// optimised after each scan or at the end; when it moves poses, the map is rebuilt from the kept
-/// scans. Not thread-safe; owns all its data.
+/// scans. When the registration from the guess fails, a wide search around it (RecoverPose) as
+/// wide as the odometry's drift since the last registered scan (the guesses' increments summed:
+/// distance and turn) may recover the pose; else the guess is kept. Not thread-safe; owns all its
+/// data.
 class ScanRegistrar {
   public:
     explicit ScanRegistrar(ScanRegistrarConfig config = {});

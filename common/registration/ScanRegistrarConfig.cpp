@@ -53,6 +53,7 @@ std::vector<std::string> Validate(const ScanRegistrarConfig& c) {
     append(Validate(c.normals), "");
     append(Validate(c.map), "");
     append(Validate(c.icp), "");
+    append(Validate(c.recovery), "");
     append(Validate(c.graph), "");
     append(Validate(c.pair_icp), "pair ");
     if (c.icp.final_max_distance_m > c.map.voxel_size_m + 1e-9) {

@@ -8,6 +8,7 @@
 #include "registration/IcpConfig.hpp"
 #include "registration/Normals.hpp"
 #include "registration/PoseGraph.hpp"
+#include "registration/PoseRecovery.hpp"
 #include "registration/VoxelHashMap.hpp"
 
 namespace ariadne::registration {
@@ -40,6 +41,9 @@ struct ScanRegistrarConfig {
     NormalConfig normals = {20, 0.5, 0.3, 0.9, 87.0};
     VoxelMapConfig map;
     IcpConfig icp = ScanToMapIcpDefaults();
+    /// After a failed scan-to-map registration: the wide search around the guess, as wide as the
+    /// odometry's drift since the last registered scan (RecoverPose).
+    PoseRecoveryConfig recovery;
     bool insert_unregistered_scans = false;  ///< add a scan whose registration failed at its guess
     PoseGraphMode graph_mode = PoseGraphMode::kOff;
     PoseGraphConfig graph;

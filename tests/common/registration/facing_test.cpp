@@ -2,11 +2,13 @@
 // scan 10 (docs/mission.md): a scan from the far side of a 0.4 m thick wall, started with the
 // wall's far face lying on its near face already in the map, converges 0.4 m off without the rule
 // and to the truth with it.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numbers>
 #include <optional>
+#include <memory>
 #include <random>
 
 #include "SyntheticScene.hpp"
@@ -180,6 +182,14 @@ class TwoRoomsTest : public ::testing::Test {
                                guess, config);
     }
 
+    /// A registrar with `config` whose map holds the near-room scans at their poses.
+    std::unique_ptr<ScanRegistrar> NearRoomMap(const ScanRegistrarConfig& config) const {
+        auto registrar = std::make_unique<ScanRegistrar>(config);
+        for (std::size_t k = 0; k < near_clouds_.size(); ++k)
+            EXPECT_TRUE(registrar->AddScan(near_clouds_[k], poses_[k]).registered);
+        return registrar;
+    }
+
     bool AtTruth(const IcpResult& r) const {
         const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_target_source);
         return e.translation_m <= 0.01 && e.rotation_rad <= geometry::DegToRad(0.1);
@@ -307,14 +317,15 @@ TEST_F(TwoRoomsTest, ScanRegistrarRegistersTheScanThroughTheDoor) {
     test::ExpectPoseNear(truth_, r.T_map_robot, geometry::DegToRad(0.1), 0.01);
 }
 
-/// The mapper's path with a wrong minimum (the facing rule off): AddScan reports the scan as not
-/// registered, keeps its odometry pose (identity correction) and leaves the map alone.
+/// The mapper's path with a wrong minimum (the facing rule off) and without the wide search:
+/// AddScan reports the scan as not registered, keeps its odometry pose (identity correction) and
+/// leaves the map alone.
 TEST_F(TwoRoomsTest, ScanRegistrarKeepsTheGuessOfAnInconsistentScan) {
     ScanRegistrarConfig config = registrar_.config();
     config.icp.facing_rule = false;
-    ScanRegistrar registrar(config);
-    for (std::size_t k = 0; k < near_clouds_.size(); ++k)
-        ASSERT_TRUE(registrar.AddScan(near_clouds_[k], poses_[k]).registered);
+    config.recovery.enabled = false;
+    const std::unique_ptr<ScanRegistrar> registrar_with_map = NearRoomMap(config);
+    ScanRegistrar& registrar = *registrar_with_map;
     const std::size_t map_points = registrar.Map().size();
     const Eigen::Isometry3d guess = WallOnWallGuess(Eigen::Isometry3d::Identity());
     const ScanRegistration r = registrar.AddScan(far_, guess);
@@ -325,6 +336,58 @@ TEST_F(TwoRoomsTest, ScanRegistrarKeepsTheGuessOfAnInconsistentScan) {
     EXPECT_FALSE(r.added_to_map);
     EXPECT_EQ(registrar.Map().size(), map_points);
     EXPECT_NE(r.message.find("not registered: inconsistent"), std::string::npos) << r.message;
+}
+
+/// The same wrong minimum with the wide search (the default): a start of the search converges
+/// 0.25 m / 4.5 deg off the truth, under the free-space limit (5.1 % of 8 %) but above the
+/// search's stricter half of it, and no start reaches the truth without the facing rule: nothing
+/// is recovered, the guess is kept and the map left alone.
+TEST_F(TwoRoomsTest, TheWideSearchKeepsTheGuessWhenNoStartPasses) {
+    ScanRegistrarConfig config = registrar_.config();
+    config.icp.facing_rule = false;
+    const std::unique_ptr<ScanRegistrar> registrar = NearRoomMap(config);
+    const std::size_t map_points = registrar->Map().size();
+    const Eigen::Isometry3d guess = WallOnWallGuess(Eigen::Isometry3d::Identity());
+    const ScanRegistration r = registrar->AddScan(far_, guess);
+    ASSERT_TRUE(r.recovery.attempted);
+    EXPECT_GE(r.recovery.starts, 1);
+    EXPECT_FALSE(r.recovery.recovered) << r.message;
+    EXPECT_FALSE(r.registered);
+    EXPECT_TRUE(r.T_map_robot.isApprox(guess));
+    EXPECT_EQ(registrar->Map().size(), map_points);
+    EXPECT_THAT(r.message, ::testing::HasSubstr("not registered: inconsistent"));
+    EXPECT_THAT(r.message, ::testing::HasSubstr("the guess is kept"));
+}
+
+/// Perturbed wall-on-wall starts up to 10 deg through ScanRegistrar (default configuration,
+/// seeded): every registration, with or without the wide search, lands at the truth, and the
+/// search registers starts the registration from the guess could not. Measured (seed 23, 8
+/// starts): 4 without the search, 5 with it.
+TEST_F(TwoRoomsTest, TheWideSearchRegistersMoreStartsAndNoWrongOne) {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> across(-0.1, 0.1);
+    int before = 0, after = 0;
+    const int starts = 8;
+    for (int k = 0; k < starts; ++k) {
+        const double dx = across(rng);
+        Eigen::Isometry3d perturbation = test::RandomPerturbation(
+            std::sqrt(0.25 - std::pow(0.4 + std::abs(dx), 2)), geometry::DegToRad(10.0), rng);
+        perturbation.translation().x() = dx;
+        const Eigen::Isometry3d guess = WallOnWallGuess(perturbation);
+        for (const bool search : {false, true}) {
+            ScanRegistrarConfig config = registrar_.config();
+            config.recovery.enabled = search;
+            const ScanRegistration r = NearRoomMap(config)->AddScan(far_, guess);
+            if (!r.registered) continue;
+            const geometry::PoseError e = geometry::ComparePoses(truth_, r.T_map_robot);
+            EXPECT_LE(e.translation_m, 0.01) << k << ": " << r.message;
+            EXPECT_LE(e.rotation_rad, geometry::DegToRad(0.1)) << k << ": " << r.message;
+            ++(search ? after : before);
+        }
+    }
+    std::printf("%d of %d starts registered without the wide search, %d with it\n", before,
+                starts, after);
+    EXPECT_GT(after, before);
 }
 
 /// Measured (seed 17, 24 starts, up to 3 deg): 23 with the rule (21 with the fixed kernel), 0
