@@ -191,10 +191,10 @@ struct ScanRegistrar::Impl {
         out.registered = out.icp.converged;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
         if (!out.registered && Recoverable(out.icp.status)) {
-            const GuessBound bound = BoundGuessError(
-                unregistered_distance_m, unregistered_turn_rad, config.recovery.odometry);
-            out.recovery = RecoverPose(source, source_normals, target, view,
-                                       out.T_map_robot_guess, bound, config.icp, config.recovery);
+            const GuessBound bound = BoundGuessError(unregistered_distance_m, unregistered_turn_rad,
+                                                     config.recovery.odometry);
+            out.recovery = RecoverPose(source, source_normals, target, view, out.T_map_robot_guess,
+                                       bound, config.icp, config.recovery);
             if (out.recovery.recovered) {
                 out.message = "registered (recovered): " + out.recovery.icp.message +
                               "; after: " + out.icp.message + "; " + out.recovery.message;

@@ -26,11 +26,11 @@ struct ScanRegistration {
     /// Pose correction T_map_robot * T_map_robot_guess^-1 (map frame): the motor component
     /// left-multiplies its odometry poses with it. Identity when registration failed.
     Eigen::Isometry3d T_correction = Eigen::Isometry3d::Identity();
-    IcpResult icp;                  ///< the scan-to-map registration (default for the first scan)
+    IcpResult icp;  ///< the scan-to-map registration (default for the first scan)
     /// The wide search, when the registration from the guess failed (`recovery.attempted`); when
     /// it recovered the pose, `icp` is its accepted result.
     PoseRecovery recovery;
-    std::size_t source_points = 0;  ///< points registered (after downsampling)
+    std::size_t source_points = 0;     ///< points registered (after downsampling)
     std::size_t map_points_added = 0;  ///< points the map's finest level took from this scan
     std::size_t map_points = 0;        ///< points at the map's finest level after this scan
     bool graph_optimized = false;

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <numbers>
 #include <optional>
-#include <memory>
 #include <random>
 
 #include "SyntheticScene.hpp"
@@ -385,8 +385,8 @@ TEST_F(TwoRoomsTest, TheWideSearchRegistersMoreStartsAndNoWrongOne) {
             ++(search ? after : before);
         }
     }
-    std::printf("%d of %d starts registered without the wide search, %d with it\n", before,
-                starts, after);
+    std::printf("%d of %d starts registered without the wide search, %d with it\n", before, starts,
+                after);
     EXPECT_GT(after, before);
 }
 
