@@ -364,6 +364,10 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_FREE_SPACE"))  // the free-space check of each step
         config.icp.free_space.enabled = std::atoi(e) != 0;
+    if (const char* e = std::getenv("S2M_CYCLE"))  // IcpConfig::cycle_window (0 = off)
+        config.icp.cycle_window = std::atoi(e);
+    if (const char* e = std::getenv("S2M_RECOVERY"))  // the wide search after a failure
+        config.recovery.enabled = std::atoi(e) != 0;
     std::printf(
         "\n| scan-to-map step (181 x 256, hall) | CPU ms | wall ms | source pts | map pts | "
         "initial error | final error | status |\n"
