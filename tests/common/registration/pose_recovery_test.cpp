@@ -34,9 +34,9 @@ TEST(GuessUncertainty, BoundFollowsTheDriftModel) {
     EXPECT_THAT(Validate(bad), ::testing::Contains(HasSubstr("steps must be > 0")));
 }
 
-/// An office guess 1.1 m and 8 deg off right after the map's scan (0.8 m of odometry: bound
-/// 3 cm, so the search covers its minimum, 0.3 m / 2.9 deg): no start passes, the guess is kept
-/// and the scan stays out of the map.
+/// An office guess 1.1 m and 8 deg off right after the map's scan (1.05 m of odometry: bound
+/// 4 cm / 3.0 deg, so the search covers its minimum window, 0.3 m): no start passes, the guess is
+/// kept and the scan stays out of the map.
 TEST(PoseRecovery, GuessBeyondTheOdometryBoundIsKept) {
     std::mt19937 rng(7);
     const test::Scene scene = test::OfficeScene();
