@@ -3,6 +3,7 @@
 //                       [--max-unresolved-views N]
 //                       [--heading-drift-per-m X] [--heading-walk X]  (RolloutConfig drift terms)
 //                       [--seen-free 0|1] [--stop-over 0|1]  (MissionConfig seen_free, stop_over)
+//                       [--cycle-window N] [--recovery 0|1]  (registration: IcpConfig, PoseRecovery)
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
 // (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
@@ -77,6 +78,8 @@ int main(int argc, char** argv) {
     int disc_returns = mission_defaults.standing_disc_clear_of_returns ? 1 : 0;
     int seen_free = mission_defaults.seen_free.enabled ? 1 : 0;
     int stop_over = mission_defaults.stop_over.enabled ? 1 : 0;
+    int cycle_window = mission_defaults.registration.icp.cycle_window;
+    int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -102,6 +105,8 @@ int main(int argc, char** argv) {
         else if (key == "--disc-returns") disc_returns = std::atoi(value.c_str());
         else if (key == "--seen-free") seen_free = std::atoi(value.c_str());
         else if (key == "--stop-over") stop_over = std::atoi(value.c_str());
+        else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
+        else if (key == "--recovery") recovery = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -139,6 +144,8 @@ int main(int argc, char** argv) {
                 config.mission.standing_disc_clear_of_returns = disc_returns != 0;
                 config.mission.seen_free.enabled = seen_free != 0;
                 config.mission.stop_over.enabled = stop_over != 0;
+                config.mission.registration.icp.cycle_window = cycle_window;
+                config.mission.registration.recovery.enabled = recovery != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =

@@ -85,10 +85,13 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
             hi = mid;
         }
     }
-    // Back from there in steps, the first stop whose rest is free.
-    for (double at_m = lo; at_m >= stop_over_.min_first_leg_m; at_m -= stop_over_.step_m) {
+    // A step short of there (the drift bound is all but used up at the farthest stop, so that
+    // an odometry error beyond it would touch), and back in steps, the first stop whose rest is
+    // free.
+    for (double at_m = lo - stop_over_.step_m; at_m >= stop_over_.min_first_leg_m;
+         at_m -= stop_over_.step_m) {
         const geometry::Pose2 stop = stop_at(at_m);
-        if (at_m != lo) first = first_leg(at_m);
+        first = first_leg(at_m);
         if (!first.collision_free) continue;
         const control::Maneuver rest = control::PlanManeuver(rollout_, maneuver_, *scene_, stop, to);
         if (!rest.collision_free) continue;
