@@ -61,8 +61,8 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
     if (!control::PlanManeuver(known, maneuver_, *scene_, from, to).collision_free) {
         return std::nullopt;
     }
-    // The farthest stop the drive reaches free with the drift (bisection along the leg's line,
-    // to step_m), then the rest from there without drift; failing that, one step back.
+    // The farthest stop the drive reaches free with the drift: bisection along the leg's line,
+    // to step_m.
     const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
     const auto stop_at = [&](double at_m) {
         const Eigen::Vector2d p = a + (at_m / length) * (b - a);
@@ -73,17 +73,10 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
                                      control::DriveDirection::kForward, drift);
     };
     double lo = stop_over_.min_first_leg_m, hi = length;
-    control::Maneuver first = first_leg(lo);
-    if (!first.collision_free) return std::nullopt;
+    if (!first_leg(lo).collision_free) return std::nullopt;
     while (hi - lo > stop_over_.step_m) {
         const double mid = 0.5 * (lo + hi);
-        control::Maneuver m = first_leg(mid);
-        if (m.collision_free) {
-            lo = mid;
-            first = std::move(m);
-        } else {
-            hi = mid;
-        }
+        (first_leg(mid).collision_free ? lo : hi) = mid;
     }
     // A step short of there (the drift bound is all but used up at the farthest stop, so that
     // an odometry error beyond it would touch), and back in steps, the first stop whose rest is
@@ -91,7 +84,7 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
     for (double at_m = lo - stop_over_.step_m; at_m >= stop_over_.min_first_leg_m;
          at_m -= stop_over_.step_m) {
         const geometry::Pose2 stop = stop_at(at_m);
-        first = first_leg(at_m);
+        control::Maneuver first = first_leg(at_m);
         if (!first.collision_free) continue;
         const control::Maneuver rest = control::PlanManeuver(rollout_, maneuver_, *scene_, stop, to);
         if (!rest.collision_free) continue;

@@ -17,6 +17,7 @@
 #include "mission/SeenFreeSpace.hpp"
 #include "mission/StopOverConfig.hpp"
 #include "planning/PlanningConfig.hpp"
+#include "registration/GuessUncertainty.hpp"
 #include "registration/ScanRegistrarConfig.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
 
@@ -70,11 +71,14 @@ struct MissionConfig {
         // b = 0.5 m): the wheel base 1 % off, so 1 % of every turn becomes heading error; the
         // wheel radii +-0.1 %, a heading error of 0.002 / b per metre; slip of 0.5 cm per
         // sqrt(m) on each wheel, a heading random walk of sqrt(2) 0.005 / b per sqrt(m) (one
-        // sigma); 1 cm per metre for the rest. A real robot sets its own.
-        r.drift_per_m = 0.01;
-        r.heading_drift_per_rad = 0.01;
-        r.heading_drift_per_m = 0.004;
-        r.heading_walk_per_sqrt_m = 0.0141;
+        // sigma); 1 cm per metre for the rest. A real robot sets its own. The numbers are
+        // registration's odometry model (registration::OdometryDriftModel), which sizes the
+        // search after a lost scan by the same drift.
+        const registration::OdometryDriftModel odometry;
+        r.drift_per_m = odometry.drift_per_m;
+        r.heading_drift_per_rad = odometry.heading_drift_per_rad;
+        r.heading_drift_per_m = odometry.heading_drift_per_m;
+        r.heading_walk_per_sqrt_m = odometry.heading_walk_per_sqrt_m;
         return r;
     }();
     control::SceneConfig scene;

@@ -7,7 +7,7 @@ namespace ariadne::registration {
 
 /// The drift an odometry guess is specified for (defaults: the simulated drive's, see
 /// control::OdometryErrorModel and docs/algorithms.md "Robot simulator and odometry error"; the
-/// mission's rollout uses the same numbers). A real robot sets its own.
+/// mission's rollout takes its drift terms from these defaults). A real robot sets its own.
 struct OdometryDriftModel {
     double drift_per_m = 0.01;                ///< position error per metre driven, m/m
     double heading_drift_per_rad = 0.01;      ///< heading error per radian turned (wheel base)
