@@ -77,9 +77,17 @@ class Sweep {
           radius_m_(CornerRadius(config.footprint)) {}
 
     // The clearance grows with the odometry's drift (RolloutConfig::drift_per_m). While the
-    // start's contacts are being left it stays as it was, so their depths compare.
+    // start's contacts are being left it stays as it was, so their depths compare; once they are
+    // left it grows from there (escape_drift_from_release).
     void Grow(const DriftState& drift) {
-        if (contacts_.empty()) inflation_m_ = base_m_ + drift.margin_m;
+        if (!contacts_.empty()) return;
+        if (had_contacts_ && !released_) {
+            released_ = true;
+            if (config_.escape_drift_from_release) {
+                offset_m_ = drift.margin_m - (inflation_m_ - base_m_);
+            }
+        }
+        inflation_m_ = base_m_ + drift.margin_m - offset_m_;
     }
 
     // The start must lie in the free space. What its body touches there it may only leave.
@@ -93,6 +101,7 @@ class Sweep {
         for (const SceneHit& hit : scene_.CheckAll(body)) {
             contacts_.push_back({hit, scene_.Penetration(body, hit)});
         }
+        had_contacts_ = !contacts_.empty();
         result_->start_contacts = contacts_.size();
         return true;
     }
@@ -159,6 +168,9 @@ class Sweep {
     double inflation_m_;
     double radius_m_;
     std::vector<Contact> contacts_;  // obstacles the start touched and the drive has not left
+    bool had_contacts_ = false;      // the start touched something
+    bool released_ = false;          // ... and the drive has left it all
+    double offset_m_ = 0.0;          // drift margin not added to the clearance, m
     double travel0_m_ = 0.0;         // farthest any body point moved, up to this period, m
     double travel_m_ = 0.0;          // ... up to the current check, m
 };

@@ -26,6 +26,14 @@ struct RolloutConfig {
     /// other contact, or a contact that ends and starts again, is a collision. 0: the start must
     /// touch nothing, m
     double escape_distance_m = 0.5;
+    /// While the start's contacts are being left, the clearance stays as it was at the start,
+    /// so their depths compare. true: once they are left, the drift grows the clearance from
+    /// there on (the drift of the escape itself, at most escape_distance_m times the drift
+    /// rates, is not added at once); false: the clearance jumps to what the drift so far gives,
+    /// and a body that just left a contact touches it again: a robot that stopped in a door
+    /// beside a jamb found by its scan backed up 0.35 m and was refused by 1 cm
+    /// (office_floor seed 18, docs/mission.md).
+    bool escape_drift_from_release = true;
     /// The drive runs on odometry, whose error grows along it, so the clearance does too (the
     /// body is checked grown by clearance_m + DriftState::margin_m, updated every period):
     /// scale errors and slip add drift_per_m per metre driven, and a heading error of

@@ -263,6 +263,42 @@ TEST(Rollout, ARobotNoseInToAPillarBacksOut) {
     EXPECT_FALSE(blocked.hit->escaping);
 }
 
+// Backing out of a contact while the odometry drifts: the clearance, kept as it was while the
+// start's contact is left, grows from there on. Added at once, the drift of the escape itself
+// (here 0.2 per metre over the 6 cm it takes) would grow the body back into the pillar it just
+// left, and a contact that ends and starts again is a collision.
+TEST(Rollout, TheDriftGrowsTheClearanceFromWhereTheContactWasLeft) {
+    const auto pillar = std::vector<OrientedBox>{test::Box(0.48, 0.05, 0.2, 0.3, 0.0, 1.0)};
+    const CollisionScene scene(pillar, Rect(-4, -4, 6, 4));
+    RolloutConfig config;
+    config.drift_per_m = 0.2;
+    const RolloutResult back =
+        Rollout(config, scene, {0, 0, 0}, {-0.8, 0, 0}, DriveDirection::kReverse);
+    EXPECT_TRUE(back.collision_free) << back.reason;
+    EXPECT_EQ(back.start_contacts, 1u);
+    EXPECT_NEAR(back.drift.margin_m, 0.2 * 0.8, 0.01) << "the drift itself is still carried";
+    RolloutConfig jump = config;
+    jump.escape_drift_from_release = false;
+    const RolloutResult refused =
+        Rollout(jump, scene, {0, 0, 0}, {-0.8, 0, 0}, DriveDirection::kReverse);
+    ASSERT_TRUE(refused.hit.has_value());
+    EXPECT_EQ(refused.hit->kind, HitKind::kBox);
+    EXPECT_FALSE(refused.hit->escaping) << "touched again after it was left";
+    EXPECT_LT(refused.hit->distance_m, 0.1);
+    // An obstacle behind is still met with the grown clearance: 0.8 m back the drift adds
+    // 0.15 m beyond the 4 cm, so a box 8 cm behind the final rear (x = -1.2) is touched, and
+    // free without drift.
+    const auto two = std::vector<OrientedBox>{pillar[0], test::Box(-1.38, 0.0, 0.12, 1.0, 0.0, 1.0)};
+    const CollisionScene behind_scene(two, Rect(-4, -4, 6, 4));
+    const RolloutResult behind =
+        Rollout(config, behind_scene, {0, 0, 0}, {-0.8, 0, 0}, DriveDirection::kReverse);
+    ASSERT_TRUE(behind.hit.has_value());
+    EXPECT_EQ(behind.hit->index, 1u);
+    const RolloutResult exact =
+        Rollout(RolloutConfig{}, behind_scene, {0, 0, 0}, {-0.8, 0, 0}, DriveDirection::kReverse);
+    EXPECT_TRUE(exact.collision_free) << exact.reason;
+}
+
 // The same for a free-space edge the body crosses at the start (a map edge, not a box).
 TEST(Rollout, ARobotOverAMapEdgeMayOnlyLeaveIt) {
     // The room's wall at x = 0.35 cuts 5 cm through the robot's front; the centre is inside.
