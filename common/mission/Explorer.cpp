@@ -118,7 +118,9 @@ Explorer::Explorer(const MissionConfig& config)
 Explorer::~Explorer() = default;
 
 std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
-    return config_.objects_as_obstacles ? objects_.Boxes() : std::vector<geometry::OrientedBox>{};
+    if (!config_.objects_as_obstacles) return {};
+    if (config_.planner_box_strip_m <= 0.0) return objects_.Boxes();
+    return objects_.CoveringBoxes(config_.planner_box_strip_m, config_.planner_box_tolerance_m);
 }
 
 std::shared_ptr<const control::CollisionScene> Explorer::Scene(
@@ -282,6 +284,7 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
         result.objects_cut_free = objects_.CarveSeenFree(
             seen_free_, config_.seen_free.cell_m,
             config_.scan_processing.segmentation.floor_band_m, config_.scene.robot_height_m);
+        result.return_cells_seen_through = returns_.CountSeenThrough(seen_free_);
     }
     result.objects_total = objects_.objects().size();
     if (!map_.slices().empty()) {

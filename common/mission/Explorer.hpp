@@ -57,6 +57,9 @@ struct ScanCycleResult {
     std::size_t objects_on_walls = 0;  ///< the scan's objects on the map's seen edges (left out)
     std::size_t objects_merged = 0;
     std::size_t objects_cut_free = 0;  ///< kept objects whose region the scans' free space cut
+    /// Return cells no longer taken for obstacles after this scan: the scans saw through them
+    /// more often than they hit them (ReturnObstacleConfig::forget_seen_through).
+    std::size_t return_cells_seen_through = 0;
     std::size_t objects_total = 0;
     std::vector<mapping::MergeStats> merges;  ///< one per map slice
     double free_area_m2 = 0.0;                ///< free area of the first slice after the merge

@@ -70,6 +70,7 @@ ScanRecord MakeScanRecord(const ScanCycleResult& cycle, double stamp_start_s, do
     row.objects_total = cycle.objects_total;
     row.objects_on_walls = cycle.objects_on_walls;
     row.objects_cut_free = cycle.objects_cut_free;
+    row.return_cells_seen_through = cycle.return_cells_seen_through;
     row.times = cycle.times;
     return row;
 }
@@ -114,6 +115,7 @@ nlohmann::json ReportToJson(const MissionRecord& record) {
                          {"objects", s.objects_total},
                          {"objects_on_walls", s.objects_on_walls},
                          {"objects_cut_free", s.objects_cut_free},
+                         {"return_cells_seen_through", s.return_cells_seen_through},
                          {"map_free_area_coverage", OptionalNumber(s.map_coverage)},
                          {"times_ms",
                           {{"processing", s.times.processing_ms},

@@ -52,6 +52,7 @@ struct ScanRecord {
     std::size_t objects_total = 0;
     std::size_t objects_on_walls = 0;  ///< of this scan, left out as the map's walls
     std::size_t objects_cut_free = 0;  ///< kept objects whose region this scan's free space cut
+    std::size_t return_cells_seen_through = 0;  ///< return cells forgotten after this scan
     std::optional<double> map_coverage;  ///< share of the true free space in the map (simulation)
     CycleTimes times;
     DriveRecord drive;

@@ -76,6 +76,12 @@ bool SeenFreeSpace::PointFree(const Eigen::Vector3d& p_map) const {
     return false;
 }
 
+int SeenFreeSpace::CountFree(const Eigen::Vector3d& p_map, std::size_t first_scan) const {
+    int count = 0;
+    for (std::size_t k = first_scan; k < scans_.size(); ++k) count += FreeIn(scans_[k], p_map);
+    return count;
+}
+
 bool SeenFreeSpace::ColumnFree(const Eigen::Vector2d& xy_m, double z_min_m,
                                double z_max_m) const {
     if (scans_.empty() || !(z_max_m >= z_min_m)) return false;

@@ -43,6 +43,9 @@ class SeenFreeSpace {
     /// ends included) was seen free, each by some scan.
     bool ColumnFree(const Eigen::Vector2d& xy_m, double z_min_m, double z_max_m) const;
 
+    /// How many of the scans first_scan .. NumScans() - 1 (in the order added) saw p_map free.
+    int CountFree(const Eigen::Vector3d& p_map, std::size_t first_scan) const;
+
     std::size_t NumScans() const { return scans_.size(); }
 
   private:

@@ -11,6 +11,7 @@
 #include "geometry/ConvexHull.hpp"
 #include "geometry/Polygon2.hpp"
 #include "mission/ObjectMap.hpp"
+#include "mission/ReturnObstacles.hpp"
 #include "mission/SeenFreeSpace.hpp"
 
 namespace ariadne::mission {
@@ -128,6 +129,60 @@ TEST(SeenFreeSpace, NothingIsFreeWithoutScansOrFromRecordedCells) {
     recorded.cell_points_robot.assign(recorded.CellCount(), Eigen::Vector3f::Zero());
     seen.AddScan(recorded, Eigen::Isometry3d::Identity());
     EXPECT_EQ(seen.NumScans(), 0u) << "another scanner's cells do not define its beams";
+}
+
+geometry::PointCloud MapCloud(const geometry::Scan3D& scan, const Eigen::Isometry3d& T) {
+    return geometry::TransformCloud(T, geometry::ToRobotCloud(scan));
+}
+
+// Returns of a scan registered off (a phantom beside the pillar, where the beams of the good
+// scans pass) are forgotten once three scans saw through them, whether they came before or
+// after; the pillar's and the wall's own returns, hit by every scan, stay. 20 seeded poses.
+TEST(ReturnObstaclesSeenThrough, PhantomsGoWhatEveryScanHitStays) {
+    const geometry::Scan3D scan = AnalyticScan();
+    std::mt19937 rng(17);
+    for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::Isometry3d T = RandomPose(rng);
+        const Vector3d phantom_robot(3.0, 1.5, 0.5), pillar_face(2.0, 0.0, 0.5);
+        const auto cell_near = [&](const ReturnObstacles& returns, const Vector3d& p_robot) {
+            const Vector2d p = (T * p_robot).head<2>();
+            for (const auto& s : returns.Segments()) {
+                if ((0.5 * (s.a + s.b) - p).norm() < 0.05) return true;
+            }
+            return false;
+        };
+        ReturnObstacles returns;
+        SeenFreeSpace seen;
+        geometry::PointCloud phantom;
+        phantom.points = {T * phantom_robot, T * (phantom_robot + Vector3d(0.0, 0.0, 0.2))};
+        returns.AddScan(phantom, (T * Vector3d::Zero()).head<2>());
+        EXPECT_EQ(returns.CountSeenThrough(seen), 0u);
+        for (int k = 1; k <= 3; ++k) {
+            returns.AddScan(MapCloud(scan, T), (T * Vector3d::Zero()).head<2>());
+            seen.AddScan(scan, T);
+            const std::size_t forgotten = returns.CountSeenThrough(seen);
+            EXPECT_EQ(cell_near(returns, phantom_robot), k < 3) << "trial " << trial << " scan " << k;
+            EXPECT_EQ(forgotten, k < 3 ? 0u : 1u) << "trial " << trial;
+            EXPECT_TRUE(cell_near(returns, pillar_face)) << "trial " << trial;
+        }
+        EXPECT_EQ(returns.NumForgotten(), 1u);
+        // The same phantom arriving after the three scans goes at once.
+        returns.AddScan(phantom, (T * Vector3d::Zero()).head<2>());
+        EXPECT_TRUE(cell_near(returns, phantom_robot)) << "hit again: an obstacle until counted";
+        returns.CountSeenThrough(seen);
+        EXPECT_TRUE(cell_near(returns, phantom_robot)) << "two hits now outweigh three passes";
+        ReturnObstacles late;
+        late.AddScan(phantom, (T * Vector3d::Zero()).head<2>());
+        EXPECT_EQ(late.CountSeenThrough(seen), 1u) << "trial " << trial;
+        EXPECT_FALSE(cell_near(late, phantom_robot));
+        // Switched off, nothing is forgotten.
+        ReturnObstacleConfig keep;
+        keep.forget_seen_through = false;
+        ReturnObstacles kept(keep);
+        kept.AddScan(phantom, (T * Vector3d::Zero()).head<2>());
+        EXPECT_EQ(kept.CountSeenThrough(seen), 0u);
+        EXPECT_TRUE(cell_near(kept, phantom_robot));
+    }
 }
 
 // A view from afar claimed the pillar's surroundings (its bound); a scan that saw past the
