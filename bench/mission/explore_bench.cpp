@@ -80,6 +80,9 @@ int main(int argc, char** argv) {
     int stop_over = mission_defaults.stop_over.enabled ? 1 : 0;
     int cycle_window = mission_defaults.registration.icp.cycle_window;
     int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
+    int see_through = mission_defaults.return_obstacles.forget_seen_through ? 1 : 0;
+    double box_strip_m = mission_defaults.planner_box_strip_m;
+    int escape_release = mission_defaults.rollout.escape_drift_from_release ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
@@ -107,6 +110,9 @@ int main(int argc, char** argv) {
         else if (key == "--stop-over") stop_over = std::atoi(value.c_str());
         else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
         else if (key == "--recovery") recovery = std::atoi(value.c_str());
+        else if (key == "--see-through") see_through = std::atoi(value.c_str());
+        else if (key == "--box-strip") box_strip_m = std::atof(value.c_str());
+        else if (key == "--escape-release") escape_release = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
@@ -146,6 +152,9 @@ int main(int argc, char** argv) {
                 config.mission.stop_over.enabled = stop_over != 0;
                 config.mission.registration.icp.cycle_window = cycle_window;
                 config.mission.registration.recovery.enabled = recovery != 0;
+                config.mission.return_obstacles.forget_seen_through = see_through != 0;
+                config.mission.planner_box_strip_m = box_strip_m;
+                config.mission.rollout.escape_drift_from_release = escape_release != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;
                 const mission::MissionRecord r =

@@ -2,6 +2,7 @@ ariadne_add_library(mission
   SOURCES
     MissionConfig.cpp
     BoxGeometry.cpp
+    CoveringBoxes.cpp
     ConvexRegion.cpp
     ObjectMap.cpp
     MappedStructure.cpp
