@@ -27,6 +27,7 @@
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
+#include "registration/SurfaceNoise.hpp"
 #include "registration/ScanRegistrar.hpp"
 #include "registration/VoxelDownsample.hpp"
 
@@ -239,7 +240,8 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
     // max_linearity, PAIR_INC max_incidence_deg, PAIR_VAR max_surface_variation, PAIR_CONV
     // convergence thresholds, PAIR_FACING 0/1 and PAIR_FACING_DEG its angle, PAIR_COARSE stride,
     // PAIR_LOSS kernel, PAIR_DEGEN degeneracy handling 0/1, PAIR_STEP step control 0/1,
-    // PAIR_SCALE a fixed kernel scale (m; 0 = automatic).
+    // PAIR_SCALE a fixed kernel scale (m; 0 = automatic), PAIR_NOISE 0: no IcpConfig::
+    // noise_sigma_m (by default it is EstimateSurfaceNoise of the target, as RegisterPair does).
     NormalConfig normals;
     if (const char* e = std::getenv("PAIR_K")) normals.neighbours = std::atoi(e);
     if (const char* e = std::getenv("PAIR_LIN")) normals.max_linearity = std::atof(e);
@@ -264,6 +266,17 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
                     c.name.c_str(), "source k-d tree + normals", source_prep.cpu_ms,
                     source_prep.wall_ms);
         BenchAssociation(c, *target, source_normals, repeat);
+        const char* noise_switch = std::getenv("PAIR_NOISE");
+        SurfaceNoise noise;
+        if (noise_switch == nullptr || std::atoi(noise_switch) != 0) {
+            const Timing noise_time = Measure(repeat, [&] {
+                noise = EstimateSurfaceNoise(target->points(), target->tree());
+            });
+            std::printf("| %-18s | %-34s | %8.1f | %8.1f |      | sigma %.2f mm (%zu planes of "
+                        "%zu) | |\n",
+                        c.name.c_str(), "surface noise of the target", noise_time.cpu_ms,
+                        noise_time.wall_ms, 1e3 * noise.sigma_m, noise.planes, noise.sampled);
+        }
         nlohmann::json ours;  // each variant's T_target_source, for evaluate_registration.py
         struct Variant {
             const char* label;
@@ -295,6 +308,7 @@ void BenchPairs(const fs::path& dir, int repeat, const fs::path& export_dir,
             if (const char* e = std::getenv("PAIR_DEGEN")) config.handle_degeneracy = std::atoi(e);
             if (const char* e = std::getenv("PAIR_STEP")) config.step_control = std::atoi(e) != 0;
             if (const char* e = std::getenv("PAIR_SCALE")) config.loss_scale_m = std::atof(e);
+            if (noise.available) config.noise_sigma_m = noise.sigma_m;
             IcpResult r;
             const Timing t = Measure(
                 repeat, [&] { r = AlignIcp(c.source, source_normals, *target, c.guess, config); });
@@ -362,6 +376,7 @@ void BenchScanToMap(int repeat, const fs::path& export_dir, nlohmann::json& mani
     if (const char* e = std::getenv("S2M_SRC")) config.source_voxel_m = std::atof(e);
     if (const char* e = std::getenv("S2M_CERES")) config.icp.ceres_refinement = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_GRADUATED")) config.icp.graduated_loss = std::atoi(e) != 0;
+    if (const char* e = std::getenv("S2M_NOISE")) config.estimate_noise = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_FREE_SPACE"))  // the free-space check of each step
         config.icp.free_space.enabled = std::atoi(e) != 0;
     if (const char* e = std::getenv("S2M_CYCLE"))  // IcpConfig::cycle_window (0 = off)

@@ -3,6 +3,7 @@ ariadne_add_library(registration
     VoxelDownsample.cpp
     KdTree.cpp
     Normals.cpp
+    SurfaceNoise.cpp
     PointCloudTarget.cpp
     RobustLoss.cpp
     IcpConfig.cpp

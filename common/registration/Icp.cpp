@@ -36,11 +36,33 @@ struct IcpState {
     double associated_distance_m = -1.0;
 };
 
-/// The robust kernel's scale at correspondence distance d (IcpConfig::graduated_loss).
-double KernelScale(const IcpConfig& config, double distance_m) {
+/// Tuning constant of the kernel for 95 % efficiency at Gaussian residuals (in units of sigma).
+double TuningConstant(RobustLoss loss) { return loss == RobustLoss::kCauchy ? 2.385 : 1.345; }
+
+/// The kernel's scale from the gate alone at correspondence distance d (IcpConfig::
+/// graduated_loss): d while it shrinks, d/3 at the final distance. The constraint analysis
+/// weights the pairs with it: which directions the overlap's surfaces constrain is a question of
+/// geometry, not of how tightly the residuals are fitted.
+double GateScale(const IcpConfig& config, double distance_m) {
     if (config.loss_scale_m > 0.0) return config.loss_scale_m;
     const bool shrinking = distance_m > config.final_max_distance_m;
     return config.graduated_loss && shrinking ? distance_m : distance_m / 3.0;
+}
+
+/// The robust kernel's scale of the steps at correspondence distance d: GateScale, or where that
+/// is d/3, the sensor's min(d/3, c sqrt(2) noise_sigma_m) when the noise is known
+/// (IcpConfig::noise_sigma_m).
+double KernelScale(const IcpConfig& config, double distance_m) {
+    const double gate = GateScale(config, distance_m);
+    const bool shrinking = distance_m > config.final_max_distance_m;
+    const bool third = config.loss_scale_m <= 0.0 && !(config.graduated_loss && shrinking);
+    if (!third || config.noise_sigma_m <= 0.0) return gate;
+    return std::min(gate, TuningConstant(config.loss) * std::numbers::sqrt2 * config.noise_sigma_m);
+}
+
+/// True when the steps' kernel differs from the analysis' (a known sensor noise).
+bool NoiseScaled(const IcpConfig& config, double distance_m) {
+    return KernelScale(config, distance_m) != GateScale(config, distance_m);
 }
 
 /// True when the facing rule applies: on, with source and target normals.
@@ -91,7 +113,13 @@ Vector6d ComputeStep(const IcpState& s, bool has_normals, const IcpConfig& confi
     if (has_normals)
         system = BuildPointToPlaneSystem(s.source_target, s.matches, c, config.loss, scale);
     ConstraintAnalysis fresh;
-    if (!locked && config.handle_degeneracy && system.used >= 6) fresh = Analyze(system, config);
+    if (!locked && config.handle_degeneracy && system.used >= 6) {
+        fresh = has_normals && NoiseScaled(config, s.distance_m)
+                    ? Analyze(BuildPointToPlaneSystem(s.source_target, s.matches, c, config.loss,
+                                                      GateScale(config, s.distance_m)),
+                              config)
+                    : Analyze(system, config);
+    }
     const ConstraintAnalysis& analysis = locked ? *locked : fresh;
     if (config.method == IcpMethod::kPointToPlane)
         return SolveConstrained(system.H, system.g, analysis);
@@ -136,7 +164,7 @@ void FinalStatistics(const SourceView& source, const CorrespondenceFinder& targe
     if (!target.HasNormals()) return;
     const LinearSystem system =
         BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                KernelScale(config, s.distance_m));
+                                GateScale(config, s.distance_m));
     if (system.used < 6) return;
     result.constraint = Analyze(system, config);
     // Information for a right perturbation T Exp([e_t; e_r]): the increment of IcpSteps.hpp is
@@ -297,7 +325,7 @@ ConstraintAnalysis FinalAnalysis(const SourceView& source, const CorrespondenceF
     DataAssociation(source, target, config, s);
     const LinearSystem system =
         BuildPointToPlaneSystem(s.source_target, s.matches, s.T.translation(), config.loss,
-                                KernelScale(config, s.distance_m));
+                                GateScale(config, s.distance_m));
     return system.used >= 6 ? Analyze(system, config) : ConstraintAnalysis{};
 }
 

@@ -38,6 +38,7 @@ std::vector<std::string> Validate(const IcpConfig& c) {
     require(c.coarse_stride >= 1, "icp.coarse_stride must be at least 1");
     require(c.coarse_looseness >= 1.0, "icp.coarse_looseness must be >= 1");
     require(c.loss_scale_m >= 0.0, "icp.loss_scale_m must be >= 0 (0 = automatic)");
+    require(c.noise_sigma_m >= 0.0, "icp.noise_sigma_m must be >= 0 (0 = unknown)");
     require(c.ceres_rounds >= 0, "icp.ceres_rounds must be >= 0");
     require(c.ceres_max_iterations >= 1, "icp.ceres_max_iterations must be at least 1");
     require(c.min_source_points >= 3, "icp.min_source_points must be at least 3");

@@ -53,6 +53,14 @@ struct IcpConfig {
     /// kernel would discount, narrowing the basin. At the final distance it is d/3 (robust near
     /// the solution). false: d/3 throughout.
     bool graduated_loss = true;
+    /// Noise of one point along its surface normal (sensor range noise after the downsampling,
+    /// plus roughness), m, e.g. EstimateSurfaceNoise of the target; 0 = unknown. When > 0 the
+    /// kernel scale wherever it would be d/3 (the final distance; throughout without
+    /// graduated_loss) is min(d/3, c * sqrt(2) * noise_sigma_m): a point-to-plane residual
+    /// n_t . (q - p_t) carries the noise of both points, sqrt(2) sigma, and c = 1.345 (Huber) or
+    /// 2.385 (Cauchy) are the constants of 95 % efficiency at Gaussian residuals. The scale then
+    /// follows the sensor instead of the gate.
+    double noise_sigma_m = 0.0;
     bool ceres_refinement = true;          ///< refine the pose with Ceres after the iterations
     int ceres_rounds = 1;                  ///< re-associate + Ceres solve, this many times
     int ceres_max_iterations = 10;         ///< Levenberg-Marquardt iterations per round

@@ -15,6 +15,7 @@ std::vector<std::string> Validate(const PairRegistrationConfig& config) {
     if (!config.source_viewpoint.allFinite()) errors.push_back("source_viewpoint must be finite");
     for (auto& e : Validate(config.normals)) errors.push_back(std::move(e));
     for (auto& e : Validate(config.icp)) errors.push_back(std::move(e));
+    for (auto& e : Validate(config.noise)) errors.push_back(std::move(e));
     return errors;
 }
 
@@ -43,9 +44,16 @@ PairRegistrationResult RegisterPair(const geometry::PointCloud& source,
     std::optional<SourceRangeImage> view;
     if (config.icp.free_space.enabled)
         view.emplace(source_points, config.source_viewpoint, config.icp.free_space.bin_rad);
+    IcpConfig icp = config.icp;
+    if (config.estimate_noise && icp.noise_sigma_m <= 0.0) {
+        const SurfaceNoise noise = EstimateSurfaceNoise(prepared.points(), prepared.tree(),
+                                                        config.noise);
+        if (noise.available) icp.noise_sigma_m = noise.sigma_m;
+    }
+    result.noise_sigma_m = icp.noise_sigma_m;
     result.icp = AlignIcpChecked(source_points, source_normals,
                                  {prepared, prepared.points(), prepared.normals()},
-                                 view ? &*view : nullptr, T_target_source_guess, config.icp);
+                                 view ? &*view : nullptr, T_target_source_guess, icp);
     return result;
 }
 

@@ -8,6 +8,7 @@
 #include "registration/IcpConfig.hpp"
 #include "registration/IcpResult.hpp"
 #include "registration/Normals.hpp"
+#include "registration/SurfaceNoise.hpp"
 
 namespace ariadne::registration {
 
@@ -25,6 +26,11 @@ struct PairRegistrationConfig {
     /// clouds in sensor frame.
     Eigen::Vector3d source_viewpoint = Eigen::Vector3d::Zero();
     IcpConfig icp;
+    /// With icp.noise_sigma_m = 0 (unknown): set it from the target's own surface noise
+    /// (EstimateSurfaceNoise of the downsampled target), so that the kernel scale follows the
+    /// sensor (IcpConfig::noise_sigma_m); without an estimate (too few planes) it stays 0.
+    bool estimate_noise = true;
+    SurfaceNoiseConfig noise;
 };
 
 /// Checks the configuration (including its parts); one message per problem.
@@ -35,6 +41,7 @@ struct PairRegistrationResult {
     IcpResult icp;
     std::size_t source_points = 0;  ///< after downsampling
     std::size_t target_points = 0;
+    double noise_sigma_m = 0.0;  ///< the IcpConfig::noise_sigma_m used, m (0 = none)
 };
 
 /// Registers `source` (source frame, m) onto `target` (target frame, m) from the guess

@@ -9,6 +9,7 @@
 #include "registration/KdTree.hpp"
 #include "registration/Normals.hpp"
 #include "registration/PointCloudTarget.hpp"
+#include "registration/SurfaceNoise.hpp"
 #include "registration/VoxelDownsample.hpp"
 
 namespace ariadne::registration {
@@ -42,8 +43,29 @@ struct ScanRegistrar::Impl {
     double unregistered_distance_m = 0.0;
     double unregistered_turn_rad = 0.0;
 
+    // The ICP settings used: the configuration's, with noise_sigma_m set from the first scan
+    // that gives a surface noise estimate (ScanRegistrarConfig::estimate_noise).
+    IcpConfig icp;
+    IcpConfig pair_icp;
+    bool noise_estimated = false;
+
     explicit Impl(ScanRegistrarConfig c)
-        : config(std::move(c)), config_errors(Validate(config)), map(config.map) {}
+        : config(std::move(c)),
+          config_errors(Validate(config)),
+          map(config.map),
+          icp(config.icp),
+          pair_icp(config.pair_icp) {}
+
+    /// The sensor's noise from a scan's points (robot frame; `tree` over them), once: it is the
+    /// sensor's, not the scan's. Settings that give a noise of their own keep it.
+    void EstimateNoise(const std::vector<Eigen::Vector3d>& points, const KdTree& tree) {
+        if (!config.estimate_noise || noise_estimated) return;
+        const SurfaceNoise noise = EstimateSurfaceNoise(points, tree, config.noise);
+        if (!noise.available) return;
+        noise_estimated = true;
+        if (icp.noise_sigma_m <= 0.0) icp.noise_sigma_m = noise.sigma_m;
+        if (pair_icp.noise_sigma_m <= 0.0) pair_icp.noise_sigma_m = noise.sigma_m;
+    }
 
     bool KeepScans() const { return config.graph_mode != PoseGraphMode::kOff; }
 
@@ -119,7 +141,7 @@ struct ScanRegistrar::Impl {
             const IcpResult r =
                 AlignIcpChecked(scans[j].source_robot, scans[j].source_normals_robot,
                                 {target, target.points(), target.normals()},
-                                view, guess, config.pair_icp);
+                                view, guess, pair_icp);
             if (!r.converged || r.inlier_fraction < config.graph_min_inlier_fraction) continue;
             edges.push_back({i, j, r.T_target_source, r.information});
             ++added;
@@ -186,15 +208,14 @@ struct ScanRegistrar::Impl {
             map_normals = map.Normals(0);
         }
         const CheckedTarget target{map, map_points, map_normals};
-        out.icp = AlignIcpChecked(source, source_normals, target, view, out.T_map_robot_guess,
-                                  config.icp);
+        out.icp = AlignIcpChecked(source, source_normals, target, view, out.T_map_robot_guess, icp);
         out.registered = out.icp.converged;
         out.message = (out.registered ? "registered: " : "not registered: ") + out.icp.message;
         if (!out.registered && Recoverable(out.icp.status)) {
             const GuessBound bound = BoundGuessError(unregistered_distance_m, unregistered_turn_rad,
                                                      config.recovery.odometry);
             out.recovery = RecoverPose(source, source_normals, target, view, out.T_map_robot_guess,
-                                       bound, config.icp, config.recovery);
+                                       bound, icp, config.recovery);
             if (out.recovery.recovered) {
                 out.message = "registered (recovered): " + out.recovery.icp.message +
                               "; after: " + out.icp.message + "; " + out.recovery.message;
@@ -245,6 +266,7 @@ ScanRegistration ScanRegistrar::AddScan(const geometry::PointCloud& cloud_robot,
     out.source_points = source.size();
     out.first_scan = m.map.size() == 0;
     const KdTree tree(points);  // shared by the source normals and the map's normals
+    m.EstimateNoise(points, tree);
     std::vector<Eigen::Vector3d> source_normals =
         out.first_scan ? std::vector<Eigen::Vector3d>{} : m.SourceNormals(source, points, tree);
     if (out.first_scan) {
@@ -303,5 +325,6 @@ std::vector<Eigen::Isometry3d> ScanRegistrar::Poses() const { return impl_->pose
 const VoxelHashMap& ScanRegistrar::Map() const { return impl_->map; }
 const std::vector<PoseGraphEdge>& ScanRegistrar::GraphEdges() const { return impl_->edges; }
 const ScanRegistrarConfig& ScanRegistrar::config() const { return impl_->config; }
+double ScanRegistrar::NoiseSigma() const { return impl_->icp.noise_sigma_m; }
 
 }  // namespace ariadne::registration

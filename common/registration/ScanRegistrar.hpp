@@ -74,6 +74,9 @@ class ScanRegistrar {
     const std::vector<PoseGraphEdge>& GraphEdges() const;
     /// The configuration the registrar was built with.
     const ScanRegistrarConfig& config() const;
+    /// The IcpConfig::noise_sigma_m the scan-to-map ICP uses, m (ScanRegistrarConfig::
+    /// estimate_noise; 0 = none yet).
+    double NoiseSigma() const;
 
   private:
     struct Impl;

@@ -56,6 +56,7 @@ std::vector<std::string> Validate(const ScanRegistrarConfig& c) {
     append(Validate(c.recovery), "");
     append(Validate(c.graph), "");
     append(Validate(c.pair_icp), "pair ");
+    append(Validate(c.noise), "");
     if (c.icp.final_max_distance_m > c.map.voxel_size_m + 1e-9) {
         errors.push_back(
             "icp.final_max_distance_m must be at most map.voxel_size_m (the finest map level's "

@@ -9,6 +9,7 @@
 #include "registration/Normals.hpp"
 #include "registration/PoseGraph.hpp"
 #include "registration/PoseRecovery.hpp"
+#include "registration/SurfaceNoise.hpp"
 #include "registration/VoxelHashMap.hpp"
 
 namespace ariadne::registration {
@@ -41,6 +42,11 @@ struct ScanRegistrarConfig {
     NormalConfig normals = {20, 0.5, 0.3, 0.9, 87.0};
     VoxelMapConfig map;
     IcpConfig icp = ScanToMapIcpDefaults();
+    /// Sets icp.noise_sigma_m and pair_icp.noise_sigma_m, where 0 (unknown), from the first scan
+    /// with an estimate (EstimateSurfaceNoise of its insert_voxel_m points): the kernel scale then
+    /// follows the sensor (IcpConfig::noise_sigma_m).
+    bool estimate_noise = true;
+    SurfaceNoiseConfig noise = {20, 0.5, 0.01, 2000, 30};  ///< the neighbourhoods of `normals`
     /// After a failed scan-to-map registration: the wide search around the guess, as wide as the
     /// odometry's drift since the last registered scan (RecoverPose).
     PoseRecoveryConfig recovery;

@@ -6,7 +6,7 @@ ariadne_set_target_options(ariadne_registration_testing)
 
 foreach(src preprocessing_test.cpp icp_steps_test.cpp icp_test.cpp icp_accuracy_test.cpp facing_test.cpp
             voxel_hash_map_test.cpp pose_graph_test.cpp scan_registrar_test.cpp free_space_test.cpp
-            pose_recovery_test.cpp)
+            pose_recovery_test.cpp surface_noise_test.cpp)
   ariadne_add_gtest(${src} LIBS ariadne::registration ariadne_registration_testing)
 endforeach()
 ariadne_add_gtest(real_scans_registration_test.cpp LIBS ariadne::registration ariadne::io LABELS realdata TIMEOUT 120)

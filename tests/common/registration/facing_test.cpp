@@ -170,6 +170,7 @@ class TwoRoomsTest : public ::testing::Test {
     IcpResult Align(const Eigen::Isometry3d& guess, bool facing_rule, bool graduated_loss = true,
                     IcpResult* unchecked = nullptr, bool retry = true) const {
         IcpConfig config = registrar_.config().icp;
+        config.noise_sigma_m = registrar_.NoiseSigma();  // the registrar's, from its first scan
         config.facing_rule = facing_rule;
         config.graduated_loss = graduated_loss;
         if (unchecked != nullptr) {

@@ -52,6 +52,32 @@ std::vector<ScanRegistration> Drive(ScanRegistrar& registrar, const test::Scene&
     return results;
 }
 
+/// The sensor's noise comes from the first scan (1 cm of range noise, averaged by the 0.1 m
+/// voxels: below 1 cm) and is kept; without estimate_noise it stays unknown.
+TEST(ScanRegistrar, EstimatesTheSensorNoiseOnceFromTheFirstScan) {
+    const std::vector<Eigen::Isometry3d> truth = HallLoop(2);
+    ScanRegistrar registrar;
+    EXPECT_EQ(registrar.NoiseSigma(), 0.0);
+    std::mt19937 rng(3);
+    const geometry::ScannerGeometry g;
+    registrar.AddScan(test::SimulateCloud(test::HallScene(), g, truth[0], 0.01, rng), truth[0]);
+    const double sigma = registrar.NoiseSigma();
+    EXPECT_GT(sigma, 0.0005);
+    EXPECT_LT(sigma, 0.01);
+    registrar.AddScan(test::SimulateCloud(test::HallScene(), g, truth[1], 0.01, rng), truth[1]);
+    EXPECT_EQ(registrar.NoiseSigma(), sigma);
+    ScanRegistrarConfig config;
+    config.estimate_noise = false;
+    ScanRegistrar without(config);
+    without.AddScan(test::SimulateCloud(test::HallScene(), g, truth[0], 0.01, rng), truth[0]);
+    EXPECT_EQ(without.NoiseSigma(), 0.0);
+    config.icp.noise_sigma_m = 0.004;  // a noise of the caller's own is kept
+    config.estimate_noise = true;
+    ScanRegistrar given(config);
+    given.AddScan(test::SimulateCloud(test::HallScene(), g, truth[0], 0.01, rng), truth[0]);
+    EXPECT_EQ(given.NoiseSigma(), 0.004);
+}
+
 TEST(ScanRegistrar, HallSequenceStaysWithinOneCentimetreAndTenthDegree) {
     ScanRegistrar registrar;
     const std::vector<Eigen::Isometry3d> truth = HallLoop(8);
@@ -111,6 +137,8 @@ TEST(ScanRegistrar, FailedRegistrationKeepsTheGuessAndIsNotMapped) {
 /// 0.1 m gate switching in and out, the estimate moving by less than a millimetre): converged
 /// by the cycle rule, within 1 cm / 0.1 deg; without it (cycle_window 0) the same starts end at
 /// the iteration limit and keep the guess (office_floor seed 3's scan 17 did so with period 6).
+/// With the kernel scale of the sensor's noise (estimate_noise, the default) these starts
+/// converge without a cycle (0 of 6 on 2026-12-24): the cycles are those of the kernel d/3.
 TEST(ScanRegistrar, AnAssociationCycleAtTheFinalDistanceCountsAsConverged) {
     const test::Scene scene = test::OfficeScene();
     const geometry::ScannerGeometry g;
@@ -125,6 +153,7 @@ TEST(ScanRegistrar, AnAssociationCycleAtTheFinalDistanceCountsAsConverged) {
         const Eigen::Isometry3d guess = b * test::RandomPerturbation(0.3, 0.1, rng);
         ScanRegistrarConfig config;
         config.icp.min_inlier_fraction = 0.1;
+        config.estimate_noise = false;
         ScanRegistrar with(config);
         with.AddScan(cloud_a, a);
         const ScanRegistration r = with.AddScan(cloud_b, guess);
