@@ -161,17 +161,24 @@ int main(int argc, char** argv) {
                 wall_s.push_back(r.wall_time_s);
                 collisions += r.collisions;
                 double worst_pose_m = 0.0;  // registered against true position, worst scan
+                double sum2_m2 = 0.0;        // ... and their RMS over the scans (ATE)
+                std::size_t with_truth = 0;
                 for (const auto& s : r.scans) {
                     if (!s.T_world_robot) continue;
-                    worst_pose_m = std::max(worst_pose_m, (s.T_map_robot.Translation() -
-                                                           s.T_world_robot->Translation()).norm());
+                    const double e =
+                        (s.T_map_robot.Translation() - s.T_world_robot->Translation()).norm();
+                    worst_pose_m = std::max(worst_pose_m, e);
+                    sum2_m2 += e * e;
+                    ++with_truth;
                 }
+                const double ate_m =
+                    with_truth == 0 ? 0.0 : std::sqrt(sum2_m2 / static_cast<double>(with_truth));
                 std::fprintf(stderr,
                              "%s %s seed %d: %zu scans, %.1f m, %.1f %%, %zu collisions, %s, "
-                             "worst pose error %.3f m, %.1f s\n",
+                             "worst pose error %.3f m, ATE %.4f m, %.1f s\n",
                              name.c_str(), planner.c_str(), seed, r.scans.size(), p,
                              final_cov.back(), r.collisions, r.terminated.c_str(), worst_pose_m,
-                             r.wall_time_s);
+                             ate_m, r.wall_time_s);
             }
             const auto runs = static_cast<std::size_t>(seeds);
             std::printf("| %s | %s | %d | %s | %s | %s | %s | %s %% | %s | %s | %zu | %s | %s |\n",
