@@ -51,7 +51,7 @@ struct IcpConfig {
     /// scale is d: Huber then weights every pair within the gate fully (least squares), Cauchy at
     /// least half; a large initial error gives correct pairs large residuals, which a tight
     /// kernel would discount, narrowing the basin. At the final distance it is d/3 (robust near
-    /// the solution). false: d/3 throughout.
+    /// the solution), or the sensor's scale (noise_sigma_m). false: that scale throughout.
     bool graduated_loss = true;
     /// Noise of one point along its surface normal (sensor range noise after the downsampling,
     /// plus roughness), m, e.g. EstimateSurfaceNoise of the target; 0 = unknown. When > 0 the
