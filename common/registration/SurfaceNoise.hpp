@@ -23,7 +23,9 @@ struct SurfaceNoiseConfig {
     /// eigenvalues of its covariance, m^2): its out-of-plane RMS is at most sqrt(this), i.e. 10 %,
     /// of its in-plane RMS. (0, 1/2].
     double max_planar_ratio = 0.01;
-    std::size_t max_samples = 2000;  ///< at most this many points are sampled (evenly), >= 1
+    /// Every floor(n / max_samples)-th of the n points is sampled (every one when n is smaller):
+    /// max_samples to 2 max_samples - 1 of them for n >= max_samples; >= 1.
+    std::size_t max_samples = 2000;
     std::size_t min_planes = 30;     ///< fewer planar neighbourhoods: no estimate
 };
 

@@ -31,7 +31,7 @@ TEST(SurfaceNoise, RecoversTheNoiseOfANoisyPlane) {
         ASSERT_TRUE(noise.available) << noise.message;
         EXPECT_NEAR(noise.sigma_m, sigma, 0.1 * sigma);
         EXPECT_GE(noise.sampled, 1000u);
-        EXPECT_LE(noise.sampled, 2100u);  // max_samples, evenly
+        EXPECT_EQ(noise.sampled, 2000u);  // every 5th of the 10000 points (max_samples 2000)
     }
 }
 
