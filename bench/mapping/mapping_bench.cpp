@@ -176,6 +176,7 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["seen_m"] = r.seen_length_m;
     state.counters["unseen_m"] = r.unseen_length_m;
     state.counters["turned"] = r.sweep_turned;
+    state.counters["pieces_clipped"] = static_cast<double>(r.pieces_clipped);
     std::size_t holes_out = 0;
     for (const auto& p : r.polygons) holes_out += p.holes.size();
     state.counters["holes_out"] = static_cast<double>(holes_out);

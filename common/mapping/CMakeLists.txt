@@ -12,6 +12,8 @@ ariadne_add_library(mapping
     EdgeIndex.cpp
     LabelRecovery.cpp
     UnionPlan.cpp
+    HolePieces.cpp
+    BoxClip.cpp
     LabeledUnion.cpp
     LabeledMap.cpp
     ScanMapping.cpp

@@ -5,7 +5,9 @@
 #include <optional>
 #include <polyclipping/clipper.hpp>
 
+#include "mapping/BoxClip.hpp"
 #include "mapping/EdgeIndex.hpp"
+#include "mapping/HolePieces.hpp"
 #include "mapping/LabelRecovery.hpp"
 #include "mapping/UnionPlan.hpp"
 
@@ -101,7 +103,8 @@ bool WiderThanTall(const cl::Paths& paths) {
     return x1 - x0 > y1 - y0;
 }
 
-/// Turns the paths by +90° about the origin, (x, y) -> (-y, x): exact on the grid, orientation kept.
+/// Turns the paths by +90° about the origin, (x, y) -> (-y, x): exact on the grid, orientation
+/// kept.
 void TurnLeft(cl::Paths& paths) {
     for (cl::Path& path : paths) {
         for (cl::IntPoint& p : path) p = cl::IntPoint(-p.Y, p.X);
@@ -181,20 +184,44 @@ class Assembler {
         holes_.push_back(unchanged ? *unchanged : Relabel(path, false));
     }
 
-    /// Puts every local hole into the smallest result polygon whose outer ring holds it.
-    void PlaceHoles() {
-        std::vector<double> area(result_.polygons.size());
-        std::vector<Eigen::AlignedBox2d> boxes(result_.polygons.size());
-        for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-            area[p] = geometry::SignedArea(result_.polygons[p].outer.vertices);
-            for (const auto& v : result_.polygons[p].outer.vertices) boxes[p].extend(v);
+    /// A hole piece's tree (cleaned): its top rings are holes of the union, their children
+    /// islands of free space inside them.
+    void AddPiece(const cl::PolyTree& piece) {
+        for (const cl::PolyNode* node : piece.Childs) {
+            if (IsSliver(node->Contour, false, c_)) {
+                result_.slivers_removed += 1 + static_cast<std::size_t>(node->ChildCount());
+                continue;  // filled: islands inside it are now covered
+            }
+            holes_.push_back(Relabel(node->Contour, false));
+            for (const cl::PolyNode* island : node->Childs) AddTree(*island);
         }
+    }
+
+    /// Puts every local hole into the smallest result polygon whose outer ring holds it (the
+    /// parity of a ray's crossings with each outer ring, from an index of their edges).
+    void PlaceHoles() {
+        if (holes_.empty()) return;
+        std::vector<double> area(result_.polygons.size());
+        std::vector<geometry::LabeledSegment> edges;
+        std::vector<std::size_t> owner;
+        for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
+            const auto& ring = result_.polygons[p].outer.vertices;
+            area[p] = geometry::SignedArea(ring);
+            for (std::size_t i = 0; i < ring.size(); ++i) {
+                edges.push_back({ring[i], ring[(i + 1) % ring.size()], geometry::EdgeLabel::kSeen});
+                owner.push_back(p);
+            }
+        }
+        const EdgeIndex outers(std::move(edges), 0.0);
+        std::vector<std::size_t> crossings;
+        std::vector<std::uint8_t> inside(result_.polygons.size());
         for (LabeledRing& hole : holes_) {
-            const Eigen::Vector2d probe = hole.vertices.front();
+            outers.RayCrossings(hole.vertices.front(), crossings);
+            std::fill(inside.begin(), inside.end(), 0);
+            for (std::size_t e : crossings) inside[owner[e]] ^= 1;
             std::optional<std::size_t> best;
             for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-                if (!boxes[p].contains(probe) || (best && area[p] >= area[*best])) continue;
-                if (geometry::PointInRing(result_.polygons[p].outer.vertices, probe)) best = p;
+                if (inside[p] && (!best || area[p] < area[*best])) best = p;
             }
             if (best) {
                 result_.polygons[*best].holes.push_back(std::move(hole));
@@ -248,47 +275,86 @@ std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionP
     return x;
 }
 
-}  // namespace
-
-LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
-    LabelLengths out;
-    const auto ring = [&](const LabeledRing& r) {
-        const std::size_t n = r.vertices.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            const double length = (r.vertices[(i + 1) % n] - r.vertices[i]).norm();
-            const bool seen = i >= r.labels.size() || r.labels[i] == geometry::EdgeLabel::kSeen;
-            (seen ? out.seen_m : out.unseen_m) += length;
-        }
-    };
-    ring(polygon.outer);
-    for (const LabeledRing& hole : polygon.holes) ring(hole);
-    return out;
+void CleanTree(cl::PolyTree& tree, const UnionConfig& config) {
+    if (config.clean_distance_m <= 0.0) return;
+    for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
+        cl::CleanPolygon(node->Contour, config.clean_distance_m * config.scale_per_m);
+    }
 }
 
-LabeledRing Reversed(const LabeledRing& ring) {
-    // Edge j of the reversed ring runs v[n-1-j] -> v[n-2-j], the old edge n-2-j (mod n).
-    LabeledRing out;
-    const std::size_t n = ring.vertices.size();
-    out.vertices.assign(ring.vertices.rbegin(), ring.vertices.rend());
-    out.labels.resize(n, geometry::EdgeLabel::kSeen);
-    for (std::size_t j = 0; j < n && !ring.labels.empty(); ++j) {
-        out.labels[j] = ring.labels[(2 * n - 2 - j) % n];
-    }
-    return out;
+/// The box (map frame, m) on the grid, rounded outwards.
+GridBox ToGridBox(const Eigen::AlignedBox2d& box, double scale) {
+    const auto lo = [scale](double v) { return static_cast<cl::cInt>(std::floor(v * scale)); };
+    const auto hi = [scale](double v) { return static_cast<cl::cInt>(std::ceil(v * scale)); };
+    return {lo(box.min().x()), lo(box.min().y()), hi(box.max().x()), hi(box.max().y())};
 }
 
-UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionConfig& config) {
-    UnionResult result;
-    std::vector<LabeledPolygon> polygons;
-    for (const LabeledPolygon& input : inputs) {
-        if (input.outer.vertices.size() >= 3) polygons.push_back(Normalized(input));
-    }
-    if (polygons.empty()) return result;
+/// The box as a CCW path.
+cl::Path BoxPath(const GridBox& b) {
+    return {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+}
+
+/// The union by hole pieces (docs/algorithms.md, "Hole pieces"): Clipper unites the outer rings
+/// alone, and every input hole adds its own piece of the union's non-free space.
+void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
+                   const UnionConfig& config, UnionResult& result) {
     const double s = config.scale_per_m;
-    // Holes closer than this to an outer ring, or to each other, are resolved together.
-    const double margin =
-        2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) +
-        2.0 / s;
+    const HolePiecePlan plan = PlanHolePieces(polygons, margin);
+    const auto hole = [&](const HoleRef& r) -> const LabeledRing& {
+        return polygons[r.polygon].holes[r.hole];
+    };
+    cl::Paths outers;
+    std::vector<BoxClipPath> outer_clips;
+    std::vector<geometry::LabeledSegment> edges;
+    std::vector<std::size_t> first_hole{0};  // flat hole index of each polygon's first hole
+    for (const LabeledPolygon& p : polygons) {
+        outers.push_back(ToPath(p.outer.vertices, s));
+        outer_clips.emplace_back(outers.back());
+        AppendEdges(p.outer, edges);
+        first_hole.push_back(first_hole.back() + p.holes.size());
+    }
+    for (std::size_t h = 0; h < plan.pieces.size(); ++h) {
+        if (plan.indexed[h]) AppendEdges(hole(plan.pieces[h].hole), edges);
+    }
+    std::vector<std::optional<BoxClipPath>> hole_clips(plan.pieces.size());
+    const auto hole_clip = [&](const HoleRef& r) -> const BoxClipPath& {
+        std::optional<BoxClipPath>& c = hole_clips[first_hole[r.polygon] + r.hole];
+        if (!c) c.emplace(ToPath(hole(r).vertices, s));
+        return *c;
+    };
+    cl::PolyTree tree;
+    GlobalUnion(outers, config.sweep_along_longer_side, tree, result);
+    CleanTree(tree, config);
+    const EdgeIndex index(std::move(edges), config.label_tolerance_m);
+    Assembler assembler(index, config, result);
+    for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
+    for (const HolePiece& piece : plan.pieces) {
+        const LabeledRing& own = hole(piece.hole);
+        if (piece.fate == PieceFate::kWhole) assembler.AddHole(ToPath(own.vertices, s), &own);
+        if (piece.fate != PieceFate::kClipped) continue;
+        const GridBox box = ToGridBox(piece.box, s);
+        cl::Paths clip;
+        const auto add = [&clip](cl::Path part) {
+            if (part.size() >= 3) clip.push_back(std::move(part));
+        };
+        for (std::size_t m : piece.outers) add(outer_clips[m].Clip(box));
+        for (std::size_t i = 0; i < piece.box_stand_ins; ++i) add(BoxPath(box));
+        for (const HoleRef& r : piece.holes) add(hole_clip(r).Clip(box));
+        cl::PolyTree piece_tree;
+        result.strictly_simple_pass |=
+            Execute(cl::ctDifference, {hole_clip(piece.hole).path()}, clip, piece_tree);
+        CleanTree(piece_tree, config);
+        assembler.AddPiece(piece_tree);
+        ++result.pieces_clipped;
+    }
+    assembler.PlaceHoles();
+}
+
+/// The union by one global sweep over the outer rings and the holes near them; holes away from
+/// every outer ring are resolved in local clusters (UnionPlan.hpp).
+void UnionBySweep(const std::vector<LabeledPolygon>& polygons, double margin,
+                  const UnionConfig& config, UnionResult& result) {
+    const double s = config.scale_per_m;
     UnionPlan plan = PlanUnion(polygons, margin);
     if (!config.local_holes) {  // everything through the global sweep (the reference path)
         plan.global_holes.clear();
@@ -330,11 +396,7 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
 
     cl::PolyTree tree;
     GlobalUnion(global, config.sweep_along_longer_side, tree, result);
-    if (config.clean_distance_m > 0.0) {
-        for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
-            cl::CleanPolygon(node->Contour, config.clean_distance_m * s);
-        }
-    }
+    CleanTree(tree, config);
     const EdgeIndex index(std::move(edges), config.label_tolerance_m);
     Assembler assembler(index, config, result);
     for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
@@ -343,6 +405,54 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     }
     assembler.PlaceHoles();
     result.local_clusters = plan.local.size();
+}
+
+}  // namespace
+
+LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
+    LabelLengths out;
+    const auto ring = [&](const LabeledRing& r) {
+        const std::size_t n = r.vertices.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const double length = (r.vertices[(i + 1) % n] - r.vertices[i]).norm();
+            const bool seen = i >= r.labels.size() || r.labels[i] == geometry::EdgeLabel::kSeen;
+            (seen ? out.seen_m : out.unseen_m) += length;
+        }
+    };
+    ring(polygon.outer);
+    for (const LabeledRing& hole : polygon.holes) ring(hole);
+    return out;
+}
+
+LabeledRing Reversed(const LabeledRing& ring) {
+    // Edge j of the reversed ring runs v[n-1-j] -> v[n-2-j], the old edge n-2-j (mod n).
+    LabeledRing out;
+    const std::size_t n = ring.vertices.size();
+    out.vertices.assign(ring.vertices.rbegin(), ring.vertices.rend());
+    out.labels.resize(n, geometry::EdgeLabel::kSeen);
+    for (std::size_t j = 0; j < n && !ring.labels.empty(); ++j) {
+        out.labels[j] = ring.labels[(2 * n - 2 - j) % n];
+    }
+    return out;
+}
+
+UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionConfig& config) {
+    UnionResult result;
+    std::vector<LabeledPolygon> polygons;
+    for (const LabeledPolygon& input : inputs) {
+        if (input.outer.vertices.size() >= 3) polygons.push_back(Normalized(input));
+    }
+    if (polygons.empty()) return result;
+    const double s = config.scale_per_m;
+    // Holes closer than this to an outer ring, or to each other, are resolved together.
+    const double margin =
+        2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) +
+        2.0 / s;
+    if (config.hole_pieces) {
+        UnionByPieces(polygons, margin, config, result);
+    } else {
+        UnionBySweep(polygons, margin, config, result);
+    }
     for (const LabeledPolygon& p : result.polygons) {
         const LabelLengths lengths = MeasureLabels(p);
         result.area_m2 += geometry::Area(p);

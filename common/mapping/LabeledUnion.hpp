@@ -20,6 +20,7 @@ struct UnionResult {
     std::size_t local_clusters = 0;     ///< clusters of holes resolved locally (see UnionPlan.hpp)
     std::size_t global_holes = 0;       ///< input holes that went through the global sweep
     std::size_t holes_unplaced = 0;     ///< local holes no result polygon held (never expected)
+    std::size_t pieces_clipped = 0;     ///< hole pieces Clipper computed (config.hole_pieces)
     bool sweep_turned = false;  ///< the global sweep ran turned by 90° (sweep_along_longer_side)
 };
 

@@ -90,6 +90,10 @@ struct UnionConfig {
     /// the same union up to Clipper's rounding of crossings (0.1 mm) and CleanPolygon's choice of
     /// vertices (within clean_distance_m).
     bool sweep_along_longer_side = true;
+    /// Resolve every hole as its own piece against the rings that reach it, and sweep only the
+    /// outer rings globally (docs/algorithms.md "Hole pieces"); false: the sweep over the outer
+    /// rings and the holes near them, with local_holes. The same union up to Clipper's rounding.
+    bool hole_pieces = true;
 };
 
 /// Everything map building needs, with the paper's defaults.

@@ -19,7 +19,29 @@ Eigen::AlignedBox2d BoxOf(const geometry::Ring2& ring, double margin) {
     return box;
 }
 
-/// True when the segment a-b meets the closed box (Liang-Barsky clipping).
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+/// True when the closed segments a-b and c-d come within `d` of each other.
+bool SegmentsWithin(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& e, double d) {
+    // Box test first: almost every pair is far apart.
+    if (std::min(a.x(), b.x()) - d > std::max(c.x(), e.x()) ||
+        std::min(c.x(), e.x()) - d > std::max(a.x(), b.x()) ||
+        std::min(a.y(), b.y()) - d > std::max(c.y(), e.y()) ||
+        std::min(c.y(), e.y()) - d > std::max(a.y(), b.y())) {
+        return false;
+    }
+    const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, e - a);
+    const double d3 = Cross(e - c, a - c), d4 = Cross(e - c, b - c);
+    if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return true;  // they cross
+    return geometry::DistanceToSegment(a, c, e) <= d || geometry::DistanceToSegment(b, c, e) <= d ||
+           geometry::DistanceToSegment(c, a, b) <= d || geometry::DistanceToSegment(e, a, b) <= d;
+}
+
+}  // namespace
+
 bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      const Eigen::AlignedBox2d& box) {
     double t0 = 0.0, t1 = 1.0;
@@ -44,29 +66,6 @@ bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     }
     return true;
 }
-
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() * b.y() - a.y() * b.x();
-}
-
-/// True when the closed segments a-b and c-d come within `d` of each other.
-bool SegmentsWithin(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                    const Eigen::Vector2d& e, double d) {
-    // Box test first: almost every pair is far apart.
-    if (std::min(a.x(), b.x()) - d > std::max(c.x(), e.x()) ||
-        std::min(c.x(), e.x()) - d > std::max(a.x(), b.x()) ||
-        std::min(a.y(), b.y()) - d > std::max(c.y(), e.y()) ||
-        std::min(c.y(), e.y()) - d > std::max(a.y(), b.y())) {
-        return false;
-    }
-    const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, e - a);
-    const double d3 = Cross(e - c, a - c), d4 = Cross(e - c, b - c);
-    if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return true;  // they cross
-    return geometry::DistanceToSegment(a, c, e) <= d || geometry::DistanceToSegment(b, c, e) <= d ||
-           geometry::DistanceToSegment(c, a, b) <= d || geometry::DistanceToSegment(e, a, b) <= d;
-}
-
-}  // namespace
 
 bool SegmentNearRegion(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                        const geometry::Ring2& ring, const Eigen::AlignedBox2d& box, double margin) {

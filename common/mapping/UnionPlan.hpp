@@ -33,6 +33,10 @@ struct UnionPlan {
     std::vector<std::size_t> global_holes;  ///< indices into holes: these join the global union
 };
 
+/// True when the segment a-b meets the closed box (Liang-Barsky clipping), map frame, m.
+bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::AlignedBox2d& box);
+
 /// True when the segment a-b (map frame, m) comes within `margin_m` of the region of `ring`
 /// (its boundary or inside). `box` is any box holding the ring (a quick reject of the inside test).
 bool SegmentNearRegion(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -12,6 +12,8 @@ foreach(src
     edge_index_test.cpp
     labeled_union_test.cpp
     union_plan_test.cpp
+    hole_pieces_test.cpp
+    box_clip_test.cpp
     room_mapping_test.cpp
     labeled_map_test.cpp
     geojson_test.cpp

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/Polygon2.hpp"
@@ -60,6 +61,44 @@ TEST(EdgeIndex, EmptyIndexAndQueriesOutsideItsExtent) {
     EXPECT_TRUE(near.empty());
     one.Near({0.5, -0.005}, {0.7, -0.005}, near);
     EXPECT_EQ(near, std::vector<std::size_t>{0});
+}
+
+/// The parity of RayCrossings per ring is PointInRing, for points all over (and beyond) the grid,
+/// whichever side the ray runs to.
+TEST(EdgeIndex, RayCrossingParityTellsWhetherARingHoldsThePoint) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<geometry::Ring2> rings;
+    std::vector<geometry::LabeledSegment> edges;
+    std::vector<std::size_t> owner;
+    for (int r = 0; r < 12; ++r) {  // star-shaped rings of 5-60 vertices
+        const Vector2d c(40 * unit(rng), 25 * unit(rng));
+        const int n = 5 + static_cast<int>(55 * unit(rng));
+        geometry::Ring2 ring;
+        for (int i = 0; i < n; ++i) {
+            const double t = 2 * M_PI * i / n, radius = 1 + 9 * unit(rng);
+            ring.push_back(c + radius * Vector2d(std::cos(t), std::sin(t)));
+        }
+        for (int i = 0; i < n; ++i) {
+            edges.push_back({ring[i], ring[(i + 1) % n], geometry::EdgeLabel::kSeen});
+            owner.push_back(rings.size());
+        }
+        rings.push_back(ring);
+    }
+    const EdgeIndex index(edges, 0.0);
+    std::vector<std::size_t> crossings;
+    int inside = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const Vector2d p(-15 + 70 * unit(rng), -15 + 55 * unit(rng));
+        index.RayCrossings(p, crossings);
+        std::vector<int> parity(rings.size(), 0);
+        for (std::size_t e : crossings) parity[owner[e]] ^= 1;
+        for (std::size_t r = 0; r < rings.size(); ++r) {
+            EXPECT_EQ(parity[r] == 1, geometry::PointInRing(rings[r], p)) << k << " " << r;
+            inside += parity[r];
+        }
+    }
+    EXPECT_GT(inside, 500);
 }
 
 }  // namespace

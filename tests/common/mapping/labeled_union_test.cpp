@@ -278,7 +278,8 @@ std::vector<geometry::LabeledPolygon> WideHallMaps(std::mt19937& rng, int maps) 
     for (int m = 0; m < maps; ++m) {
         std::vector<geometry::LabeledPolygon> scans;
         for (int k = 0; k < 25; ++k) {
-            const SliceViewpoint v{{1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
+            const SliceViewpoint v{
+                {1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
             const auto lines =
                 DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
             const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
@@ -327,8 +328,8 @@ void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
             index.Near(e.a, e.a, near);
             double d = std::numeric_limits<double>::infinity();
             for (std::size_t k : near) {
-                d = std::min(d, geometry::DistanceToSegment(e.a, index.edges()[k].a,
-                                                            index.edges()[k].b));
+                d = std::min(
+                    d, geometry::DistanceToSegment(e.a, index.edges()[k].a, index.edges()[k].b));
             }
             worst = std::max(worst, d);
         }
@@ -372,9 +373,9 @@ TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnRandomRectangles) {
             if (dx > 1.0 && dy > 1.0) {  // a pillar inside, CW
                 const double cx = x + dx * (0.3 + 0.4 * u(rng)), cy = y + dy * (0.3 + 0.4 * u(rng));
                 const double r = 0.05 + 0.15 * u(rng);
-                p.holes.push_back({{{cx - r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r},
-                                    {cx + r, cy - r}},
-                                   {S, S, S, S}});
+                p.holes.push_back(
+                    {{{cx - r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r}, {cx + r, cy - r}},
+                     {S, S, S, S}});
             }
             inputs.push_back(std::move(p));
         }
@@ -399,6 +400,7 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
             test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
     }
     UnionConfig local, global;
+    local.hole_pieces = global.hole_pieces = false;  // the sweep path
     global.local_holes = false;
     for (int round = 0; round < 3; ++round) {
         std::vector<geometry::LabeledPolygon> maps;
@@ -428,6 +430,62 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
         EXPECT_EQ(holes_a, holes_b);
         EXPECT_GT(holes_a, 5u);
     }
+}
+
+UnionConfig SweepPath() {
+    UnionConfig c;
+    c.hole_pieces = false;
+    return c;
+}
+
+/// Hole pieces give the sweep's union on hall maps of pillars and boxes: every hole is resolved
+/// against the rings that reach it, only the outer rings are swept.
+TEST(LabeledUnion, HolePiecesGiveTheSweepsUnionOnHallMaps) {
+    std::mt19937 rng(41);
+    for (int round = 0; round < 4; ++round) {
+        const auto maps = WideHallMaps(rng, 2 + round % 2);
+        const UnionResult a = LabeledUnion(maps, UnionConfig{});
+        const UnionResult b = LabeledUnion(maps, SweepPath());
+        EXPECT_GT(a.pieces_clipped, 10u);
+        EXPECT_EQ(b.pieces_clipped, 0u);
+        EXPECT_EQ(a.holes_unplaced, 0u);
+        EXPECT_GT(HoleCount(a), 5u);
+        ExpectSameUnion(a, b);
+    }
+}
+
+/// The same on random rounds of overlapping labelled rectangles with pillars inside, and the
+/// rounds of the scan maps united with local holes.
+TEST(LabeledUnion, HolePiecesGiveTheSweepsUnionOnRandomRectangles) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::size_t clipped = 0;
+    for (int round = 0; round < 60; ++round) {
+        std::vector<geometry::LabeledPolygon> inputs;
+        for (int k = 0; k < 12; ++k) {
+            const double x = 12 * u(rng), y = 12 * u(rng);
+            const double dx = 0.5 + 5 * u(rng), dy = 0.5 + 5 * u(rng);
+            auto p = Rect(x, y, x + dx, y + dy,
+                          {u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U,
+                           u(rng) < 0.5 ? S : U});
+            if (dx > 1.0 && dy > 1.0) {  // a hole inside, CW, up to most of the rectangle
+                const double cx = x + dx * (0.3 + 0.4 * u(rng)), cy = y + dy * (0.3 + 0.4 * u(rng));
+                const double rx = (0.05 + 0.2 * u(rng)) * dx, ry = (0.05 + 0.2 * u(rng)) * dy;
+                p.holes.push_back({{{cx - rx, cy - ry},
+                                    {cx - rx, cy + ry},
+                                    {cx + rx, cy + ry},
+                                    {cx + rx, cy - ry}},
+                                   {S, U, S, U}});
+            }
+            inputs.push_back(std::move(p));
+        }
+        const UnionResult a = LabeledUnion(inputs, UnionConfig{});
+        const UnionResult b = LabeledUnion(inputs, SweepPath());
+        clipped += a.pieces_clipped;
+        EXPECT_EQ(a.holes_unplaced, 0u) << round;
+        ExpectSameUnion(a, b);
+    }
+    EXPECT_GT(clipped, 60u);
 }
 
 }  // namespace

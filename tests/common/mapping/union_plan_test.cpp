@@ -152,10 +152,17 @@ TEST(UnionPlan, LocalAndGlobalUnionAgreeOnRandomHoles) {
         for (const HoleCluster& c : PlanUnion(inputs, 0.05).local)
             shared_clusters += c.owners.size() > 1 ? 1 : 0;
         EXPECT_GT(shared_clusters, 3u);
-        UnionConfig global;
+        UnionConfig local, global;
+        local.hole_pieces = global.hole_pieces = false;  // the sweep path
         global.local_holes = false;
-        const UnionResult a = LabeledUnion(inputs, UnionConfig{});
+        const UnionResult a = LabeledUnion(inputs, local);
         const UnionResult b = LabeledUnion(inputs, global);
+        // Hole pieces (the default) give the same union.
+        const UnionResult c = LabeledUnion(inputs, UnionConfig{});
+        EXPECT_NEAR(c.area_m2, b.area_m2, 1e-6 * b.area_m2) << "round " << round;
+        EXPECT_NEAR(c.seen_length_m, b.seen_length_m, 0.01) << "round " << round;
+        EXPECT_NEAR(c.unseen_length_m, b.unseen_length_m, 0.01) << "round " << round;
+        EXPECT_EQ(c.holes_unplaced, 0u);
         EXPECT_NEAR(a.area_m2, b.area_m2, 1e-6 * b.area_m2) << "round " << round;
         EXPECT_NEAR(a.seen_length_m, b.seen_length_m, 0.01) << "round " << round;
         EXPECT_EQ(a.holes_unplaced, 0u);
