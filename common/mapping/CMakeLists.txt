@@ -14,6 +14,7 @@ ariadne_add_library(mapping
     UnionPlan.cpp
     HolePieces.cpp
     BoxClip.cpp
+    UnionAssembler.cpp
     LabeledUnion.cpp
     LabeledMap.cpp
     ScanMapping.cpp

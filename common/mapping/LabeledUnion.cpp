@@ -8,7 +8,7 @@
 #include "mapping/BoxClip.hpp"
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/HolePieces.hpp"
-#include "mapping/LabelRecovery.hpp"
+#include "mapping/UnionAssembler.hpp"
 #include "mapping/UnionPlan.hpp"
 
 namespace ariadne::mapping {
@@ -26,15 +26,6 @@ cl::Path ToPath(const geometry::Ring2& ring, double scale) {
                           static_cast<cl::cInt>(std::llround(v.y() * scale)));
     }
     return path;
-}
-
-geometry::Ring2 FromPath(const cl::Path& path, double scale) {
-    geometry::Ring2 ring;
-    ring.reserve(path.size());
-    for (const cl::IntPoint& p : path) {
-        ring.emplace_back(static_cast<double>(p.X) / scale, static_cast<double>(p.Y) / scale);
-    }
-    return ring;
 }
 
 /// The polygon with the orientation the non-zero fill rule needs: outer CCW, holes CW.
@@ -127,125 +118,6 @@ void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResu
     if (result.sweep_turned) TurnRight(tree);
 }
 
-double Perimeter(const cl::Path& path) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        const cl::IntPoint& a = path[i];
-        const cl::IntPoint& b = path[(i + 1) % path.size()];
-        sum += std::hypot(static_cast<double>(b.X - a.X), static_cast<double>(b.Y - a.Y));
-    }
-    return sum;
-}
-
-/// Sliver rule: fewer than three vertices, or a mean width 2A/P below the tolerance; islands
-/// (outer rings) also go when smaller than min_island_area_m2.
-bool IsSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
-    if (path.size() < 3) return true;
-    const double s = c.scale_per_m;
-    const double area = std::abs(cl::Area(path)) / (s * s);
-    const double perimeter = Perimeter(path) / s;
-    if (perimeter <= 0.0 || 2.0 * area / perimeter < c.sliver_width_m) return true;
-    return outer && area < c.min_island_area_m2;
-}
-
-/// Builds the result rings: cleaning, sliver rule, relabelling from the input edges.
-class Assembler {
-  public:
-    Assembler(const EdgeIndex& index, const UnionConfig& config, UnionResult& result)
-        : index_(index), c_(config), result_(result) {}
-
-    /// The outer `node` with its holes, and the islands inside those holes, as polygons.
-    void AddTree(const cl::PolyNode& node) {
-        if (IsSliver(node.Contour, true, c_)) {
-            ++result_.slivers_removed;  // its holes and islands lie inside it, smaller still
-            return;
-        }
-        LabeledPolygon polygon;
-        polygon.outer = Relabel(node.Contour, true);
-        for (const cl::PolyNode* hole : node.Childs) {
-            if (IsSliver(hole->Contour, false, c_)) {
-                result_.slivers_removed += 1 + static_cast<std::size_t>(hole->ChildCount());
-                continue;  // filled: islands inside it are now covered
-            }
-            polygon.holes.push_back(Relabel(hole->Contour, false));
-            for (const cl::PolyNode* island : hole->Childs) AddTree(*island);
-        }
-        result_.polygons.push_back(std::move(polygon));
-    }
-
-    /// A hole found locally, relabelled from the inputs unless it passed through unchanged.
-    void AddHole(cl::Path path, const LabeledRing* unchanged) {
-        if (c_.clean_distance_m > 0.0 && !unchanged)
-            cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
-        if (IsSliver(path, false, c_)) {
-            ++result_.slivers_removed;
-            return;
-        }
-        holes_.push_back(unchanged ? *unchanged : Relabel(path, false));
-    }
-
-    /// A hole piece's tree (cleaned): its top rings are holes of the union, their children
-    /// islands of free space inside them.
-    void AddPiece(const cl::PolyTree& piece) {
-        for (const cl::PolyNode* node : piece.Childs) {
-            if (IsSliver(node->Contour, false, c_)) {
-                result_.slivers_removed += 1 + static_cast<std::size_t>(node->ChildCount());
-                continue;  // filled: islands inside it are now covered
-            }
-            holes_.push_back(Relabel(node->Contour, false));
-            for (const cl::PolyNode* island : node->Childs) AddTree(*island);
-        }
-    }
-
-    /// Puts every local hole into the smallest result polygon whose outer ring holds it (the
-    /// parity of a ray's crossings with each outer ring, from an index of their edges).
-    void PlaceHoles() {
-        if (holes_.empty()) return;
-        std::vector<double> area(result_.polygons.size());
-        std::vector<geometry::LabeledSegment> edges;
-        std::vector<std::size_t> owner;
-        for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-            const auto& ring = result_.polygons[p].outer.vertices;
-            area[p] = geometry::SignedArea(ring);
-            for (std::size_t i = 0; i < ring.size(); ++i) {
-                edges.push_back({ring[i], ring[(i + 1) % ring.size()], geometry::EdgeLabel::kSeen});
-                owner.push_back(p);
-            }
-        }
-        const EdgeIndex outers(std::move(edges), 0.0);
-        std::vector<std::size_t> crossings;
-        std::vector<std::uint8_t> inside(result_.polygons.size());
-        for (LabeledRing& hole : holes_) {
-            outers.RayCrossings(hole.vertices.front(), crossings);
-            std::fill(inside.begin(), inside.end(), 0);
-            for (std::size_t e : crossings) inside[owner[e]] ^= 1;
-            std::optional<std::size_t> best;
-            for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-                if (inside[p] && (!best || area[p] < area[*best])) best = p;
-            }
-            if (best) {
-                result_.polygons[*best].holes.push_back(std::move(hole));
-            } else {
-                ++result_.holes_unplaced;
-            }
-        }
-    }
-
-  private:
-    LabeledRing Relabel(const cl::Path& path, bool ccw) {
-        geometry::Ring2 ring = FromPath(path, c_.scale_per_m);
-        if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
-        RelabeledRing r = RelabelRing(ring, index_, c_);
-        result_.uncovered_length_m += r.stats.uncovered_m;
-        return std::move(r.ring);
-    }
-
-    const EdgeIndex& index_;
-    const UnionConfig& c_;
-    UnionResult& result_;
-    std::vector<LabeledRing> holes_;
-};
-
 /// The part of a local cluster outside the union: points in a hole of every owner. Empty when
 /// it cannot stay local (the intersection encloses free space: an island).
 std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionPlan& plan,
@@ -326,7 +198,7 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
     GlobalUnion(outers, config.sweep_along_longer_side, tree, result);
     CleanTree(tree, config);
     const EdgeIndex index(std::move(edges), config.label_tolerance_m);
-    Assembler assembler(index, config, result);
+    UnionAssembler assembler(index, config, result);
     for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
     for (const HolePiece& piece : plan.pieces) {
         const LabeledRing& own = hole(piece.hole);
@@ -398,7 +270,7 @@ void UnionBySweep(const std::vector<LabeledPolygon>& polygons, double margin,
     GlobalUnion(global, config.sweep_along_longer_side, tree, result);
     CleanTree(tree, config);
     const EdgeIndex index(std::move(edges), config.label_tolerance_m);
-    Assembler assembler(index, config, result);
+    UnionAssembler assembler(index, config, result);
     for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
     for (auto& [paths, unchanged] : local_holes) {
         for (cl::Path& path : paths) assembler.AddHole(std::move(path), unchanged);
