@@ -166,6 +166,48 @@ cl::Path BoxPath(const GridBox& b) {
     return {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
 }
 
+/// The input rings on the grid, prepared for clipping to boxes; holes are converted on first use.
+class GridRings {
+  public:
+    GridRings(const std::vector<LabeledPolygon>& polygons, double scale)
+        : polygons_(polygons), scale_(scale), first_hole_{0} {
+        for (const LabeledPolygon& p : polygons) {
+            outers_.emplace_back(ToPath(p.outer.vertices, scale));
+            first_hole_.push_back(first_hole_.back() + p.holes.size());
+        }
+        holes_.resize(first_hole_.back());
+    }
+
+    const BoxClipPath& Outer(std::size_t p) const { return outers_[p]; }
+
+    const BoxClipPath& Hole(const HoleRef& r) {
+        std::optional<BoxClipPath>& c = holes_[first_hole_[r.polygon] + r.hole];
+        if (!c) c.emplace(ToPath(polygons_[r.polygon].holes[r.hole].vertices, scale_));
+        return *c;
+    }
+
+  private:
+    const std::vector<LabeledPolygon>& polygons_;
+    double scale_;
+    std::vector<std::size_t> first_hole_;  ///< flat index of each polygon's first hole
+    std::vector<BoxClipPath> outers_;
+    std::vector<std::optional<BoxClipPath>> holes_;
+};
+
+/// One clipped piece: the hole minus its clip rings, each cut to the piece's box. Returns true
+/// when Clipper had to run StrictlySimple.
+bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyTree& tree) {
+    const GridBox box = ToGridBox(piece.box, scale);
+    cl::Paths clip;
+    const auto add = [&clip](cl::Path part) {
+        if (part.size() >= 3) clip.push_back(std::move(part));
+    };
+    for (std::size_t m : piece.outers) add(rings.Outer(m).Clip(box));
+    for (std::size_t i = 0; i < piece.box_stand_ins; ++i) add(BoxPath(box));
+    for (const HoleRef& r : piece.holes) add(rings.Hole(r).Clip(box));
+    return Execute(cl::ctDifference, {rings.Hole(piece.hole).path()}, clip, tree);
+}
+
 /// The union by hole pieces (docs/algorithms.md, "Hole pieces"): Clipper unites the outer rings
 /// alone, and every input hole adds its own piece of the union's non-free space.
 void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
@@ -176,24 +218,15 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
         return polygons[r.polygon].holes[r.hole];
     };
     cl::Paths outers;
-    std::vector<BoxClipPath> outer_clips;
     std::vector<geometry::LabeledSegment> edges;
-    std::vector<std::size_t> first_hole{0};  // flat hole index of each polygon's first hole
     for (const LabeledPolygon& p : polygons) {
         outers.push_back(ToPath(p.outer.vertices, s));
-        outer_clips.emplace_back(outers.back());
         AppendEdges(p.outer, edges);
-        first_hole.push_back(first_hole.back() + p.holes.size());
     }
     for (std::size_t h = 0; h < plan.pieces.size(); ++h) {
         if (plan.indexed[h]) AppendEdges(hole(plan.pieces[h].hole), edges);
     }
-    std::vector<std::optional<BoxClipPath>> hole_clips(plan.pieces.size());
-    const auto hole_clip = [&](const HoleRef& r) -> const BoxClipPath& {
-        std::optional<BoxClipPath>& c = hole_clips[first_hole[r.polygon] + r.hole];
-        if (!c) c.emplace(ToPath(hole(r).vertices, s));
-        return *c;
-    };
+    GridRings rings(polygons, s);
     cl::PolyTree tree;
     GlobalUnion(outers, config.sweep_along_longer_side, tree, result);
     CleanTree(tree, config);
@@ -204,17 +237,8 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
         const LabeledRing& own = hole(piece.hole);
         if (piece.fate == PieceFate::kWhole) assembler.AddHole(ToPath(own.vertices, s), &own);
         if (piece.fate != PieceFate::kClipped) continue;
-        const GridBox box = ToGridBox(piece.box, s);
-        cl::Paths clip;
-        const auto add = [&clip](cl::Path part) {
-            if (part.size() >= 3) clip.push_back(std::move(part));
-        };
-        for (std::size_t m : piece.outers) add(outer_clips[m].Clip(box));
-        for (std::size_t i = 0; i < piece.box_stand_ins; ++i) add(BoxPath(box));
-        for (const HoleRef& r : piece.holes) add(hole_clip(r).Clip(box));
         cl::PolyTree piece_tree;
-        result.strictly_simple_pass |=
-            Execute(cl::ctDifference, {hole_clip(piece.hole).path()}, clip, piece_tree);
+        result.strictly_simple_pass |= ClipPiece(piece, rings, s, piece_tree);
         CleanTree(piece_tree, config);
         assembler.AddPiece(piece_tree);
         ++result.pieces_clipped;
