@@ -170,8 +170,6 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["polygons_in"] = static_cast<double>(inputs.size());
     state.counters["outer_vertices_in"] = static_cast<double>(outer_in);
     state.counters["holes_in"] = static_cast<double>(holes_in);
-    state.counters["local_clusters"] = static_cast<double>(r.local_clusters);
-    state.counters["global_holes"] = static_cast<double>(r.global_holes);
     state.counters["strict_rerun"] = r.strictly_simple_pass;
     state.counters["seen_m"] = r.seen_length_m;
     state.counters["unseen_m"] = r.unseen_length_m;

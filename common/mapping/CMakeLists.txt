@@ -11,7 +11,6 @@ ariadne_add_library(mapping
     StrayReturns.cpp
     EdgeIndex.cpp
     LabelRecovery.cpp
-    UnionPlan.cpp
     HolePieces.cpp
     BoxClip.cpp
     UnionAssembler.cpp

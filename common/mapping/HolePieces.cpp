@@ -96,6 +96,31 @@ bool HoldsBox(const Ring2& ring, const Eigen::AlignedBox2d& ring_box,
 
 }  // namespace
 
+bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::AlignedBox2d& box) {
+    double t0 = 0.0, t1 = 1.0;
+    const Eigen::Vector2d d = b - a;
+    for (int axis = 0; axis < 2; ++axis) {
+        // Lower bound: -d t <= a - min; upper bound: d t <= max - a.
+        const double ps[2] = {-d[axis], d[axis]};
+        const double qs[2] = {a[axis] - box.min()[axis], box.max()[axis] - a[axis]};
+        for (int k = 0; k < 2; ++k) {
+            if (ps[k] == 0.0) {
+                if (qs[k] < 0.0) return false;
+                continue;
+            }
+            const double t = qs[k] / ps[k];
+            if (ps[k] < 0.0) {
+                t0 = std::max(t0, t);
+            } else {
+                t1 = std::min(t1, t);
+            }
+            if (t0 > t1) return false;
+        }
+    }
+    return true;
+}
+
 HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygons,
                              double margin_m) {
     std::vector<HoleRef> refs;

@@ -6,9 +6,18 @@
 #include <vector>
 
 #include "geometry/Polygon2.hpp"
-#include "mapping/UnionPlan.hpp"
 
 namespace ariadne::mapping {
+
+/// A hole of an input polygon.
+struct HoleRef {
+    std::size_t polygon = 0;
+    std::size_t hole = 0;
+};
+
+/// True when the segment a-b meets the closed box (Liang-Barsky clipping), map frame, m.
+bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::AlignedBox2d& box);
 
 /// What becomes of one input hole in the union (docs/algorithms.md, "Hole pieces").
 enum class PieceFate : std::uint8_t {

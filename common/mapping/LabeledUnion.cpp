@@ -9,7 +9,6 @@
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/HolePieces.hpp"
 #include "mapping/UnionAssembler.hpp"
-#include "mapping/UnionPlan.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -118,35 +117,6 @@ void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResu
     if (result.sweep_turned) TurnRight(tree);
 }
 
-/// The part of a local cluster outside the union: points in a hole of every owner. Empty when
-/// it cannot stay local (the intersection encloses free space: an island).
-std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionPlan& plan,
-                                        const std::vector<LabeledPolygon>& polygons, double scale,
-                                        bool& strict) {
-    std::optional<cl::Paths> x;
-    for (std::size_t owner : cluster.owners) {
-        cl::Paths own;
-        for (std::size_t h : cluster.holes) {
-            const HoleRef& ref = plan.holes[h];
-            if (ref.polygon == owner)
-                own.push_back(ToPath(polygons[owner].holes[ref.hole].vertices, scale));
-        }
-        if (!x) {
-            x = std::move(own);
-            continue;
-        }
-        cl::PolyTree tree;
-        strict |= Execute(cl::ctIntersection, *x, own, tree);
-        x->clear();
-        for (const cl::PolyNode* node : tree.Childs) {
-            if (node->ChildCount() > 0) return std::nullopt;
-            x->push_back(node->Contour);
-        }
-        if (x->empty()) break;
-    }
-    return x;
-}
-
 void CleanTree(cl::PolyTree& tree, const UnionConfig& config) {
     if (config.clean_distance_m <= 0.0) return;
     for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
@@ -246,63 +216,6 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
     assembler.PlaceHoles();
 }
 
-/// The union by one global sweep over the outer rings and the holes near them; holes away from
-/// every outer ring are resolved in local clusters (UnionPlan.hpp).
-void UnionBySweep(const std::vector<LabeledPolygon>& polygons, double margin,
-                  const UnionConfig& config, UnionResult& result) {
-    const double s = config.scale_per_m;
-    UnionPlan plan = PlanUnion(polygons, margin);
-    if (!config.local_holes) {  // everything through the global sweep (the reference path)
-        plan.global_holes.clear();
-        for (std::size_t h = 0; h < plan.holes.size(); ++h) plan.global_holes.push_back(h);
-        plan.local.clear();
-    }
-    const auto hole = [&](std::size_t h) -> const LabeledRing& {
-        return polygons[plan.holes[h].polygon].holes[plan.holes[h].hole];
-    };
-
-    // Only rings that Clipper reshapes need relabelling, so only their edges are indexed.
-    cl::Paths global;
-    std::vector<geometry::LabeledSegment> edges;
-    const auto add_global = [&](const LabeledRing& ring) {
-        global.push_back(ToPath(ring.vertices, s));
-        AppendEdges(ring, edges);
-    };
-    const auto add_global_hole = [&](const LabeledRing& ring) {
-        add_global(ring);
-        ++result.global_holes;
-    };
-    for (const LabeledPolygon& p : polygons) add_global(p.outer);
-    for (std::size_t h : plan.global_holes) add_global_hole(hole(h));
-    std::vector<std::pair<cl::Paths, const LabeledRing*>> local_holes;
-    for (const HoleCluster& cluster : plan.local) {
-        if (cluster.covered) continue;
-        if (cluster.owners.size() == 1) {  // nothing else reaches these holes: unchanged
-            for (std::size_t h : cluster.holes)
-                local_holes.push_back({{ToPath(hole(h).vertices, s)}, &hole(h)});
-            continue;
-        }
-        if (auto x = ResolveCluster(cluster, plan, polygons, s, result.strictly_simple_pass)) {
-            local_holes.push_back({std::move(*x), nullptr});
-            for (std::size_t h : cluster.holes) AppendEdges(hole(h), edges);
-        } else {
-            for (std::size_t h : cluster.holes) add_global_hole(hole(h));
-        }
-    }
-
-    cl::PolyTree tree;
-    GlobalUnion(global, config.sweep_along_longer_side, tree, result);
-    CleanTree(tree, config);
-    const EdgeIndex index(std::move(edges), config.label_tolerance_m);
-    UnionAssembler assembler(index, config, result);
-    for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
-    for (auto& [paths, unchanged] : local_holes) {
-        for (cl::Path& path : paths) assembler.AddHole(std::move(path), unchanged);
-    }
-    assembler.PlaceHoles();
-    result.local_clusters = plan.local.size();
-}
-
 }  // namespace
 
 LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
@@ -340,15 +253,11 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     }
     if (polygons.empty()) return result;
     const double s = config.scale_per_m;
-    // Holes closer than this to an outer ring, or to each other, are resolved together.
+    // A ring within this of a hole's box takes part in its piece (and in its labels).
     const double margin =
         2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) +
         2.0 / s;
-    if (config.hole_pieces) {
-        UnionByPieces(polygons, margin, config, result);
-    } else {
-        UnionBySweep(polygons, margin, config, result);
-    }
+    UnionByPieces(polygons, margin, config, result);
     for (const LabeledPolygon& p : result.polygons) {
         const LabelLengths lengths = MeasureLabels(p);
         result.area_m2 += geometry::Area(p);

@@ -17,23 +17,22 @@ struct UnionResult {
     double uncovered_length_m = 0.0;    ///< result edges on no input edge (labelled unseen)
     std::size_t slivers_removed = 0;    ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
-    std::size_t local_clusters = 0;     ///< clusters of holes resolved locally (see UnionPlan.hpp)
-    std::size_t global_holes = 0;       ///< input holes that went through the global sweep
-    std::size_t holes_unplaced = 0;     ///< local holes no result polygon held (never expected)
-    std::size_t pieces_clipped = 0;     ///< hole pieces Clipper computed (config.hole_pieces)
-    bool sweep_turned = false;  ///< the global sweep ran turned by 90° (sweep_along_longer_side)
+    std::size_t holes_unplaced = 0;     ///< hole pieces no result polygon held (never expected)
+    std::size_t pieces_clipped = 0;     ///< hole pieces Clipper computed (HolePieces.hpp)
+    bool sweep_turned = false;          ///< the outer rings were swept turned by 90°
 };
 
 /// Label-preserving union (section "Union across scans" of docs/algorithms.md): Clipper's Vatti
 /// union in integer units (config.scale_per_m) with the non-zero fill rule, Clipper's
 /// CleanPolygons, removal of rings thinner than config.sliver_width_m (mean width 2A/P) and of
 /// islands smaller than config.min_island_area_m2; then every result edge is labelled from the
-/// input edges it lies on (seen if any covering input edge is seen). Holes away from every outer
-/// ring are resolved locally instead of in the global sweep (UnionPlan.hpp); the result is the
-/// same. A global sweep wider than tall runs turned by 90° (config.sweep_along_longer_side); the
-/// result is the same up to Clipper's rounding of crossings and CleanPolygon's choice of vertices
-/// (within config.clean_distance_m). Input rings may have either orientation; rings with fewer
-/// than three vertices are ignored.
+/// input edges it lies on (seen if any covering input edge is seen). Clipper sweeps only the
+/// outer rings together; every input hole gives its own piece of the union's holes, computed
+/// against the rings that reach it (HolePieces.hpp; the same union as one sweep over every ring).
+/// A sweep wider than tall runs turned by 90° (config.sweep_along_longer_side); the result is the
+/// same up to Clipper's rounding of crossings and CleanPolygon's choice of vertices (within
+/// config.clean_distance_m). Input rings may have either orientation; rings with fewer than three
+/// vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
 

@@ -84,18 +84,11 @@ struct UnionConfig {
     double clean_distance_m = 0.001;     ///< Clipper CleanPolygons distance, m
     double sliver_width_m = 0.01;        ///< rings of mean width 2A/P below this go, m
     double min_island_area_m2 = 0.0025;  ///< smaller separate free-space rings go, m^2
-    /// Sweep path only (hole_pieces = false): resolve holes away from outer rings locally
-    /// (same result).
-    bool local_holes = true;
-    /// Turn the global sweep by 90° (exactly, on the integer grid) when its rings are wider than
-    /// tall, so that the sweep line runs along the shorter side: fewer active edges per scanbeam;
-    /// the same union up to Clipper's rounding of crossings (0.1 mm) and CleanPolygon's choice of
-    /// vertices (within clean_distance_m).
+    /// Turn the sweep of the outer rings by 90° (exactly, on the integer grid) when they are wider
+    /// than tall, so that the sweep line runs along the shorter side: fewer active edges per
+    /// scanbeam; the same union up to Clipper's rounding of crossings (0.1 mm) and CleanPolygon's
+    /// choice of vertices (within clean_distance_m).
     bool sweep_along_longer_side = true;
-    /// Resolve every hole as its own piece against the rings that reach it, and sweep only the
-    /// outer rings globally (docs/algorithms.md "Hole pieces"); false: the sweep over the outer
-    /// rings and the holes near them, with local_holes. The same union up to Clipper's rounding.
-    bool hole_pieces = true;
 };
 
 /// Everything map building needs, with the paper's defaults.

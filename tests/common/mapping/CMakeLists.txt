@@ -1,6 +1,7 @@
-add_library(ariadne_mapping_test_scene STATIC SyntheticScene.cpp)
+add_library(ariadne_mapping_test_scene STATIC SyntheticScene.cpp ReferenceUnion.cpp)
 target_include_directories(ariadne_mapping_test_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ariadne_mapping_test_scene PUBLIC ariadne::mapping ariadne::geometry)
+target_link_libraries(ariadne_mapping_test_scene PUBLIC ariadne::mapping ariadne::geometry
+                      PRIVATE PkgConfig::POLYCLIPPING)
 ariadne_set_target_options(ariadne_mapping_test_scene)
 
 foreach(src
@@ -11,7 +12,6 @@ foreach(src
     end_extension_test.cpp
     edge_index_test.cpp
     labeled_union_test.cpp
-    union_plan_test.cpp
     hole_pieces_test.cpp
     box_clip_test.cpp
     room_mapping_test.cpp

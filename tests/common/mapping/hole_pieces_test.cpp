@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
+#include "ReferenceUnion.hpp"
 #include "mapping/HolePieces.hpp"
 #include "mapping/LabeledUnion.hpp"
 
@@ -32,7 +34,7 @@ std::size_t HoleCount(const UnionResult& r) {
     return n;
 }
 
-/// What the union of two polygons must be, in both orders and by both paths.
+/// What the union of two polygons must be, in both orders, by hole pieces and by the reference.
 struct Expected {
     double area_m2 = 0.0;
     std::size_t polygons = 0;
@@ -41,15 +43,14 @@ struct Expected {
 };
 
 void ExpectUnion(const LabeledPolygon& a, const LabeledPolygon& b, const Expected& e) {
-    UnionConfig sweep;
-    sweep.hole_pieces = false;
     for (const bool pieces : {true, false}) {
         for (const bool swapped : {false, true}) {
-            const std::string what =
-                std::string(pieces ? "pieces" : "sweep") + (swapped ? ", B first" : ", A first");
+            const std::string what = std::string(pieces ? "pieces" : "reference") +
+                                     (swapped ? ", B first" : ", A first");
             const std::vector<LabeledPolygon> inputs =
                 swapped ? std::vector<LabeledPolygon>{b, a} : std::vector<LabeledPolygon>{a, b};
-            const UnionResult r = LabeledUnion(inputs, pieces ? UnionConfig{} : sweep);
+            const UnionResult r = pieces ? LabeledUnion(inputs, UnionConfig{})
+                                         : test::ReferenceUnion(inputs, UnionConfig{});
             EXPECT_NEAR(r.area_m2, e.area_m2, 1e-6) << what;
             EXPECT_EQ(r.polygons.size(), e.polygons) << what;
             EXPECT_EQ(HoleCount(r), e.holes) << what;
@@ -121,6 +122,55 @@ TEST(HolePieces, PlanGivesEachHoleItsFate) {
     EXPECT_EQ(plan.pieces[4].outers, std::vector<std::size_t>{0});
     EXPECT_TRUE(plan.indexed[0] && plan.indexed[2] && plan.indexed[4]);
     EXPECT_FALSE(plan.indexed[1] || plan.indexed[3]);
+}
+
+// Three maps of the same pillars, each seeing every pillar as a triangle of its own (shifted,
+// turned, resized, with random labels): holes of different maps overlap in every way, as in merged
+// scans. Hole pieces must give the reference union.
+TEST(HolePieces, TrianglePillarsOfThreeMapsGiveTheReferenceUnion) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const UnionConfig config;
+    std::size_t clipped = 0;
+    for (int round = 0; round < 20; ++round) {
+        std::vector<Eigen::Vector2d> pillars;
+        for (int k = 0; k < 15; ++k) pillars.emplace_back(5.5 + 14 * u(rng), 1 + 18 * u(rng));
+        std::vector<LabeledPolygon> inputs;
+        for (int m = 0; m < 3; ++m) {
+            const double x0 = m == 0 ? 0.0 : 4 * u(rng);
+            LabeledPolygon p{Box(x0, 0, x0 + 20, 20, u(rng) < 0.5 ? S : U), {}};
+            std::vector<std::pair<Eigen::Vector2d, double>> circles;  // keeps one map's holes apart
+            for (const Eigen::Vector2d& pillar : pillars) {
+                const Eigen::Vector2d c =
+                    pillar + 0.3 * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
+                const double r = 0.1 + 0.35 * u(rng), t = 6.3 * u(rng);
+                if (std::any_of(circles.begin(), circles.end(), [&](const auto& o) {
+                        return (o.first - c).norm() < o.second + r + 0.05;
+                    })) {
+                    continue;
+                }
+                circles.emplace_back(c, r);
+                LabeledRing tri;
+                for (int i = 0; i < 3; ++i) {  // clockwise
+                    tri.vertices.emplace_back(c.x() + r * std::cos(t - 2.1 * i),
+                                              c.y() + r * std::sin(t - 2.1 * i));
+                    tri.labels.push_back(u(rng) < 0.5 ? S : U);
+                }
+                p.holes.push_back(std::move(tri));
+            }
+            inputs.push_back(std::move(p));
+        }
+        const UnionResult a = LabeledUnion(inputs, config);
+        const UnionResult b = test::ReferenceUnion(inputs, config);
+        clipped += a.pieces_clipped;
+        EXPECT_NEAR(a.area_m2, b.area_m2, 1e-6 * b.area_m2) << "round " << round;
+        EXPECT_NEAR(a.seen_length_m, b.seen_length_m, 0.01) << "round " << round;
+        EXPECT_NEAR(a.unseen_length_m, b.unseen_length_m, 0.01) << "round " << round;
+        EXPECT_EQ(HoleCount(a), HoleCount(b)) << "round " << round;
+        EXPECT_EQ(a.holes_unplaced, 0u);
+        EXPECT_LE(test::MislabelledLength(a, inputs, config), 0.0) << "round " << round;
+    }
+    EXPECT_GT(clipped, 100u);
 }
 
 }  // namespace

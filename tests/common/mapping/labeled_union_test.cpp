@@ -5,7 +5,9 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 
+#include "ReferenceUnion.hpp"
 #include "SyntheticScene.hpp"
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/LabelRecovery.hpp"
@@ -299,7 +301,8 @@ std::size_t HoleCount(const UnionResult& r) {
 /// The turned sweep gives the plain sweep's union: Clipper rounds crossings to the grid in the
 /// turned frame, so a crossing vertex may move by one unit (0.1 mm), which bounds the area
 /// difference by the perimeter times 1e-4 m; rings, slivers and label lengths must agree.
-void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
+void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain,
+                     const UnionConfig& c = UnionConfig{}) {
     ExpectValid(turned);
     EXPECT_EQ(turned.polygons.size(), plain.polygons.size());
     EXPECT_EQ(HoleCount(turned), HoleCount(plain));
@@ -311,7 +314,6 @@ void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
     // Same place: every vertex of each lies on the other's boundary. CleanPolygon's choice of
     // vertices depends on where Clipper starts a ring, so the bound is the cleaning distance plus
     // two grid units.
-    const UnionConfig c;
     const double bound = c.clean_distance_m + 2.0 / c.scale_per_m;
     const auto all_edges = [](const UnionResult& r) {
         std::vector<geometry::LabeledSegment> edges;
@@ -388,9 +390,9 @@ TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnRandomRectangles) {
     EXPECT_EQ(turned, 20);
 }
 
-/// Holes resolved locally give the same union as the plain global sweep: maps of a hall full of
-/// pillars and boxes, built from different scans, united with and without local holes.
-TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
+/// Hole pieces give the reference union on maps of a hall full of pillars, built from different
+/// scans.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnPillarHalls) {
     test::Scene scene;
     test::AddLoop(scene, {{0, 0}, {24, 0}, {24, 16}, {0, 16}});
     std::mt19937 rng(77);
@@ -399,9 +401,7 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
         for (double y = 3; y < 16; y += 3)
             test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
     }
-    UnionConfig local, global;
-    local.hole_pieces = global.hole_pieces = false;  // the sweep path
-    global.local_holes = false;
+    const UnionConfig config;
     for (int round = 0; round < 3; ++round) {
         std::vector<geometry::LabeledPolygon> maps;
         for (int m = 0; m < 2; ++m) {
@@ -414,49 +414,68 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
                 const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
                 if (polygon.valid) scans.push_back(polygon.polygon);
             }
-            for (auto& p : LabeledUnion(scans, local).polygons) maps.push_back(std::move(p));
+            for (auto& p : LabeledUnion(scans, config).polygons) maps.push_back(std::move(p));
         }
-        const auto a = LabeledUnion(maps, local);
-        const auto b = LabeledUnion(maps, global);
+        const auto a = LabeledUnion(maps, config);
+        const auto b = test::ReferenceUnion(maps, config);
         ExpectValid(a);
-        EXPECT_GT(a.local_clusters, 0u);
-        EXPECT_EQ(b.local_clusters, 0u);
+        EXPECT_GT(a.pieces_clipped, 0u);
         EXPECT_EQ(a.holes_unplaced, 0u);
         EXPECT_NEAR(TotalArea(a), TotalArea(b), 1e-6 * TotalArea(b));
         EXPECT_NEAR(Length(a, S), Length(b, S), 0.01);
-        std::size_t holes_a = 0, holes_b = 0;
-        for (const auto& p : a.polygons) holes_a += p.holes.size();
-        for (const auto& p : b.polygons) holes_b += p.holes.size();
-        EXPECT_EQ(holes_a, holes_b);
-        EXPECT_GT(holes_a, 5u);
+        EXPECT_EQ(HoleCount(a), HoleCount(b));
+        EXPECT_GT(HoleCount(a), 5u);
     }
 }
 
-UnionConfig SweepPath() {
+/// Without Clipper's CleanPolygon, whose choice of vertices depends on where a ring starts.
+UnionConfig Uncleaned() {
     UnionConfig c;
-    c.hole_pieces = false;
+    c.clean_distance_m = 0.0;
     return c;
 }
 
-/// Hole pieces give the sweep's union on hall maps of pillars and boxes: every hole is resolved
-/// against the rings that reach it, only the outer rings are swept.
-TEST(LabeledUnion, HolePiecesGiveTheSweepsUnionOnHallMaps) {
+/// Hole pieces against the reference union. Without cleaning, everything must agree as for the
+/// turned sweep (crossings rounded in another frame: two grid units). CleanPolygon's choice of
+/// vertices depends on where Clipper starts a ring, and cleaning a piece apart starts it elsewhere
+/// than in one sweep; removals can follow one another along a ring, so with cleaning only the
+/// counts, the area and the labels (by brute force) are compared.
+void ExpectReferenceUnion(const UnionResult& pieces, const UnionResult& reference,
+                          const std::vector<geometry::LabeledPolygon>& inputs,
+                          const UnionConfig& c) {
+    EXPECT_EQ(pieces.holes_unplaced, 0u);
+    EXPECT_LE(test::MislabelledLength(pieces, inputs, c), 0.0);
+    if (c.clean_distance_m <= 0.0) {
+        ExpectSameUnion(pieces, reference, c);
+        return;
+    }
+    ExpectValid(pieces);
+    EXPECT_EQ(pieces.polygons.size(), reference.polygons.size());
+    EXPECT_EQ(HoleCount(pieces), HoleCount(reference));
+    EXPECT_EQ(pieces.slivers_removed, reference.slivers_removed);
+    const double perimeter = reference.seen_length_m + reference.unseen_length_m;
+    EXPECT_NEAR(pieces.area_m2, reference.area_m2, perimeter * 1e-4);
+}
+
+/// Hole pieces give the reference union (one sweep over every ring) on hall maps of pillars and
+/// boxes: every hole is resolved against the rings that reach it, only the outer rings are swept.
+/// The labels are checked by brute force too.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnHallMaps) {
     std::mt19937 rng(41);
     for (int round = 0; round < 4; ++round) {
         const auto maps = WideHallMaps(rng, 2 + round % 2);
-        const UnionResult a = LabeledUnion(maps, UnionConfig{});
-        const UnionResult b = LabeledUnion(maps, SweepPath());
-        EXPECT_GT(a.pieces_clipped, 10u);
-        EXPECT_EQ(b.pieces_clipped, 0u);
-        EXPECT_EQ(a.holes_unplaced, 0u);
-        EXPECT_GT(HoleCount(a), 5u);
-        ExpectSameUnion(a, b);
+        for (const UnionConfig& c : {UnionConfig{}, Uncleaned()}) {
+            SCOPED_TRACE(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned");
+            const UnionResult a = LabeledUnion(maps, c);
+            EXPECT_GT(a.pieces_clipped, 10u);
+            EXPECT_GT(HoleCount(a), 5u);
+            ExpectReferenceUnion(a, test::ReferenceUnion(maps, c), maps, c);
+        }
     }
 }
 
-/// The same on random rounds of overlapping labelled rectangles with pillars inside, and the
-/// rounds of the scan maps united with local holes.
-TEST(LabeledUnion, HolePiecesGiveTheSweepsUnionOnRandomRectangles) {
+/// The same on random rounds of overlapping labelled rectangles with holes inside.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnRandomRectangles) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::size_t clipped = 0;
@@ -479,11 +498,13 @@ TEST(LabeledUnion, HolePiecesGiveTheSweepsUnionOnRandomRectangles) {
             }
             inputs.push_back(std::move(p));
         }
-        const UnionResult a = LabeledUnion(inputs, UnionConfig{});
-        const UnionResult b = LabeledUnion(inputs, SweepPath());
-        clipped += a.pieces_clipped;
-        EXPECT_EQ(a.holes_unplaced, 0u) << round;
-        ExpectSameUnion(a, b);
+        for (const UnionConfig& c : {UnionConfig{}, Uncleaned()}) {
+            SCOPED_TRACE(std::string(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned") +
+                         ", round " + std::to_string(round));
+            const UnionResult a = LabeledUnion(inputs, c);
+            clipped += a.pieces_clipped;
+            ExpectReferenceUnion(a, test::ReferenceUnion(inputs, c), inputs, c);
+        }
     }
     EXPECT_GT(clipped, 60u);
 }
