@@ -173,9 +173,14 @@ bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyT
         if (part.size() >= 3) clip.push_back(std::move(part));
     };
     for (std::size_t m : piece.outers) add(rings.Outer(m).Clip(box));
-    for (std::size_t i = 0; i < piece.box_stand_ins; ++i) add(BoxPath(box));
     for (const HoleRef& r : piece.holes) add(rings.Hole(r).Clip(box));
-    return Execute(cl::ctDifference, {rings.Hole(piece.hole).path()}, clip, tree);
+    // One later outer ring holds the box and none reaches it: the piece is the hole's overlap
+    // with that polygon's holes (the box minus them is its free space here).
+    const cl::Path& own = rings.Hole(piece.hole).path();
+    if (piece.outers.empty() && piece.box_stand_ins == 1)
+        return Execute(cl::ctIntersection, {own}, clip, tree);
+    for (std::size_t i = 0; i < piece.box_stand_ins; ++i) clip.push_back(BoxPath(box));
+    return Execute(cl::ctDifference, {own}, clip, tree);
 }
 
 /// The union by hole pieces (docs/algorithms.md, "Hole pieces"): Clipper unites the outer rings
