@@ -85,13 +85,18 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     for (const auto& [c, i] : cell_edge) cell_edges_[fill[c]++] = i;
 }
 
-void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                     std::vector<std::size_t>& out) const {
+void EdgeIndex::NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                             std::vector<std::size_t>& out) const {
     out.clear();
     ForEachCell(a, b, [&](std::size_t c) {
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
-            out.push_back(cell_edges_[k]);
+        out.insert(out.end(), cell_edges_.begin() + cell_start_[c],
+                   cell_edges_.begin() + cell_start_[c + 1]);
     });
+}
+
+void EdgeIndex::Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     std::vector<std::size_t>& out) const {
+    NearUnsorted(a, b, out);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
 }

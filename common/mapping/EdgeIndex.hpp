@@ -24,6 +24,11 @@ class EdgeIndex {
     void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
               std::vector<std::size_t>& out) const;
 
+    /// As Near, but the indices come in no particular order and an edge listed in several of the
+    /// cells comes once per cell: for callers to whom repeats do not matter.
+    void NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      std::vector<std::size_t>& out) const;
+
     /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
     /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.
     void InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const;

@@ -136,7 +136,7 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         const Eigen::Vector2d u = (q - p) / length;
         seen.clear();
         unseen.clear();
-        inputs.Near(p, q, near);
+        inputs.NearUnsorted(p, q, near);  // an edge met twice only repeats its interval
         for (std::size_t k : near) {
             const geometry::LabeledSegment& e = inputs.edges()[k];
             if (auto cover = Coverage(p, u, length, e, tol, max_sin)) {

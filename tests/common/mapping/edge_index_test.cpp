@@ -18,7 +18,8 @@ double SegmentDistance(const Vector2d& a, const Vector2d& b, const Vector2d& c, 
                      geometry::DistanceToSegment(c, a, b), geometry::DistanceToSegment(d, a, b)});
 }
 
-/// Near() never misses an edge within the tolerance (it may return more).
+/// Near() never misses an edge within the tolerance (it may return more); NearUnsorted() gives the
+/// same edges.
 TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> coord(-20.0, 20.0), step(-2.0, 2.0), unit(0.0, 1.0);
@@ -31,13 +32,17 @@ TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
                 {a, a + scale * Vector2d(step(rng), step(rng)), geometry::EdgeLabel::kSeen});
         }
         const EdgeIndex index(edges, tolerance);
-        std::vector<std::size_t> near;
+        std::vector<std::size_t> near, unsorted;
         std::size_t found = 0;
         for (int q = 0; q < 300; ++q) {
             const Vector2d a(coord(rng), coord(rng));
             const Vector2d b = a + Vector2d(step(rng), step(rng));
             index.Near(a, b, near);
             EXPECT_TRUE(std::is_sorted(near.begin(), near.end()));
+            index.NearUnsorted(a, b, unsorted);  // the same edges, maybe repeated, in any order
+            std::sort(unsorted.begin(), unsorted.end());
+            unsorted.erase(std::unique(unsorted.begin(), unsorted.end()), unsorted.end());
+            EXPECT_EQ(unsorted, near);
             for (std::size_t i = 0; i < edges.size(); ++i) {
                 if (SegmentDistance(a, b, edges[i].a, edges[i].b) <= tolerance) {
                     EXPECT_TRUE(std::binary_search(near.begin(), near.end(), i)) << "edge " << i;
