@@ -28,10 +28,10 @@ struct UnionResult {
 /// islands smaller than config.min_island_area_m2; then every result edge is labelled from the
 /// input edges it lies on (seen if any covering input edge is seen). Clipper sweeps only the
 /// outer rings together; every input hole gives its own piece of the union's holes, computed
-/// against the rings that reach it (HolePieces.hpp; the same union as one sweep over every ring).
-/// A sweep wider than tall runs turned by 90° (config.sweep_along_longer_side); the result is the
-/// same up to Clipper's rounding of crossings and CleanPolygon's choice of vertices (within
-/// config.clean_distance_m). Input rings may have either orientation; rings with fewer than three
+/// against the rings that reach it (HolePieces.hpp). The outer rings' sweep runs turned by 90°
+/// when they are wider than tall (config.sweep_along_longer_side). Either way the result is one
+/// sweep's over every ring up to Clipper's rounding of crossings and CleanPolygon's choice of
+/// vertices, which depends on where a ring starts. Input rings may have either orientation; rings with fewer than three
 /// vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
