@@ -31,8 +31,8 @@ struct UnionResult {
 /// against the rings that reach it (HolePieces.hpp). The outer rings' sweep runs turned by 90°
 /// when they are wider than tall (config.sweep_along_longer_side). Either way the result is one
 /// sweep's over every ring up to Clipper's rounding of crossings and CleanPolygon's choice of
-/// vertices, which depends on where a ring starts. Input rings may have either orientation; rings with fewer than three
-/// vertices are ignored.
+/// vertices, which depends on where a ring starts. Input rings may have either orientation; rings
+/// with fewer than three vertices are ignored.
 UnionResult LabeledUnion(const std::vector<geometry::LabeledPolygon>& inputs,
                          const UnionConfig& config);
 
