@@ -108,8 +108,8 @@ void TurnRight(cl::PolyTree& tree) {
     }
 }
 
-/// The global union. Vatti's sweep costs scanbeams x active edges; a sweep line along the shorter
-/// side of the rings' box meets fewer edges, so wide inputs are turned by 90° and back.
+/// The union of the outer rings. Vatti's sweep costs scanbeams x active edges; a sweep line along
+/// the shorter side of the rings' box meets fewer edges, so wide inputs are turned by 90° and back.
 void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResult& result) {
     result.sweep_turned = turn_wide && WiderThanTall(paths);
     if (result.sweep_turned) TurnLeft(paths);
@@ -164,8 +164,9 @@ class GridRings {
     std::vector<std::optional<BoxClipPath>> holes_;
 };
 
-/// One clipped piece: the hole minus its clip rings, each cut to the piece's box. Returns true
-/// when Clipper had to run StrictlySimple.
+/// One clipped piece: the hole minus its clip rings, or its overlap with the holes of the one later
+/// polygon in play; every ring cut to the piece's box. Returns true when Clipper had to run
+/// StrictlySimple.
 bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyTree& tree) {
     const GridBox box = ToGridBox(piece.box, scale);
     cl::Paths clip;
