@@ -139,9 +139,12 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         inputs.NearUnsorted(p, q, near);  // an edge met twice only repeats its interval
         for (std::size_t k : near) {
             const geometry::LabeledSegment& e = inputs.edges()[k];
-            if (auto cover = Coverage(p, u, length, e, tol, max_sin)) {
-                (e.label == EdgeLabel::kSeen ? seen : unseen).push_back(*cover);
-            }
+            const auto cover = Coverage(p, u, length, e, tol, max_sin);
+            if (!cover) continue;
+            (e.label == EdgeLabel::kSeen ? seen : unseen).push_back(*cover);
+            // A seen edge covering the whole edge decides it: no other cover can change that.
+            if (e.label == EdgeLabel::kSeen && cover->lo <= 1e-12 && cover->hi >= length - 1e-12)
+                break;
         }
         const auto whole = [&](const std::vector<Interval>& list) {
             return std::any_of(list.begin(), list.end(), [&](const Interval& i) {
