@@ -170,12 +170,11 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["polygons_in"] = static_cast<double>(inputs.size());
     state.counters["outer_vertices_in"] = static_cast<double>(outer_in);
     state.counters["holes_in"] = static_cast<double>(holes_in);
-    state.counters["local_clusters"] = static_cast<double>(r.local_clusters);
-    state.counters["global_holes"] = static_cast<double>(r.global_holes);
     state.counters["strict_rerun"] = r.strictly_simple_pass;
     state.counters["seen_m"] = r.seen_length_m;
     state.counters["unseen_m"] = r.unseen_length_m;
     state.counters["turned"] = r.sweep_turned;
+    state.counters["pieces_clipped"] = static_cast<double>(r.pieces_clipped);
     std::size_t holes_out = 0;
     for (const auto& p : r.polygons) holes_out += p.holes.size();
     state.counters["holes_out"] = static_cast<double>(holes_out);

@@ -24,9 +24,20 @@ class EdgeIndex {
     void Near(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
               std::vector<std::size_t>& out) const;
 
+    /// As Near, but the indices come in no particular order and an edge listed in several of the
+    /// cells comes once per cell: for callers to whom repeats do not matter.
+    void NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      std::vector<std::size_t>& out) const;
+
     /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
     /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.
     void InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const;
+
+    /// Replaces `out` with the sorted, distinct indices of the edges that cross the horizontal ray
+    /// from p towards the nearer side (-x or +x) of the grid: edges with exactly one end above
+    /// p.y whose crossing lies beyond p in that direction. For a point on no edge of a closed
+    /// ring, the parity of the ring's crossings says whether the ring holds the point.
+    void RayCrossings(const Eigen::Vector2d& p, std::vector<std::size_t>& out) const;
 
     const std::vector<geometry::LabeledSegment>& edges() const { return edges_; }
     double cell_m() const { return cell_m_; }

@@ -5,9 +5,10 @@
 #include <optional>
 #include <polyclipping/clipper.hpp>
 
+#include "mapping/BoxClip.hpp"
 #include "mapping/EdgeIndex.hpp"
-#include "mapping/LabelRecovery.hpp"
-#include "mapping/UnionPlan.hpp"
+#include "mapping/HolePieces.hpp"
+#include "mapping/UnionAssembler.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -24,15 +25,6 @@ cl::Path ToPath(const geometry::Ring2& ring, double scale) {
                           static_cast<cl::cInt>(std::llround(v.y() * scale)));
     }
     return path;
-}
-
-geometry::Ring2 FromPath(const cl::Path& path, double scale) {
-    geometry::Ring2 ring;
-    ring.reserve(path.size());
-    for (const cl::IntPoint& p : path) {
-        ring.emplace_back(static_cast<double>(p.X) / scale, static_cast<double>(p.Y) / scale);
-    }
-    return ring;
 }
 
 /// The polygon with the orientation the non-zero fill rule needs: outer CCW, holes CW.
@@ -101,7 +93,8 @@ bool WiderThanTall(const cl::Paths& paths) {
     return x1 - x0 > y1 - y0;
 }
 
-/// Turns the paths by +90° about the origin, (x, y) -> (-y, x): exact on the grid, orientation kept.
+/// Turns the paths by +90° about the origin, (x, y) -> (-y, x): exact on the grid, orientation
+/// kept.
 void TurnLeft(cl::Paths& paths) {
     for (cl::Path& path : paths) {
         for (cl::IntPoint& p : path) p = cl::IntPoint(-p.Y, p.X);
@@ -115,8 +108,8 @@ void TurnRight(cl::PolyTree& tree) {
     }
 }
 
-/// The global union. Vatti's sweep costs scanbeams x active edges; a sweep line along the shorter
-/// side of the rings' box meets fewer edges, so wide inputs are turned by 90° and back.
+/// The union of the outer rings. Vatti's sweep costs scanbeams x active edges; a sweep line along
+/// the shorter side of the rings' box meets fewer edges, so wide inputs are turned by 90° and back.
 void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResult& result) {
     result.sweep_turned = turn_wide && WiderThanTall(paths);
     if (result.sweep_turned) TurnLeft(paths);
@@ -124,128 +117,109 @@ void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResu
     if (result.sweep_turned) TurnRight(tree);
 }
 
-double Perimeter(const cl::Path& path) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        const cl::IntPoint& a = path[i];
-        const cl::IntPoint& b = path[(i + 1) % path.size()];
-        sum += std::hypot(static_cast<double>(b.X - a.X), static_cast<double>(b.Y - a.Y));
+void CleanTree(cl::PolyTree& tree, const UnionConfig& config) {
+    if (config.clean_distance_m <= 0.0) return;
+    for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
+        cl::CleanPolygon(node->Contour, config.clean_distance_m * config.scale_per_m);
     }
-    return sum;
 }
 
-/// Sliver rule: fewer than three vertices, or a mean width 2A/P below the tolerance; islands
-/// (outer rings) also go when smaller than min_island_area_m2.
-bool IsSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
-    if (path.size() < 3) return true;
-    const double s = c.scale_per_m;
-    const double area = std::abs(cl::Area(path)) / (s * s);
-    const double perimeter = Perimeter(path) / s;
-    if (perimeter <= 0.0 || 2.0 * area / perimeter < c.sliver_width_m) return true;
-    return outer && area < c.min_island_area_m2;
+/// The box (map frame, m) on the grid, rounded outwards.
+GridBox ToGridBox(const Eigen::AlignedBox2d& box, double scale) {
+    const auto lo = [scale](double v) { return static_cast<cl::cInt>(std::floor(v * scale)); };
+    const auto hi = [scale](double v) { return static_cast<cl::cInt>(std::ceil(v * scale)); };
+    return {lo(box.min().x()), lo(box.min().y()), hi(box.max().x()), hi(box.max().y())};
 }
 
-/// Builds the result rings: cleaning, sliver rule, relabelling from the input edges.
-class Assembler {
+/// The box as a CCW path.
+cl::Path BoxPath(const GridBox& b) {
+    return {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+}
+
+/// The input rings on the grid, prepared for clipping to boxes; holes are converted on first use.
+class GridRings {
   public:
-    Assembler(const EdgeIndex& index, const UnionConfig& config, UnionResult& result)
-        : index_(index), c_(config), result_(result) {}
-
-    /// The outer `node` with its holes, and the islands inside those holes, as polygons.
-    void AddTree(const cl::PolyNode& node) {
-        if (IsSliver(node.Contour, true, c_)) {
-            ++result_.slivers_removed;  // its holes and islands lie inside it, smaller still
-            return;
+    GridRings(const std::vector<LabeledPolygon>& polygons, double scale)
+        : polygons_(polygons), scale_(scale), first_hole_{0} {
+        for (const LabeledPolygon& p : polygons) {
+            outers_.emplace_back(ToPath(p.outer.vertices, scale));
+            first_hole_.push_back(first_hole_.back() + p.holes.size());
         }
-        LabeledPolygon polygon;
-        polygon.outer = Relabel(node.Contour, true);
-        for (const cl::PolyNode* hole : node.Childs) {
-            if (IsSliver(hole->Contour, false, c_)) {
-                result_.slivers_removed += 1 + static_cast<std::size_t>(hole->ChildCount());
-                continue;  // filled: islands inside it are now covered
-            }
-            polygon.holes.push_back(Relabel(hole->Contour, false));
-            for (const cl::PolyNode* island : hole->Childs) AddTree(*island);
-        }
-        result_.polygons.push_back(std::move(polygon));
+        holes_.resize(first_hole_.back());
     }
 
-    /// A hole found locally, relabelled from the inputs unless it passed through unchanged.
-    void AddHole(cl::Path path, const LabeledRing* unchanged) {
-        if (c_.clean_distance_m > 0.0 && !unchanged)
-            cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
-        if (IsSliver(path, false, c_)) {
-            ++result_.slivers_removed;
-            return;
-        }
-        holes_.push_back(unchanged ? *unchanged : Relabel(path, false));
-    }
+    const BoxClipPath& Outer(std::size_t p) const { return outers_[p]; }
 
-    /// Puts every local hole into the smallest result polygon whose outer ring holds it.
-    void PlaceHoles() {
-        std::vector<double> area(result_.polygons.size());
-        std::vector<Eigen::AlignedBox2d> boxes(result_.polygons.size());
-        for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-            area[p] = geometry::SignedArea(result_.polygons[p].outer.vertices);
-            for (const auto& v : result_.polygons[p].outer.vertices) boxes[p].extend(v);
-        }
-        for (LabeledRing& hole : holes_) {
-            const Eigen::Vector2d probe = hole.vertices.front();
-            std::optional<std::size_t> best;
-            for (std::size_t p = 0; p < result_.polygons.size(); ++p) {
-                if (!boxes[p].contains(probe) || (best && area[p] >= area[*best])) continue;
-                if (geometry::PointInRing(result_.polygons[p].outer.vertices, probe)) best = p;
-            }
-            if (best) {
-                result_.polygons[*best].holes.push_back(std::move(hole));
-            } else {
-                ++result_.holes_unplaced;
-            }
-        }
+    const BoxClipPath& Hole(const HoleRef& r) {
+        std::optional<BoxClipPath>& c = holes_[first_hole_[r.polygon] + r.hole];
+        if (!c) c.emplace(ToPath(polygons_[r.polygon].holes[r.hole].vertices, scale_));
+        return *c;
     }
 
   private:
-    LabeledRing Relabel(const cl::Path& path, bool ccw) {
-        geometry::Ring2 ring = FromPath(path, c_.scale_per_m);
-        if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
-        RelabeledRing r = RelabelRing(ring, index_, c_);
-        result_.uncovered_length_m += r.stats.uncovered_m;
-        return std::move(r.ring);
-    }
-
-    const EdgeIndex& index_;
-    const UnionConfig& c_;
-    UnionResult& result_;
-    std::vector<LabeledRing> holes_;
+    const std::vector<LabeledPolygon>& polygons_;
+    double scale_;
+    std::vector<std::size_t> first_hole_;  ///< flat index of each polygon's first hole
+    std::vector<BoxClipPath> outers_;
+    std::vector<std::optional<BoxClipPath>> holes_;
 };
 
-/// The part of a local cluster outside the union: points in a hole of every owner. Empty when
-/// it cannot stay local (the intersection encloses free space: an island).
-std::optional<cl::Paths> ResolveCluster(const HoleCluster& cluster, const UnionPlan& plan,
-                                        const std::vector<LabeledPolygon>& polygons, double scale,
-                                        bool& strict) {
-    std::optional<cl::Paths> x;
-    for (std::size_t owner : cluster.owners) {
-        cl::Paths own;
-        for (std::size_t h : cluster.holes) {
-            const HoleRef& ref = plan.holes[h];
-            if (ref.polygon == owner)
-                own.push_back(ToPath(polygons[owner].holes[ref.hole].vertices, scale));
-        }
-        if (!x) {
-            x = std::move(own);
-            continue;
-        }
-        cl::PolyTree tree;
-        strict |= Execute(cl::ctIntersection, *x, own, tree);
-        x->clear();
-        for (const cl::PolyNode* node : tree.Childs) {
-            if (node->ChildCount() > 0) return std::nullopt;
-            x->push_back(node->Contour);
-        }
-        if (x->empty()) break;
+/// One clipped piece: the hole minus its clip rings, or its overlap with the holes of the one later
+/// polygon in play; every ring cut to the piece's box. Returns true when Clipper had to run
+/// StrictlySimple.
+bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyTree& tree) {
+    const GridBox box = ToGridBox(piece.box, scale);
+    cl::Paths clip;
+    const auto add = [&clip](cl::Path part) {
+        if (part.size() >= 3) clip.push_back(std::move(part));
+    };
+    for (std::size_t m : piece.outers) add(rings.Outer(m).Clip(box));
+    for (const HoleRef& r : piece.holes) add(rings.Hole(r).Clip(box));
+    // One later outer ring holds the box and none reaches it: the piece is the hole's overlap
+    // with that polygon's holes (the box minus them is its free space here).
+    const cl::Path& own = rings.Hole(piece.hole).path();
+    if (piece.outers.empty() && piece.box_stand_ins == 1)
+        return Execute(cl::ctIntersection, {own}, clip, tree);
+    for (std::size_t i = 0; i < piece.box_stand_ins; ++i) clip.push_back(BoxPath(box));
+    return Execute(cl::ctDifference, {own}, clip, tree);
+}
+
+/// The union by hole pieces (docs/algorithms.md, "Hole pieces"): Clipper unites the outer rings
+/// alone, and every input hole adds its own piece of the union's non-free space.
+void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
+                   const UnionConfig& config, UnionResult& result) {
+    const double s = config.scale_per_m;
+    const HolePiecePlan plan = PlanHolePieces(polygons, margin);
+    const auto hole = [&](const HoleRef& r) -> const LabeledRing& {
+        return polygons[r.polygon].holes[r.hole];
+    };
+    cl::Paths outers;
+    std::vector<geometry::LabeledSegment> edges;
+    for (const LabeledPolygon& p : polygons) {
+        outers.push_back(ToPath(p.outer.vertices, s));
+        AppendEdges(p.outer, edges);
     }
-    return x;
+    for (std::size_t h = 0; h < plan.pieces.size(); ++h) {
+        if (plan.indexed[h]) AppendEdges(hole(plan.pieces[h].hole), edges);
+    }
+    GridRings rings(polygons, s);
+    cl::PolyTree tree;
+    GlobalUnion(outers, config.sweep_along_longer_side, tree, result);
+    CleanTree(tree, config);
+    const EdgeIndex index(std::move(edges), config.label_tolerance_m);
+    UnionAssembler assembler(index, config, result);
+    for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
+    for (const HolePiece& piece : plan.pieces) {
+        const LabeledRing& own = hole(piece.hole);
+        if (piece.fate == PieceFate::kWhole) assembler.AddHole(ToPath(own.vertices, s), &own);
+        if (piece.fate != PieceFate::kClipped) continue;
+        cl::PolyTree piece_tree;
+        result.strictly_simple_pass |= ClipPiece(piece, rings, s, piece_tree);
+        CleanTree(piece_tree, config);
+        assembler.AddPiece(piece_tree);
+        ++result.pieces_clipped;
+    }
+    assembler.PlaceHoles();
 }
 
 }  // namespace
@@ -285,64 +259,11 @@ UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionC
     }
     if (polygons.empty()) return result;
     const double s = config.scale_per_m;
-    // Holes closer than this to an outer ring, or to each other, are resolved together.
+    // A ring within this of a hole's box takes part in its piece (and in its labels).
     const double margin =
         2.0 * std::max({config.sliver_width_m, config.label_tolerance_m, config.clean_distance_m}) +
         2.0 / s;
-    UnionPlan plan = PlanUnion(polygons, margin);
-    if (!config.local_holes) {  // everything through the global sweep (the reference path)
-        plan.global_holes.clear();
-        for (std::size_t h = 0; h < plan.holes.size(); ++h) plan.global_holes.push_back(h);
-        plan.local.clear();
-    }
-    const auto hole = [&](std::size_t h) -> const LabeledRing& {
-        return polygons[plan.holes[h].polygon].holes[plan.holes[h].hole];
-    };
-
-    // Only rings that Clipper reshapes need relabelling, so only their edges are indexed.
-    cl::Paths global;
-    std::vector<geometry::LabeledSegment> edges;
-    const auto add_global = [&](const LabeledRing& ring) {
-        global.push_back(ToPath(ring.vertices, s));
-        AppendEdges(ring, edges);
-    };
-    const auto add_global_hole = [&](const LabeledRing& ring) {
-        add_global(ring);
-        ++result.global_holes;
-    };
-    for (const LabeledPolygon& p : polygons) add_global(p.outer);
-    for (std::size_t h : plan.global_holes) add_global_hole(hole(h));
-    std::vector<std::pair<cl::Paths, const LabeledRing*>> local_holes;
-    for (const HoleCluster& cluster : plan.local) {
-        if (cluster.covered) continue;
-        if (cluster.owners.size() == 1) {  // nothing else reaches these holes: unchanged
-            for (std::size_t h : cluster.holes)
-                local_holes.push_back({{ToPath(hole(h).vertices, s)}, &hole(h)});
-            continue;
-        }
-        if (auto x = ResolveCluster(cluster, plan, polygons, s, result.strictly_simple_pass)) {
-            local_holes.push_back({std::move(*x), nullptr});
-            for (std::size_t h : cluster.holes) AppendEdges(hole(h), edges);
-        } else {
-            for (std::size_t h : cluster.holes) add_global_hole(hole(h));
-        }
-    }
-
-    cl::PolyTree tree;
-    GlobalUnion(global, config.sweep_along_longer_side, tree, result);
-    if (config.clean_distance_m > 0.0) {
-        for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
-            cl::CleanPolygon(node->Contour, config.clean_distance_m * s);
-        }
-    }
-    const EdgeIndex index(std::move(edges), config.label_tolerance_m);
-    Assembler assembler(index, config, result);
-    for (const cl::PolyNode* outer : tree.Childs) assembler.AddTree(*outer);
-    for (auto& [paths, unchanged] : local_holes) {
-        for (cl::Path& path : paths) assembler.AddHole(std::move(path), unchanged);
-    }
-    assembler.PlaceHoles();
-    result.local_clusters = plan.local.size();
+    UnionByPieces(polygons, margin, config, result);
     for (const LabeledPolygon& p : result.polygons) {
         const LabelLengths lengths = MeasureLabels(p);
         result.area_m2 += geometry::Area(p);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/Polygon2.hpp"
@@ -17,7 +18,8 @@ double SegmentDistance(const Vector2d& a, const Vector2d& b, const Vector2d& c, 
                      geometry::DistanceToSegment(c, a, b), geometry::DistanceToSegment(d, a, b)});
 }
 
-/// Near() never misses an edge within the tolerance (it may return more).
+/// Near() never misses an edge within the tolerance (it may return more); NearUnsorted() gives the
+/// same edges.
 TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> coord(-20.0, 20.0), step(-2.0, 2.0), unit(0.0, 1.0);
@@ -30,13 +32,17 @@ TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
                 {a, a + scale * Vector2d(step(rng), step(rng)), geometry::EdgeLabel::kSeen});
         }
         const EdgeIndex index(edges, tolerance);
-        std::vector<std::size_t> near;
+        std::vector<std::size_t> near, unsorted;
         std::size_t found = 0;
         for (int q = 0; q < 300; ++q) {
             const Vector2d a(coord(rng), coord(rng));
             const Vector2d b = a + Vector2d(step(rng), step(rng));
             index.Near(a, b, near);
             EXPECT_TRUE(std::is_sorted(near.begin(), near.end()));
+            index.NearUnsorted(a, b, unsorted);  // the same edges, maybe repeated, in any order
+            std::sort(unsorted.begin(), unsorted.end());
+            unsorted.erase(std::unique(unsorted.begin(), unsorted.end()), unsorted.end());
+            EXPECT_EQ(unsorted, near);
             for (std::size_t i = 0; i < edges.size(); ++i) {
                 if (SegmentDistance(a, b, edges[i].a, edges[i].b) <= tolerance) {
                     EXPECT_TRUE(std::binary_search(near.begin(), near.end(), i)) << "edge " << i;
@@ -60,6 +66,44 @@ TEST(EdgeIndex, EmptyIndexAndQueriesOutsideItsExtent) {
     EXPECT_TRUE(near.empty());
     one.Near({0.5, -0.005}, {0.7, -0.005}, near);
     EXPECT_EQ(near, std::vector<std::size_t>{0});
+}
+
+/// The parity of RayCrossings per ring is PointInRing, for points all over (and beyond) the grid,
+/// whichever side the ray runs to.
+TEST(EdgeIndex, RayCrossingParityTellsWhetherARingHoldsThePoint) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<geometry::Ring2> rings;
+    std::vector<geometry::LabeledSegment> edges;
+    std::vector<std::size_t> owner;
+    for (int r = 0; r < 12; ++r) {  // star-shaped rings of 5-60 vertices
+        const Vector2d c(40 * unit(rng), 25 * unit(rng));
+        const int n = 5 + static_cast<int>(55 * unit(rng));
+        geometry::Ring2 ring;
+        for (int i = 0; i < n; ++i) {
+            const double t = 2 * M_PI * i / n, radius = 1 + 9 * unit(rng);
+            ring.push_back(c + radius * Vector2d(std::cos(t), std::sin(t)));
+        }
+        for (int i = 0; i < n; ++i) {
+            edges.push_back({ring[i], ring[(i + 1) % n], geometry::EdgeLabel::kSeen});
+            owner.push_back(rings.size());
+        }
+        rings.push_back(ring);
+    }
+    const EdgeIndex index(edges, 0.0);
+    std::vector<std::size_t> crossings;
+    int inside = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const Vector2d p(-15 + 70 * unit(rng), -15 + 55 * unit(rng));
+        index.RayCrossings(p, crossings);
+        std::vector<int> parity(rings.size(), 0);
+        for (std::size_t e : crossings) parity[owner[e]] ^= 1;
+        for (std::size_t r = 0; r < rings.size(); ++r) {
+            EXPECT_EQ(parity[r] == 1, geometry::PointInRing(rings[r], p)) << k << " " << r;
+            inside += parity[r];
+        }
+    }
+    EXPECT_GT(inside, 500);
 }
 
 }  // namespace

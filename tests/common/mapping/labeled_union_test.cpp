@@ -5,7 +5,9 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 
+#include "ReferenceUnion.hpp"
 #include "SyntheticScene.hpp"
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/LabelRecovery.hpp"
@@ -278,7 +280,8 @@ std::vector<geometry::LabeledPolygon> WideHallMaps(std::mt19937& rng, int maps) 
     for (int m = 0; m < maps; ++m) {
         std::vector<geometry::LabeledPolygon> scans;
         for (int k = 0; k < 25; ++k) {
-            const SliceViewpoint v{{1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
+            const SliceViewpoint v{
+                {1 + 22 * u(rng), 1 + 14 * u(rng)}, 6.3 * u(rng), std::numbers::pi};
             const auto lines =
                 DetectLines(test::SimulateSlice(scene, v, 361, 0.005, rng), LineDetectionConfig{});
             const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
@@ -298,7 +301,8 @@ std::size_t HoleCount(const UnionResult& r) {
 /// The turned sweep gives the plain sweep's union: Clipper rounds crossings to the grid in the
 /// turned frame, so a crossing vertex may move by one unit (0.1 mm), which bounds the area
 /// difference by the perimeter times 1e-4 m; rings, slivers and label lengths must agree.
-void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
+void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain,
+                     const UnionConfig& c = UnionConfig{}) {
     ExpectValid(turned);
     EXPECT_EQ(turned.polygons.size(), plain.polygons.size());
     EXPECT_EQ(HoleCount(turned), HoleCount(plain));
@@ -310,7 +314,6 @@ void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
     // Same place: every vertex of each lies on the other's boundary. CleanPolygon's choice of
     // vertices depends on where Clipper starts a ring, so the bound is the cleaning distance plus
     // two grid units.
-    const UnionConfig c;
     const double bound = c.clean_distance_m + 2.0 / c.scale_per_m;
     const auto all_edges = [](const UnionResult& r) {
         std::vector<geometry::LabeledSegment> edges;
@@ -327,8 +330,8 @@ void ExpectSameUnion(const UnionResult& turned, const UnionResult& plain) {
             index.Near(e.a, e.a, near);
             double d = std::numeric_limits<double>::infinity();
             for (std::size_t k : near) {
-                d = std::min(d, geometry::DistanceToSegment(e.a, index.edges()[k].a,
-                                                            index.edges()[k].b));
+                d = std::min(
+                    d, geometry::DistanceToSegment(e.a, index.edges()[k].a, index.edges()[k].b));
             }
             worst = std::max(worst, d);
         }
@@ -372,9 +375,9 @@ TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnRandomRectangles) {
             if (dx > 1.0 && dy > 1.0) {  // a pillar inside, CW
                 const double cx = x + dx * (0.3 + 0.4 * u(rng)), cy = y + dy * (0.3 + 0.4 * u(rng));
                 const double r = 0.05 + 0.15 * u(rng);
-                p.holes.push_back({{{cx - r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r},
-                                    {cx + r, cy - r}},
-                                   {S, S, S, S}});
+                p.holes.push_back(
+                    {{{cx - r, cy - r}, {cx - r, cy + r}, {cx + r, cy + r}, {cx + r, cy - r}},
+                     {S, S, S, S}});
             }
             inputs.push_back(std::move(p));
         }
@@ -387,9 +390,9 @@ TEST(LabeledUnion, TurnedSweepGivesTheSameUnionOnRandomRectangles) {
     EXPECT_EQ(turned, 20);
 }
 
-/// Holes resolved locally give the same union as the plain global sweep: maps of a hall full of
-/// pillars and boxes, built from different scans, united with and without local holes.
-TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
+/// Hole pieces give the reference union on maps of a hall full of pillars, built from different
+/// scans.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnPillarHalls) {
     test::Scene scene;
     test::AddLoop(scene, {{0, 0}, {24, 0}, {24, 16}, {0, 16}});
     std::mt19937 rng(77);
@@ -398,8 +401,7 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
         for (double y = 3; y < 16; y += 3)
             test::AddPillar(scene, {x, y}, {0.1 + 0.2 * u(rng), 0.1 + 0.2 * u(rng)});
     }
-    UnionConfig local, global;
-    global.local_holes = false;
+    const UnionConfig config;
     for (int round = 0; round < 3; ++round) {
         std::vector<geometry::LabeledPolygon> maps;
         for (int m = 0; m < 2; ++m) {
@@ -412,22 +414,99 @@ TEST(LabeledUnion, LocalHolesGiveTheSameUnionAsTheGlobalSweep) {
                 const auto polygon = BuildScanPolygon(lines.lines, v, PolygonConfig{});
                 if (polygon.valid) scans.push_back(polygon.polygon);
             }
-            for (auto& p : LabeledUnion(scans, local).polygons) maps.push_back(std::move(p));
+            for (auto& p : LabeledUnion(scans, config).polygons) maps.push_back(std::move(p));
         }
-        const auto a = LabeledUnion(maps, local);
-        const auto b = LabeledUnion(maps, global);
+        const auto a = LabeledUnion(maps, config);
+        const auto b = test::ReferenceUnion(maps, config);
         ExpectValid(a);
-        EXPECT_GT(a.local_clusters, 0u);
-        EXPECT_EQ(b.local_clusters, 0u);
+        EXPECT_GT(a.pieces_clipped, 0u);
         EXPECT_EQ(a.holes_unplaced, 0u);
         EXPECT_NEAR(TotalArea(a), TotalArea(b), 1e-6 * TotalArea(b));
         EXPECT_NEAR(Length(a, S), Length(b, S), 0.01);
-        std::size_t holes_a = 0, holes_b = 0;
-        for (const auto& p : a.polygons) holes_a += p.holes.size();
-        for (const auto& p : b.polygons) holes_b += p.holes.size();
-        EXPECT_EQ(holes_a, holes_b);
-        EXPECT_GT(holes_a, 5u);
+        EXPECT_EQ(HoleCount(a), HoleCount(b));
+        EXPECT_GT(HoleCount(a), 5u);
     }
+}
+
+/// Without Clipper's CleanPolygon, whose choice of vertices depends on where a ring starts.
+UnionConfig Uncleaned() {
+    UnionConfig c;
+    c.clean_distance_m = 0.0;
+    return c;
+}
+
+/// Hole pieces against the reference union. Without cleaning, everything must agree as for the
+/// turned sweep (crossings rounded in another frame: two grid units). CleanPolygon's choice of
+/// vertices depends on where Clipper starts a ring, and cleaning a piece apart starts it elsewhere
+/// than in one sweep; removals can follow one another along a ring, so with cleaning only the
+/// counts, the area and the labels (by brute force) are compared.
+void ExpectReferenceUnion(const UnionResult& pieces, const UnionResult& reference,
+                          const std::vector<geometry::LabeledPolygon>& inputs,
+                          const UnionConfig& c) {
+    EXPECT_EQ(pieces.holes_unplaced, 0u);
+    EXPECT_LE(test::MislabelledLength(pieces, inputs, c), 0.0);
+    if (c.clean_distance_m <= 0.0) {
+        ExpectSameUnion(pieces, reference, c);
+        return;
+    }
+    ExpectValid(pieces);
+    EXPECT_EQ(pieces.polygons.size(), reference.polygons.size());
+    EXPECT_EQ(HoleCount(pieces), HoleCount(reference));
+    EXPECT_EQ(pieces.slivers_removed, reference.slivers_removed);
+    const double perimeter = reference.seen_length_m + reference.unseen_length_m;
+    EXPECT_NEAR(pieces.area_m2, reference.area_m2, perimeter * 1e-4);
+}
+
+/// Hole pieces give the reference union (one sweep over every ring) on hall maps of pillars and
+/// boxes: every hole is resolved against the rings that reach it, only the outer rings are swept.
+/// The labels are checked by brute force too.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnHallMaps) {
+    std::mt19937 rng(41);
+    for (int round = 0; round < 4; ++round) {
+        const auto maps = WideHallMaps(rng, 2 + round % 2);
+        for (const UnionConfig& c : {UnionConfig{}, Uncleaned()}) {
+            SCOPED_TRACE(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned");
+            const UnionResult a = LabeledUnion(maps, c);
+            EXPECT_GT(a.pieces_clipped, 10u);
+            EXPECT_GT(HoleCount(a), 5u);
+            ExpectReferenceUnion(a, test::ReferenceUnion(maps, c), maps, c);
+        }
+    }
+}
+
+/// The same on random rounds of overlapping labelled rectangles with holes inside.
+TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnRandomRectangles) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::size_t clipped = 0;
+    for (int round = 0; round < 60; ++round) {
+        std::vector<geometry::LabeledPolygon> inputs;
+        for (int k = 0; k < 12; ++k) {
+            const double x = 12 * u(rng), y = 12 * u(rng);
+            const double dx = 0.5 + 5 * u(rng), dy = 0.5 + 5 * u(rng);
+            auto p = Rect(x, y, x + dx, y + dy,
+                          {u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U, u(rng) < 0.5 ? S : U,
+                           u(rng) < 0.5 ? S : U});
+            if (dx > 1.0 && dy > 1.0) {  // a hole inside, CW, up to most of the rectangle
+                const double cx = x + dx * (0.3 + 0.4 * u(rng)), cy = y + dy * (0.3 + 0.4 * u(rng));
+                const double rx = (0.05 + 0.2 * u(rng)) * dx, ry = (0.05 + 0.2 * u(rng)) * dy;
+                p.holes.push_back({{{cx - rx, cy - ry},
+                                    {cx - rx, cy + ry},
+                                    {cx + rx, cy + ry},
+                                    {cx + rx, cy - ry}},
+                                   {S, U, S, U}});
+            }
+            inputs.push_back(std::move(p));
+        }
+        for (const UnionConfig& c : {UnionConfig{}, Uncleaned()}) {
+            SCOPED_TRACE(std::string(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned") +
+                         ", round " + std::to_string(round));
+            const UnionResult a = LabeledUnion(inputs, c);
+            clipped += a.pieces_clipped;
+            ExpectReferenceUnion(a, test::ReferenceUnion(inputs, c), inputs, c);
+        }
+    }
+    EXPECT_GT(clipped, 60u);
 }
 
 }  // namespace
