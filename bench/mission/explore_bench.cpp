@@ -81,7 +81,6 @@ int main(int argc, char** argv) {
     int cycle_window = mission_defaults.registration.icp.cycle_window;
     int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
     int see_through = mission_defaults.return_obstacles.forget_seen_through ? 1 : 0;
-    double box_strip_m = mission_defaults.planner_box_strip_m;
     int escape_release = mission_defaults.rollout.escape_drift_from_release ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -111,7 +110,6 @@ int main(int argc, char** argv) {
         else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
         else if (key == "--recovery") recovery = std::atoi(value.c_str());
         else if (key == "--see-through") see_through = std::atoi(value.c_str());
-        else if (key == "--box-strip") box_strip_m = std::atof(value.c_str());
         else if (key == "--escape-release") escape_release = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
@@ -153,7 +151,6 @@ int main(int argc, char** argv) {
                 config.mission.registration.icp.cycle_window = cycle_window;
                 config.mission.registration.recovery.enabled = recovery != 0;
                 config.mission.return_obstacles.forget_seen_through = see_through != 0;
-                config.mission.planner_box_strip_m = box_strip_m;
                 config.mission.rollout.escape_drift_from_release = escape_release != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;

@@ -2,7 +2,6 @@ ariadne_add_library(mission
   SOURCES
     MissionConfig.cpp
     BoxGeometry.cpp
-    CoveringBoxes.cpp
     ConvexRegion.cpp
     ObjectMap.cpp
     MappedStructure.cpp

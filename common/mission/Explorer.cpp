@@ -118,9 +118,7 @@ Explorer::Explorer(const MissionConfig& config)
 Explorer::~Explorer() = default;
 
 std::vector<geometry::OrientedBox> Explorer::ObstacleBoxes() const {
-    if (!config_.objects_as_obstacles) return {};
-    if (config_.planner_box_strip_m <= 0.0) return objects_.Boxes();
-    return objects_.CoveringBoxes(config_.planner_box_strip_m, config_.planner_box_tolerance_m);
+    return config_.objects_as_obstacles ? objects_.Boxes() : std::vector<geometry::OrientedBox>{};
 }
 
 std::shared_ptr<const control::CollisionScene> Explorer::Scene(

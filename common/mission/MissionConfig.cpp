@@ -48,12 +48,6 @@ std::vector<std::string> Validate(const MissionConfig& config) {
         errors.push_back("driven_path_free_radius_m must be a number");
     }
     Append(errors, "scene: ", control::Validate(config.scene));
-    if (!(config.planner_box_strip_m >= 0.0) || !std::isfinite(config.planner_box_strip_m)) {
-        errors.push_back("planner_box_strip_m must be finite and >= 0");
-    }
-    if (!(config.planner_box_tolerance_m >= 0.0) || !std::isfinite(config.planner_box_tolerance_m)) {
-        errors.push_back("planner_box_tolerance_m must be finite and >= 0");
-    }
     if (!std::isfinite(config.standing_footprint_margin_m)) {
         errors.push_back("standing_footprint_margin_m must be finite");
     }

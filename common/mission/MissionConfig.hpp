@@ -93,13 +93,6 @@ struct MissionConfig {
     bool plan_views = true;
     std::uint64_t seed = 1;      ///< seeds the planners' candidate draws (per scan derived)
     bool objects_as_obstacles = true;  ///< the planner and rollout avoid the segmented boxes
-    /// The rollout sees each object as its footprint polygon; the planner (candidates, router,
-    /// approach views) knows only boxes, and a polygon's least-area box can close a door the
-    /// polygon leaves open (a jamb's region cut by the seen free space is no rectangle). So the
-    /// planner gets boxes covering the polygon in strips this wide, neighbours within
-    /// planner_box_tolerance_m joined (CoveringBoxes). 0: the least-area boxes. m
-    double planner_box_strip_m = 0.0;
-    double planner_box_tolerance_m = 0.01;  ///< m
     /// The floor under the robot is free (it stands there): each scan's slice polygons are
     /// united with the robot's footprint grown by this margin, its new edges unseen. Without it
     /// the body behind the 180 deg fan lies outside the first scan's polygon and the rollout

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "geometry/ConvexHull.hpp"
-#include "mission/CoveringBoxes.hpp"
 #include "geometry/Polygon2.hpp"
 
 namespace ariadne::mission {
@@ -216,19 +215,6 @@ std::vector<ConvexRegion> ObjectMap::Footprints(double height_m) const {
     std::vector<ConvexRegion> out;
     for (const MappedObject& o : objects_) {
         if (o.box.z_max_m > 0.0 && o.box.z_min_m < height_m) out.push_back(o.region_m);
-    }
-    return out;
-}
-
-std::vector<geometry::OrientedBox> ObjectMap::CoveringBoxes(double strip_m,
-                                                            double tolerance_m) const {
-    std::vector<geometry::OrientedBox> out;
-    out.reserve(objects_.size());
-    for (const MappedObject& o : objects_) {
-        for (const geometry::OrientedBox& b :
-             mission::CoveringBoxes(o.region_m, o.box, strip_m, tolerance_m)) {
-            out.push_back(b);
-        }
     }
     return out;
 }

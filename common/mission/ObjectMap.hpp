@@ -80,8 +80,6 @@ class ObjectMap {
     const std::vector<MappedObject>& objects() const { return objects_; }
     /// The boxes alone, map frame.
     std::vector<geometry::OrientedBox> Boxes() const;
-    /// Every object as boxes covering its footprint polygon in strips (CoveringBoxes), map frame.
-    std::vector<geometry::OrientedBox> CoveringBoxes(double strip_m, double tolerance_m) const;
     /// The footprint polygon (MappedObject::region_m) of every object whose box overlaps the
     /// height band (0, height_m), map frame.
     std::vector<ConvexRegion> Footprints(double height_m) const;
