@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
     int see_through = mission_defaults.return_obstacles.forget_seen_through ? 1 : 0;
     int estimate_noise = mission_defaults.registration.estimate_noise ? 1 : 0;
+    double floor_margin = mission_defaults.seen_free.floor_margin_m;
     int escape_release = mission_defaults.rollout.escape_drift_from_release ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
         else if (key == "--recovery") recovery = std::atoi(value.c_str());
         else if (key == "--see-through") see_through = std::atoi(value.c_str());
         else if (key == "--estimate-noise") estimate_noise = std::atoi(value.c_str());
+        else if (key == "--floor-margin") floor_margin = std::atof(value.c_str());
         else if (key == "--escape-release") escape_release = std::atoi(value.c_str());
         else if (key == "--back-off") back_off = std::atoi(value.c_str());
         else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
@@ -154,6 +156,7 @@ int main(int argc, char** argv) {
                 config.mission.registration.recovery.enabled = recovery != 0;
                 config.mission.return_obstacles.forget_seen_through = see_through != 0;
                 config.mission.registration.estimate_noise = estimate_noise != 0;
+                config.mission.seen_free.floor_margin_m = floor_margin;
                 config.mission.rollout.escape_drift_from_release = escape_release != 0;
                 config.laser.geometry.slices = slices;
                 config.laser.threads = 0;

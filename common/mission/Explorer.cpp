@@ -110,9 +110,20 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
     return goals;
 }
 
+namespace {
+
+// The seen free space's floor is the scan processing's.
+SeenFreeConfig SeenFreeOnTheFloorOf(const MissionConfig& config) {
+    SeenFreeConfig out = config.seen_free;
+    out.floor_band_m = config.scan_processing.segmentation.floor_band_m;
+    return out;
+}
+
+}  // namespace
+
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
-      objects_(config.objects), returns_(config.return_obstacles), seen_free_(config.seen_free),
+      objects_(config.objects), returns_(config.return_obstacles), seen_free_(SeenFreeOnTheFloorOf(config)),
       unresolved_(config.planning.exhaustion) {}
 
 Explorer::~Explorer() = default;

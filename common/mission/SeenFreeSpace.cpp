@@ -13,6 +13,8 @@ std::vector<std::string> Validate(const SeenFreeConfig& config) {
     if (!(config.max_range_m > 0.0)) errors.push_back("seen_free.max_range_m must be > 0");
     if (!(config.z_step_m > 0.0)) errors.push_back("seen_free.z_step_m must be > 0");
     if (!(config.cell_m > 0.0)) errors.push_back("seen_free.cell_m must be > 0");
+    if (!(config.floor_margin_m >= 0.0)) errors.push_back("seen_free.floor_margin_m must be >= 0");
+    if (!std::isfinite(config.floor_band_m)) errors.push_back("seen_free.floor_band_m must be finite");
     return errors;
 }
 
@@ -24,6 +26,7 @@ void SeenFreeSpace::AddScan(const geometry::Scan3D& scan, const Eigen::Isometry3
     kept.scan.range_m = scan.range_m;
     kept.scan.valid = scan.valid;
     kept.T_robot_map = T_map_robot.inverse();
+    kept.T_map_robot = T_map_robot;
     const Eigen::Vector3d mount(scan.geometry.mount_x_m, scan.geometry.mount_y_m,
                                 scan.geometry.mount_z_m);
     kept.scanner_xy_m = (T_map_robot * mount).head<2>();
@@ -58,15 +61,25 @@ bool SeenFreeSpace::FreeIn(const Kept& kept, const Eigen::Vector3d& p_map) const
     const double u = (azimuth + 0.5 * fan) / step;
     if (u < 0.0 || u > static_cast<double>(g.points_per_slice - 1)) return false;
     const int i0 = std::min(static_cast<int>(std::floor(u)), g.points_per_slice - 2);
-    double nearest = 1e300;
+    // Each of the four rays must reach beyond the point by the margin (by the floor's margin when
+    // it ended on the floor and the point lies above the floor band).
+    // (The ray's end is computed only in the band where the two margins disagree.)
+    const bool above_floor = p_map.z() >= config_.floor_band_m;
     for (int sl : {s0, s1}) {
         for (int i : {i0, i0 + 1}) {
             const std::size_t k = s.Index(sl, i);
             if (!s.valid[k]) return false;
-            nearest = std::min(nearest, static_cast<double>(s.range_m[k]));
+            const double range = static_cast<double>(s.range_m[k]);
+            if (distance + config_.margin_m < range) continue;
+            if (!above_floor || !(distance + config_.floor_margin_m < range)) return false;
+            const double ray_pitch = pitches[static_cast<std::size_t>(sl)];
+            const Eigen::Vector3d end =
+                geometry::RayOriginInRobot(g, ray_pitch) +
+                range * geometry::RayDirectionInRobot(ray_pitch, geometry::RayAzimuthRad(g, i));
+            if (!((kept.T_map_robot * end).z() < config_.floor_band_m)) return false;
         }
     }
-    return distance + config_.margin_m < nearest;
+    return true;
 }
 
 bool SeenFreeSpace::PointFree(const Eigen::Vector3d& p_map) const {

@@ -15,6 +15,12 @@ namespace ariadne::mission {
 struct SeenFreeConfig {
     bool enabled = true;       ///< false: objects keep what their views could not rule out
     double margin_m = 0.10;    ///< a point is free when it lies this far short of the returns, m
+    /// A ray whose return lies on the floor (below floor_band_m) passed every point above the
+    /// floor band before it: such a point needs only floor_margin_m of range to spare. Without
+    /// this, a point 5 cm above the floor is seen free only by rays that meet the floor at
+    /// least 10 cm further on, i.e. from more than about 1.4 m away at the scanner's height. m
+    double floor_band_m = 0.05;  ///< the mission sets it to the scan processing's floor band
+    double floor_margin_m = 0.02;  ///< m
     double max_range_m = 8.0;  ///< only points this close (xy) to a scanner are tested, m
     double z_step_m = 0.05;    ///< vertical spacing of the points tested in a column, m
     double cell_m = 0.05;      ///< object regions are cut in square cells this wide, m
@@ -26,7 +32,8 @@ std::vector<std::string> Validate(const SeenFreeConfig& config);
 /// The space the scans saw through, kept as each scan's range image (docs/algorithms.md,
 /// "Seen free space"). A point is seen free by a scan when it lies in the scan's field of view
 /// and short, by margin_m, of the returns of the four rays around its direction (all four
-/// valid): the beams passed it. A return is an obstacle, so an object's own returns are never
+/// valid; by floor_margin_m for a return on the floor and a point above the floor band): the
+/// beams passed it. A return is an obstacle, so an object's own returns are never
 /// free; a thin plate is caught because the points below it lie in its shadow. Scans with
 /// explicit cell points (recorded data of other scanners) add nothing. Map frame.
 class SeenFreeSpace {
@@ -52,6 +59,7 @@ class SeenFreeSpace {
     struct Kept {
         geometry::Scan3D scan;  // ranges, validity, pitches and geometry; no reflectance
         Eigen::Isometry3d T_robot_map;
+        Eigen::Isometry3d T_map_robot;
         Eigen::Vector2d scanner_xy_m;
     };
     bool FreeIn(const Kept& kept, const Eigen::Vector3d& p_map) const;

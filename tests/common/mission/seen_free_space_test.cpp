@@ -121,6 +121,31 @@ TEST(SeenFreeSpace, FreeIsWhatTheBeamsPassedInAnyFrame) {
     }
 }
 
+// Just above the floor, a beam that met the floor beyond a point passed it: the point is free
+// with the floor's margin (2 cm), where the 10 cm margin asks for a beam meeting the floor
+// 10 cm further on. Below the floor band nothing is free, and a surface's margin stays 10 cm.
+TEST(SeenFreeSpace, BeamsThatMetTheFloorPassedWhatLiesAboveIt) {
+    const geometry::Scan3D scan = AnalyticScan();
+    std::mt19937 rng(23);
+    SeenFreeConfig strict;
+    strict.floor_margin_m = strict.margin_m;
+    for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::Isometry3d T = RandomPose(rng);
+        SeenFreeSpace seen, seen_strict(strict);
+        seen.AddScan(scan, T);
+        seen_strict.AddScan(scan, T);
+        // At 1.0 m ahead and 0.06 m up, the four beams around the point meet the floor about
+        // 0.1 m (along the beam) further on, the steepest less: free with the floor's margin,
+        // not with the surface's.
+        const Vector3d low = T * Vector3d(1.0, 1.0, 0.06);
+        EXPECT_TRUE(seen.PointFree(low)) << "trial " << trial;
+        EXPECT_FALSE(seen_strict.PointFree(low)) << "trial " << trial;
+        EXPECT_FALSE(seen.PointFree(T * Vector3d(1.0, 1.0, 0.03))) << "in the floor band";
+        EXPECT_FALSE(seen.PointFree(T * Vector3d(3.95, 1.5, 0.5))) << "the wall keeps 10 cm";
+        EXPECT_FALSE(seen.PointFree(T * Vector3d(3.0, 0.0, 0.06))) << "the pillar's shadow";
+    }
+}
+
 TEST(SeenFreeSpace, NothingIsFreeWithoutScansOrFromRecordedCells) {
     SeenFreeSpace seen;
     EXPECT_FALSE(seen.PointFree({1.0, 0.0, 0.5}));
