@@ -81,12 +81,10 @@ class Sweep {
     // left it grows from there (escape_drift_from_release).
     void Grow(const DriftState& drift) {
         if (!contacts_.empty()) return;
-        if (had_contacts_ && !released_) {
-            released_ = true;
-            if (config_.escape_drift_from_release) {
-                offset_m_ = drift.margin_m - (inflation_m_ - base_m_);
-            }
+        if (leaving_ && config_.escape_drift_from_release) {
+            offset_m_ = drift.margin_m - (inflation_m_ - base_m_);
         }
+        leaving_ = false;
         inflation_m_ = base_m_ + drift.margin_m - offset_m_;
     }
 
@@ -101,7 +99,7 @@ class Sweep {
         for (const SceneHit& hit : scene_.CheckAll(body)) {
             contacts_.push_back({hit, scene_.Penetration(body, hit)});
         }
-        had_contacts_ = !contacts_.empty();
+        leaving_ = !contacts_.empty();
         result_->start_contacts = contacts_.size();
         return true;
     }
@@ -168,8 +166,7 @@ class Sweep {
     double inflation_m_;
     double radius_m_;
     std::vector<Contact> contacts_;  // obstacles the start touched and the drive has not left
-    bool had_contacts_ = false;      // the start touched something
-    bool released_ = false;          // ... and the drive has left it all
+    bool leaving_ = false;           // the start touched something, not yet all left
     double offset_m_ = 0.0;          // drift margin not added to the clearance, m
     double travel0_m_ = 0.0;         // farthest any body point moved, up to this period, m
     double travel_m_ = 0.0;          // ... up to the current check, m

@@ -90,6 +90,13 @@ std::vector<ObjectView> ViewsInMap(const geometry::Scan3D& scan,
     return out;
 }
 
+// The seen free space's floor is the scan processing's.
+SeenFreeConfig SeenFreeOnTheFloorOf(const MissionConfig& config) {
+    SeenFreeConfig out = config.seen_free;
+    out.floor_band_m = config.scan_processing.segmentation.floor_band_m;
+    return out;
+}
+
 }  // namespace
 
 const geometry::LabeledPolygon* PolygonAt(const mapping::SliceMap& map, const Eigen::Vector2d& p) {
@@ -110,21 +117,10 @@ std::vector<geometry::Pose2> RouteToGoals(const std::vector<Eigen::Vector2d>& wa
     return goals;
 }
 
-namespace {
-
-// The seen free space's floor is the scan processing's.
-SeenFreeConfig SeenFreeOnTheFloorOf(const MissionConfig& config) {
-    SeenFreeConfig out = config.seen_free;
-    out.floor_band_m = config.scan_processing.segmentation.floor_band_m;
-    return out;
-}
-
-}  // namespace
-
 Explorer::Explorer(const MissionConfig& config)
     : config_(config), registrar_(config.registration), map_(config.mapping),
-      objects_(config.objects), returns_(config.return_obstacles), seen_free_(SeenFreeOnTheFloorOf(config)),
-      unresolved_(config.planning.exhaustion) {}
+      objects_(config.objects), returns_(config.return_obstacles),
+      seen_free_(SeenFreeOnTheFloorOf(config)), unresolved_(config.planning.exhaustion) {}
 
 Explorer::~Explorer() = default;
 

@@ -14,7 +14,9 @@ std::vector<std::string> Validate(const SeenFreeConfig& config) {
     if (!(config.z_step_m > 0.0)) errors.push_back("seen_free.z_step_m must be > 0");
     if (!(config.cell_m > 0.0)) errors.push_back("seen_free.cell_m must be > 0");
     if (!(config.floor_margin_m >= 0.0)) errors.push_back("seen_free.floor_margin_m must be >= 0");
-    if (!std::isfinite(config.floor_band_m)) errors.push_back("seen_free.floor_band_m must be finite");
+    if (!std::isfinite(config.floor_band_m)) {
+        errors.push_back("seen_free.floor_band_m must be finite");
+    }
     return errors;
 }
 
@@ -61,9 +63,9 @@ bool SeenFreeSpace::FreeIn(const Kept& kept, const Eigen::Vector3d& p_map) const
     const double u = (azimuth + 0.5 * fan) / step;
     if (u < 0.0 || u > static_cast<double>(g.points_per_slice - 1)) return false;
     const int i0 = std::min(static_cast<int>(std::floor(u)), g.points_per_slice - 2);
-    // Each of the four rays must reach beyond the point by the margin (by the floor's margin when
-    // it ended on the floor and the point lies above the floor band).
-    // (The ray's end is computed only in the band where the two margins disagree.)
+    // Each of the four rays must reach beyond the point by the margin, or by the floor's margin
+    // when it ended on the floor and the point lies above the floor band (the ray's end is
+    // computed only where the two margins disagree).
     const bool above_floor = p_map.z() >= config_.floor_band_m;
     for (int sl : {s0, s1}) {
         for (int i : {i0, i0 + 1}) {

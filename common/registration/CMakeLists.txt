@@ -15,6 +15,7 @@ ariadne_add_library(registration
     CheckedAlign.cpp
     GuessUncertainty.cpp
     PoseRecovery.cpp
+    EveryNth.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp

@@ -10,6 +10,7 @@
 
 #include "geometry/Transform3.hpp"
 #include "registration/CeresRefinement.hpp"
+#include "registration/EveryNth.hpp"
 #include "registration/IcpSteps.hpp"
 
 namespace ariadne::registration {
@@ -306,14 +307,9 @@ bool CoarsePhase(const SourceView& source, const CorrespondenceFinder& target,
                  IcpResult& result) {
     const std::size_t stride = static_cast<std::size_t>(std::max(1, config.coarse_stride));
     if (stride == 1 || source.size() / stride < config.coarse_min_points) return true;
-    std::vector<Eigen::Vector3d> coarse, coarse_normals;
-    coarse.reserve(source.size() / stride + 1);
-    for (std::size_t i = 0; i < source.size(); i += stride) {
-        coarse.push_back(source.points[i]);
-        if (!source.normals.empty()) coarse_normals.push_back(source.normals[i]);
-    }
-    return Iterate(SourceView{coarse, coarse_normals}, target, guess, config, nullptr, s, result,
-                   config.coarse_looseness);
+    const PointsWithNormals coarse = EveryNth(source.points, source.normals, stride);
+    return Iterate(SourceView{coarse.points, coarse.normals}, target, guess, config, nullptr, s,
+                   result, config.coarse_looseness);
 }
 
 /// The constraint analysis of the current estimate at the final distance (unavailable without

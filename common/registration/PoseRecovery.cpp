@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/Transform3.hpp"
+#include "registration/EveryNth.hpp"
 #include "registration/FreeSpace.hpp"
 #include "registration/IcpSteps.hpp"
 
@@ -27,22 +28,7 @@ Eigen::Isometry3d Offset(const Eigen::Isometry3d& guess, double dx, double dy, d
     return T;
 }
 
-/// Every n-th source point (and normal), at most max_points.
-struct Subsample {
-    std::vector<Eigen::Vector3d> points, normals;
-};
-Subsample Thin(const std::vector<Eigen::Vector3d>& points,
-               const std::vector<Eigen::Vector3d>& normals, std::size_t max_points) {
-    Subsample s;
-    const std::size_t stride =
-        std::max<std::size_t>(1, points.size() / std::max<std::size_t>(1, max_points));
-    const bool with_normals = normals.size() == points.size();
-    for (std::size_t i = 0; i < points.size(); i += stride) {
-        s.points.push_back(points[i]);
-        if (with_normals) s.normals.push_back(normals[i]);
-    }
-    return s;
-}
+using Subsample = PointsWithNormals;  // every n-th source point (and normal)
 
 /// The share of the subsample with a (facing) target point within the coarse distance at T.
 double Score(const Subsample& sub, const CorrespondenceFinder& finder, const Eigen::Isometry3d& T,
@@ -192,7 +178,8 @@ PoseRecovery RecoverPose(const std::vector<Eigen::Vector3d>& source_points,
     const double yaw_max = std::clamp(bound.yaw_rad, config.min_yaw_rad, config.max_yaw_rad);
     out.searched_translation_m = t_max;
     out.searched_yaw_rad = yaw_max;
-    const Subsample sub = Thin(source_points, source_normals, config.coarse_points);
+    const std::size_t stride = StrideFor(source_points.size(), config.coarse_points);
+    const Subsample sub = EveryNth(source_points, source_normals, stride);
     std::vector<Hypothesis> sorted =
         ScoredHypotheses(sub, target.finder, guess, t_max, yaw_max, icp, config);
     out.hypotheses = sorted.size();

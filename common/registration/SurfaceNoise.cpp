@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "registration/EveryNth.hpp"
+
 namespace ariadne::registration {
 namespace {
 
@@ -51,7 +53,7 @@ SurfaceNoise EstimateSurfaceNoise(const std::vector<Eigen::Vector3d>& points, co
         return out;
     }
     const std::size_t k = static_cast<std::size_t>(config.neighbours);
-    const std::size_t stride = std::max<std::size_t>(1, points.size() / config.max_samples);
+    const std::size_t stride = StrideFor(points.size(), config.max_samples);
     // sqrt(lambda_min) of k points scattered about a fitted plane underestimates the noise: the
     // plane's 3 degrees of freedom absorb part of it, E[lambda_min] ~ sigma^2 (k - 3) / k.
     std::vector<double> spreads;
