@@ -9,6 +9,7 @@ ariadne_add_library(planning
     ViewScore.cpp
     RobotFootprint.cpp
     Router.cpp
+    RouterPasses.cpp
     SliceModel.cpp
     ViewSelection.cpp
     ApproachView.cpp

@@ -73,6 +73,8 @@ void ValidateRouter(const RouterConfig& router, std::vector<std::string>& errors
     RequireNonNegative(router.window_margin_m, "router.window_margin_m", errors);
     RequireNonNegative(router.clearance_weight, "router.clearance_weight", errors);
     if (router.max_cells < 16) errors.push_back("router.max_cells must be at least 16");
+    RequireNonNegative(router.pass_turn_room_m, "router.pass_turn_room_m", errors);
+    RequirePositive(router.max_pass_approach_m, "router.max_pass_approach_m", errors);
 }
 
 }  // namespace

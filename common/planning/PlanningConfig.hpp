@@ -51,6 +51,14 @@ struct RouterConfig {
     double window_margin_m = 10.0;      ///< first raster: robot and goal plus this margin, m
     double max_route_radius_m = 60.0;   ///< at most the map this far around the robot, m
     double clearance_weight = 2.0;      ///< extra cost for passing closer than the turning radius
+    /// A narrow passage on the route (a door: no room to turn on the spot) is driven straight
+    /// along its centre line, entered and left at points on that line with room to turn, so
+    /// that the drive meets the door square and centred (RouteField, "Passes").
+    bool door_passes = true;
+    /// Room beyond the turning radius at a pass's entry and exit points, for the odometry's
+    /// drift on the way there, m.
+    double pass_turn_room_m = 0.10;
+    double max_pass_approach_m = 1.5;  ///< entry and exit at most this far from the narrowest point, m
 };
 
 /// Approach views (beyond the paper): when no reachable view within max_view_step_m of the

@@ -45,6 +45,54 @@ FootprintHit CheckFootprint(const geometry::Pose2& T_map_robot, const RobotShape
     return grid.AnyEdgeIntersects(footprint) ? FootprintHit::kEdge : FootprintHit::kNone;
 }
 
+namespace {
+
+// The point of segment a-b nearest to p among those in `side`; nullopt when none is.
+std::optional<Eigen::Vector2d> NearestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                                const Eigen::Vector2d& b,
+                                                const std::optional<HalfPlane>& side) {
+    const Eigen::Vector2d ab = b - a;
+    double lo = 0.0, hi = 1.0;
+    if (side) {  // (a + t ab - origin) . n <= 0
+        const double f0 = (a - side->origin_m).dot(side->normal), df = ab.dot(side->normal);
+        if (df == 0.0) {
+            if (f0 > 0.0) return std::nullopt;
+        } else if (df > 0.0) {
+            hi = std::min(hi, -f0 / df);
+        } else {
+            lo = std::max(lo, -f0 / df);
+        }
+        if (lo > hi) return std::nullopt;
+    }
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, lo, hi) : lo;
+    return a + t * ab;
+}
+
+}  // namespace
+
+std::optional<NearestObstacle> NearestObstacleWithin(const Eigen::Vector2d& p, double max_m,
+                                                     const EdgeGrid& grid,
+                                                     const std::vector<geometry::OrientedBox>& boxes,
+                                                     const std::optional<HalfPlane>& side) {
+    std::optional<NearestObstacle> best;
+    const auto offer = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        const std::optional<Eigen::Vector2d> q = NearestOnSegment(p, a, b, side);
+        if (!q) return;
+        const double d = (*q - p).norm();
+        if (d <= max_m && (!best || d < best->distance_m)) best = NearestObstacle{d, *q};
+    };
+    for (const auto& box : boxes) {
+        if (DistanceToFootprint(box, p) > max_m) continue;
+        const auto corners = geometry::FootprintCorners(box);
+        for (std::size_t i = 0; i < corners.size(); ++i) offer(corners[i], corners[(i + 1) % 4]);
+    }
+    const Eigen::Vector2d r = Eigen::Vector2d::Constant(max_m);
+    const auto& edges = grid.Edges();
+    grid.ForEachEdgeIn(p - r, p + r, [&](std::size_t i) { offer(edges[i].a, edges[i].b); });
+    return best;
+}
+
 bool DiscIsFree(const Eigen::Vector2d& p, double radius_m, const EdgeGrid& grid,
                 const std::vector<geometry::OrientedBox>& boxes) {
     for (const auto& box : boxes) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "geometry/OrientedBox.hpp"
@@ -31,6 +32,26 @@ enum class FootprintHit { kNone, kEdge, kBox };
 /// Checks the inflated footprint at T_map_robot against the map's edges and the obstacle boxes.
 FootprintHit CheckFootprint(const geometry::Pose2& T_map_robot, const RobotShapeConfig& robot,
                             const EdgeGrid& grid, const std::vector<geometry::OrientedBox>& boxes);
+
+/// The obstacle point nearest to a position: on a map edge or an obstacle box's outline.
+struct NearestObstacle {
+    double distance_m = 0.0;                            ///< from the position, m
+    Eigen::Vector2d point_m = Eigen::Vector2d::Zero();  ///< map frame
+};
+
+/// The half-plane of points x with (x - origin_m) . normal <= 0 (normal need not be unit).
+struct HalfPlane {
+    Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
+    Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
+};
+
+/// The point of a map edge or of an obstacle box's outline nearest to p within max_m, only
+/// among points in `side` when given; nullopt when none is that close. A point inside a box
+/// gets the nearest point of its outline.
+std::optional<NearestObstacle> NearestObstacleWithin(
+    const Eigen::Vector2d& p, double max_m, const EdgeGrid& grid,
+    const std::vector<geometry::OrientedBox>& boxes,
+    const std::optional<HalfPlane>& side = std::nullopt);
 
 /// True when a disc of radius_m around p is free of edges and boxes and p lies inside the map.
 bool DiscIsFree(const Eigen::Vector2d& p, double radius_m, const EdgeGrid& grid,

@@ -274,33 +274,34 @@ bool RouteField::LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, f
     return true;
 }
 
-// Greedy line-of-sight pulling from the exact start to the exact goal. A line may pass no
-// closer to obstacles than the raw route did between its ends; a point where the robot turns
-// must leave room to turn on the spot (the turning radius) wherever the raw route offers such a
-// point, so narrow doors are driven straight through and turns happen before and after them.
-std::vector<Eigen::Vector2d> RouteField::Pull(const std::vector<int>& cells,
-                                              const Eigen::Vector2d& goal_m) const {
+// Greedy line-of-sight pulling along the raw cells [begin, end] from the exact point from_m to
+// the exact point to_m. A line may pass no closer to obstacles than the raw route did between
+// its ends; a point where the robot turns must leave room to turn on the spot (the turning
+// radius) wherever the raw route offers such a point, so narrow doors are driven straight
+// through and turns happen before and after them. The result starts with from_m.
+std::vector<Eigen::Vector2d> RouteField::Pull(const std::vector<int>& cells, std::size_t begin,
+                                              std::size_t end, const Eigen::Vector2d& from_m,
+                                              const Eigen::Vector2d& to_m) const {
     const float turning = static_cast<float>(CircumscribedClearance(robot_));
-    const std::size_t last = cells.size() - 1;
     const auto at = [&](std::size_t j) {
-        return j == 0 ? start_m_ : (j == last ? goal_m : CenterOf(cells[j]));
+        return j == begin ? from_m : (j == end ? to_m : CenterOf(cells[j]));
     };
-    std::vector<Eigen::Vector2d> points{start_m_};
-    std::size_t i = 0;
-    while (i < last) {
-        std::size_t farthest = i + 1, farthest_turnable = 0;
+    std::vector<Eigen::Vector2d> points{from_m};
+    std::size_t i = begin;
+    while (i < end) {
+        std::size_t farthest = i + 1, farthest_turnable = begin;
         float lowest = std::min(clearance_m_[cells[i]], clearance_m_[cells[i + 1]]);
-        for (std::size_t j = i + 1; j <= last; ++j) {
+        for (std::size_t j = i + 1; j <= end; ++j) {
             lowest = std::min(lowest, clearance_m_[cells[j]]);
             if (j > i + 1 && !LineClear(at(i), at(j), std::min(turning, lowest))) break;
             farthest = j;
-            if (clearance_m_[cells[j]] >= turning || j == last) farthest_turnable = j;
+            if (clearance_m_[cells[j]] >= turning || j == end) farthest_turnable = j;
         }
         const std::size_t next = farthest_turnable > i ? farthest_turnable : farthest;
         points.push_back(at(next));
         i = next;
     }
-    if (points.size() == 1) points.push_back(goal_m);
+    if (points.size() == 1) points.push_back(to_m);
     return points;
 }
 
@@ -325,7 +326,9 @@ Route RouteField::RouteTo(const Eigen::Vector2d& goal_m) {
     std::vector<int> cells;
     for (int cell = target; cell >= 0; cell = nodes_[cell].parent) cells.push_back(cell);
     std::reverse(cells.begin(), cells.end());
-    const std::vector<Eigen::Vector2d> points = Pull(cells, goal_m);
+    const std::vector<Eigen::Vector2d> points =
+        config_.door_passes ? PullWithPasses(cells, goal_m)
+                            : Pull(cells, 0, cells.size() - 1, start_m_, goal_m);
     route.found = true;
     route.waypoints_m.assign(points.begin() + 1, points.end());
     for (std::size_t i = 0; i + 1 < points.size(); ++i)

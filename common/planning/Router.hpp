@@ -32,7 +32,9 @@ struct Route {
 /// whose step cost grows where the clearance is below the turning radius, so routes keep to the
 /// middle of doors. Routes are shortened by line-of-sight pulling that never passes closer to
 /// obstacles than the raw route did, checked exactly against the edges where the raster is in
-/// doubt. Keeps a pointer to the grid, which must outlive the field; one thread.
+/// doubt. With RouterConfig::door_passes, each narrow run of the route (no room to turn on the
+/// spot) is replaced by a straight pass along the passage's centre line between two points with
+/// room to turn, where one can be placed (docs/algorithms.md, "Passes"). Keeps a pointer to the grid, which must outlive the field; one thread.
 class RouteField {
   public:
     /// The raster covers the map within `window` (map frame; default and upper bound: the square
@@ -66,8 +68,23 @@ class RouteField {
     template <typename Visit>
     void ForEachMove(int cell, Visit&& visit) const;
     bool LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, float need_m) const;
-    std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells,
-                                      const Eigen::Vector2d& goal_m) const;
+    std::vector<Eigen::Vector2d> Pull(const std::vector<int>& cells, std::size_t begin,
+                                      std::size_t end, const Eigen::Vector2d& from_m,
+                                      const Eigen::Vector2d& to_m) const;
+
+    // Passes (RouterPasses.cpp): a narrow run of the raw route driven along its centre line.
+    struct Pass {
+        Eigen::Vector2d entry_m, exit_m;  // on the centre line, with room to turn
+        std::size_t before = 0;           // raw index the route is pulled to before the entry
+        std::size_t after = 0;            // raw index the route is pulled from after the exit
+    };
+    std::vector<Eigen::Vector2d> PullWithPasses(const std::vector<int>& cells,
+                                                const Eigen::Vector2d& goal_m) const;
+    std::optional<Pass> PassThrough(const std::vector<int>& cells, std::size_t first,
+                                    std::size_t last, std::size_t resume) const;
+    std::optional<Eigen::Vector2d> PassEnd(const Eigen::Vector2d& centre_m,
+                                           const Eigen::Vector2d& direction) const;
+    double ClearanceAt(const Eigen::Vector2d& p, double max_m) const;
 
     RobotShapeConfig robot_;
     RouterConfig config_;

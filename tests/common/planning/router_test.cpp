@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <random>
+
 #include "PlanningFixtures.hpp"
 #include "planning/RobotFootprint.hpp"
 
@@ -179,6 +182,92 @@ TEST(Router, TurnsHappenWhereTheRobotCanTurnSoEveryLegIsDrivable) {
         }
     }
 }
+// Two 5 m x 5 m rooms side by side (local frame), a wall of the given thickness at x = 5 with a
+// door of the given width centred at door_y, turned by yaw about the origin and shifted.
+struct DoorScene {
+    double door_m, door_y_m, wall_m, yaw_rad;
+    Eigen::Vector2d shift_m;
+    Eigen::Vector2d ToMap(const Eigen::Vector2d& local) const {
+        return Eigen::Rotation2Dd(yaw_rad) * local + shift_m;
+    }
+    Eigen::Vector2d ToLocal(const Eigen::Vector2d& map) const {
+        return Eigen::Rotation2Dd(-yaw_rad) * (map - shift_m);
+    }
+    geometry::LabeledPolygon Polygon() const {
+        const double y0 = door_y_m - 0.5 * door_m, y1 = door_y_m + 0.5 * door_m, x1 = 5.0 + wall_m;
+        std::vector<Eigen::Vector2d> v;
+        for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{
+                 {0, 0}, {5, 0}, {5, y0}, {x1, y0}, {x1, 0}, {x1 + 5, 0}, {x1 + 5, 5}, {x1, 5},
+                 {x1, y1}, {5, y1}, {5, 5}, {0, 5}}) {
+            v.push_back(ToMap(p));
+        }
+        return {test::MakeRing(v), {}};
+    }
+};
+
+// The leg that crosses the wall's middle, in the scene's local frame; nullopt when none does.
+std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> DoorLeg(
+    const DoorScene& door, const Eigen::Vector2d& start, const Route& route) {
+    const double mid = 5.0 + 0.5 * door.wall_m;
+    Eigen::Vector2d a = door.ToLocal(start);
+    for (const auto& w : route.waypoints_m) {
+        const Eigen::Vector2d b = door.ToLocal(w);
+        if ((a.x() - mid) * (b.x() - mid) < 0.0) return std::make_pair(a, b);
+        a = b;
+    }
+    return std::nullopt;
+}
+
+TEST(Router, ANarrowDoorIsCrossedSquareAndCentredFromPointsWithRoomToTurn) {
+    // Doors 0.9-1.1 m wide (the robot is 0.7 m wide with its margins, and cannot turn in them)
+    // in walls 0.1-0.3 m thick, at random places, turned and shifted; start and goal at random
+    // in the two rooms. Ground truth: the door's centre line, y = door_y in the local frame.
+    const RobotShapeConfig robot;
+    const RouterConfig config;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> width(0.9, 1.1), door_y(1.2, 3.8), wall(0.1, 0.3),
+        yaw(-3.14159, 3.14159), shift(-20.0, 20.0), inside(1.0, 4.0);
+    int crossings = 0, square_without_passes = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const DoorScene door{width(rng), door_y(rng), wall(rng), yaw(rng), {shift(rng), shift(rng)}};
+        const Scene scene(door.Polygon());
+        const Eigen::Vector2d start = door.ToMap({inside(rng), inside(rng)});
+        const Eigen::Vector2d goal = door.ToMap({5.0 + door.wall_m + inside(rng), inside(rng)});
+        for (const bool passes : {true, false}) {
+            RouterConfig c = config;
+            c.door_passes = passes;
+            RouteField field(scene.polygons, scene.grid, {}, start, robot, c);
+            const Route route = field.RouteTo(goal);
+            ASSERT_TRUE(route.found) << "trial " << trial << ": " << route.reason;
+            const auto leg = DoorLeg(door, start, route);
+            ASSERT_TRUE(leg.has_value()) << "trial " << trial;
+            const Eigen::Vector2d d = leg->second - leg->first;
+            const double tilt_deg = std::atan2(std::abs(d.y()), std::abs(d.x())) * 180.0 / M_PI;
+            const double mid = 5.0 + 0.5 * door.wall_m;
+            const double off_m =
+                leg->first.y() + d.y() * (mid - leg->first.x()) / d.x() - door.door_y_m;
+            const bool square = tilt_deg < 1.0 && std::abs(off_m) < 0.01;
+            if (!passes) {
+                square_without_passes += square;
+                continue;
+            }
+            ++crossings;
+            EXPECT_LT(tilt_deg, 1.0) << "trial " << trial;
+            EXPECT_LT(std::abs(off_m), 0.01) << "trial " << trial;
+            // Both ends of the pass leave room to turn, with the pass's margin.
+            const double room = CircumscribedClearance(robot) + config.pass_turn_room_m;
+            for (const Eigen::Vector2d& end : {leg->first, leg->second}) {
+                EXPECT_GE(Clearance(scene.edges, door.ToMap(end)), room - 1e-9)
+                    << "trial " << trial;
+                EXPECT_LE(std::abs(end.x() - mid), config.max_pass_approach_m + 1e-9);
+            }
+        }
+    }
+    EXPECT_EQ(crossings, 40);
+    // The raster's own route is not square and centred in most of these doors.
+    EXPECT_LT(square_without_passes, 20);
+}
+
 TEST(Router, AWindowLimitsTheRasterTheDefaultWindowIsTheWholeReach) {
     // A U: two 4 m wide arms, 24 m long, joined at the top. Start and goal at the bottom of the
     // two arms are 6 m apart; the route runs 40 m and more through the top.
