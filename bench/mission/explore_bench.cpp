@@ -3,6 +3,8 @@
 //                       [--max-unresolved-views N]
 //                       [--heading-drift-per-m X] [--heading-walk X]  (RolloutConfig drift terms)
 //                       [--seen-free 0|1] [--stop-over 0|1]  (MissionConfig seen_free, stop_over)
+//                       [--stop-before 0|1] [--door-passes 0|1]  (stop_over.before_a_leg,
+//                       planning.router.door_passes)
 //                       [--cycle-window N] [--recovery 0|1]  (registration: IcpConfig, PoseRecovery)
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
@@ -78,6 +80,8 @@ int main(int argc, char** argv) {
     int disc_returns = mission_defaults.standing_disc_clear_of_returns ? 1 : 0;
     int seen_free = mission_defaults.seen_free.enabled ? 1 : 0;
     int stop_over = mission_defaults.stop_over.enabled ? 1 : 0;
+    int stop_before = mission_defaults.stop_over.before_a_leg ? 1 : 0;
+    int door_passes = mission_defaults.planning.router.door_passes ? 1 : 0;
     int cycle_window = mission_defaults.registration.icp.cycle_window;
     int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
     int see_through = mission_defaults.return_obstacles.forget_seen_through ? 1 : 0;
@@ -109,6 +113,8 @@ int main(int argc, char** argv) {
         else if (key == "--disc-returns") disc_returns = std::atoi(value.c_str());
         else if (key == "--seen-free") seen_free = std::atoi(value.c_str());
         else if (key == "--stop-over") stop_over = std::atoi(value.c_str());
+        else if (key == "--stop-before") stop_before = std::atoi(value.c_str());
+        else if (key == "--door-passes") door_passes = std::atoi(value.c_str());
         else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
         else if (key == "--recovery") recovery = std::atoi(value.c_str());
         else if (key == "--see-through") see_through = std::atoi(value.c_str());
@@ -152,6 +158,8 @@ int main(int argc, char** argv) {
                 config.mission.standing_disc_clear_of_returns = disc_returns != 0;
                 config.mission.seen_free.enabled = seen_free != 0;
                 config.mission.stop_over.enabled = stop_over != 0;
+                config.mission.stop_over.before_a_leg = stop_before != 0;
+                config.mission.planning.router.door_passes = door_passes != 0;
                 config.mission.registration.icp.cycle_window = cycle_window;
                 config.mission.registration.recovery.enabled = recovery != 0;
                 config.mission.return_obstacles.forget_seen_through = see_through != 0;

@@ -37,7 +37,11 @@ control::Maneuver ManeuverCheck::Plan(const geometry::Pose2& from,
     control::Maneuver m = control::PlanManeuver(rollout_, maneuver_, *scene_, from, to,
                                                 control::DriveDirection::kForward, drift);
     if (!m.collision_free && stop_over_.enabled) {
-        if (auto stop = StopOver(from, to, drift)) m = std::move(*stop);
+        if (auto stop = StopOver(from, to, drift)) {
+            m = std::move(*stop);
+        } else if (auto before = StopBefore(from, to, drift)) {
+            m = std::move(*before);
+        }
     }
     if (m.collision_free) {
         control::DriftState& kept = (*drift_at_)[{to.x_m, to.y_m, to.yaw_rad}];
@@ -100,6 +104,23 @@ std::optional<control::Maneuver> ManeuverCheck::StopOver(const geometry::Pose2& 
         return first;
     }
     return std::nullopt;
+}
+
+std::optional<control::Maneuver> ManeuverCheck::StopBefore(const geometry::Pose2& from,
+                                                           const geometry::Pose2& to,
+                                                           const control::DriftState& drift) const {
+    if (!stop_over_.before_a_leg || drift.distance_m < stop_over_.min_first_leg_m) {
+        return std::nullopt;
+    }
+    control::Maneuver rest = control::PlanManeuver(rollout_, maneuver_, *scene_, from, to);
+    if (!rest.collision_free) return std::nullopt;
+    rest.goals.clear();  // the robot stays where the previous leg ended and scans
+    rest.stop_over = true;
+    char where[96];
+    std::snprintf(where, sizeof where, "stops at (%.2f, %.2f) before the next leg to re-localise",
+                  from.x_m, from.y_m);
+    rest.reason = where;
+    return rest;
 }
 
 planning::ReachabilityCheck ManeuverCheck::AsReachability() const {

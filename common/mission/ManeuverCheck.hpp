@@ -26,7 +26,10 @@ namespace ariadne::mission {
 /// a long leg, may stop on the way: at the farthest point of the leg's straight line that the
 /// drive reaches free with the drift (found to step_m by bisection), or back from there in
 /// steps of step_m, the first stop from which the rest is free starting without drift. The robot scans there (Maneuver::stop_over),
-/// registration resets the drift, and the next plan goes on.
+/// registration resets the drift, and the next plan goes on. With before_a_leg, a route leg
+/// that the drift gathered on the way to its start alone blocks (a door entered from a pass's
+/// entry point after metres of driving) makes the robot stop at that start instead, when the
+/// leg is free from a scan taken there: the maneuver is free, has no goals and is a stop-over.
 class ManeuverCheck {
   public:
     ManeuverCheck(std::shared_ptr<const control::CollisionScene> scene,
@@ -44,6 +47,10 @@ class ManeuverCheck {
     std::optional<control::Maneuver> StopOver(const geometry::Pose2& from,
                                               const geometry::Pose2& to,
                                               const control::DriftState& drift) const;
+    /// The stop at `from` for a leg the drift gathered before it alone blocks, if it helps.
+    std::optional<control::Maneuver> StopBefore(const geometry::Pose2& from,
+                                                const geometry::Pose2& to,
+                                                const control::DriftState& drift) const;
 
     using Key = std::tuple<double, double, double>;
     std::shared_ptr<const control::CollisionScene> scene_;

@@ -74,6 +74,38 @@ TEST(ManeuverCheck, ALegTheDriftAloneBlocksStopsOnTheWay) {
     }
 }
 
+// A route's second leg enters the door from a point in front of it, after a first leg of
+// 4 m or more: the drift gathered on the first leg alone blocks the second from its start,
+// and no stop on the second leg helps. With before_a_leg the robot stops where the first leg
+// ended, and the second leg is free from a scan taken there.
+TEST(ManeuverCheck, ALegTheDriftBeforeItAloneBlocksStopsAtItsStart) {
+    const MissionConfig mission;
+    const auto scene = Hall(0.9);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> y(1.95, 2.05), start_x(0.8, 1.2), entry_x(5.2, 5.35),
+        end_x(8.0, 9.5), entry_y(1.99, 2.01);
+    StopOverConfig without = mission.stop_over;
+    without.before_a_leg = false;
+    for (int trial = 0; trial < 20; ++trial) {
+        const Pose2 from{start_x(rng), y(rng), 0.0};
+        const Pose2 entry{entry_x(rng), entry_y(rng), 0.0}, to{end_x(rng), entry.y_m, 0.0};
+        const ManeuverCheck old(scene, mission.rollout, mission.maneuver, without);
+        ASSERT_TRUE(old.Plan(from, entry).collision_free) << "trial " << trial;
+        EXPECT_FALSE(old.Plan(entry, to).collision_free) << "trial " << trial;
+        const ManeuverCheck check(scene, mission.rollout, mission.maneuver, mission.stop_over);
+        const control::Maneuver first = check.Plan(from, entry);
+        ASSERT_TRUE(first.collision_free) << "trial " << trial;
+        EXPECT_FALSE(first.stop_over);
+        const control::Maneuver second = check.Plan(entry, to);
+        ASSERT_TRUE(second.collision_free) << "trial " << trial << ": " << second.reason;
+        EXPECT_TRUE(second.stop_over);
+        EXPECT_TRUE(second.goals.empty()) << "the robot scans where the first leg ended";
+        EXPECT_NE(second.reason.find("before the next leg"), std::string::npos) << second.reason;
+        const ManeuverCheck fresh(scene, mission.rollout, mission.maneuver);
+        EXPECT_TRUE(fresh.Plan(entry, to).collision_free) << "free from a scan at the entry";
+    }
+}
+
 TEST(ManeuverCheck, NoStopOverWhereTheWayIsBlockedAnywayOrFree) {
     const MissionConfig mission;
     const ManeuverCheck closed(Hall(0.5), mission.rollout, mission.maneuver, mission.stop_over);
