@@ -91,7 +91,7 @@ std::vector<Eigen::Vector2d> Approach::RouteTo(const Eigen::Vector2d& goal_m) {
     }
     if (!field_) {
         field_.emplace(model_.Slice().polygons, model_.Grid(), obstacles_, robot_.Translation(),
-                       config_.robot, config_.router);
+                       config_.robot, config_.router, std::nullopt, model_.ObstacleOutlines());
     }
     const Route route = field_->RouteTo(goal_m);
     if (!route.found) {

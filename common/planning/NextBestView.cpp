@@ -123,7 +123,8 @@ NextBestViewPlan PlanNextBestView(const PlanningInput& input, const PlanningConf
         Models models;
         for (std::size_t s = 0; s < input.slices.size(); ++s) {
             models.push_back(
-                std::make_unique<SliceModel>(input.slices[s], config, input.exhausted_unseen_m));
+                std::make_unique<SliceModel>(input.slices[s], config, input.exhausted_unseen_m,
+                                             input.obstacle_outlines));
             plan.slices.push_back(PlanSlice(*models.back(), obstacles, input.T_map_robot, config,
                                             check, DeriveSeed(config.seed, s),
                                             input.scan_positions_m));

@@ -76,6 +76,14 @@ std::string FindInputError(const PlanningInput& input) {
         const std::string e = BoxError(input.boxes[i], "boxes[" + std::to_string(i) + "]");
         if (!e.empty()) return e;
     }
+    for (std::size_t i = 0; i < input.obstacle_outlines.size(); ++i) {
+        const auto& outline = input.obstacle_outlines[i];
+        const std::string where = "obstacle_outlines[" + std::to_string(i) + "]";
+        if (outline.size() < 3) return where + " has fewer than 3 vertices";
+        for (const auto& v : outline) {
+            if (!v.allFinite()) return where + " has a vertex that is not finite";
+        }
+    }
     return {};
 }
 

@@ -31,6 +31,11 @@ struct PlanningInput {
     /// UnresolvedTargets::Exhausted): unseen edges within ExhaustionConfig::exhausted_radius_m
     /// of them give no gain. Empty: every unseen edge counts.
     std::vector<Eigen::Vector2d> exhausted_unseen_m;
+    /// The obstacles' convex footprints over the robot's height (map frame, counter-clockwise
+    /// vertices, m), tighter than their boxes. When given, the router keeps clear of these
+    /// instead of the boxes' footprints (a slanted box of a door jamb can close half the door
+    /// its region leaves open); the views' own checks keep the boxes.
+    std::vector<std::vector<Eigen::Vector2d>> obstacle_outlines;
 };
 
 /// The first problem found in the input (a NaN, a ring whose labels do not match its vertices,

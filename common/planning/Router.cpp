@@ -32,10 +32,11 @@ Extent PolygonExtent(const std::vector<geometry::LabeledPolygon>& polygons) {
     return e;
 }
 
-// The free polygon minus edges and boxes, 255 = free, as a raster whose cell (c, r) covers
+// The free polygon minus edges, boxes and outlines, 255 = free, as a raster whose cell (c, r) covers
 // [origin + res (c, r), origin + res (c + 1, r + 1)].
 cv::Mat RasterizeFree(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                       const std::vector<geometry::OrientedBox>& obstacles,
+                      const std::vector<std::vector<Eigen::Vector2d>>& outlines,
                       const Eigen::Vector2d& origin, double res_m, int cols, int rows) {
     const double scale = (1 << kShift) / res_m;
     const auto to_px = [&](const Eigen::Vector2d& p) {
@@ -60,22 +61,78 @@ cv::Mat RasterizeFree(const std::vector<geometry::LabeledPolygon>& polygons, con
     for (const auto& e : grid.Edges()) {
         cv::line(free, to_px(e.a), to_px(e.b), 0, 1, cv::LINE_8, kShift);
     }
+    const auto fill = [&](const std::vector<cv::Point>& pts) {
+        cv::fillConvexPoly(free, pts, 0, cv::LINE_8, kShift);
+        cv::polylines(free, pts, true, 0, 1, cv::LINE_8, kShift);
+    };
     for (const auto& box : obstacles) {
         std::vector<cv::Point> pts;
         for (const auto& c : geometry::FootprintCorners(box)) pts.push_back(to_px(c));
-        cv::fillConvexPoly(free, pts, 0, cv::LINE_8, kShift);
-        cv::polylines(free, pts, true, 0, 1, cv::LINE_8, kShift);
+        fill(pts);
+    }
+    for (const auto& outline : outlines) {
+        std::vector<cv::Point> pts;
+        for (const auto& v : outline) pts.push_back(to_px(v));
+        if (!pts.empty()) fill(pts);
     }
     return free;
 }
 
+std::vector<geometry::LabeledSegment> OutlineEdges(
+    const std::vector<std::vector<Eigen::Vector2d>>& outlines) {
+    std::vector<geometry::LabeledSegment> edges;
+    for (const auto& outline : outlines) {
+        for (std::size_t i = 0; i < outline.size(); ++i) {
+            edges.push_back({outline[i], outline[(i + 1) % outline.size()],
+                             geometry::EdgeLabel::kSeen});
+        }
+    }
+    return edges;
+}
+
+// Inside (or on) a convex counter-clockwise polygon of three or more vertices.
+bool InConvex(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& p) {
+    if (outline.size() < 3) return false;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+        const Eigen::Vector2d a = outline[i], b = outline[(i + 1) % outline.size()];
+        const Eigen::Vector2d ab = b - a, ap = p - a;
+        if (ab.x() * ap.y() - ab.y() * ap.x() < 0.0) return false;
+    }
+    return true;
+}
+
 }  // namespace
+
+bool RouteField::DiscFree(const Eigen::Vector2d& p, double radius_m) const {
+    if (!outline_grid_) return DiscIsFree(p, radius_m, *grid_, obstacles_);
+    if (!DiscIsFree(p, radius_m, *grid_, {}) || outline_grid_->AnyEdgeWithin(p, radius_m)) {
+        return false;
+    }
+    return std::none_of(outlines_.begin(), outlines_.end(),
+                        [&](const auto& outline) { return InConvex(outline, p); });
+}
+
+std::optional<NearestObstacle> RouteField::Nearest(const Eigen::Vector2d& p, double max_m,
+                                                   const std::optional<HalfPlane>& side) const {
+    if (!outline_grid_) return NearestObstacleWithin(p, max_m, *grid_, obstacles_, side);
+    auto best = NearestObstacleWithin(p, max_m, *grid_, {}, side);
+    const auto other = NearestObstacleWithin(p, max_m, *outline_grid_, {}, side);
+    if (other && (!best || other->distance_m < best->distance_m)) best = other;
+    return best;
+}
 
 RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                        const std::vector<geometry::OrientedBox>& obstacles,
                        const Eigen::Vector2d& start_m, const RobotShapeConfig& robot,
-                       const RouterConfig& config, const std::optional<Eigen::AlignedBox2d>& window)
-    : robot_(robot), config_(config), grid_(&grid), obstacles_(obstacles), start_m_(start_m) {
+                       const RouterConfig& config, const std::optional<Eigen::AlignedBox2d>& window,
+                       const std::vector<std::vector<Eigen::Vector2d>>& outlines)
+    : robot_(robot), config_(config), grid_(&grid), start_m_(start_m) {
+    if (outlines.empty()) {
+        obstacles_ = obstacles;
+    } else {
+        outlines_ = outlines;
+        outline_grid_.emplace(OutlineEdges(outlines));
+    }
     Extent extent = PolygonExtent(polygons);
     const Eigen::Vector2d reach = Eigen::Vector2d::Constant(config.max_route_radius_m);
     Eigen::AlignedBox2d bound(start_m - reach, start_m + reach);
@@ -94,7 +151,7 @@ RouteField::RouteField(const std::vector<geometry::LabeledPolygon>& polygons, co
     origin_ = extent.lo - Eigen::Vector2d::Constant(pad * res_m_);
     cols_ = static_cast<int>(std::ceil(size.x() / res_m_)) + 2 * pad;
     rows_ = static_cast<int>(std::ceil(size.y() / res_m_)) + 2 * pad;
-    BuildPassable(polygons, grid, obstacles);
+    BuildPassable(polygons);
     MarkStartRegion(start_m);
 }
 
@@ -109,10 +166,9 @@ Eigen::Vector2d RouteField::CenterOf(int cell) const {
     return origin_ + res_m_ * Eigen::Vector2d(cell % cols_ + 0.5, cell / cols_ + 0.5);
 }
 
-void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons,
-                               const EdgeGrid& grid,
-                               const std::vector<geometry::OrientedBox>& obstacles) {
-    const cv::Mat free = RasterizeFree(polygons, grid, obstacles, origin_, res_m_, cols_, rows_);
+void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons) {
+    const cv::Mat free =
+        RasterizeFree(polygons, *grid_, obstacles_, outlines_, origin_, res_m_, cols_, rows_);
     cv::Mat dist;
     cv::distanceTransform(free, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     const double need = InscribedClearance(robot_);
@@ -127,7 +183,7 @@ void RouteField::BuildPassable(const std::vector<geometry::LabeledPolygon>& poly
             clearance_m_[cell] = static_cast<float>(clearance);
             if (free.at<std::uint8_t>(r, c) == 0 || clearance + slack < need) continue;
             passable_[cell] =
-                clearance - slack >= need || DiscIsFree(CenterOf(cell), need, grid, obstacles);
+                clearance - slack >= need || DiscFree(CenterOf(cell), need);
         }
     }
 }
@@ -267,7 +323,7 @@ bool RouteField::LineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, f
         const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
         const int cell = CellOf(p);
         if (cell < 0 || !passable_[cell] || clearance_m_[cell] < need_m) return false;
-        if (clearance_m_[cell] < certain && !DiscIsFree(p, inscribed, *grid_, obstacles_)) {
+        if (clearance_m_[cell] < certain && !DiscFree(p, inscribed)) {
             return false;
         }
     }

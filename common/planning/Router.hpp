@@ -11,6 +11,7 @@
 #include "geometry/Polygon2.hpp"
 #include "planning/EdgeGrid.hpp"
 #include "planning/PlanningConfig.hpp"
+#include "planning/RobotFootprint.hpp"
 
 namespace ariadne::planning {
 
@@ -38,11 +39,14 @@ struct Route {
 class RouteField {
   public:
     /// The raster covers the map within `window` (map frame; default and upper bound: the square
-    /// of half-side max_route_radius_m around the start).
+    /// of half-side max_route_radius_m around the start). When `outlines` (convex obstacle
+    /// footprints, PlanningInput::obstacle_outlines) are given, they are the obstacles and
+    /// `obstacles` is not used.
     RouteField(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
                const std::vector<geometry::OrientedBox>& obstacles, const Eigen::Vector2d& start_m,
                const RobotShapeConfig& robot, const RouterConfig& config,
-               const std::optional<Eigen::AlignedBox2d>& window = std::nullopt);
+               const std::optional<Eigen::AlignedBox2d>& window = std::nullopt,
+               const std::vector<std::vector<Eigen::Vector2d>>& outlines = {});
 
     /// The route to goal_m, or the reason there is none.
     Route RouteTo(const Eigen::Vector2d& goal_m);
@@ -60,8 +64,7 @@ class RouteField {
   private:
     int CellOf(const Eigen::Vector2d& p) const;  // -1 outside the raster
     Eigen::Vector2d CenterOf(int cell) const;
-    void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons, const EdgeGrid& grid,
-                       const std::vector<geometry::OrientedBox>& obstacles);
+    void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons);
     void MarkStartRegion(const Eigen::Vector2d& start_m);
     int TargetCell(const Eigen::Vector2d& goal_m) const;
     bool Search(int target);
@@ -82,14 +85,22 @@ class RouteField {
                                                 const Eigen::Vector2d& goal_m) const;
     std::optional<Pass> PassThrough(const std::vector<int>& cells, std::size_t first,
                                     std::size_t last, std::size_t resume) const;
+    std::optional<Pass> PassAt(const std::vector<int>& cells, std::size_t k,
+                               std::size_t resume) const;
     std::optional<Eigen::Vector2d> PassEnd(const Eigen::Vector2d& centre_m,
                                            const Eigen::Vector2d& direction) const;
     double ClearanceAt(const Eigen::Vector2d& p, double max_m) const;
+    // The obstacles: boxes, or outlines (with their edges in a grid of their own).
+    bool DiscFree(const Eigen::Vector2d& p, double radius_m) const;
+    std::optional<NearestObstacle> Nearest(const Eigen::Vector2d& p, double max_m,
+                                           const std::optional<HalfPlane>& side = {}) const;
 
     RobotShapeConfig robot_;
     RouterConfig config_;
     const EdgeGrid* grid_ = nullptr;  // not owned, outlives the field
     std::vector<geometry::OrientedBox> obstacles_;
+    std::vector<std::vector<Eigen::Vector2d>> outlines_;
+    std::optional<EdgeGrid> outline_grid_;
     Eigen::AlignedBox2d window_;
     Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
     Eigen::Vector2d start_m_ = Eigen::Vector2d::Zero();

@@ -11,7 +11,10 @@
 namespace ariadne::planning {
 namespace {
 
-constexpr double kEndStepM = 0.05;      // step along the centre line for entry and exit, m
+constexpr double kEndStepM = 0.05;  // step along the centre line for entry and exit, m
+constexpr std::size_t kMaxPassTries = 4;  // narrow points of one run tried for a pass
+constexpr std::size_t kMinimumCells = 3;  // a local clearance minimum: over this many cells either side
+constexpr std::size_t kDirectionCells = 5;  // the route's direction at a cell: this many either side
 
 // The raw index in [lo, hi] whose cell centre is nearest to p.
 template <typename CenterFn>
@@ -29,7 +32,7 @@ std::size_t NearestIndex(const std::vector<int>& cells, std::size_t lo, std::siz
 }  // namespace
 
 double RouteField::ClearanceAt(const Eigen::Vector2d& p, double max_m) const {
-    const auto nearest = NearestObstacleWithin(p, max_m, *grid_, obstacles_);
+    const auto nearest = Nearest(p, max_m);
     return nearest ? nearest->distance_m : max_m;
 }
 
@@ -47,40 +50,65 @@ std::optional<Eigen::Vector2d> RouteField::PassEnd(const Eigen::Vector2d& centre
     return std::nullopt;
 }
 
-// The pass through the narrow raw run [first, last] (cells without room to turn), with wide
-// cells before and after it. From the run's narrowest cell, the nearest obstacle point on one
-// side and the nearest on the other side span the passage: its centre is their midpoint and
-// its centre line runs across them, oriented along the route. Done twice, the second time from
-// the first centre, so that a start near one jamb's corner does not tilt the line.
+// The pass through the narrow raw run [first, last] (cells without room to turn): its local
+// clearance minima (no cell within kMinimumCells either side is narrower) are tried narrowest
+// first, at most kMaxPassTries of them, since a run may join two passages (a gap beside an
+// object, then a door) that no one line passes. A pass must lie ahead of where the route goes
+// on from (resume): its entry's nearest raw cell after resume, unless the route starts there.
 std::optional<RouteField::Pass> RouteField::PassThrough(const std::vector<int>& cells,
                                                         std::size_t first, std::size_t last,
                                                         std::size_t resume) const {
-    if (resume >= first) return std::nullopt;  // the previous pass already leaves beyond it
-    std::size_t narrowest = first;
+    std::vector<std::size_t> minima;
     for (std::size_t j = first; j <= last; ++j) {
-        if (clearance_m_[cells[j]] < clearance_m_[cells[narrowest]]) narrowest = j;
+        const std::size_t lo = j >= first + kMinimumCells ? j - kMinimumCells : first;
+        const std::size_t hi = std::min(last, j + kMinimumCells);
+        bool minimum = true;
+        for (std::size_t i = lo; i <= hi && minimum; ++i) {
+            minimum = clearance_m_[cells[i]] > clearance_m_[cells[j]] ||
+                      (clearance_m_[cells[i]] == clearance_m_[cells[j]] && i >= j);
+        }
+        if (minimum && j > resume) minima.push_back(j);
     }
+    std::stable_sort(minima.begin(), minima.end(), [&](std::size_t a, std::size_t b) {
+        return clearance_m_[cells[a]] < clearance_m_[cells[b]];
+    });
+    if (minima.size() > kMaxPassTries) minima.resize(kMaxPassTries);
+    for (const std::size_t k : minima) {
+        auto pass = PassAt(cells, k, resume);
+        if (pass && (pass->before > resume || resume == 0)) return pass;
+    }
+    return std::nullopt;
+}
+
+// The pass through raw cell k: the nearest obstacle point on one side and the nearest on the
+// other side span the passage; its centre is their midpoint and its centre line runs across
+// them, oriented along the route there. Done twice, the second time from the first centre, so
+// that a cell near one jamb's corner does not tilt the line.
+std::optional<RouteField::Pass> RouteField::PassAt(const std::vector<int>& cells, std::size_t k,
+                                                   std::size_t resume) const {
     const double reach = CircumscribedClearance(robot_) + config_.pass_turn_room_m + res_m_;
-    Eigen::Vector2d centre = CenterOf(cells[narrowest]), normal;
+    Eigen::Vector2d centre = CenterOf(cells[k]), normal;
     for (int round = 0; round < 2; ++round) {
-        const auto one = NearestObstacleWithin(centre, reach, *grid_, obstacles_);
+        const auto one = Nearest(centre, reach);
         if (!one || one->distance_m <= 0.0) return std::nullopt;
-        const auto other = NearestObstacleWithin(centre, 2.0 * reach, *grid_, obstacles_,
-                                                 HalfPlane{centre, one->point_m - centre});
+        const auto other = Nearest(centre, 2.0 * reach, HalfPlane{centre, one->point_m - centre});
         if (!other) return std::nullopt;
         const Eigen::Vector2d span = one->point_m - other->point_m;
         if (span.norm() < 2.0 * InscribedClearance(robot_)) return std::nullopt;
         centre = 0.5 * (one->point_m + other->point_m);
         normal = span.normalized();
     }
+    const std::size_t last = cells.size() - 1;
+    const Eigen::Vector2d route_dir = CenterOf(cells[std::min(last, k + kDirectionCells)]) -
+                                      CenterOf(cells[k >= kDirectionCells ? k - kDirectionCells : 0]);
     Eigen::Vector2d along(-normal.y(), normal.x());
-    if (along.dot(CenterOf(cells[last + 1]) - CenterOf(cells[first - 1])) < 0.0) along = -along;
+    if (along.dot(route_dir) < 0.0) along = -along;
     const auto entry = PassEnd(centre, -along);
     const auto exit = PassEnd(centre, along);
     if (!entry || !exit) return std::nullopt;
     const auto center_of = [this](int cell) { return CenterOf(cell); };
-    return Pass{*entry, *exit, NearestIndex(cells, resume, first - 1, *entry, center_of),
-                NearestIndex(cells, last + 1, cells.size() - 1, *exit, center_of)};
+    return Pass{*entry, *exit, NearestIndex(cells, resume, k - 1, *entry, center_of),
+                NearestIndex(cells, k + 1, last, *exit, center_of)};
 }
 
 // The route pulled as in Pull, with every narrow run that admits a pass driven as one: pulled

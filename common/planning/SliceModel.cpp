@@ -21,12 +21,14 @@ std::vector<geometry::LabeledSegment> PlanningEdges(const MapSlice& slice, doubl
 }  // namespace
 
 SliceModel::SliceModel(const MapSlice& slice, const PlanningConfig& config,
-                       const std::vector<Eigen::Vector2d>& exhausted_m)
+                       const std::vector<Eigen::Vector2d>& exhausted_m,
+                       std::vector<std::vector<Eigen::Vector2d>> outlines)
     : slice_(slice),
       started_(std::chrono::steady_clock::now()),
       grid_(PlanningEdges(slice, config.object_hole_max_area_m2)),
       range_(RangeForHeight(config, slice.height_m)),
       rater_(grid_, config.laser, range_) {
+    outlines_ = std::move(outlines);
     rater_.SetExhausted(exhausted_m, config.exhaustion.exhausted_radius_m);
     for (const auto& polygon : slice.polygons) area_m2_ += geometry::Area(polygon);
     for (const auto& edge : grid_.Edges()) {

@@ -17,8 +17,10 @@ namespace ariadne::planning {
 class SliceModel {
   public:
     /// exhausted_m: given-up points of unseen edges (PlanningInput::exhausted_unseen_m).
+    /// outlines: PlanningInput::obstacle_outlines, for the router.
     SliceModel(const MapSlice& slice, const PlanningConfig& config,
-               const std::vector<Eigen::Vector2d>& exhausted_m = {});
+               const std::vector<Eigen::Vector2d>& exhausted_m = {},
+               std::vector<std::vector<Eigen::Vector2d>> outlines = {});
     SliceModel(const SliceModel&) = delete;
     SliceModel& operator=(const SliceModel&) = delete;
 
@@ -29,6 +31,8 @@ class SliceModel {
     double AreaM2() const { return area_m2_; }
     std::size_t UnseenEdges() const { return unseen_edges_; }
     double BuildMs() const { return build_ms_; }
+    /// The obstacles' footprints the router keeps clear of instead of their boxes (may be empty).
+    const std::vector<std::vector<Eigen::Vector2d>>& ObstacleOutlines() const { return outlines_; }
 
   private:
     const MapSlice& slice_;
@@ -39,6 +43,7 @@ class SliceModel {
     ViewRater rater_;
     double area_m2_ = 0.0;
     std::size_t unseen_edges_ = 0;
+    std::vector<std::vector<Eigen::Vector2d>> outlines_;
 };
 
 }  // namespace ariadne::planning

@@ -105,7 +105,7 @@ Outcome Selector::Evaluate(Candidate& c, std::size_t index) {
 planning::Route Selector::RouteTo(const Eigen::Vector2d& goal) {
     const auto build = [&](const std::optional<Eigen::AlignedBox2d>& window) {
         field_.emplace(model_.Slice().polygons, model_.Grid(), obstacles_, robot_.Translation(),
-                       config_.robot, config_.router, window);
+                       config_.robot, config_.router, window, model_.ObstacleOutlines());
         full_window_ = !window;
     };
     const Eigen::Vector2d margin = Eigen::Vector2d::Constant(config_.router.window_margin_m);

@@ -336,6 +336,11 @@ TEST(NextBestView, BadInputGivesAClearResultNeverACrash) {
     auto bad_box =
         test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0}, {test::Box(2, 2, nan, 1)});
     expect(bad_box, PlanStatus::kInvalidInput, "boxes[0]");
+    auto bad_outline = test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0});
+    bad_outline.obstacle_outlines = {{{1, 1}, {2, 1}, {2, 2}}, {{1, 1}, {nan, 1}, {2, 2}}};
+    expect(bad_outline, PlanStatus::kInvalidInput, "obstacle_outlines[1]");
+    bad_outline.obstacle_outlines = {{{1, 1}, {2, 1}}};
+    expect(bad_outline, PlanStatus::kInvalidInput, "obstacle_outlines[0] has fewer than 3");
     PlanningConfig bad_config;
     bad_config.score.c1_per_m = -1.0;
     expect(test::OneSlice({test::RoomWithUnseenGap()}, {5, 5, 0}), PlanStatus::kInvalidConfig,

@@ -268,6 +268,38 @@ TEST(Router, ANarrowDoorIsCrossedSquareAndCentredFromPointsWithRoomToTurn) {
     EXPECT_LT(square_without_passes, 20);
 }
 
+TEST(Router, OutlinesTakeTheBoxesPlace) {
+    // A slanted box over the door's west jamb closes most of a 1 m door; the jamb's own convex
+    // outline (the region the box was fitted to) leaves it open. With outlines the router
+    // keeps clear of them, not of the boxes; an outline across the door closes it.
+    const Scene scene(TwoRoomsWithDoor(1.0));
+    const Eigen::Vector2d start(1.0, 1.0), goal(9.0, 4.0);
+    const auto box = test::Box(5.1, 2.25, 0.6, 0.3, 1.2);  // reaches y = 2.53 in the door
+    const std::vector<Eigen::Vector2d> jamb{{4.95, 1.9}, {5.25, 1.9}, {5.25, 2.02}, {4.95, 2.02}};
+    const RouterConfig config;
+    RouteField boxed(scene.polygons, scene.grid, {box}, start, RobotShapeConfig{}, config);
+    EXPECT_FALSE(boxed.RouteTo(goal).found);
+    RouteField outlined(scene.polygons, scene.grid, {box}, start, RobotShapeConfig{}, config,
+                        std::nullopt, {jamb});
+    const Route route = outlined.RouteTo(goal);
+    ASSERT_TRUE(route.found) << route.reason;
+    Eigen::Vector2d from = start;
+    for (const auto& to : route.waypoints_m) {  // the route keeps the inscribed disc off the jamb
+        for (double t = 0.0; t <= 1.0; t += 0.01) {
+            const Eigen::Vector2d p = from + t * (to - from);
+            for (std::size_t i = 0; i < jamb.size(); ++i) {
+                EXPECT_GE(geometry::DistanceToSegment(p, jamb[i], jamb[(i + 1) % jamb.size()]),
+                          InscribedClearance(RobotShapeConfig{}) - outlined.ResolutionM());
+            }
+        }
+        from = to;
+    }
+    const std::vector<Eigen::Vector2d> across{{4.9, 1.9}, {5.3, 1.9}, {5.3, 3.1}, {4.9, 3.1}};
+    RouteField closed(scene.polygons, scene.grid, {}, start, RobotShapeConfig{}, config,
+                      std::nullopt, {across});
+    EXPECT_FALSE(closed.RouteTo(goal).found);
+}
+
 TEST(Router, AWindowLimitsTheRasterTheDefaultWindowIsTheWholeReach) {
     // A U: two 4 m wide arms, 24 m long, joined at the top. Start and goal at the bottom of the
     // two arms are 6 m apart; the route runs 40 m and more through the top.
