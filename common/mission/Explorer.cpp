@@ -251,6 +251,10 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     mapping::ScanMapResult slices = mapping::ProcessScan(
         result.cloud_map, mapping::MakeViewpoint(result.registration.T_map_robot, scan.geometry),
         config_.mapping);
+    const bool mapped = result.registration.registered || config_.map_unregistered_scans;
+    if (!mapped) {
+        for (mapping::SliceScanResult& slice : slices.slices) slice.polygon.valid = false;
+    }
     if (config_.standing_footprint_margin_m >= 0.0) {
         const auto& f = config_.rollout.footprint;
         const double margin = config_.standing_footprint_margin_m;
@@ -268,7 +272,7 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
             AddStandingFootprint(slices, region, config_.mapping.merge);
     }
     result.merges = map_.MergeScan(slices);
-    returns_.AddScan(result.cloud_map, result.T_map_robot.Translation());
+    if (mapped) returns_.AddScan(result.cloud_map, result.T_map_robot.Translation());
     if (config_.standing_turning_disc && config_.standing_footprint_margin_m >= 0.0) {
         objects_.AddFreeDisc(result.T_map_robot.Translation(),
                              TurningRadius(config_.rollout.footprint,
@@ -278,13 +282,15 @@ ScanCycleResult Explorer::OnScan(const geometry::Scan3D& scan) {
     std::optional<SeenEdges> walls;
     if (config_.mapped_structure.tolerance_m >= 0.0 && !map_.slices().empty())
         walls.emplace(map_.slices().front().data(), config_.mapped_structure.tolerance_m);
-    const auto views = ViewsInMap(scan, processed, result.registration.T_map_robot,
-                                  config_.scan_processing.segmentation.box_margin_m,
-                                  walls ? &*walls : nullptr, config_.mapped_structure.min_share,
-                                  result.objects_on_walls);
+    const std::vector<ObjectView> views =
+        mapped ? ViewsInMap(scan, processed, result.registration.T_map_robot,
+                            config_.scan_processing.segmentation.box_margin_m,
+                            walls ? &*walls : nullptr, config_.mapped_structure.min_share,
+                            result.objects_on_walls)
+               : std::vector<ObjectView>{};
     result.objects_in_scan = views.size();
     result.objects_merged = objects_.AddScanObjects(views);
-    if (config_.seen_free.enabled) {
+    if (config_.seen_free.enabled && mapped) {
         seen_free_.AddScan(scan, result.registration.T_map_robot);
         result.objects_cut_free = objects_.CarveSeenFree(
             seen_free_, config_.seen_free.cell_m,
@@ -373,6 +379,11 @@ void Explorer::Plan(ScanCycleResult& result) {
         input.slices.push_back({slice.spec().height_m, slice.polygons()});
     }
     input.boxes = ObstacleBoxes();
+    if (config_.objects_as_obstacles && config_.router_object_outlines) {
+        for (ConvexRegion& region : objects_.Footprints(config_.scene.robot_height_m)) {
+            if (region.size() >= 3) input.obstacle_outlines.push_back(std::move(region));
+        }
+    }
     input.T_map_robot = result.T_map_robot;
     input.exhausted_unseen_m = unresolved_.Exhausted();
     for (const Eigen::Isometry3d& T : registrar_.Poses()) {

@@ -122,6 +122,16 @@ struct MissionConfig {
     /// wall found none, and the corridor's ceiling seen through the door, chained to the far
     /// wall's foot, became an 8 m object across the corridor.
     bool ceiling_from_earlier_scans = true;
+    /// true: a scan whose registration failed (left at its odometry guess, and kept out of the
+    /// 3D map by the registrar) still adds its polygons, returns, objects and seen free space
+    /// to the 2D map. false: only the region the robot stands on, so that the 2D map holds what
+    /// the 3D map holds, and the planner's overlap with seen edges is overlap the registration
+    /// can use. office_floor seed 32: an unregistered scan's view through a door counted as
+    /// overlap for the next view, which failed to register too, 2.5 deg off (docs/mission.md).
+    bool map_unregistered_scans = false;
+    /// The planner's router keeps clear of the objects' convex footprints (as the rollout does)
+    /// instead of their least-area boxes (PlanningInput::obstacle_outlines).
+    bool router_object_outlines = true;
     /// Objects whose returns lie on the first slice's seen edges are the map's walls and stay
     /// out of the object map (MappedStructure.hpp). office_floor: door jambs seen through doors.
     MappedStructureConfig mapped_structure;

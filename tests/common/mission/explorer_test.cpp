@@ -149,6 +149,37 @@ TEST(Explorer, MapOnlyPlansNothingAndEndsAtTheScanLimit) {
     EXPECT_EQ(explorer.scans(), 4u);
 }
 
+// A scan whose registration fails stays out of the 2D map as it stays out of the 3D one: the
+// second scan is taken in the south-east office while the odometry still says the corridor's
+// west end (a guess 19 m off, with no overlap), and the map gains only the region the robot
+// stands on; mapped anyway (map_unregistered_scans), it gains the office, in the wrong place.
+TEST(Explorer, AScanThatDoesNotRegisterIsNotMapped) {
+    const auto& loaded = Office();
+    ASSERT_TRUE(loaded.ok()) << loaded.ErrorText();
+    const geometry::Pose2 start = loaded.world->robot_start;
+    const geometry::Pose2 office{20.0, 3.0, 0.5 * std::numbers::pi};
+    double gained_m2[2] = {0.0, 0.0};
+    for (const bool mapped : {false, true}) {
+        SimulatedMissionConfig config = FastConfig(128);
+        config.mission.map_unregistered_scans = mapped;
+        config.mission.plan_views = false;
+        auto laser = laser_sim::LaserSimulator::Create(*loaded.world, config.laser);
+        ASSERT_TRUE(laser.simulator);
+        Explorer explorer(config.mission);
+        const ScanCycleResult first =
+            explorer.OnScan(laser.simulator->Simulate(start, start, 0, 0.0).scan);
+        ASSERT_TRUE(first.ok) << first.error;
+        const ScanCycleResult second =
+            explorer.OnScan(laser.simulator->Simulate(office, start, 1, 5.0).scan);
+        ASSERT_TRUE(second.ok) << second.error;
+        ASSERT_FALSE(second.registration.registered) << second.registration.message;
+        gained_m2[mapped] = second.free_area_m2 - first.free_area_m2;
+    }
+    // The standing region: the disc the robot sweeps turning, 0.55 m with the margin.
+    EXPECT_LT(gained_m2[0], std::numbers::pi * 0.55 * 0.55 + 0.05);
+    EXPECT_GT(gained_m2[1], 5.0);
+}
+
 // Scans 0-4 of office_floor seed 9 (their true poses): from the corridor, then from inside the
 // north-west office, the last looking at the door (x 3-4 m, y 8.5 m) from 3.4 m. That scan sees
 // the wall's end at the door's west jamb as a patch the wall rules cannot judge (74 returns,
