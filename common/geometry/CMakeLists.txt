@@ -7,6 +7,8 @@ ariadne_add_library(geometry
     Polygon2.cpp
     ConvexHull.cpp
     Scan3D.cpp
+    PointMoments.cpp
+    PrincipalAxes.cpp
   DEPS
     Eigen3::Eigen
 )

@@ -1,31 +1,33 @@
 #include "registration/Normals.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
+
+#include "geometry/PointMoments.hpp"
+#include "geometry/PrincipalAxes.hpp"
 
 namespace ariadne::registration {
 namespace {
 
-Eigen::Vector3d NormalFromMoments(const Eigen::Vector3d& sum, const Eigen::Matrix3d& sum_outer,
-                                  double n, const Eigen::Vector3d& p,
-                                  const Eigen::Vector3d& viewpoint, const NormalConfig& config) {
-    if (n < 3.0) return Eigen::Vector3d::Zero();
-    const Eigen::Vector3d mean = sum / n;
-    const Eigen::Matrix3d cov = sum_outer / n - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(cov);
-    const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
+/// The normal of a neighbourhood from its moments about the query point p; `p_to_viewpoint` is
+/// viewpoint - p.
+Eigen::Vector3d NormalFromMoments(const geometry::PointMoments& moments_about_p,
+                                  const Eigen::Vector3d& p_to_viewpoint,
+                                  const NormalConfig& config) {
+    if (moments_about_p.count < 3.0) return Eigen::Vector3d::Zero();
+    const geometry::PrincipalAxes pca = geometry::PrincipalAxesOf(moments_about_p);
+    const Eigen::Vector3d lambda = pca.variances_m2;  // ascending
     const double total = lambda.sum();
     // Linear (second eigenvalue small against the largest) or isotropic neighbourhoods define
     // no plane.
     if (!(total > 0.0) || !(lambda(2) > 0.0)) return Eigen::Vector3d::Zero();
     if ((lambda(2) - lambda(1)) / lambda(2) > config.max_linearity) return Eigen::Vector3d::Zero();
     if (lambda(0) / total > config.max_surface_variation) return Eigen::Vector3d::Zero();
-    Eigen::Vector3d normal = eig.eigenvectors().col(0).normalized();
-    const Eigen::Vector3d to_viewpoint = viewpoint - p;
-    const double cos_incidence = normal.dot(to_viewpoint) / std::max(to_viewpoint.norm(), 1e-12);
+    Eigen::Vector3d normal = pca.axes.col(0).normalized();
+    const double cos_incidence =
+        normal.dot(p_to_viewpoint) / std::max(p_to_viewpoint.norm(), 1e-12);
     if (std::abs(cos_incidence) < std::cos(config.max_incidence_deg * std::numbers::pi / 180.0)) {
         return Eigen::Vector3d::Zero();
     }
@@ -58,18 +60,13 @@ Eigen::Vector3d NormalEstimator::operator()(std::size_t i) { return At(points_[i
 Eigen::Vector3d NormalEstimator::At(const Eigen::Vector3d& p) {
     const double max_d2 = config_.max_radius_m * config_.max_radius_m;
     tree_.FindKnn(p, static_cast<std::size_t>(config_.neighbours), indices_, distances2_, max_d2);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    double n = 0.0;
-    for (std::size_t k = 0; k < indices_.size(); ++k) {
-        if (static_cast<double>(distances2_[k]) > max_d2) break;  // sorted: the rest is farther
-        const Eigen::Vector3d d =
-            points_[indices_[k]] - p;  // centred on p: stable far from the origin
-        sum += d;
-        outer += d * d.transpose();
-        n += 1.0;
-    }
-    return NormalFromMoments(sum, outer, n, Eigen::Vector3d::Zero(), viewpoint_ - p, config_);
+    std::size_t within = 0;  // sorted: the rest is farther
+    while (within < distances2_.size() && !(static_cast<double>(distances2_[within]) > max_d2))
+        ++within;
+    // Centred on p: stable far from the origin.
+    const geometry::PointMoments moments =
+        geometry::MomentsAbout(p, points_, std::span(indices_).first(within));
+    return NormalFromMoments(moments, viewpoint_ - p, config_);
 }
 
 std::vector<Eigen::Vector3d> EstimateNormalsAt(const std::vector<Eigen::Vector3d>& queries,

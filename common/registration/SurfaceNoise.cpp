@@ -1,30 +1,21 @@
 #include "registration/SurfaceNoise.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "geometry/PrincipalAxes.hpp"
 #include "registration/EveryNth.hpp"
 
 namespace ariadne::registration {
 namespace {
 
 /// Out-of-plane RMS of a neighbourhood (m) when it is a plane by `max_planar_ratio`, else < 0.
+/// The iterative solver resolves the small lambda_min to machine precision (PrincipalVariances).
 double PlanarSpread(const std::vector<Eigen::Vector3d>& points,
                     const std::vector<std::uint32_t>& indices, double max_planar_ratio) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (std::uint32_t j : indices) mean += points[j];
-    mean /= static_cast<double>(indices.size());
-    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-    for (std::uint32_t j : indices) {
-        const Eigen::Vector3d d = points[j] - mean;
-        C += d * d.transpose();
-    }
-    C /= static_cast<double>(indices.size());
-    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                  C, Eigen::EigenvaluesOnly)
-                                  .eigenvalues();  // ascending
+    const Eigen::Vector3d l =
+        geometry::PrincipalVariances(geometry::CentredCovariance(points, indices));  // ascending
     if (!(l(0) <= max_planar_ratio * (l(1) + l(2)))) return -1.0;
     return std::sqrt(std::max(0.0, l(0)));
 }

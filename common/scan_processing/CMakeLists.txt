@@ -1,7 +1,7 @@
 ariadne_add_library(scan_processing
   SOURCES
     ScanProcessingConfig.cpp
-    PointMoments.cpp
+    PlaneFit.cpp
     SliceProfile.cpp
     SliceLineDetector.cpp
     SurfaceMerger.cpp

@@ -38,9 +38,9 @@ std::vector<Candidate> FloorCandidates(const std::vector<MergedSurface>& surface
 
 // The floor is often split by furniture standing on it: every candidate coplanar with the best
 // supported one joins it. Returns the joint moments; `members` receives the surfaces.
-PointMoments GatherFloor(const std::vector<MergedSurface>& surfaces,
-                         const std::vector<Candidate>& candidates, const LevellingConfig& config,
-                         std::vector<int>& members) {
+geometry::PointMoments GatherFloor(const std::vector<MergedSurface>& surfaces,
+                                   const std::vector<Candidate>& candidates,
+                                   const LevellingConfig& config, std::vector<int>& members) {
     const Candidate* seed = &candidates.front();
     for (const Candidate& cand : candidates) {
         if (surfaces[static_cast<std::size_t>(cand.surface)].moments.count >
@@ -48,7 +48,7 @@ PointMoments GatherFloor(const std::vector<MergedSurface>& surfaces,
             seed = &cand;
         }
     }
-    PointMoments joined;
+    geometry::PointMoments joined;
     const double cos_angle = std::cos(geometry::DegToRad(config.consistency_angle_deg));
     for (const Candidate& cand : candidates) {
         const bool parallel = cand.fit.normal.dot(seed->fit.normal) >= cos_angle;
@@ -83,7 +83,7 @@ FloorEstimate EstimateFloor(const std::vector<MergedSurface>& surfaces,
                      std::to_string(config.search_band_m) + " m of z = 0";
         return floor;
     }
-    const PointMoments joined = GatherFloor(surfaces, candidates, config, floor.surfaces);
+    const geometry::PointMoments joined = GatherFloor(surfaces, candidates, config, floor.surfaces);
     PlaneFit fit = FitPlane(joined);
     if (fit.normal.z() < 0.0) {
         fit.normal = -fit.normal;

@@ -22,9 +22,9 @@ void Level(const Eigen::Isometry3d& T, std::vector<SliceLine>& lines,
     for (SliceLine& line : lines) {
         line.start = T * line.start;
         line.end = T * line.end;
-        line.moments = TransformMoments(T, line.moments);
+        line.moments = geometry::TransformMoments(T, line.moments);
     }
-    for (MergedSurface& s : surfaces) s.moments = TransformMoments(T, s.moments);
+    for (MergedSurface& s : surfaces) s.moments = geometry::TransformMoments(T, s.moments);
 }
 
 }  // namespace

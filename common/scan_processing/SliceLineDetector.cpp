@@ -1,10 +1,10 @@
 #include "scan_processing/SliceLineDetector.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
 #include "geometry/Angles.hpp"
+#include "geometry/PrincipalAxes.hpp"
 
 namespace ariadne::scan_processing {
 namespace {
@@ -19,14 +19,12 @@ double DistanceToLine(const Line3& line, const Eigen::Vector3d& p) {
 }
 
 // Total least squares line through the points behind the moments.
-Line3 FitLine(const PointMoments& moments) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(moments.Covariance());
-    return {moments.Mean(), solver.eigenvectors().col(2).normalized()};
+Line3 FitLine(const geometry::PointMoments& moments) {
+    return {moments.Mean(), geometry::PrincipalAxesOf(moments).axes.col(2).normalized()};
 }
 
-PointMoments MomentsOf(const SliceProfile& profile, int first, int last) {
-    PointMoments moments;
+geometry::PointMoments MomentsOf(const SliceProfile& profile, int first, int last) {
+    geometry::PointMoments moments;
     for (int i = first; i <= last; ++i)
         moments.Add(profile.points[static_cast<std::size_t>(i)].p_robot);
     return moments;

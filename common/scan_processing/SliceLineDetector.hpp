@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "scan_processing/PointMoments.hpp"
+#include "scan_processing/PlaneFit.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
 #include "scan_processing/SliceProfile.hpp"
 
@@ -21,7 +21,7 @@ struct SliceLine {
     Eigen::Vector3d end = Eigen::Vector3d::Zero();    ///< last point projected onto the line, m
     double rms_m = 0.0;                               ///< RMS distance of its points to the line
     double max_range_m = 0.0;                         ///< farthest return on the line, m
-    PointMoments moments;                             ///< of its points, for plane fits
+    geometry::PointMoments moments;                   ///< of its points, for plane fits
     int surface = -1;                                 ///< surface it was merged into, -1: none
 
     double Length() const { return (end - start).norm(); }

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scan_processing/PointMoments.hpp"
+#include "scan_processing/PlaneFit.hpp"
 #include "scan_processing/SliceLineDetector.hpp"
 #include "scan_processing/SurfaceMerger.hpp"
 
@@ -40,9 +40,9 @@ struct Surface {
     int last_slice = 0;      ///< highest slice index of its lines
     std::vector<int> lines;  ///< indices of its lines
     std::vector<Eigen::Vector3d>
-        outline;           ///< convex hull of its line endpoints, counter-clockwise about normal
-    int wall_group = -1;   ///< coplanar vertical group it belongs to, -1: none
-    PointMoments moments;  ///< of its points
+        outline;          ///< convex hull of its line endpoints, counter-clockwise about normal
+    int wall_group = -1;  ///< coplanar vertical group it belongs to, -1: none
+    geometry::PointMoments moments;  ///< of its points
 };
 
 /// True when the surface's normal lies within tolerance_deg of the vertical (horizontal patch).

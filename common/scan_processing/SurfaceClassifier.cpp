@@ -27,7 +27,7 @@ bool Coplanar(const Surface& a, const Surface& b, const ClassificationConfig& c)
 WallGroup DescribeGroup(const std::vector<Surface>& surfaces, std::vector<int> members) {
     WallGroup g;
     g.surfaces = std::move(members);
-    PointMoments joined;
+    geometry::PointMoments joined;
     for (int i : g.surfaces) joined.Add(surfaces[static_cast<std::size_t>(i)].moments);
     const PlaneFit fit = FitPlane(joined);
     const Eigen::Vector3d reference = surfaces[static_cast<std::size_t>(g.surfaces.front())].normal;
@@ -100,7 +100,7 @@ void ApplyWallRules(WallGroup& g, const ClassificationResult& r, const FieldOfVi
 std::optional<WallGroup> VerticalPlaneGroup(const std::vector<Eigen::Vector3d>& points,
                                             int last_slice, double max_rms_m,
                                             const ClassificationConfig& c) {
-    PointMoments moments;
+    geometry::PointMoments moments;
     for (const auto& p : points) moments.Add(p);
     const PlaneFit fit = FitPlane(moments);
     if (!fit.valid || fit.rms_m > max_rms_m ||

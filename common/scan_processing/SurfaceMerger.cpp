@@ -85,7 +85,7 @@ bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice
     if (!std::isfinite(gap_m)) return false;
     // 2. Coplanarity: the merged fit stays tight and the new line lies on it, and on the
     // surface's own plane once it has one (so the plane cannot swing to take in a line behind).
-    PointMoments joined = track.moments;
+    geometry::PointMoments joined = track.moments;
     joined.Add(line.moments);
     const PlaneFit fit = FitPlane(joined);
     const double bound = RmsBound(line.max_range_m);
@@ -114,7 +114,7 @@ bool SurfaceMerger::Matches(const SliceLine& line, const Track& track, int slice
 }
 
 bool SurfaceMerger::CanJoin(const Track& a, const Track& b, double range_m) const {
-    PointMoments joined = a.moments;
+    geometry::PointMoments joined = a.moments;
     joined.Add(b.moments);
     const PlaneFit fit = FitPlane(joined);
     const double bound = RmsBound(range_m);

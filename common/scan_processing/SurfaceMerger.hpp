@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "scan_processing/PointMoments.hpp"
+#include "scan_processing/PlaneFit.hpp"
 #include "scan_processing/ScanProcessingConfig.hpp"
 #include "scan_processing/SliceLineDetector.hpp"
 
@@ -11,8 +11,8 @@ namespace ariadne::scan_processing {
 
 /// A planar patch before classification: the lines merged into it and their joint moments.
 struct MergedSurface {
-    PointMoments moments;    ///< of every point of its lines
-    std::vector<int> lines;  ///< indices into SurfaceMergeResult::lines, in slice order
+    geometry::PointMoments moments;  ///< of every point of its lines
+    std::vector<int> lines;          ///< indices into SurfaceMergeResult::lines, in slice order
 };
 
 /// What the merger hands on once a scan is complete.
@@ -39,7 +39,7 @@ class SurfaceMerger {
 
   private:
     struct Track {
-        PointMoments moments;
+        geometry::PointMoments moments;
         std::vector<int> lines;
         std::vector<int> ref_lines;  // lines of the latest slice before the current one
         std::vector<int> new_lines;  // lines of the current slice
