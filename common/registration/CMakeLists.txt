@@ -16,6 +16,10 @@ ariadne_add_library(registration
     GuessUncertainty.cpp
     PoseRecovery.cpp
     EveryNth.cpp
+    detail/IcpKernel.cpp
+    detail/IcpAssociation.cpp
+    detail/AssociationCycle.cpp
+    detail/IcpPhases.cpp
     Icp.cpp
     RegisterPair.cpp
     VoxelHashMap.cpp
