@@ -1,7 +1,8 @@
 # ariadne-mapper: the offboard PC's component. A thin adapter around mission::Explorer: the DDS
 # side (MapperNode), the cycle (MapperMission, as mission::RunSimulatedMission runs it in one
 # process) and the outgoing messages (MapperConversions).
-add_executable(ariadne-mapper main.cpp MapperNode.cpp MapperMission.cpp MapperConversions.cpp)
+add_executable(ariadne-mapper main.cpp MapperNode.cpp MapperNodeWaits.cpp MapperNodeRequests.cpp
+               PoseLog.cpp MapperMission.cpp MapperConversions.cpp)
 target_include_directories(ariadne-mapper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ariadne-mapper PRIVATE ariadne::mission ariadne::conversions ariadne::dds
                       CLI11::CLI11 spdlog::spdlog)

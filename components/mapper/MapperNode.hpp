@@ -19,6 +19,7 @@
 #include "dds/Writer.hpp"
 #include "geometry/Pose2.hpp"
 #include "mission/MissionRecord.hpp"
+#include "PoseLog.hpp"
 
 namespace ariadne::components::mapper {
 
@@ -52,12 +53,6 @@ struct ScanOutcome {
 struct GoalOutcome {
     std::optional<control::GoalStatus> status;
     std::string failure;
-};
-
-/// True distance and absolute rotation of the robot between two sim times (ground truth), m/rad.
-struct TrueMotion {
-    double path_length_m = 0.0;
-    double rotation_rad = 0.0;
 };
 
 /// The mapper's DDS side: writers of scan requests, goals, stops, pose corrections, map, plan
@@ -121,10 +116,6 @@ class MapperNode {
         bool ever_alive = false;
         std::optional<std::chrono::steady_clock::time_point> lost_since;
     };
-    struct TruthSample {
-        double stamp_s;
-        geometry::Pose2 T_world_robot;
-    };
 
     void OnLiveliness(Liveness& l, const dds::LivelinessChange& change);
     std::string LostLocked(std::size_t sensor_writers, std::size_t motor_writers) const;
@@ -138,9 +129,8 @@ class MapperNode {
     /// failure (interrupted, a component lost beyond reconnect_s) or "timeout". An outage is
     /// ridden out (RideOutLoss), then on_resume runs and the timeout starts again. Without
     /// watch_faults only the timeout ends the wait (used to see a goal end after a stop).
-    template <class Done>
-    std::string WaitUntil(Done done, double timeout_s, bool watch_faults = true,
-                          const std::function<void()>& on_resume = {});
+    std::string WaitUntil(const std::function<bool()>& done, double timeout_s,
+                          bool watch_faults = true, const std::function<void()>& on_resume = {});
 
     MapperTimeouts timeouts_;
     std::uint64_t next_request_id_;
@@ -153,8 +143,7 @@ class MapperNode {
     std::deque<conversions::ScanMessage> scans_;
     std::vector<idl::ScanStatus> scan_statuses_;
     std::vector<control::GoalStatus> goal_statuses_;
-    std::vector<TruthSample> truth_;
-    std::vector<conversions::OdometrySample> odometry_;
+    PoseLog poses_;  ///< ground truth and odometry, for the report
     Liveness sensor_{"ariadne-sensor", "ariadne/scan_status", 0, false, std::nullopt};
     Liveness motor_{"ariadne-motor", "ariadne/motion_status", 0, false, std::nullopt};
     bool sensor_matched_ = false, motor_matched_ = false;
