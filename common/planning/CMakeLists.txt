@@ -10,6 +10,7 @@ ariadne_add_library(planning
     RobotFootprint.cpp
     Router.cpp
     RouterPasses.cpp
+    RouterRaster.cpp
     SliceModel.cpp
     ViewSelection.cpp
     ApproachView.cpp

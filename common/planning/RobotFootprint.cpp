@@ -71,10 +71,9 @@ std::optional<Eigen::Vector2d> NearestOnSegment(const Eigen::Vector2d& p, const 
 
 }  // namespace
 
-std::optional<NearestObstacle> NearestObstacleWithin(const Eigen::Vector2d& p, double max_m,
-                                                     const EdgeGrid& grid,
-                                                     const std::vector<geometry::OrientedBox>& boxes,
-                                                     const std::optional<HalfPlane>& side) {
+std::optional<NearestObstacle> NearestObstacleWithin(
+    const Eigen::Vector2d& p, double max_m, const EdgeGrid& grid,
+    const std::vector<geometry::OrientedBox>& boxes, const std::optional<HalfPlane>& side) {
     std::optional<NearestObstacle> best;
     const auto offer = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
         const std::optional<Eigen::Vector2d> q = NearestOnSegment(p, a, b, side);

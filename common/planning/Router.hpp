@@ -35,7 +35,8 @@ struct Route {
 /// obstacles than the raw route did, checked exactly against the edges where the raster is in
 /// doubt. With RouterConfig::door_passes, each narrow run of the route (no room to turn on the
 /// spot) is replaced by a straight pass along the passage's centre line between two points with
-/// room to turn, where one can be placed (docs/algorithms.md, "Passes"). Keeps a pointer to the grid, which must outlive the field; one thread.
+/// room to turn, where one can be placed (docs/algorithms.md, "Passes"). Keeps a pointer to the
+/// grid, which must outlive the field; one thread.
 class RouteField {
   public:
     /// The raster covers the map within `window` (map frame; default and upper bound: the square
@@ -64,6 +65,9 @@ class RouteField {
   private:
     int CellOf(const Eigen::Vector2d& p) const;  // -1 outside the raster
     Eigen::Vector2d CenterOf(int cell) const;
+    // Obstacles and raster (RouterRaster.cpp).
+    void SetObstacles(const std::vector<geometry::OrientedBox>& boxes,
+                      const std::vector<std::vector<Eigen::Vector2d>>& outlines);
     void BuildPassable(const std::vector<geometry::LabeledPolygon>& polygons);
     void MarkStartRegion(const Eigen::Vector2d& start_m);
     int TargetCell(const Eigen::Vector2d& goal_m) const;
@@ -94,6 +98,10 @@ class RouteField {
     bool DiscFree(const Eigen::Vector2d& p, double radius_m) const;
     std::optional<NearestObstacle> Nearest(const Eigen::Vector2d& p, double max_m,
                                            const std::optional<HalfPlane>& side = {}) const;
+
+    // How far the true distance to an obstacle may differ from the raster's: a drawn line's
+    // pixels lie within about 1.12 px of every point of the line.
+    static constexpr double kSlackPx = 1.25;
 
     RobotShapeConfig robot_;
     RouterConfig config_;

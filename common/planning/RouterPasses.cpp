@@ -11,10 +11,12 @@
 namespace ariadne::planning {
 namespace {
 
-constexpr double kEndStepM = 0.05;  // step along the centre line for entry and exit, m
+constexpr double kEndStepM = 0.05;        // step along the centre line for entry and exit, m
 constexpr std::size_t kMaxPassTries = 4;  // narrow points of one run tried for a pass
-constexpr std::size_t kMinimumCells = 3;  // a local clearance minimum: over this many cells either side
-constexpr std::size_t kDirectionCells = 5;  // the route's direction at a cell: this many either side
+constexpr std::size_t kMinimumCells =
+    3;  // a local clearance minimum: over this many cells either side
+constexpr std::size_t kDirectionCells =
+    5;  // the route's direction at a cell: this many either side
 
 // The raw index in [lo, hi] whose cell centre is nearest to p.
 template <typename CenterFn>
@@ -99,8 +101,9 @@ std::optional<RouteField::Pass> RouteField::PassAt(const std::vector<int>& cells
         normal = span.normalized();
     }
     const std::size_t last = cells.size() - 1;
-    const Eigen::Vector2d route_dir = CenterOf(cells[std::min(last, k + kDirectionCells)]) -
-                                      CenterOf(cells[k >= kDirectionCells ? k - kDirectionCells : 0]);
+    const Eigen::Vector2d route_dir =
+        CenterOf(cells[std::min(last, k + kDirectionCells)]) -
+        CenterOf(cells[k >= kDirectionCells ? k - kDirectionCells : 0]);
     Eigen::Vector2d along(-normal.y(), normal.x());
     if (along.dot(route_dir) < 0.0) along = -along;
     const auto entry = PassEnd(centre, -along);

@@ -1,10 +1,9 @@
-#include "planning/RobotFootprint.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "PlanningFixtures.hpp"
+#include "planning/RobotFootprint.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -63,9 +62,9 @@ TEST(NearestObstacle, NoneBeyondTheSearchRadius) {
     ASSERT_TRUE(near.has_value());
     EXPECT_NEAR(near->distance_m, 0.7, 1e-12);
     // Only the points above y = 0.1 count: the segment has none.
-    EXPECT_FALSE(NearestObstacleWithin({0.5, 0.7}, 5.0, grid, {},
-                                       HalfPlane{{0.0, 0.1}, {0.0, -1.0}})
-                     .has_value());
+    EXPECT_FALSE(
+        NearestObstacleWithin({0.5, 0.7}, 5.0, grid, {}, HalfPlane{{0.0, 0.1}, {0.0, -1.0}})
+            .has_value());
 }
 
 }  // namespace

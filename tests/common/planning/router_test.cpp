@@ -196,9 +196,18 @@ struct DoorScene {
     geometry::LabeledPolygon Polygon() const {
         const double y0 = door_y_m - 0.5 * door_m, y1 = door_y_m + 0.5 * door_m, x1 = 5.0 + wall_m;
         std::vector<Eigen::Vector2d> v;
-        for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{
-                 {0, 0}, {5, 0}, {5, y0}, {x1, y0}, {x1, 0}, {x1 + 5, 0}, {x1 + 5, 5}, {x1, 5},
-                 {x1, y1}, {5, y1}, {5, 5}, {0, 5}}) {
+        for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{{0, 0},
+                                                                     {5, 0},
+                                                                     {5, y0},
+                                                                     {x1, y0},
+                                                                     {x1, 0},
+                                                                     {x1 + 5, 0},
+                                                                     {x1 + 5, 5},
+                                                                     {x1, 5},
+                                                                     {x1, y1},
+                                                                     {5, y1},
+                                                                     {5, 5},
+                                                                     {0, 5}}) {
             v.push_back(ToMap(p));
         }
         return {test::MakeRing(v), {}};
@@ -206,8 +215,9 @@ struct DoorScene {
 };
 
 // The leg that crosses the wall's middle, in the scene's local frame; nullopt when none does.
-std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> DoorLeg(
-    const DoorScene& door, const Eigen::Vector2d& start, const Route& route) {
+std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> DoorLeg(const DoorScene& door,
+                                                                   const Eigen::Vector2d& start,
+                                                                   const Route& route) {
     const double mid = 5.0 + 0.5 * door.wall_m;
     Eigen::Vector2d a = door.ToLocal(start);
     for (const auto& w : route.waypoints_m) {
@@ -229,7 +239,8 @@ TEST(Router, ANarrowDoorIsCrossedSquareAndCentredFromPointsWithRoomToTurn) {
         yaw(-3.14159, 3.14159), shift(-20.0, 20.0), inside(1.0, 4.0);
     int crossings = 0, square_without_passes = 0;
     for (int trial = 0; trial < 40; ++trial) {
-        const DoorScene door{width(rng), door_y(rng), wall(rng), yaw(rng), {shift(rng), shift(rng)}};
+        const DoorScene door{
+            width(rng), door_y(rng), wall(rng), yaw(rng), {shift(rng), shift(rng)}};
         const Scene scene(door.Polygon());
         const Eigen::Vector2d start = door.ToMap({inside(rng), inside(rng)});
         const Eigen::Vector2d goal = door.ToMap({5.0 + door.wall_m + inside(rng), inside(rng)});
