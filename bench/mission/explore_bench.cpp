@@ -6,6 +6,7 @@
 //                       [--stop-before 0|1] [--door-passes 0|1]  (stop_over.before_a_leg,
 //                       planning.router.door_passes) [--map-unregistered 0|1]
 //                       [--router-outlines 0|1]  (MissionConfig::router_object_outlines)
+//                       [--compete 0|1]  (planning.approach.compete_with_views)
 //                       [--cycle-window N] [--recovery 0|1]  (registration: IcpConfig, PoseRecovery)
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
     int door_passes = mission_defaults.planning.router.door_passes ? 1 : 0;
     int map_unregistered = mission_defaults.map_unregistered_scans ? 1 : 0;
     int router_outlines = mission_defaults.router_object_outlines ? 1 : 0;
+    int compete = defaults.approach.compete_with_views ? 1 : 0;
     int cycle_window = mission_defaults.registration.icp.cycle_window;
     int recovery = mission_defaults.registration.recovery.enabled ? 1 : 0;
     int see_through = mission_defaults.return_obstacles.forget_seen_through ? 1 : 0;
@@ -120,6 +122,7 @@ int main(int argc, char** argv) {
         else if (key == "--door-passes") door_passes = std::atoi(value.c_str());
         else if (key == "--map-unregistered") map_unregistered = std::atoi(value.c_str());
         else if (key == "--router-outlines") router_outlines = std::atoi(value.c_str());
+        else if (key == "--compete") compete = std::atoi(value.c_str());
         else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
         else if (key == "--recovery") recovery = std::atoi(value.c_str());
         else if (key == "--see-through") see_through = std::atoi(value.c_str());
@@ -167,6 +170,7 @@ int main(int argc, char** argv) {
                 config.mission.planning.router.door_passes = door_passes != 0;
                 config.mission.map_unregistered_scans = map_unregistered != 0;
                 config.mission.router_object_outlines = router_outlines != 0;
+                config.mission.planning.approach.compete_with_views = compete != 0;
                 config.mission.registration.icp.cycle_window = cycle_window;
                 config.mission.registration.recovery.enabled = recovery != 0;
                 config.mission.return_obstacles.forget_seen_through = see_through != 0;

@@ -45,7 +45,7 @@ class Approach {
     Approach(SlicePlan& plan, SliceModel& model,
              const std::vector<geometry::OrientedBox>& obstacles, const geometry::Pose2& robot,
              const PlanningConfig& config, const ReachabilityCheck& check,
-             const std::vector<Eigen::Vector2d>& scans_m)
+             const std::vector<Eigen::Vector2d>& scans_m, std::optional<double> min_target_score)
         : plan_(plan),
           model_(model),
           obstacles_(obstacles),
@@ -53,6 +53,7 @@ class Approach {
           config_(config),
           check_(check),
           scans_m_(scans_m),
+          min_target_score_(min_target_score),
           min_overlap_(static_cast<int>(
               std::ceil(config.min_overlap_fraction * model.Rater().Fan().window_rays - 1e-9))) {}
 
@@ -73,10 +74,11 @@ class Approach {
     const PlanningConfig& config_;
     const ReachabilityCheck& check_;
     const std::vector<Eigen::Vector2d>& scans_m_;
+    const std::optional<double> min_target_score_;
     const int min_overlap_;
     std::optional<RouteField> field_;
     std::size_t checks_ = 0;
-    std::size_t no_route_ = 0, no_position_ = 0, unreachable_ = 0;
+    std::size_t no_route_ = 0, no_position_ = 0, unreachable_ = 0, outscored_ = 0;
     std::vector<Eigen::Vector2d> waypoints_;  // of the view found
     std::string first_no_route_;              // the router's reason for the first target
     std::string first_unreachable_;           // the check's reason for the first refusal
@@ -201,6 +203,17 @@ bool Approach::TryTarget(std::size_t target) {
         ++no_route_;
         return false;
     }
+    if (min_target_score_) {  // the target's score along its route must beat the chosen view's
+        const Candidate& t = plan_.candidates[target];
+        const std::vector<Eigen::Vector2d> via(polyline.begin() + 1, polyline.end() - 1);
+        const double score = Score(t.gain_rays, PolylineLength(robot_, via, t.T_map_view),
+                                   TurnDriveTurnRotation(robot_, via, t.T_map_view),
+                                   config_.score);
+        if (!(score > *min_target_score_)) {
+            ++outscored_;
+            return false;
+        }
+    }
     const std::vector<RoutePoint> positions = Positions(polyline);
     std::size_t tried = 0;
     // A position on segment s is reached through the route's waypoints 1..s, each heading to
@@ -236,7 +249,12 @@ bool Approach::TryTarget(std::size_t target) {
 }
 
 bool Approach::Run() {
-    const std::vector<std::size_t> targets = Targets(plan_, robot_, config_);
+    std::vector<std::size_t> targets = Targets(plan_, robot_, config_);
+    if (min_target_score_) {  // a bound below the chosen view's score cannot beat it
+        std::erase_if(targets, [&](std::size_t t) {
+            return !(plan_.candidates[t].bound_score > *min_target_score_);
+        });
+    }
     for (const std::size_t target : targets) {
         if (!TryTarget(target)) continue;
         plan_.chosen = plan_.candidates.size() - 1;
@@ -248,6 +266,8 @@ bool Approach::Run() {
     plan_.reason +=
         "; approach: " + std::to_string(targets.size()) + " views beyond the step limit tried, " +
         std::to_string(no_route_) + " without route" +
+        (min_target_score_ ? ", " + std::to_string(outscored_) + " outscored along their route"
+                           : std::string()) +
         (first_no_route_.empty() ? "" : " (" + first_no_route_ + ")") + ", " +
         std::to_string(no_position_) + " without a registrable position on the way, " +
         std::to_string(unreachable_) + " not reachable (" + std::to_string(checks_) + " checks" +
@@ -267,9 +287,12 @@ bool PlanApproachView(SlicePlan& plan, SliceModel& model,
                       const std::vector<geometry::OrientedBox>& obstacles,
                       const geometry::Pose2& T_map_robot, const PlanningConfig& config,
                       const ReachabilityCheck& check,
-                      const std::vector<Eigen::Vector2d>& scan_positions_m) {
+                      const std::vector<Eigen::Vector2d>& scan_positions_m,
+                      std::optional<double> min_target_score) {
     if (!config.approach.enabled || scan_positions_m.empty()) return false;
-    return Approach(plan, model, obstacles, T_map_robot, config, check, scan_positions_m).Run();
+    return Approach(plan, model, obstacles, T_map_robot, config, check, scan_positions_m,
+                    min_target_score)
+        .Run();
 }
 
 }  // namespace ariadne::planning

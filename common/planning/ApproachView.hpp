@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "geometry/OrientedBox.hpp"
@@ -27,10 +28,14 @@ double DistanceToNearest(const Eigen::Vector2d& p, const std::vector<Eigen::Vect
 /// route to it is checked with `check`. The first position that passes is appended to
 /// plan.candidates as kChosen with approach = true, and plan.chosen, plan.waypoints_m and
 /// plan.approach_target are set; false (plan.reason extended by why) when none passes.
+/// With min_target_score (approach.compete_with_views: the score of the reachable view chosen),
+/// a target counts only if its own score along its route, V exp(-c1 d) exp(-c2 rotation) with
+/// d and the rotation those of the routed polyline, is higher.
 bool PlanApproachView(SlicePlan& plan, SliceModel& model,
                       const std::vector<geometry::OrientedBox>& obstacles,
                       const geometry::Pose2& T_map_robot, const PlanningConfig& config,
                       const ReachabilityCheck& check,
-                      const std::vector<Eigen::Vector2d>& scan_positions_m);
+                      const std::vector<Eigen::Vector2d>& scan_positions_m,
+                      std::optional<double> min_target_score = std::nullopt);
 
 }  // namespace ariadne::planning

@@ -74,6 +74,12 @@ struct ApproachConfig {
     /// would not bring the next scan's step limit closer to the target. m
     double min_progress_m = 1.0;
     std::size_t max_checks = 60;  ///< calls of the reachability check for approach views
+    /// Targets beyond the step limit compete with the reachable views by score: a target whose
+    /// V exp(-c1 d) exp(-c2 rotation) along its route beats the chosen view's score is
+    /// approached instead (the paper's choice, which has no step limit); false: approach
+    /// views only when no reachable view sees unseen edges. Off: on office_floor's 40 seeds it
+    /// did not help (94.5 -> 94.3 % mean, the lowest run 78.1 -> 70.7 %; docs/mission.md).
+    bool compete_with_views = false;
 };
 
 /// Unseen edges that views failed to resolve (beyond the paper; UnresolvedTargets): a point

@@ -193,6 +193,19 @@ SlicePlan PlanSlice(SliceModel& model, const std::vector<geometry::OrientedBox>&
     } else {
         plan.status = PlanStatus::kOk;
         plan.reason = "view " + std::to_string(*plan.chosen) + " chosen";
+        if (config.approach.compete_with_views) {
+            SlicePlan trial = plan;
+            if (PlanApproachView(trial, model, obstacles, T_map_robot, config, check,
+                                 scan_positions_m, plan.candidates[*plan.chosen].score)) {
+                trial.candidates[*plan.chosen].status = CandidateStatus::kReachable;
+                trial.candidates[*plan.chosen].reason = "reachable, but outscored by the target "
+                                                        "of an approach view along its route";
+                plan = std::move(trial);
+                ApproachChosen(plan);
+            } else {
+                plan.reachability_checks = trial.reachability_checks;
+            }
+        }
     }
     plan.times.selection_ms = MsSince(start);
     return plan;

@@ -6,6 +6,8 @@
 #include "planning/ApproachView.hpp"
 #include "planning/CandidateSampler.hpp"
 #include "planning/NextBestView.hpp"
+#include "planning/Router.hpp"
+#include "planning/ViewScore.hpp"
 
 namespace ariadne::planning {
 namespace {
@@ -111,6 +113,59 @@ TEST(ApproachView, AWaypointLegThatIsNotFreeMovesTheApproachViewBeforeIt) {
     EXPECT_LT(plan.T_map_view.y_m, 4.0);  // in the east corridor, before the bend
     EXPECT_GE(plan.T_map_view.x_m, 8.0 - 1e-9);  // at least min_progress_m along
     EXPECT_GT(refused, 0);
+}
+
+// The room of RoomAndBentCorridor with a 0.2 m unseen gap in its west wall as well: the gap is
+// a reachable view's small gain, the corridor's end a large one beyond the step limit. Without
+// competition the robot turns to the gap; with it, the end's score along its route is compared
+// with the gap view's, and the higher wins: where the plan approaches, the target's score,
+// recomputed from its route, beats the gap view's; where it does not, the gap view stays.
+TEST(ApproachView, ATargetBeyondTheStepLimitCompetesWithTheReachableViewsByScore) {
+    geometry::LabeledPolygon map;
+    map.outer = test::MakeRing({{0, 0}, {6, 0}, {6, 2}, {12, 2}, {12, 12}, {10, 12}, {10, 4},
+                                {6, 4}, {6, 6}, {0, 6}, {0, 3.1}, {0, 2.9}});
+    map.outer.labels[4] = EdgeLabel::kUnseen;   // the corridor's end
+    map.outer.labels[10] = EdgeLabel::kUnseen;  // the gap (0, 3.1) -> (0, 2.9)
+    int approached = 0, local = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        PlanningInput input = test::OneSlice({map}, {3.0, 3.0, 0.0});
+        input.scan_positions_m = {{3.0, 3.0}};
+        const auto check = test::StraightSegmentCheck::For(input);
+        PlanningConfig config;
+        config.seed = seed;
+        config.approach.compete_with_views = false;
+        const NextBestViewPlan alone = PlanNextBestView(input, config, check);
+        ASSERT_TRUE(alone.has_view) << alone.reason;
+        EXPECT_FALSE(alone.approach) << "seed " << seed << ": " << alone.reason;
+        EXPECT_LT(alone.T_map_view.x_m, 6.0) << "a view of the gap, in the room";
+        config.approach.compete_with_views = true;
+        const NextBestViewPlan competing = PlanNextBestView(input, config, check);
+        ASSERT_TRUE(competing.has_view) << competing.reason;
+        const SlicePlan& slice = competing.slices.front();
+        if (competing.approach) {
+            ++approached;
+            ASSERT_TRUE(slice.approach_target.has_value());
+            const Candidate& target = slice.candidates[*slice.approach_target];
+            // The target's own route, as the planner's router finds it.
+            const EdgeGrid grid(SliceEdges({map}));
+            RouteField field({map}, grid, {}, input.T_map_robot.Translation(), config.robot,
+                             config.router);
+            const Route route = field.RouteTo(target.T_map_view.Translation());
+            ASSERT_TRUE(route.found) << route.reason;
+            const std::vector<Eigen::Vector2d> via(route.waypoints_m.begin(),
+                                                   route.waypoints_m.end() - 1);
+            const double target_score =
+                Score(target.gain_rays, PolylineLength(input.T_map_robot, via, target.T_map_view),
+                      TurnDriveTurnRotation(input.T_map_robot, via, target.T_map_view),
+                      config.score);
+            EXPECT_GT(target_score, alone.score) << "seed " << seed;
+            EXPECT_GT(competing.T_map_view.x_m, 6.0) << "on the way into the corridor";
+        } else {
+            ++local;
+            EXPECT_NEAR(competing.score, alone.score, 1e-9) << "seed " << seed;
+        }
+    }
+    EXPECT_GT(approached, 0) << "the corridor's end outscores the gap on some draws";
 }
 
 }  // namespace
