@@ -149,10 +149,12 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     const LabeledMap a = HallMap(edges, 1), b = HallMap(edges, 2);
     std::vector<geometry::LabeledPolygon> inputs = a.polygons();
     inputs.insert(inputs.end(), b.polygons().begin(), b.polygons().end());
+    UnionConfig config;
+    config.direct_intersections = state.range(1) != 0;  // /1: pieces without Clipper where they can
     UnionResult r;
     ARIADNE_INSTRUMENT_START();
     for (auto _ : state) {
-        r = LabeledUnion(inputs, UnionConfig{});
+        r = LabeledUnion(inputs, config);
         benchmark::DoNotOptimize(r);
     }
     ARIADNE_INSTRUMENT_STOP();
@@ -175,12 +177,13 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["unseen_m"] = r.unseen_length_m;
     state.counters["turned"] = r.sweep_turned;
     state.counters["pieces_clipped"] = static_cast<double>(r.pieces_clipped);
+    state.counters["pieces_direct"] = static_cast<double>(r.pieces_direct);
     std::size_t holes_out = 0;
     for (const auto& p : r.polygons) holes_out += p.holes.size();
     state.counters["holes_out"] = static_cast<double>(holes_out);
     state.counters["slivers"] = static_cast<double>(r.slivers_removed);
 }
-BENCHMARK(BM_UnionOfTwoMaps)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UnionOfTwoMaps)->Args({10000, 1})->Args({10000, 0})->Unit(benchmark::kMillisecond);
 
 /// The floor under BM_UnionOfTwoMaps: Clipper's own Vatti sweep over every ring of the same
 /// inputs (integer conversion included, no labels, no local holes, no cleaning).

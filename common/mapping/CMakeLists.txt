@@ -12,6 +12,7 @@ ariadne_add_library(mapping
     EdgeIndex.cpp
     LabelRecovery.cpp
     HolePieces.cpp
+    RingIntersection.cpp
     BoxClip.cpp
     UnionAssembler.cpp
     LabeledUnion.cpp

@@ -8,6 +8,7 @@
 #include "mapping/BoxClip.hpp"
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/HolePieces.hpp"
+#include "mapping/RingIntersection.hpp"
 #include "mapping/UnionAssembler.hpp"
 
 namespace ariadne::mapping {
@@ -146,6 +147,7 @@ class GridRings {
             first_hole_.push_back(first_hole_.back() + p.holes.size());
         }
         holes_.resize(first_hole_.back());
+        direct_.resize(first_hole_.back());
     }
 
     const BoxClipPath& Outer(std::size_t p) const { return outers_[p]; }
@@ -156,12 +158,20 @@ class GridRings {
         return *c;
     }
 
+    /// The hole prepared for direct intersections.
+    const IntersectionRing& Direct(const HoleRef& r) {
+        std::optional<IntersectionRing>& c = direct_[first_hole_[r.polygon] + r.hole];
+        if (!c) c.emplace(Hole(r).path());
+        return *c;
+    }
+
   private:
     const std::vector<LabeledPolygon>& polygons_;
     double scale_;
     std::vector<std::size_t> first_hole_;  ///< flat index of each polygon's first hole
     std::vector<BoxClipPath> outers_;
     std::vector<std::optional<BoxClipPath>> holes_;
+    std::vector<std::optional<IntersectionRing>> direct_;
 };
 
 /// One clipped piece: the hole minus its clip rings, or its overlap with the holes of the one later
@@ -182,6 +192,32 @@ bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyT
         return Execute(cl::ctIntersection, {own}, clip, tree);
     for (std::size_t i = 0; i < piece.box_stand_ins; ++i) clip.push_back(BoxPath(box));
     return Execute(cl::ctDifference, {own}, clip, tree);
+}
+
+/// Repeated vertices across the rings: pieces that touch, which the direct way leaves to Clipper.
+bool HasRepeatedVertex(const cl::Paths& paths) {
+    cl::Path all;
+    for (const cl::Path& path : paths) all.insert(all.end(), path.begin(), path.end());
+    std::sort(all.begin(), all.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
+        return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+    });
+    return std::adjacent_find(all.begin(), all.end()) != all.end();
+}
+
+/// A piece that is the hole's overlap with the holes of one later polygon, computed without
+/// Clipper: the union of its overlaps with each of those holes, which are disjoint. nullopt when
+/// the piece is of another kind or some pair of rings is not in general position.
+std::optional<cl::Paths> DirectPiece(const HolePiece& piece, GridRings& rings) {
+    if (!piece.outers.empty() || piece.box_stand_ins != 1) return std::nullopt;
+    const IntersectionRing& own = rings.Direct(piece.hole);
+    cl::Paths out;
+    for (const HoleRef& r : piece.holes) {
+        std::optional<cl::Paths> part = IntersectRings(own, rings.Direct(r));
+        if (!part) return std::nullopt;
+        for (cl::Path& ring : *part) out.push_back(std::move(ring));
+    }
+    if (out.size() > 1 && HasRepeatedVertex(out)) return std::nullopt;
+    return out;
 }
 
 /// The union by hole pieces (docs/algorithms.md, "Hole pieces"): Clipper unites the outer rings
@@ -213,11 +249,18 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
         const LabeledRing& own = hole(piece.hole);
         if (piece.fate == PieceFate::kWhole) assembler.AddHole(ToPath(own.vertices, s), &own);
         if (piece.fate != PieceFate::kClipped) continue;
+        ++result.pieces_clipped;
+        if (config.direct_intersections) {
+            if (std::optional<cl::Paths> direct = DirectPiece(piece, rings)) {
+                for (cl::Path& ring : *direct) assembler.AddHole(std::move(ring), nullptr);
+                ++result.pieces_direct;
+                continue;
+            }
+        }
         cl::PolyTree piece_tree;
         result.strictly_simple_pass |= ClipPiece(piece, rings, s, piece_tree);
         CleanTree(piece_tree, config);
         assembler.AddPiece(piece_tree);
-        ++result.pieces_clipped;
     }
     assembler.PlaceHoles();
 }

@@ -18,7 +18,8 @@ struct UnionResult {
     std::size_t slivers_removed = 0;    ///< rings dropped as slivers or tiny islands
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
     std::size_t holes_unplaced = 0;     ///< hole pieces no result polygon held (never expected)
-    std::size_t pieces_clipped = 0;     ///< hole pieces Clipper computed (HolePieces.hpp)
+    std::size_t pieces_clipped = 0;     ///< hole pieces computed (HolePieces.hpp), both ways:
+    std::size_t pieces_direct = 0;      ///< of those, intersections computed without Clipper
     bool sweep_turned = false;          ///< the outer rings were swept turned by 90°
 };
 

@@ -474,6 +474,42 @@ TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnHallMaps) {
     }
 }
 
+/// Pieces computed directly (RingIntersection.hpp) give the union of pieces computed by Clipper:
+/// without cleaning everything agrees up to the rounding of crossings (ExpectSameUnion); with it
+/// the counts and the area, and the labels are no worse by brute force. With two maps most
+/// intersection pieces go the direct way; with three, pieces meet several later polygons.
+TEST(LabeledUnion, DirectIntersectionsGiveClipperPiecesOnHallMaps) {
+    std::mt19937 rng(43);
+    std::size_t direct_pieces = 0, pieces = 0;
+    for (int round = 0; round < 3; ++round) {
+        const auto maps = WideHallMaps(rng, 2 + round % 2);
+        for (UnionConfig c : {UnionConfig{}, Uncleaned()}) {
+            SCOPED_TRACE(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned");
+            const UnionResult direct = LabeledUnion(maps, c);
+            c.direct_intersections = false;
+            const UnionResult clipper = LabeledUnion(maps, c);
+            EXPECT_EQ(clipper.pieces_direct, 0u);
+            EXPECT_EQ(direct.pieces_clipped, clipper.pieces_clipped);
+            direct_pieces += direct.pieces_direct;
+            pieces += direct.pieces_clipped;
+            EXPECT_EQ(direct.holes_unplaced, 0u);
+            EXPECT_LE(test::MislabelledLength(direct, maps, c),
+                      test::MislabelledLength(clipper, maps, c));
+            if (c.clean_distance_m <= 0.0) {
+                ExpectSameUnion(direct, clipper, c);
+                continue;
+            }
+            ExpectValid(direct);
+            EXPECT_EQ(direct.polygons.size(), clipper.polygons.size());
+            EXPECT_EQ(HoleCount(direct), HoleCount(clipper));
+            EXPECT_EQ(direct.slivers_removed, clipper.slivers_removed);
+            const double perimeter = clipper.seen_length_m + clipper.unseen_length_m;
+            EXPECT_NEAR(direct.area_m2, clipper.area_m2, perimeter * 1e-4);
+        }
+    }
+    EXPECT_GT(direct_pieces, pieces / 2);
+}
+
 /// The same on random rounds of overlapping labelled rectangles with holes inside.
 TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnRandomRectangles) {
     std::mt19937 rng(42);

@@ -1,0 +1,294 @@
+#include "mapping/RingIntersection.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace ariadne::mapping {
+namespace {
+
+namespace cl = ClipperLib;
+using Int = cl::cInt;
+__extension__ using Wide = __int128;  // a difference times a cross product, or a sum of those
+
+// Coordinates within ±2^30 keep differences below 2^31, so that a cross product of two
+// differences is exact in 64 bits.
+constexpr Int kMaxCoordinate = Int{1} << 30;
+constexpr Int kMinSpacingSquared = 4;            // crossings and vertices stay 2 units apart
+constexpr std::size_t kMaxEdgePairs = 1u << 14;  // beyond this, Clipper's sweep is cheaper
+
+using Box = IntersectionRing::Box;
+using Ring = IntersectionRing;
+
+bool Meet(const Box& a, const Box& b) {
+    return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+}
+
+Box EdgeBox(const cl::IntPoint& a, const cl::IntPoint& b) {
+    return {std::min(a.X, b.X), std::min(a.Y, b.Y), std::max(a.X, b.X), std::max(a.Y, b.Y)};
+}
+
+Box Joined(const Box& a, const Box& b) {
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+/// Twice the signed area of the triangle o, a, b: > 0 when b lies left of o -> a.
+Int Cross(const cl::IntPoint& o, const cl::IntPoint& a, const cl::IntPoint& b) {
+    return (a.X - o.X) * (b.Y - o.Y) - (a.Y - o.Y) * (b.X - o.X);
+}
+
+int Sign(Int v) { return (v > 0) - (v < 0); }
+
+Int DistanceSquared(const cl::IntPoint& a, const cl::IntPoint& b) {
+    return (a.X - b.X) * (a.X - b.X) + (a.Y - b.Y) * (a.Y - b.Y);
+}
+
+/// num / den rounded half away from zero, as Clipper rounds its crossings.
+Int RoundDiv(Wide num, Wide den) {
+    if (den < 0) {
+        num = -num;
+        den = -den;
+    }
+    Wide q = num / den;
+    const Wide r = num % den;
+    if (2 * r >= den) ++q;
+    if (2 * r <= -den) --q;
+    return static_cast<Int>(q);
+}
+
+bool InRange(const cl::IntPoint& p) {
+    return p.X > -kMaxCoordinate && p.X < kMaxCoordinate && p.Y > -kMaxCoordinate &&
+           p.Y < kMaxCoordinate;
+}
+
+bool OnSegment(const cl::IntPoint& p, const cl::IntPoint& q, const cl::IntPoint& r) {
+    return std::min(p.X, q.X) <= r.X && r.X <= std::max(p.X, q.X) && std::min(p.Y, q.Y) <= r.Y &&
+           r.Y <= std::max(p.Y, q.Y);
+}
+
+/// Whether the closed segments a-b and c-d share a point.
+bool SegmentsMeet(const cl::IntPoint& a, const cl::IntPoint& b, const cl::IntPoint& c,
+                  const cl::IntPoint& d) {
+    const int sa = Sign(Cross(c, d, a)), sb = Sign(Cross(c, d, b));
+    const int sc = Sign(Cross(a, b, c)), sd = Sign(Cross(a, b, d));
+    if (sa * sb < 0 && sc * sd < 0) return true;
+    return (sa == 0 && OnSegment(c, d, a)) || (sb == 0 && OnSegment(c, d, b)) ||
+           (sc == 0 && OnSegment(a, b, c)) || (sd == 0 && OnSegment(a, b, d));
+}
+
+/// True when two listed edges of the ring that are not neighbours meet (a ring touching or
+/// crossing itself there); neighbours share their vertex, and rings with spikes are not usable.
+bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges) {
+    const std::size_t n = ring.size();
+    for (std::size_t x = 0; x < edges.size(); ++x) {
+        for (std::size_t y = x + 1; y < edges.size(); ++y) {
+            const std::size_t i = edges[x], j = edges[y];
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;
+            if (!Meet(ring.edge_box(i), ring.edge_box(j))) continue;
+            if (SegmentsMeet(ring.vertex(i), ring.vertex(i + 1), ring.vertex(j),
+                             ring.vertex(j + 1)))
+                return true;
+        }
+    }
+    return false;
+}
+
+struct Crossing {
+    std::size_t a_edge = 0, b_edge = 0;
+    double a_t = 0.0, b_t = 0.0;  ///< where along each edge, 0 at its start, 1 at its end
+    cl::IntPoint at;              ///< rounded to the grid
+    bool a_enters = false;        ///< ring a passes into ring b here
+};
+
+/// Every proper crossing of a's edges with b's; nullopt where the rings touch without crossing.
+std::optional<std::vector<Crossing>> FindCrossings(const Ring& a,
+                                                   const std::vector<std::size_t>& ea,
+                                                   const Ring& b,
+                                                   const std::vector<std::size_t>& eb) {
+    std::vector<Crossing> out;
+    for (std::size_t i : ea) {
+        const cl::IntPoint &p = a.vertex(i), &q = a.vertex(i + 1);
+        for (std::size_t j : eb) {
+            if (!Meet(a.edge_box(i), b.edge_box(j))) continue;
+            const cl::IntPoint &r = b.vertex(j), &s = b.vertex(j + 1);
+            const Int op = Cross(r, s, p), oq = Cross(r, s, q);
+            const int sp = Sign(op), sq = Sign(oq);
+            if (sp * sq > 0) continue;  // both ends of a's edge on one side of b's
+            const Int orr = Cross(p, q, r), os = Cross(p, q, s);
+            const int sr = Sign(orr), ss = Sign(os);
+            if (sr * ss > 0) continue;
+            if (sp == 0 || sq == 0 || sr == 0 || ss == 0) {
+                if (SegmentsMeet(p, q, r, s)) return std::nullopt;
+                continue;
+            }
+            Crossing c;
+            c.a_edge = i;
+            c.b_edge = j;
+            c.a_t = static_cast<double>(op) / (static_cast<double>(op) - static_cast<double>(oq));
+            c.b_t = static_cast<double>(orr) / (static_cast<double>(orr) - static_cast<double>(os));
+            c.at = cl::IntPoint(p.X + RoundDiv(Wide(q.X - p.X) * op, Wide(op) - oq),
+                                p.Y + RoundDiv(Wide(q.Y - p.Y) * op, Wide(op) - oq));
+            c.a_enters = op < 0;  // p lies right of b's edge, outside b (counter-clockwise)
+            for (const cl::IntPoint* v : {&p, &q, &r, &s}) {
+                if (DistanceSquared(c.at, *v) < kMinSpacingSquared) return std::nullopt;
+            }
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+/// The crossings in their order along one ring; nullopt where two are too close to tell apart
+/// after rounding or where they do not alternate between entering and leaving.
+std::optional<std::vector<std::size_t>> OrderAlong(const std::vector<Crossing>& crossings,
+                                                   bool along_a) {
+    std::vector<std::size_t> order(crossings.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto key = [&](std::size_t c) {
+        const Crossing& x = crossings[c];
+        return along_a ? std::make_pair(x.a_edge, x.a_t) : std::make_pair(x.b_edge, x.b_t);
+    };
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t l, std::size_t r) { return key(l) < key(r); });
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const Crossing& x = crossings[order[k]];
+        const Crossing& y = crossings[order[(k + 1) % order.size()]];
+        if (x.a_enters == y.a_enters) return std::nullopt;
+        if (DistanceSquared(x.at, y.at) < kMinSpacingSquared) return std::nullopt;
+    }
+    return order;
+}
+
+/// Appends the vertices of `ring` after edge `from`'s start up to edge `to`'s start, unless the
+/// next crossing lies further along the same edge (`same_edge_ahead`).
+void AppendBetween(const Ring& ring, std::size_t from, std::size_t to, bool same_edge_ahead,
+                   cl::Path& out) {
+    if (same_edge_ahead) return;
+    std::size_t e = from;
+    do {
+        e = (e + 1) % ring.size();
+        out.push_back(ring.vertex(e));
+    } while (e != to);
+}
+
+/// Greiner and Hormann's walk for the intersection of two counter-clockwise rings: from a crossing
+/// where a enters b, along a to the next crossing, along b to the next, until back at the start.
+std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, const std::vector<Crossing>& cr,
+                               const std::vector<std::size_t>& order_a,
+                               const std::vector<std::size_t>& order_b) {
+    const std::size_t k = cr.size();
+    std::vector<std::size_t> pos_a(k), pos_b(k);
+    for (std::size_t i = 0; i < k; ++i) {
+        pos_a[order_a[i]] = i;
+        pos_b[order_b[i]] = i;
+    }
+    std::vector<bool> visited(k, false);
+    cl::Paths out;
+    for (std::size_t start : order_a) {
+        if (!cr[start].a_enters || visited[start]) continue;
+        cl::Path ring;
+        std::size_t c = start;
+        std::size_t steps = 0;
+        do {
+            if (visited[c] || ++steps > k) return std::nullopt;
+            visited[c] = true;
+            ring.push_back(cr[c].at);
+            const std::size_t x = order_a[(pos_a[c] + 1) % k];  // where a leaves b
+            AppendBetween(a, cr[c].a_edge, cr[x].a_edge,
+                          cr[x].a_edge == cr[c].a_edge && pos_a[x] > pos_a[c], ring);
+            visited[x] = true;
+            ring.push_back(cr[x].at);
+            const std::size_t y = order_b[(pos_b[x] + 1) % k];  // where b leaves a
+            AppendBetween(b, cr[x].b_edge, cr[y].b_edge,
+                          cr[y].b_edge == cr[x].b_edge && pos_b[y] > pos_b[x], ring);
+            c = y;
+        } while (c != start);
+        out.push_back(std::move(ring));
+    }
+    return out;
+}
+
+}  // namespace
+
+IntersectionRing::IntersectionRing(const cl::Path& path) {
+    v_.reserve(path.size());
+    for (const cl::IntPoint& p : path) {
+        if (!InRange(p)) return;
+        if (v_.empty() || !(p == v_.back())) v_.push_back(p);
+    }
+    while (v_.size() > 1 && v_.front() == v_.back()) v_.pop_back();
+    const std::size_t n = v_.size();
+    if (n < 3) return;
+    Wide area2 = 0;
+    for (std::size_t i = 1; i + 1 < n; ++i) area2 += Wide{Cross(v_[0], v_[i], v_[i + 1])};
+    if (area2 == 0) return;
+    if (area2 < 0) std::reverse(v_.begin(), v_.end());
+    edge_box_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const cl::IntPoint &a = vertex(i + n - 1), &b = v_[i], &c = vertex(i + 1);
+        if (Cross(a, b, c) == 0 && (b.X - a.X) * (c.X - b.X) + (b.Y - a.Y) * (c.Y - b.Y) < 0)
+            return;  // a spike: weakly simple at best
+        edge_box_.push_back(EdgeBox(b, c));
+        if (i % kChunk == 0) chunk_box_.push_back(edge_box_.back());
+        chunk_box_.back() = Joined(chunk_box_.back(), edge_box_.back());
+    }
+    box_ = chunk_box_.front();
+    for (const Box& c : chunk_box_) box_ = Joined(box_, c);
+    usable_ = true;
+}
+
+void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& out) const {
+    out.clear();
+    for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
+        if (!Meet(chunk_box_[c], box)) continue;
+        const std::size_t end = std::min(v_.size(), (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < end; ++i) {
+            if (Meet(edge_box_[i], box)) out.push_back(i);
+        }
+    }
+}
+
+bool IntersectionRing::Inside(const cl::IntPoint& p) const {
+    bool inside = false;
+    for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
+        const Box& b = chunk_box_[c];
+        if (b.y1 < p.Y || b.y0 > p.Y || b.x1 < p.X) continue;  // no edge crosses the ray
+        const std::size_t end = std::min(v_.size(), (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < end; ++i) {
+            const cl::IntPoint &a = v_[i], &e = vertex(i + 1);
+            if ((a.Y > p.Y) == (e.Y > p.Y)) continue;
+            const Int side = Cross(a, e, p);
+            if (e.Y > a.Y ? side > 0 : side < 0) inside = !inside;
+        }
+    }
+    return inside;
+}
+
+std::optional<cl::Paths> IntersectRings(const cl::Path& a, const cl::Path& b) {
+    return IntersectRings(IntersectionRing(a), IntersectionRing(b));
+}
+
+std::optional<cl::Paths> IntersectRings(const IntersectionRing& a, const IntersectionRing& b) {
+    if (!a.usable() || !b.usable()) return std::nullopt;
+    if (!Meet(a.box(), b.box())) return cl::Paths{};
+    thread_local std::vector<std::size_t> ea, eb;
+    a.EdgesMeeting(b.box(), ea);
+    b.EdgesMeeting(a.box(), eb);
+    const std::size_t na = ea.size(), nb = eb.size();
+    if (na * nb > kMaxEdgePairs || na * na > kMaxEdgePairs || nb * nb > kMaxEdgePairs)
+        return std::nullopt;
+    if (TouchesItself(a, ea) || TouchesItself(b, eb)) return std::nullopt;
+    const std::optional<std::vector<Crossing>> crossings = FindCrossings(a, ea, b, eb);
+    if (!crossings) return std::nullopt;
+    if (crossings->empty()) {
+        if (b.Inside(a.vertex(0))) return cl::Paths{a.vertices()};
+        if (a.Inside(b.vertex(0))) return cl::Paths{b.vertices()};
+        return cl::Paths{};
+    }
+    const auto order_a = OrderAlong(*crossings, true), order_b = OrderAlong(*crossings, false);
+    if (!order_a || !order_b) return std::nullopt;
+    return Trace(a, b, *crossings, *order_a, *order_b);
+}
+
+}  // namespace ariadne::mapping
