@@ -150,7 +150,7 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     std::vector<geometry::LabeledPolygon> inputs = a.polygons();
     inputs.insert(inputs.end(), b.polygons().begin(), b.polygons().end());
     UnionConfig config;
-    config.direct_intersections = state.range(1) != 0;  // /1: pieces without Clipper where they can
+    config.direct_pieces = state.range(1) != 0;  // /1: pieces without Clipper where they can
     UnionResult r;
     ARIADNE_INSTRUMENT_START();
     for (auto _ : state) {

@@ -148,6 +148,7 @@ class GridRings {
         }
         holes_.resize(first_hole_.back());
         direct_.resize(first_hole_.back());
+        complements_.resize(polygons.size());
     }
 
     const BoxClipPath& Outer(std::size_t p) const { return outers_[p]; }
@@ -165,6 +166,13 @@ class GridRings {
         return *c;
     }
 
+    /// Everything outside the outer ring of polygon p, prepared for direct differences.
+    const IntersectionRing& OuterComplement(std::size_t p) {
+        std::optional<IntersectionRing>& c = complements_[p];
+        if (!c) c.emplace(outers_[p].path(), IntersectionRing::Region::kComplement);
+        return *c;
+    }
+
   private:
     const std::vector<LabeledPolygon>& polygons_;
     double scale_;
@@ -172,6 +180,7 @@ class GridRings {
     std::vector<BoxClipPath> outers_;
     std::vector<std::optional<BoxClipPath>> holes_;
     std::vector<std::optional<IntersectionRing>> direct_;
+    std::vector<std::optional<IntersectionRing>> complements_;
 };
 
 /// One clipped piece: the hole minus its clip rings, or its overlap with the holes of the one later
@@ -204,17 +213,30 @@ bool HasRepeatedVertex(const cl::Paths& paths) {
     return std::adjacent_find(all.begin(), all.end()) != all.end();
 }
 
-/// A piece that is the hole's overlap with the holes of one later polygon, computed without
-/// Clipper: the union of its overlaps with each of those holes, which are disjoint. nullopt when
-/// the piece is of another kind or some pair of rings is not in general position.
+/// A piece computed without Clipper, where it is one of two kinds (docs/algorithms.md, "Direct
+/// pieces"): the hole's overlap with the holes of the one later polygon whose outer ring holds its
+/// box, or the hole minus the outer region of the one polygon whose outer ring reaches the box,
+/// given back its overlap with that polygon's holes there (when it is a later one). The parts are
+/// disjoint. nullopt for other kinds, or when some pair of rings is not in general position.
 std::optional<cl::Paths> DirectPiece(const HolePiece& piece, GridRings& rings) {
-    if (!piece.outers.empty() || piece.box_stand_ins != 1) return std::nullopt;
     const IntersectionRing& own = rings.Direct(piece.hole);
     cl::Paths out;
-    for (const HoleRef& r : piece.holes) {
-        std::optional<cl::Paths> part = IntersectRings(own, rings.Direct(r));
-        if (!part) return std::nullopt;
+    const auto add = [&out](std::optional<cl::Paths> part) {
+        if (!part) return false;
         for (cl::Path& ring : *part) out.push_back(std::move(ring));
+        return true;
+    };
+    if (piece.outers.size() == 1 && piece.box_stand_ins == 0) {
+        const std::size_t m = piece.outers.front();
+        for (const HoleRef& r : piece.holes) {
+            if (r.polygon != m) return std::nullopt;
+        }
+        if (!add(IntersectRings(own, rings.OuterComplement(m)))) return std::nullopt;
+    } else if (!piece.outers.empty() || piece.box_stand_ins != 1) {
+        return std::nullopt;
+    }
+    for (const HoleRef& r : piece.holes) {
+        if (!add(IntersectRings(own, rings.Direct(r)))) return std::nullopt;
     }
     if (out.size() > 1 && HasRepeatedVertex(out)) return std::nullopt;
     return out;
@@ -250,7 +272,7 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
         if (piece.fate == PieceFate::kWhole) assembler.AddHole(ToPath(own.vertices, s), &own);
         if (piece.fate != PieceFate::kClipped) continue;
         ++result.pieces_clipped;
-        if (config.direct_intersections) {
+        if (config.direct_pieces) {
             if (std::optional<cl::Paths> direct = DirectPiece(piece, rings)) {
                 for (cl::Path& ring : *direct) assembler.AddHole(std::move(ring), nullptr);
                 ++result.pieces_direct;

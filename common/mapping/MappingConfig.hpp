@@ -89,10 +89,11 @@ struct UnionConfig {
     /// scanbeam; the same union up to Clipper's rounding of crossings (0.1 mm) and CleanPolygon's
     /// choice of vertices (within clean_distance_m).
     bool sweep_along_longer_side = true;
-    /// Compute a hole piece that is the overlap of a hole with the holes of one later polygon
-    /// directly (RingIntersection.hpp) where the rings are in general position, instead of by a
-    /// Clipper call; the same rings up to the rounding of crossings (half a grid unit).
-    bool direct_intersections = true;
+    /// Compute the two common kinds of hole piece (a hole's overlap with the holes of one later
+    /// polygon; a hole minus one outer region) directly (RingIntersection.hpp) where the rings are
+    /// in general position, instead of by a Clipper call; the same rings up to the rounding of
+    /// crossings (half a grid unit).
+    bool direct_pieces = true;
 };
 
 /// Everything map building needs, with the paper's defaults.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -77,6 +78,21 @@ bool SegmentsMeet(const cl::IntPoint& a, const cl::IntPoint& b, const cl::IntPoi
            (sc == 0 && OnSegment(a, b, c)) || (sd == 0 && OnSegment(a, b, d));
 }
 
+/// The box of the listed edges (an empty box for none).
+Box BoxOfEdges(const Ring& ring, const std::vector<std::size_t>& edges) {
+    if (edges.empty()) return {1, 1, 0, 0};
+    Box box = ring.edge_box(edges.front());
+    for (std::size_t i : edges) box = Joined(box, ring.edge_box(i));
+    return box;
+}
+
+/// Keeps the listed edges whose boxes meet `box`.
+void KeepMeeting(const Ring& ring, const Box& box, std::vector<std::size_t>& edges) {
+    edges.erase(std::remove_if(edges.begin(), edges.end(),
+                               [&](std::size_t i) { return !Meet(ring.edge_box(i), box); }),
+                edges.end());
+}
+
 /// True when two listed edges of the ring that are not neighbours meet (a ring touching or
 /// crossing itself there); neighbours share their vertex, and rings with spikes are not usable.
 bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges) {
@@ -101,12 +117,19 @@ struct Crossing {
     bool a_enters = false;        ///< ring a passes into ring b here
 };
 
-/// Every proper crossing of a's edges with b's; nullopt where the rings touch without crossing.
-std::optional<std::vector<Crossing>> FindCrossings(const Ring& a,
-                                                   const std::vector<std::size_t>& ea,
-                                                   const Ring& b,
-                                                   const std::vector<std::size_t>& eb) {
-    std::vector<Crossing> out;
+/// Buffers one intersection needs, kept from call to call (per thread).
+struct Scratch {
+    std::vector<std::size_t> ea, eb;  ///< the edges taken of a and of b
+    std::vector<Crossing> crossings;
+    std::vector<std::size_t> order_a, order_b, pos_a, pos_b;
+    std::vector<std::uint8_t> visited;
+};
+
+/// Every proper crossing of a's edges with b's into `out`; false where the rings touch without
+/// crossing.
+bool FindCrossings(const Ring& a, const std::vector<std::size_t>& ea, const Ring& b,
+                   const std::vector<std::size_t>& eb, std::vector<Crossing>& out) {
+    out.clear();
     for (std::size_t i : ea) {
         const cl::IntPoint &p = a.vertex(i), &q = a.vertex(i + 1);
         for (std::size_t j : eb) {
@@ -119,7 +142,7 @@ std::optional<std::vector<Crossing>> FindCrossings(const Ring& a,
             const int sr = Sign(orr), ss = Sign(os);
             if (sr * ss > 0) continue;
             if (sp == 0 || sq == 0 || sr == 0 || ss == 0) {
-                if (SegmentsMeet(p, q, r, s)) return std::nullopt;
+                if (SegmentsMeet(p, q, r, s)) return false;
                 continue;
             }
             Crossing c;
@@ -129,21 +152,22 @@ std::optional<std::vector<Crossing>> FindCrossings(const Ring& a,
             c.b_t = static_cast<double>(orr) / (static_cast<double>(orr) - static_cast<double>(os));
             c.at = cl::IntPoint(p.X + RoundDiv(Wide(q.X - p.X) * op, Wide(op) - oq),
                                 p.Y + RoundDiv(Wide(q.Y - p.Y) * op, Wide(op) - oq));
-            c.a_enters = op < 0;  // p lies right of b's edge, outside b (counter-clockwise)
+            c.a_enters = op < 0;  // p lies right of b's edge, outside b's region
             for (const cl::IntPoint* v : {&p, &q, &r, &s}) {
-                if (DistanceSquared(c.at, *v) < kMinSpacingSquared) return std::nullopt;
+                if (DistanceSquared(c.at, *v) < kMinSpacingSquared) return false;
             }
             out.push_back(c);
         }
     }
-    return out;
+    return true;
 }
 
-/// The crossings in their order along one ring; nullopt where two are too close to tell apart
-/// after rounding or where they do not alternate between entering and leaving.
-std::optional<std::vector<std::size_t>> OrderAlong(const std::vector<Crossing>& crossings,
-                                                   bool along_a) {
-    std::vector<std::size_t> order(crossings.size());
+/// The crossings in their order along one ring into `order`, and each one's place in it into
+/// `pos`; false where two are too close to tell apart after rounding or where they do not
+/// alternate between entering and leaving.
+bool OrderAlong(const std::vector<Crossing>& crossings, bool along_a,
+                std::vector<std::size_t>& order, std::vector<std::size_t>& pos) {
+    order.resize(crossings.size());
     std::iota(order.begin(), order.end(), 0);
     const auto key = [&](std::size_t c) {
         const Crossing& x = crossings[c];
@@ -154,10 +178,12 @@ std::optional<std::vector<std::size_t>> OrderAlong(const std::vector<Crossing>& 
     for (std::size_t k = 0; k < order.size(); ++k) {
         const Crossing& x = crossings[order[k]];
         const Crossing& y = crossings[order[(k + 1) % order.size()]];
-        if (x.a_enters == y.a_enters) return std::nullopt;
-        if (DistanceSquared(x.at, y.at) < kMinSpacingSquared) return std::nullopt;
+        if (x.a_enters == y.a_enters) return false;
+        if (DistanceSquared(x.at, y.at) < kMinSpacingSquared) return false;
     }
-    return order;
+    pos.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) pos[order[k]] = k;
+    return true;
 }
 
 /// Appends the vertices of `ring` after edge `from`'s start up to edge `to`'s start, unless the
@@ -172,18 +198,16 @@ void AppendBetween(const Ring& ring, std::size_t from, std::size_t to, bool same
     } while (e != to);
 }
 
-/// Greiner and Hormann's walk for the intersection of two counter-clockwise rings: from a crossing
-/// where a enters b, along a to the next crossing, along b to the next, until back at the start.
-std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, const std::vector<Crossing>& cr,
-                               const std::vector<std::size_t>& order_a,
-                               const std::vector<std::size_t>& order_b) {
+/// Greiner and Hormann's walk for the intersection of two regions, each left of its ring: from a
+/// crossing where a enters b's region, along a to the next crossing, along b to the next, until
+/// back at the start.
+std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, Scratch& w) {
+    const std::vector<Crossing>& cr = w.crossings;
+    const std::vector<std::size_t>&order_a = w.order_a, &order_b = w.order_b;
+    const std::vector<std::size_t>&pos_a = w.pos_a, &pos_b = w.pos_b;
     const std::size_t k = cr.size();
-    std::vector<std::size_t> pos_a(k), pos_b(k);
-    for (std::size_t i = 0; i < k; ++i) {
-        pos_a[order_a[i]] = i;
-        pos_b[order_b[i]] = i;
-    }
-    std::vector<bool> visited(k, false);
+    std::vector<std::uint8_t>& visited = w.visited;
+    visited.assign(k, 0);
     cl::Paths out;
     for (std::size_t start : order_a) {
         if (!cr[start].a_enters || visited[start]) continue;
@@ -192,12 +216,12 @@ std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, const std::vector<C
         std::size_t steps = 0;
         do {
             if (visited[c] || ++steps > k) return std::nullopt;
-            visited[c] = true;
+            visited[c] = 1;
             ring.push_back(cr[c].at);
             const std::size_t x = order_a[(pos_a[c] + 1) % k];  // where a leaves b
             AppendBetween(a, cr[c].a_edge, cr[x].a_edge,
                           cr[x].a_edge == cr[c].a_edge && pos_a[x] > pos_a[c], ring);
-            visited[x] = true;
+            visited[x] = 1;
             ring.push_back(cr[x].at);
             const std::size_t y = order_b[(pos_b[x] + 1) % k];  // where b leaves a
             AppendBetween(b, cr[x].b_edge, cr[y].b_edge,
@@ -211,7 +235,8 @@ std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, const std::vector<C
 
 }  // namespace
 
-IntersectionRing::IntersectionRing(const cl::Path& path) {
+IntersectionRing::IntersectionRing(const cl::Path& path, Region region)
+    : complement_(region == Region::kComplement) {
     v_.reserve(path.size());
     for (const cl::IntPoint& p : path) {
         if (!InRange(p)) return;
@@ -223,7 +248,7 @@ IntersectionRing::IntersectionRing(const cl::Path& path) {
     Wide area2 = 0;
     for (std::size_t i = 1; i + 1 < n; ++i) area2 += Wide{Cross(v_[0], v_[i], v_[i + 1])};
     if (area2 == 0) return;
-    if (area2 < 0) std::reverse(v_.begin(), v_.end());
+    if ((area2 < 0) != complement_) std::reverse(v_.begin(), v_.end());
     edge_box_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const cl::IntPoint &a = vertex(i + n - 1), &b = v_[i], &c = vertex(i + 1);
@@ -249,7 +274,7 @@ void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& ou
     }
 }
 
-bool IntersectionRing::Inside(const cl::IntPoint& p) const {
+bool IntersectionRing::InRegion(const cl::IntPoint& p) const {
     bool inside = false;
     for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
         const Box& b = chunk_box_[c];
@@ -262,7 +287,7 @@ bool IntersectionRing::Inside(const cl::IntPoint& p) const {
             if (e.Y > a.Y ? side > 0 : side < 0) inside = !inside;
         }
     }
-    return inside;
+    return inside != complement_;
 }
 
 std::optional<cl::Paths> IntersectRings(const cl::Path& a, const cl::Path& b) {
@@ -270,25 +295,31 @@ std::optional<cl::Paths> IntersectRings(const cl::Path& a, const cl::Path& b) {
 }
 
 std::optional<cl::Paths> IntersectRings(const IntersectionRing& a, const IntersectionRing& b) {
-    if (!a.usable() || !b.usable()) return std::nullopt;
-    if (!Meet(a.box(), b.box())) return cl::Paths{};
-    thread_local std::vector<std::size_t> ea, eb;
-    a.EdgesMeeting(b.box(), ea);
+    if (!a.usable() || !b.usable() || a.complement()) return std::nullopt;
+    if (!Meet(a.box(), b.box())) return b.complement() ? cl::Paths{a.vertices()} : cl::Paths{};
+    // Only edges whose boxes meet can cross: b's edges near a's box, a's edges near those, and b's
+    // edges near a's again (a complement's box is the whole ring's, which says little).
+    thread_local Scratch w;
+    std::vector<std::size_t>&ea = w.ea, &eb = w.eb;
     b.EdgesMeeting(a.box(), eb);
+    ea.clear();
+    if (!eb.empty()) a.EdgesMeeting(BoxOfEdges(b, eb), ea);
+    KeepMeeting(b, BoxOfEdges(a, ea), eb);
     const std::size_t na = ea.size(), nb = eb.size();
     if (na * nb > kMaxEdgePairs || na * na > kMaxEdgePairs || nb * nb > kMaxEdgePairs)
         return std::nullopt;
     if (TouchesItself(a, ea) || TouchesItself(b, eb)) return std::nullopt;
-    const std::optional<std::vector<Crossing>> crossings = FindCrossings(a, ea, b, eb);
-    if (!crossings) return std::nullopt;
-    if (crossings->empty()) {
-        if (b.Inside(a.vertex(0))) return cl::Paths{a.vertices()};
-        if (a.Inside(b.vertex(0))) return cl::Paths{b.vertices()};
+    if (!FindCrossings(a, ea, b, eb, w.crossings)) return std::nullopt;
+    if (w.crossings.empty()) {
+        if (b.complement() && a.InRegion(b.vertex(0))) return std::nullopt;  // a with b as a hole
+        if (b.InRegion(a.vertex(0))) return cl::Paths{a.vertices()};
+        if (a.InRegion(b.vertex(0))) return cl::Paths{b.vertices()};
         return cl::Paths{};
     }
-    const auto order_a = OrderAlong(*crossings, true), order_b = OrderAlong(*crossings, false);
-    if (!order_a || !order_b) return std::nullopt;
-    return Trace(a, b, *crossings, *order_a, *order_b);
+    if (!OrderAlong(w.crossings, true, w.order_a, w.pos_a) ||
+        !OrderAlong(w.crossings, false, w.order_b, w.pos_b))
+        return std::nullopt;
+    return Trace(a, b, w);
 }
 
 }  // namespace ariadne::mapping

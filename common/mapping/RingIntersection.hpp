@@ -7,20 +7,25 @@
 
 namespace ariadne::mapping {
 
-/// A ring prepared for IntersectRings, once however many rings it meets: counter-clockwise,
-/// without repeated consecutive vertices, with the boxes of its edges and of chunks of them.
+/// A ring prepared for IntersectRings, once however many rings it meets: without repeated
+/// consecutive vertices, with the boxes of its edges and of chunks of them. Its region is the
+/// ring's interior, or, for a complement, everything outside it; either way the region lies left
+/// of the ring's edges as stored (counter-clockwise, or clockwise for a complement).
 class IntersectionRing {
   public:
+    enum class Region : bool { kInterior, kComplement };
+
     struct Box {
         ClipperLib::cInt x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     };
 
-    explicit IntersectionRing(const ClipperLib::Path& path);
+    explicit IntersectionRing(const ClipperLib::Path& path, Region region = Region::kInterior);
 
     /// False for rings IntersectRings leaves to Clipper: fewer than three distinct vertices, no
     /// area, a spike (an edge turning straight back), or a coordinate beyond ±2^30 units (107 km at
     /// 10⁴ units per metre).
     bool usable() const { return usable_; }
+    bool complement() const { return complement_; }
     std::size_t size() const { return v_.size(); }
     const ClipperLib::IntPoint& vertex(std::size_t i) const { return v_[i % v_.size()]; }
     const Box& edge_box(std::size_t i) const { return edge_box_[i]; }
@@ -30,24 +35,28 @@ class IntersectionRing {
     /// The edges whose boxes meet `box`, in order.
     void EdgesMeeting(const Box& box, std::vector<std::size_t>& out) const;
 
-    /// Whether `p` lies inside (crossing number, exact); never asked for a point on the boundary.
-    bool Inside(const ClipperLib::IntPoint& p) const;
+    /// Whether `p` lies in the region (crossing number, exact); never asked for a point on the
+    /// boundary.
+    bool InRegion(const ClipperLib::IntPoint& p) const;
 
   private:
     static constexpr std::size_t kChunk = 16;
     bool usable_ = false;
+    bool complement_ = false;
     ClipperLib::Path v_;
     std::vector<Box> edge_box_;
     std::vector<Box> chunk_box_;  ///< chunk c holds edges [c kChunk, (c + 1) kChunk)
     Box box_;
 };
 
-/// The intersection of two simple rings on Clipper's integer grid, computed directly (docs/
+/// The intersection of two simple rings' regions on Clipper's integer grid (with b a complement:
+/// the difference a minus b), computed directly (docs/
 /// algorithms.md, "Direct intersections"): every crossing of the two boundaries is found with
 /// exact integer predicates and rounded to the grid as Clipper rounds it, and the boundary of the
 /// intersection is traced from crossing to crossing (Greiner and Hormann's walk). Returns the
 /// rings of the intersection, counter-clockwise and disjoint, each simply connected (possibly
-/// none), in either ring's orientation.
+/// none), whatever the input rings' orientation. `a` must be an interior. A difference whose
+/// result would have a hole (b wholly inside a) gives nullopt too.
 ///
 /// Only rings in general position are taken: no vertex of either ring on the other's boundary, no
 /// edges of the two rings that touch or overlap without crossing, no two crossings or a crossing

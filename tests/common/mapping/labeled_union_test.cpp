@@ -476,7 +476,10 @@ TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnHallMaps) {
 
 /// Pieces computed directly (RingIntersection.hpp) give the union of pieces computed by Clipper:
 /// without cleaning everything agrees up to the rounding of crossings (ExpectSameUnion); with it
-/// the counts and the area, and the labels are no worse by brute force. With two maps most
+/// the counts and the area, and the labels are no worse by brute force (not zero: on round 0 a
+/// seen input edge of 9.9 mm lies on a 2.8 cm result edge, a run below min_label_run_m that
+/// LabelRecovery gives its neighbours' label, while the brute force's tolerance reaches the
+/// midpoint past the seen edge's end; both paths agree on it). With two maps most
 /// intersection pieces go the direct way; with three, pieces meet several later polygons.
 TEST(LabeledUnion, DirectIntersectionsGiveClipperPiecesOnHallMaps) {
     std::mt19937 rng(43);
@@ -486,7 +489,7 @@ TEST(LabeledUnion, DirectIntersectionsGiveClipperPiecesOnHallMaps) {
         for (UnionConfig c : {UnionConfig{}, Uncleaned()}) {
             SCOPED_TRACE(c.clean_distance_m > 0.0 ? "cleaned" : "uncleaned");
             const UnionResult direct = LabeledUnion(maps, c);
-            c.direct_intersections = false;
+            c.direct_pieces = false;
             const UnionResult clipper = LabeledUnion(maps, c);
             EXPECT_EQ(clipper.pieces_direct, 0u);
             EXPECT_EQ(direct.pieces_clipped, clipper.pieces_clipped);
