@@ -142,6 +142,89 @@ TEST(RingIntersection, MatchesTheTruthAndClipperOnRandomStarRings) {
     EXPECT_GT(several, 50);
 }
 
+cl::Paths ClipperDifference(const cl::Path& a, const cl::Path& b) {
+    cl::Clipper clipper;
+    clipper.AddPath(a, cl::ptSubject, true);
+    clipper.AddPath(b, cl::ptClip, true);
+    cl::Paths out;
+    clipper.Execute(cl::ctDifference, out, cl::pftNonZero, cl::pftNonZero);
+    return out;
+}
+
+/// The same for differences: a minus b, with b prepared as a complement. Where b lies wholly
+/// inside a the difference has a hole and is left to Clipper.
+TEST(RingIntersection, DifferencesMatchTheTruthAndClipperOnRandomStarRings) {
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int direct = 0, with_crossings = 0, several = 0, holes_refused = 0;
+    for (int round = 0; round < 2000; ++round) {
+        const int na = 3 + static_cast<int>(57 * u(rng)), nb = 3 + static_cast<int>(57 * u(rng));
+        const double ra = 500 + 6000 * u(rng), rb = 300 + 6000 * u(rng);
+        const cl::Path a = Star(rng, 0, 0, na, ra, ra + 3000 * u(rng), u(rng) < 0.5);
+        const cl::Path b = Star(rng, 8000 * (u(rng) - 0.5), 8000 * (u(rng) - 0.5), nb, rb,
+                                rb + 3000 * u(rng), u(rng) < 0.5);
+        const std::optional<cl::Paths> got = IntersectRings(
+            IntersectionRing(a), IntersectionRing(b, IntersectionRing::Region::kComplement));
+        const cl::Paths want = ClipperDifference(a, b);
+        if (!got) {
+            holes_refused += want.size() == 2 && (cl::Area(want[0]) < 0) != (cl::Area(want[1]) < 0);
+            continue;
+        }
+        ++direct;
+        with_crossings += got->size() != 1 || got->front() != a;
+        several += got->size() > 1;
+        ASSERT_EQ(got->size(), want.size()) << "round " << round;
+        for (const cl::Path& ring : *got) EXPECT_GT(cl::Area(ring), 0.0) << "round " << round;
+        EXPECT_NEAR(Area(*got), Area(want), Perimeter(want) * 1.0 + 1.0) << "round " << round;
+        for (const cl::Path& ring : *got) {
+            for (const cl::IntPoint& p : ring) {
+                EXPECT_LE(DistanceToPaths(want, static_cast<double>(p.X), static_cast<double>(p.Y)),
+                          2.0)
+                    << "round " << round;
+            }
+        }
+        for (int k = 0; k < 40; ++k) {
+            const double px = -12000 + 24000 * u(rng), py = -12000 + 24000 * u(rng);
+            if (DistanceToPaths(*got, px, py) < 3.0 || DistanceToPaths({a, b}, px, py) < 3.0)
+                continue;
+            const bool truth = Winding(a, px, py) != 0 && Winding(b, px, py) == 0;
+            ASSERT_EQ(InsideAny(*got, px, py), truth) << "round " << round;
+        }
+    }
+    EXPECT_GT(direct, 1500);
+    EXPECT_GT(with_crossings, 800);
+    EXPECT_GT(several, 50);
+    EXPECT_GT(holes_refused, 10);
+}
+
+TEST(RingIntersection, DifferenceCases) {
+    const IntersectionRing big(Rect(0, 0, 100, 100));
+    const auto minus = [&](const cl::Path& b) {
+        return IntersectRings(big, IntersectionRing(b, IntersectionRing::Region::kComplement));
+    };
+    EXPECT_FALSE(minus(Rect(10, 10, 20, 30)).has_value());  // a hole: left to Clipper
+    ASSERT_TRUE(minus(Rect(-10, -10, 200, 200)).has_value());
+    EXPECT_TRUE(minus(Rect(-10, -10, 200, 200))->empty());  // all of it taken away
+    ASSERT_TRUE(minus(Rect(300, 300, 400, 400)).has_value());
+    EXPECT_DOUBLE_EQ(Area(*minus(Rect(300, 300, 400, 400))), 10000.0);  // boxes apart
+    const cl::Path l_shape = {{-50, -50}, {-10, -50}, {-10, -20},
+                              {-20, -20}, {-20, 200}, {-50, 200}};
+    EXPECT_DOUBLE_EQ(Area(*minus(l_shape)), 10000.0);  // boxes meet, rings not
+    // A band across the square cuts it in two: 100 x 40 left below and above.
+    const std::optional<cl::Paths> two = minus(Rect(-5, 40, 105, 60));
+    ASSERT_TRUE(two.has_value());
+    EXPECT_EQ(two->size(), 2u);
+    EXPECT_DOUBLE_EQ(Area(*two), 8000.0);
+    // The complement's own orientation does not matter.
+    cl::Path band = Rect(-5, 40, 105, 60);
+    std::reverse(band.begin(), band.end());
+    EXPECT_DOUBLE_EQ(Area(*minus(band)), 8000.0);
+    // The minuend may not be a complement.
+    EXPECT_FALSE(IntersectRings(
+                     IntersectionRing(Rect(0, 0, 1, 1), IntersectionRing::Region::kComplement), big)
+                     .has_value());
+}
+
 TEST(RingIntersection, ContainedDisjointAndSeveralRings) {
     const cl::Path big = Rect(0, 0, 100, 100), small = Rect(10, 10, 20, 30);
     ASSERT_TRUE(IntersectRings(big, small).has_value());
