@@ -225,6 +225,49 @@ TEST(RingIntersection, DifferenceCases) {
                      .has_value());
 }
 
+/// Near the limit of 2^30 units the arithmetic stays exact: a pair moved there by whole units
+/// gives the moved result exactly (the crossings round the same way), and rings spanning almost
+/// 2^31 units give Clipper's intersection.
+TEST(RingIntersection, TheArithmeticIsExactUpToTheCoordinateLimit) {
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const cl::cInt limit = cl::cInt{1} << 30;
+    const auto moved = [](cl::Path path, cl::cInt dx, cl::cInt dy) {
+        for (cl::IntPoint& p : path) p = cl::IntPoint(p.X + dx, p.Y + dy);
+        return path;
+    };
+    int compared = 0;
+    for (int round = 0; round < 200; ++round) {
+        const cl::Path a = Star(rng, 0, 0, 20, 2000, 7000, false);
+        const cl::Path b =
+            Star(rng, 3000 * (u(rng) - 0.5), 3000 * (u(rng) - 0.5), 20, 2000, 7000, true);
+        const cl::cInt dx = (round % 2 ? 1 : -1) * (limit - 20000);
+        const cl::cInt dy = (round % 3 ? -1 : 1) * (limit - 20000);
+        const std::optional<cl::Paths> here = IntersectRings(a, b);
+        const std::optional<cl::Paths> there = IntersectRings(moved(a, dx, dy), moved(b, dx, dy));
+        ASSERT_EQ(here.has_value(), there.has_value());
+        if (!here) continue;
+        ASSERT_EQ(here->size(), there->size());
+        for (std::size_t r = 0; r < here->size(); ++r)
+            EXPECT_EQ(moved((*here)[r], dx, dy), (*there)[r]) << "round " << round;
+        ++compared;
+    }
+    EXPECT_GT(compared, 150);
+    int wide = 0;
+    for (int round = 0; round < 200; ++round) {
+        const double r0 = 0.5 * static_cast<double>(limit);
+        const cl::Path a = Star(rng, 0, 0, 12, r0, 0.99 * static_cast<double>(limit), false);
+        const cl::Path b = Star(rng, 0, 0, 12, r0, 0.99 * static_cast<double>(limit), false);
+        const std::optional<cl::Paths> got = IntersectRings(a, b);
+        if (!got) continue;
+        const cl::Paths want = ClipperIntersection(a, b);
+        ASSERT_EQ(got->size(), want.size()) << "round " << round;
+        EXPECT_NEAR(Area(*got), Area(want), Perimeter(want) * 1.0 + 1.0) << "round " << round;
+        ++wide;
+    }
+    EXPECT_GT(wide, 150);
+}
+
 TEST(RingIntersection, ContainedDisjointAndSeveralRings) {
     const cl::Path big = Rect(0, 0, 100, 100), small = Rect(10, 10, 20, 30);
     ASSERT_TRUE(IntersectRings(big, small).has_value());
