@@ -441,10 +441,10 @@ UnionConfig Uncleaned() {
 /// than in one sweep; removals can follow one another along a ring, so with cleaning only the
 /// counts, the area and the labels (by brute force) are compared.
 void ExpectReferenceUnion(const UnionResult& pieces, const UnionResult& reference,
-                          const std::vector<geometry::LabeledPolygon>& inputs,
-                          const UnionConfig& c) {
+                          const std::vector<geometry::LabeledPolygon>& inputs, const UnionConfig& c,
+                          double mislabelled_allowed_m = 0.0) {
     EXPECT_EQ(pieces.holes_unplaced, 0u);
-    EXPECT_LE(test::MislabelledLength(pieces, inputs, c), 0.0);
+    EXPECT_LE(test::MislabelledLength(pieces, inputs, c), mislabelled_allowed_m);
     if (c.clean_distance_m <= 0.0) {
         ExpectSameUnion(pieces, reference, c);
         return;
@@ -495,19 +495,8 @@ TEST(LabeledUnion, DirectIntersectionsGiveClipperPiecesOnHallMaps) {
             EXPECT_EQ(direct.pieces_clipped, clipper.pieces_clipped);
             direct_pieces += direct.pieces_direct;
             pieces += direct.pieces_clipped;
-            EXPECT_EQ(direct.holes_unplaced, 0u);
-            EXPECT_LE(test::MislabelledLength(direct, maps, c),
-                      test::MislabelledLength(clipper, maps, c));
-            if (c.clean_distance_m <= 0.0) {
-                ExpectSameUnion(direct, clipper, c);
-                continue;
-            }
-            ExpectValid(direct);
-            EXPECT_EQ(direct.polygons.size(), clipper.polygons.size());
-            EXPECT_EQ(HoleCount(direct), HoleCount(clipper));
-            EXPECT_EQ(direct.slivers_removed, clipper.slivers_removed);
-            const double perimeter = clipper.seen_length_m + clipper.unseen_length_m;
-            EXPECT_NEAR(direct.area_m2, clipper.area_m2, perimeter * 1e-4);
+            ExpectReferenceUnion(direct, clipper, maps, c,
+                                 test::MislabelledLength(clipper, maps, c));
         }
     }
     EXPECT_GT(direct_pieces, pieces / 2);

@@ -66,13 +66,18 @@ double Area(const cl::Paths& paths) {
     return sum;
 }
 
-cl::Paths ClipperIntersection(const cl::Path& a, const cl::Path& b) {
+/// Clipper's a op b, non-zero rule.
+cl::Paths ClipperResult(cl::ClipType op, const cl::Path& a, const cl::Path& b) {
     cl::Clipper clipper;
     clipper.AddPath(a, cl::ptSubject, true);
     clipper.AddPath(b, cl::ptClip, true);
     cl::Paths out;
-    clipper.Execute(cl::ctIntersection, out, cl::pftNonZero, cl::pftNonZero);
+    clipper.Execute(op, out, cl::pftNonZero, cl::pftNonZero);
     return out;
+}
+
+cl::Paths ClipperIntersection(const cl::Path& a, const cl::Path& b) {
+    return ClipperResult(cl::ctIntersection, a, b);
 }
 
 /// A random star-shaped ring (simple) of n vertices around c with radii in [r0, r1], on the grid.
@@ -92,6 +97,32 @@ cl::Path Star(std::mt19937& rng, double cx, double cy, int n, double r0, double 
 
 cl::Path Rect(cl::cInt x0, cl::cInt y0, cl::cInt x1, cl::cInt y1) {
     return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+/// Checks a direct result against Clipper's (`want`): the same number of rings, counter-clockwise,
+/// the area within the perimeter times one grid unit, every vertex within 2 units of Clipper's
+/// boundary; and against the truth at 40 random points away from every boundary by more than
+/// the rounding.
+template <typename Truth>
+void ExpectLikeClipper(const cl::Paths& got, const cl::Paths& want, const cl::Path& a,
+                       const cl::Path& b, Truth&& truth, std::mt19937& rng, int round) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    ASSERT_EQ(got.size(), want.size()) << "round " << round;
+    for (const cl::Path& ring : got) EXPECT_GT(cl::Area(ring), 0.0) << "round " << round;
+    EXPECT_NEAR(Area(got), Area(want), Perimeter(want) * 1.0 + 1.0) << "round " << round;
+    for (const cl::Path& ring : got) {
+        for (const cl::IntPoint& p : ring) {
+            EXPECT_LE(DistanceToPaths(want, static_cast<double>(p.X), static_cast<double>(p.Y)),
+                      2.0)
+                << "round " << round;
+        }
+    }
+    for (int k = 0; k < 40; ++k) {
+        const double px = -12000 + 24000 * u(rng), py = -12000 + 24000 * u(rng);
+        if (DistanceToPaths(got, px, py) < 3.0 || DistanceToPaths({a, b}, px, py) < 3.0) continue;
+        ASSERT_EQ(InsideAny(got, px, py), truth(px, py))
+            << "round " << round << " at " << px << ", " << py;
+    }
 }
 
 /// Random pairs of star-shaped rings (3-60 vertices, either orientation, overlapping in every
@@ -116,39 +147,16 @@ TEST(RingIntersection, MatchesTheTruthAndClipperOnRandomStarRings) {
         const cl::Paths want = ClipperIntersection(a, b);
         with_crossings += got->size() != 1 || (got->front() != a && got->front() != b);
         several += got->size() > 1;
-        ASSERT_EQ(got->size(), want.size()) << "round " << round;
-        for (const cl::Path& ring : *got) EXPECT_GT(cl::Area(ring), 0.0) << "round " << round;
-        EXPECT_NEAR(Area(*got), Area(want), Perimeter(want) * 1.0 + 1.0) << "round " << round;
-        for (const cl::Path& ring : *got) {
-            for (const cl::IntPoint& p : ring) {
-                EXPECT_LE(DistanceToPaths(want, static_cast<double>(p.X), static_cast<double>(p.Y)),
-                          2.0)
-                    << "round " << round;
-            }
-        }
-        for (int k = 0; k < 40; ++k) {
-            const double px = -12000 + 24000 * u(rng), py = -12000 + 24000 * u(rng);
-            if (DistanceToPaths(*got, px, py) < 3.0 || DistanceToPaths({a, b}, px, py) < 3.0)
-                continue;
-            const bool truth = Winding(a, px, py) != 0 && Winding(b, px, py) != 0;
-            ASSERT_EQ(InsideAny(*got, px, py), truth)
-                << "round " << round << " at " << px << ", " << py;
-        }
+        ExpectLikeClipper(
+            *got, want, a, b,
+            [&](double x, double y) { return Winding(a, x, y) != 0 && Winding(b, x, y) != 0; }, rng,
+            round);
     }
     // The cases must really be exercised: most random pairs are in general position, most of
     // those cross, and some intersections fall apart into several rings.
     EXPECT_GT(direct, 1800);
     EXPECT_GT(with_crossings, 1000);
     EXPECT_GT(several, 50);
-}
-
-cl::Paths ClipperDifference(const cl::Path& a, const cl::Path& b) {
-    cl::Clipper clipper;
-    clipper.AddPath(a, cl::ptSubject, true);
-    clipper.AddPath(b, cl::ptClip, true);
-    cl::Paths out;
-    clipper.Execute(cl::ctDifference, out, cl::pftNonZero, cl::pftNonZero);
-    return out;
 }
 
 /// The same for differences: a minus b, with b prepared as a complement. Where b lies wholly
@@ -165,7 +173,7 @@ TEST(RingIntersection, DifferencesMatchTheTruthAndClipperOnRandomStarRings) {
                                 rb + 3000 * u(rng), u(rng) < 0.5);
         const std::optional<cl::Paths> got = IntersectRings(
             IntersectionRing(a), IntersectionRing(b, IntersectionRing::Region::kComplement));
-        const cl::Paths want = ClipperDifference(a, b);
+        const cl::Paths want = ClipperResult(cl::ctDifference, a, b);
         if (!got) {
             holes_refused += want.size() == 2 && (cl::Area(want[0]) < 0) != (cl::Area(want[1]) < 0);
             continue;
@@ -173,23 +181,10 @@ TEST(RingIntersection, DifferencesMatchTheTruthAndClipperOnRandomStarRings) {
         ++direct;
         with_crossings += got->size() != 1 || got->front() != a;
         several += got->size() > 1;
-        ASSERT_EQ(got->size(), want.size()) << "round " << round;
-        for (const cl::Path& ring : *got) EXPECT_GT(cl::Area(ring), 0.0) << "round " << round;
-        EXPECT_NEAR(Area(*got), Area(want), Perimeter(want) * 1.0 + 1.0) << "round " << round;
-        for (const cl::Path& ring : *got) {
-            for (const cl::IntPoint& p : ring) {
-                EXPECT_LE(DistanceToPaths(want, static_cast<double>(p.X), static_cast<double>(p.Y)),
-                          2.0)
-                    << "round " << round;
-            }
-        }
-        for (int k = 0; k < 40; ++k) {
-            const double px = -12000 + 24000 * u(rng), py = -12000 + 24000 * u(rng);
-            if (DistanceToPaths(*got, px, py) < 3.0 || DistanceToPaths({a, b}, px, py) < 3.0)
-                continue;
-            const bool truth = Winding(a, px, py) != 0 && Winding(b, px, py) == 0;
-            ASSERT_EQ(InsideAny(*got, px, py), truth) << "round " << round;
-        }
+        ExpectLikeClipper(
+            *got, want, a, b,
+            [&](double x, double y) { return Winding(a, x, y) != 0 && Winding(b, x, y) == 0; }, rng,
+            round);
     }
     EXPECT_GT(direct, 1500);
     EXPECT_GT(with_crossings, 800);
