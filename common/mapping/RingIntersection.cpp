@@ -102,9 +102,7 @@ bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges) {
             const std::size_t i = edges[x], j = edges[y];
             if (j == i + 1 || (i == 0 && j == n - 1)) continue;
             if (!Meet(ring.edge_box(i), ring.edge_box(j))) continue;
-            if (SegmentsMeet(ring.vertex(i), ring.vertex(i + 1), ring.vertex(j),
-                             ring.vertex(j + 1)))
-                return true;
+            if (SegmentsMeet(ring.vertex(i), ring.end(i), ring.vertex(j), ring.end(j))) return true;
         }
     }
     return false;
@@ -131,10 +129,10 @@ bool FindCrossings(const Ring& a, const std::vector<std::size_t>& ea, const Ring
                    const std::vector<std::size_t>& eb, std::vector<Crossing>& out) {
     out.clear();
     for (std::size_t i : ea) {
-        const cl::IntPoint &p = a.vertex(i), &q = a.vertex(i + 1);
+        const cl::IntPoint &p = a.vertex(i), &q = a.end(i);
         for (std::size_t j : eb) {
             if (!Meet(a.edge_box(i), b.edge_box(j))) continue;
-            const cl::IntPoint &r = b.vertex(j), &s = b.vertex(j + 1);
+            const cl::IntPoint &r = b.vertex(j), &s = b.end(j);
             const Int op = Cross(r, s, p), oq = Cross(r, s, q);
             const int sp = Sign(op), sq = Sign(oq);
             if (sp * sq > 0) continue;  // both ends of a's edge on one side of b's
@@ -193,7 +191,7 @@ void AppendBetween(const Ring& ring, std::size_t from, std::size_t to, bool same
     if (same_edge_ahead) return;
     std::size_t e = from;
     do {
-        e = (e + 1) % ring.size();
+        e = e + 1 == ring.size() ? 0 : e + 1;
         out.push_back(ring.vertex(e));
     } while (e != to);
 }
@@ -251,7 +249,7 @@ IntersectionRing::IntersectionRing(const cl::Path& path, Region region)
     if ((area2 < 0) != complement_) std::reverse(v_.begin(), v_.end());
     edge_box_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const cl::IntPoint &a = vertex(i + n - 1), &b = v_[i], &c = vertex(i + 1);
+        const cl::IntPoint &a = v_[i == 0 ? n - 1 : i - 1], &b = v_[i], &c = end(i);
         if (Cross(a, b, c) == 0 && (b.X - a.X) * (c.X - b.X) + (b.Y - a.Y) * (c.Y - b.Y) < 0)
             return;  // a spike: weakly simple at best
         edge_box_.push_back(EdgeBox(b, c));
@@ -267,8 +265,8 @@ void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& ou
     out.clear();
     for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
         if (!Meet(chunk_box_[c], box)) continue;
-        const std::size_t end = std::min(v_.size(), (c + 1) * kChunk);
-        for (std::size_t i = c * kChunk; i < end; ++i) {
+        const std::size_t last = std::min(v_.size(), (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < last; ++i) {
             if (Meet(edge_box_[i], box)) out.push_back(i);
         }
     }
@@ -277,11 +275,11 @@ void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& ou
 bool IntersectionRing::InRegion(const cl::IntPoint& p) const {
     bool inside = false;
     for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
-        const Box& b = chunk_box_[c];
-        if (b.y1 < p.Y || b.y0 > p.Y || b.x1 < p.X) continue;  // no edge crosses the ray
-        const std::size_t end = std::min(v_.size(), (c + 1) * kChunk);
-        for (std::size_t i = c * kChunk; i < end; ++i) {
-            const cl::IntPoint &a = v_[i], &e = vertex(i + 1);
+        const Box& box = chunk_box_[c];
+        if (box.y1 < p.Y || box.y0 > p.Y || box.x1 < p.X) continue;  // no edge crosses the ray
+        const std::size_t last = std::min(v_.size(), (c + 1) * kChunk);
+        for (std::size_t i = c * kChunk; i < last; ++i) {
+            const cl::IntPoint &a = v_[i], &e = end(i);
             if ((a.Y > p.Y) == (e.Y > p.Y)) continue;
             const Int side = Cross(a, e, p);
             if (e.Y > a.Y ? side > 0 : side < 0) inside = !inside;

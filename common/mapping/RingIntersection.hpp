@@ -27,7 +27,11 @@ class IntersectionRing {
     bool usable() const { return usable_; }
     bool complement() const { return complement_; }
     std::size_t size() const { return v_.size(); }
-    const ClipperLib::IntPoint& vertex(std::size_t i) const { return v_[i % v_.size()]; }
+    const ClipperLib::IntPoint& vertex(std::size_t i) const { return v_[i]; }
+    /// The end of edge i (the next vertex).
+    const ClipperLib::IntPoint& end(std::size_t i) const {
+        return v_[i + 1 == v_.size() ? 0 : i + 1];
+    }
     const Box& edge_box(std::size_t i) const { return edge_box_[i]; }
     const Box& box() const { return box_; }
     const ClipperLib::Path& vertices() const { return v_; }
@@ -50,13 +54,13 @@ class IntersectionRing {
 };
 
 /// The intersection of two simple rings' regions on Clipper's integer grid (with b a complement:
-/// the difference a minus b), computed directly (docs/
-/// algorithms.md, "Direct intersections"): every crossing of the two boundaries is found with
-/// exact integer predicates and rounded to the grid as Clipper rounds it, and the boundary of the
-/// intersection is traced from crossing to crossing (Greiner and Hormann's walk). Returns the
-/// rings of the intersection, counter-clockwise and disjoint, each simply connected (possibly
-/// none), whatever the input rings' orientation. `a` must be an interior. A difference whose
-/// result would have a hole (b wholly inside a) gives nullopt too.
+/// the difference a minus b), computed directly (docs/algorithms.md, "Direct pieces"): every
+/// crossing of the two boundaries is found with exact integer predicates and rounded to the grid as
+/// Clipper rounds it, and the boundary of the intersection is traced from crossing to crossing
+/// (Greiner and Hormann's walk). Returns the rings of the intersection, counter-clockwise and
+/// disjoint, each simply connected (possibly none), whatever the input rings' orientation. `a` must
+/// be an interior. A difference whose result would have a hole (b wholly inside a) gives nullopt
+/// too.
 ///
 /// Only rings in general position are taken: no vertex of either ring on the other's boundary, no
 /// edges of the two rings that touch or overlap without crossing, no two crossings or a crossing
