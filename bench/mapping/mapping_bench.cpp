@@ -178,6 +178,7 @@ void BM_UnionOfTwoMaps(benchmark::State& state) {
     state.counters["turned"] = r.sweep_turned;
     state.counters["pieces_clipped"] = static_cast<double>(r.pieces_clipped);
     state.counters["pieces_direct"] = static_cast<double>(r.pieces_direct);
+    state.counters["direct_parts_by_clipper"] = static_cast<double>(r.direct_parts_by_clipper);
     std::size_t holes_out = 0;
     for (const auto& p : r.polygons) holes_out += p.holes.size();
     state.counters["holes_out"] = static_cast<double>(holes_out);

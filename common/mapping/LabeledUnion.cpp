@@ -213,12 +213,33 @@ bool HasRepeatedVertex(const cl::Paths& paths) {
     return std::adjacent_find(all.begin(), all.end()) != all.end();
 }
 
-/// A piece computed without Clipper, where it is one of two kinds (docs/algorithms.md, "Direct
-/// pieces"): the hole's overlap with the holes of the one later polygon whose outer ring holds its
-/// box, or the hole minus the outer region of the one polygon whose outer ring reaches the box,
-/// given back its overlap with that polygon's holes there (when it is a later one). The parts are
-/// disjoint. nullopt for other kinds, or when some pair of rings is not in general position.
-std::optional<cl::Paths> DirectPiece(const HolePiece& piece, GridRings& rings) {
+/// The overlap of the hole with one hole of a later polygon by Clipper, both cut to the piece's
+/// box: the fallback for a pair the direct way refuses. nullopt when the overlap has a hole,
+/// which two simple rings cannot give. `strict` records a StrictlySimple rerun.
+std::optional<cl::Paths> ClipperOverlap(const HolePiece& piece, const HoleRef& with,
+                                        GridRings& rings, double scale, bool& strict) {
+    const GridBox box = ToGridBox(piece.box, scale);
+    cl::Path clip = rings.Hole(with).Clip(box);
+    if (clip.size() < 3) return cl::Paths{};
+    cl::PolyTree tree;
+    strict |= Execute(cl::ctIntersection, {rings.Hole(piece.hole).path()}, {std::move(clip)}, tree);
+    cl::Paths out;
+    for (const cl::PolyNode* node : tree.Childs) {
+        if (node->ChildCount() > 0) return std::nullopt;
+        out.push_back(node->Contour);
+    }
+    return out;
+}
+
+/// A piece computed apart from Clipper's piece call, where it is one of two kinds (docs/
+/// algorithms.md, "Direct pieces"): the hole's overlap with the holes of the one later polygon
+/// whose outer ring holds its box, or the hole minus the outer region of the one polygon whose
+/// outer ring reaches the box, given back its overlap with that polygon's holes there (when it is
+/// a later one). The parts are disjoint. Each part is a direct intersection; an overlap the direct
+/// way refuses is Clipper's overlap of the two rings alone (counted in `clipper_parts`). nullopt
+/// for other kinds, when the difference is refused, or when parts touch.
+std::optional<cl::Paths> DirectPiece(const HolePiece& piece, GridRings& rings, double scale,
+                                     bool& strict, std::size_t& clipper_parts) {
     const IntersectionRing& own = rings.Direct(piece.hole);
     cl::Paths out;
     const auto add = [&out](std::optional<cl::Paths> part) {
@@ -236,7 +257,12 @@ std::optional<cl::Paths> DirectPiece(const HolePiece& piece, GridRings& rings) {
         return std::nullopt;
     }
     for (const HoleRef& r : piece.holes) {
-        if (!add(IntersectRings(own, rings.Direct(r)))) return std::nullopt;
+        std::optional<cl::Paths> part = IntersectRings(own, rings.Direct(r));
+        if (!part) {
+            part = ClipperOverlap(piece, r, rings, scale, strict);
+            ++clipper_parts;
+        }
+        if (!add(std::move(part))) return std::nullopt;
     }
     if (out.size() > 1 && HasRepeatedVertex(out)) return std::nullopt;
     return out;
@@ -273,7 +299,8 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
         if (piece.fate != PieceFate::kClipped) continue;
         ++result.pieces_clipped;
         if (config.direct_pieces) {
-            if (std::optional<cl::Paths> direct = DirectPiece(piece, rings)) {
+            if (std::optional<cl::Paths> direct = DirectPiece(
+                    piece, rings, s, result.strictly_simple_pass, result.direct_parts_by_clipper)) {
                 for (cl::Path& ring : *direct) assembler.AddHole(std::move(ring), nullptr);
                 ++result.pieces_direct;
                 continue;

@@ -19,8 +19,9 @@ struct UnionResult {
     bool strictly_simple_pass = false;  ///< a ring touched itself; Clipper ran again StrictlySimple
     std::size_t holes_unplaced = 0;     ///< hole pieces no result polygon held (never expected)
     std::size_t pieces_clipped = 0;     ///< hole pieces computed (HolePieces.hpp), both ways:
-    std::size_t pieces_direct = 0;      ///< of those, computed without Clipper
-    bool sweep_turned = false;          ///< the outer rings were swept turned by 90°
+    std::size_t pieces_direct = 0;      ///< of those, computed apart from Clipper's piece call
+    std::size_t direct_parts_by_clipper = 0;  ///< overlaps in them the direct way left to Clipper
+    bool sweep_turned = false;                ///< the outer rings were swept turned by 90°
 };
 
 /// Label-preserving union (section "Union across scans" of docs/algorithms.md): Clipper's Vatti

@@ -502,6 +502,32 @@ TEST(LabeledUnion, DirectIntersectionsGiveClipperPiecesOnHallMaps) {
     EXPECT_GT(direct_pieces, pieces / 2);
 }
 
+/// A piece whose overlap with one hole the direct way refuses (the two rings share a vertex) gets
+/// that part from Clipper and the other from the walk: the hole [4,6]^2 of the first map meets
+/// the later map's square [5,7]^2 in general position and its triangle at the corner (4,4).
+TEST(LabeledUnion, AnOverlapTheDirectWayRefusesComesFromClipper) {
+    geometry::LabeledPolygon a = Rect(0, 0, 10, 10);
+    a.holes.push_back({{{4, 4}, {4, 6}, {6, 6}, {6, 4}}, {S, U, S, U}});
+    geometry::LabeledPolygon b = Rect(-1, -1, 11, 11);
+    b.holes.push_back({{{5, 5}, {5, 7}, {7, 7}, {7, 5}}, {S, S, U, U}});
+    b.holes.push_back({{{4, 4}, {4.5, 3}, {5, 4.5}}, {U, S, S}});
+    const std::vector<geometry::LabeledPolygon> inputs{a, b};
+    UnionConfig c;
+    const UnionResult direct = LabeledUnion(inputs, c);
+    EXPECT_EQ(direct.pieces_direct, 1u);
+    EXPECT_EQ(direct.direct_parts_by_clipper, 1u);
+    // The overlaps: [5,6]^2 and the triangle (4,4), (5,4.5), (29/6,4), whose last corner is
+    // rounded to the grid (0.05 mm).
+    const double holes = 1.0 + 5.0 / 24.0;
+    EXPECT_NEAR(TotalArea(direct), 144.0 - holes, 2e-4);
+    EXPECT_EQ(HoleCount(direct), 2u);
+    c.direct_pieces = false;
+    const UnionResult clipper = LabeledUnion(inputs, c);
+    EXPECT_EQ(clipper.pieces_direct, 0u);
+    ExpectReferenceUnion(direct, clipper, inputs, c);
+    ExpectReferenceUnion(direct, test::ReferenceUnion(inputs, c), inputs, c);
+}
+
 /// The same on random rounds of overlapping labelled rectangles with holes inside.
 TEST(LabeledUnion, HolePiecesGiveTheReferenceUnionOnRandomRectangles) {
     std::mt19937 rng(42);
