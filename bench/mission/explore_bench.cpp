@@ -11,6 +11,7 @@
 // Explores each world with each planner over seeds 1..N (in-process simulated mission) and
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
 // (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -24,6 +25,31 @@
 namespace {
 
 using namespace ariadne;
+
+/// The value of a numeric option; a message naming the option and exit code 2 when it is not one.
+long Int(const std::string& key, const std::string& value) {
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || errno != 0) {
+        std::fprintf(stderr, "bench_mission_explore: %s: '%s' is not an integer\n", key.c_str(),
+                     value.c_str());
+        std::exit(2);
+    }
+    return v;
+}
+
+double Real(const std::string& key, const std::string& value) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || errno != 0) {
+        std::fprintf(stderr, "bench_mission_explore: %s: '%s' is not a number\n", key.c_str(),
+                     value.c_str());
+        std::exit(2);
+    }
+    return v;
+}
 
 std::vector<std::string> Split(const std::string& s) {
     std::vector<std::string> out;
@@ -94,44 +120,62 @@ int main(int argc, char** argv) {
     double floor_margin = mission_defaults.seen_free.floor_margin_m;
     int escape_release = mission_defaults.rollout.escape_drift_from_release ? 1 : 0;
     int back_off = 1, back_off_untrapped = mission_defaults.back_off.also_when_not_trapped ? 1 : 0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h") {
+            std::printf("usage: bench_mission_explore [--option value]...\n"
+                "options (each takes a value): --worlds --planners --seeds --first-seed --slices"
+                " --max-scans --approach --max-unresolved-views --clearance"
+                " --heading-drift-per-m --heading-walk --max-route --returns --min-inliers"
+                " --objects --path-radius --turns --ceiling --walls --disc-returns --seen-free"
+                " --stop-over --stop-before --door-passes --map-unregistered --router-outlines"
+                " --compete --cycle-window --recovery --see-through --estimate-noise"
+                " --floor-margin --escape-release --back-off --back-off-untrapped\n");
+            return 0;
+        }
+    }
+    if (argc % 2 == 0) {  // an option without its value
+        std::fprintf(stderr, "bench_mission_explore: option %s has no value\n", argv[argc - 1]);
+        return 2;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i], value = argv[i + 1];
         if (key == "--worlds") worlds = Split(value);
         else if (key == "--planners") planners = Split(value);
-        else if (key == "--seeds") seeds = std::atoi(value.c_str());
-        else if (key == "--first-seed") first_seed = std::atoi(value.c_str());
-        else if (key == "--slices") slices = std::atoi(value.c_str());
-        else if (key == "--max-scans") max_scans = std::atoi(value.c_str());
-        else if (key == "--approach") approach = std::atoi(value.c_str()) != 0;
-        else if (key == "--max-unresolved-views") max_unresolved = std::atoi(value.c_str());
-        else if (key == "--clearance") clearance_m = std::atof(value.c_str());
-        else if (key == "--heading-drift-per-m") heading_per_m = std::atof(value.c_str());
-        else if (key == "--heading-walk") heading_walk = std::atof(value.c_str());
-        else if (key == "--max-route") max_route_m = std::atof(value.c_str());
-        else if (key == "--returns") returns = std::atoi(value.c_str());
-        else if (key == "--min-inliers") min_inliers = std::atof(value.c_str());
-        else if (key == "--objects") objects = std::atoi(value.c_str());
-        else if (key == "--path-radius") path_radius = std::atof(value.c_str());
-        else if (key == "--turns") turns = std::atoi(value.c_str());
-        else if (key == "--ceiling") ceiling = std::atoi(value.c_str());
-        else if (key == "--walls") walls_m = std::atof(value.c_str());
-        else if (key == "--disc-returns") disc_returns = std::atoi(value.c_str());
-        else if (key == "--seen-free") seen_free = std::atoi(value.c_str());
-        else if (key == "--stop-over") stop_over = std::atoi(value.c_str());
-        else if (key == "--stop-before") stop_before = std::atoi(value.c_str());
-        else if (key == "--door-passes") door_passes = std::atoi(value.c_str());
-        else if (key == "--map-unregistered") map_unregistered = std::atoi(value.c_str());
-        else if (key == "--router-outlines") router_outlines = std::atoi(value.c_str());
-        else if (key == "--compete") compete = std::atoi(value.c_str());
-        else if (key == "--cycle-window") cycle_window = std::atoi(value.c_str());
-        else if (key == "--recovery") recovery = std::atoi(value.c_str());
-        else if (key == "--see-through") see_through = std::atoi(value.c_str());
-        else if (key == "--estimate-noise") estimate_noise = std::atoi(value.c_str());
-        else if (key == "--floor-margin") floor_margin = std::atof(value.c_str());
-        else if (key == "--escape-release") escape_release = std::atoi(value.c_str());
-        else if (key == "--back-off") back_off = std::atoi(value.c_str());
-        else if (key == "--back-off-untrapped") back_off_untrapped = std::atoi(value.c_str());
-        else { std::fprintf(stderr, "unknown option %s\n", key.c_str()); return 2; }
+        else if (key == "--seeds") seeds = static_cast<int>(Int(key, value));
+        else if (key == "--first-seed") first_seed = static_cast<int>(Int(key, value));
+        else if (key == "--slices") slices = static_cast<int>(Int(key, value));
+        else if (key == "--max-scans") max_scans = static_cast<int>(Int(key, value));
+        else if (key == "--approach") approach = static_cast<int>(Int(key, value)) != 0;
+        else if (key == "--max-unresolved-views") max_unresolved = static_cast<int>(Int(key, value));
+        else if (key == "--clearance") clearance_m = Real(key, value);
+        else if (key == "--heading-drift-per-m") heading_per_m = Real(key, value);
+        else if (key == "--heading-walk") heading_walk = Real(key, value);
+        else if (key == "--max-route") max_route_m = Real(key, value);
+        else if (key == "--returns") returns = static_cast<int>(Int(key, value));
+        else if (key == "--min-inliers") min_inliers = Real(key, value);
+        else if (key == "--objects") objects = static_cast<int>(Int(key, value));
+        else if (key == "--path-radius") path_radius = Real(key, value);
+        else if (key == "--turns") turns = static_cast<int>(Int(key, value));
+        else if (key == "--ceiling") ceiling = static_cast<int>(Int(key, value));
+        else if (key == "--walls") walls_m = Real(key, value);
+        else if (key == "--disc-returns") disc_returns = static_cast<int>(Int(key, value));
+        else if (key == "--seen-free") seen_free = static_cast<int>(Int(key, value));
+        else if (key == "--stop-over") stop_over = static_cast<int>(Int(key, value));
+        else if (key == "--stop-before") stop_before = static_cast<int>(Int(key, value));
+        else if (key == "--door-passes") door_passes = static_cast<int>(Int(key, value));
+        else if (key == "--map-unregistered") map_unregistered = static_cast<int>(Int(key, value));
+        else if (key == "--router-outlines") router_outlines = static_cast<int>(Int(key, value));
+        else if (key == "--compete") compete = static_cast<int>(Int(key, value));
+        else if (key == "--cycle-window") cycle_window = static_cast<int>(Int(key, value));
+        else if (key == "--recovery") recovery = static_cast<int>(Int(key, value));
+        else if (key == "--see-through") see_through = static_cast<int>(Int(key, value));
+        else if (key == "--estimate-noise") estimate_noise = static_cast<int>(Int(key, value));
+        else if (key == "--floor-margin") floor_margin = Real(key, value);
+        else if (key == "--escape-release") escape_release = static_cast<int>(Int(key, value));
+        else if (key == "--back-off") back_off = static_cast<int>(Int(key, value));
+        else if (key == "--back-off-untrapped") back_off_untrapped = static_cast<int>(Int(key, value));
+        else { std::fprintf(stderr, "bench_mission_explore: unknown option %s (--help)\n", key.c_str()); return 2; }
     }
     std::printf("| world | planner | runs | scans to 90 %% | path to 90 %%, m | scans to 95 %% | "
                 "path to 95 %%, m | final coverage | scans | path, m | collisions | "
