@@ -12,6 +12,7 @@
 // prints a markdown table: scans and path length to reach 90 % and 95 % of the true free space
 // (the map's share, world::ComputeFreeSpace), final share, collisions, planning and wall time.
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -26,29 +27,33 @@ namespace {
 
 using namespace ariadne;
 
-/// The value of a numeric option; a message naming the option and exit code 2 when it is not one.
-long Int(const std::string& key, const std::string& value) {
+/// The value of a numeric option (`parse` as strtol or strtod); a message naming the option and
+/// exit code 2 when it is not one.
+template <typename Parse>
+auto Number(const std::string& key, const std::string& value, const char* what, Parse&& parse) {
     char* end = nullptr;
     errno = 0;
-    const long v = std::strtol(value.c_str(), &end, 10);
+    const auto v = parse(value.c_str(), &end);
     if (value.empty() || *end != '\0' || errno != 0) {
-        std::fprintf(stderr, "bench_mission_explore: %s: '%s' is not an integer\n", key.c_str(),
-                     value.c_str());
+        std::fprintf(stderr, "bench_mission_explore: %s: '%s' is not %s\n", key.c_str(),
+                     value.c_str(), what);
         std::exit(2);
     }
     return v;
 }
 
-double Real(const std::string& key, const std::string& value) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || errno != 0) {
-        std::fprintf(stderr, "bench_mission_explore: %s: '%s' is not a number\n", key.c_str(),
-                     value.c_str());
+int Int(const std::string& key, const std::string& value) {
+    const long v = Number(key, value, "an integer",
+                          [](const char* s, char** end) { return std::strtol(s, end, 10); });
+    if (v < INT_MIN || v > INT_MAX) {
+        std::fprintf(stderr, "bench_mission_explore: %s: %ld is out of range\n", key.c_str(), v);
         std::exit(2);
     }
-    return v;
+    return static_cast<int>(v);
+}
+
+double Real(const std::string& key, const std::string& value) {
+    return Number(key, value, "a number", [](const char* s, char** end) { return std::strtod(s, end); });
 }
 
 std::vector<std::string> Split(const std::string& s) {
@@ -142,39 +147,39 @@ int main(int argc, char** argv) {
         const std::string key = argv[i], value = argv[i + 1];
         if (key == "--worlds") worlds = Split(value);
         else if (key == "--planners") planners = Split(value);
-        else if (key == "--seeds") seeds = static_cast<int>(Int(key, value));
-        else if (key == "--first-seed") first_seed = static_cast<int>(Int(key, value));
-        else if (key == "--slices") slices = static_cast<int>(Int(key, value));
-        else if (key == "--max-scans") max_scans = static_cast<int>(Int(key, value));
-        else if (key == "--approach") approach = static_cast<int>(Int(key, value)) != 0;
-        else if (key == "--max-unresolved-views") max_unresolved = static_cast<int>(Int(key, value));
+        else if (key == "--seeds") seeds = Int(key, value);
+        else if (key == "--first-seed") first_seed = Int(key, value);
+        else if (key == "--slices") slices = Int(key, value);
+        else if (key == "--max-scans") max_scans = Int(key, value);
+        else if (key == "--approach") approach = Int(key, value) != 0;
+        else if (key == "--max-unresolved-views") max_unresolved = Int(key, value);
         else if (key == "--clearance") clearance_m = Real(key, value);
         else if (key == "--heading-drift-per-m") heading_per_m = Real(key, value);
         else if (key == "--heading-walk") heading_walk = Real(key, value);
         else if (key == "--max-route") max_route_m = Real(key, value);
-        else if (key == "--returns") returns = static_cast<int>(Int(key, value));
+        else if (key == "--returns") returns = Int(key, value);
         else if (key == "--min-inliers") min_inliers = Real(key, value);
-        else if (key == "--objects") objects = static_cast<int>(Int(key, value));
+        else if (key == "--objects") objects = Int(key, value);
         else if (key == "--path-radius") path_radius = Real(key, value);
-        else if (key == "--turns") turns = static_cast<int>(Int(key, value));
-        else if (key == "--ceiling") ceiling = static_cast<int>(Int(key, value));
+        else if (key == "--turns") turns = Int(key, value);
+        else if (key == "--ceiling") ceiling = Int(key, value);
         else if (key == "--walls") walls_m = Real(key, value);
-        else if (key == "--disc-returns") disc_returns = static_cast<int>(Int(key, value));
-        else if (key == "--seen-free") seen_free = static_cast<int>(Int(key, value));
-        else if (key == "--stop-over") stop_over = static_cast<int>(Int(key, value));
-        else if (key == "--stop-before") stop_before = static_cast<int>(Int(key, value));
-        else if (key == "--door-passes") door_passes = static_cast<int>(Int(key, value));
-        else if (key == "--map-unregistered") map_unregistered = static_cast<int>(Int(key, value));
-        else if (key == "--router-outlines") router_outlines = static_cast<int>(Int(key, value));
-        else if (key == "--compete") compete = static_cast<int>(Int(key, value));
-        else if (key == "--cycle-window") cycle_window = static_cast<int>(Int(key, value));
-        else if (key == "--recovery") recovery = static_cast<int>(Int(key, value));
-        else if (key == "--see-through") see_through = static_cast<int>(Int(key, value));
-        else if (key == "--estimate-noise") estimate_noise = static_cast<int>(Int(key, value));
+        else if (key == "--disc-returns") disc_returns = Int(key, value);
+        else if (key == "--seen-free") seen_free = Int(key, value);
+        else if (key == "--stop-over") stop_over = Int(key, value);
+        else if (key == "--stop-before") stop_before = Int(key, value);
+        else if (key == "--door-passes") door_passes = Int(key, value);
+        else if (key == "--map-unregistered") map_unregistered = Int(key, value);
+        else if (key == "--router-outlines") router_outlines = Int(key, value);
+        else if (key == "--compete") compete = Int(key, value);
+        else if (key == "--cycle-window") cycle_window = Int(key, value);
+        else if (key == "--recovery") recovery = Int(key, value);
+        else if (key == "--see-through") see_through = Int(key, value);
+        else if (key == "--estimate-noise") estimate_noise = Int(key, value);
         else if (key == "--floor-margin") floor_margin = Real(key, value);
-        else if (key == "--escape-release") escape_release = static_cast<int>(Int(key, value));
-        else if (key == "--back-off") back_off = static_cast<int>(Int(key, value));
-        else if (key == "--back-off-untrapped") back_off_untrapped = static_cast<int>(Int(key, value));
+        else if (key == "--escape-release") escape_release = Int(key, value);
+        else if (key == "--back-off") back_off = Int(key, value);
+        else if (key == "--back-off-untrapped") back_off_untrapped = Int(key, value);
         else { std::fprintf(stderr, "bench_mission_explore: unknown option %s (--help)\n", key.c_str()); return 2; }
     }
     std::printf("| world | planner | runs | scans to 90 %% | path to 90 %%, m | scans to 95 %% | "

@@ -50,14 +50,19 @@ void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>&
 }
 
 /// Weakly simple output (a ring touching itself or another at a vertex) shows as a repeated vertex.
-bool HasRepeatedVertex(const cl::PolyTree& tree) {
-    cl::Path all;
-    for (const cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext())
-        all.insert(all.end(), node->Contour.begin(), node->Contour.end());
+/// True when some vertex occurs twice among `all` (reordered).
+bool HasRepeated(cl::Path& all) {
     std::sort(all.begin(), all.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
         return a.X != b.X ? a.X < b.X : a.Y < b.Y;
     });
     return std::adjacent_find(all.begin(), all.end()) != all.end();
+}
+
+bool HasRepeatedVertex(const cl::PolyTree& tree) {
+    cl::Path all;
+    for (const cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext())
+        all.insert(all.end(), node->Contour.begin(), node->Contour.end());
+    return HasRepeated(all);
 }
 
 /// Runs a Clipper operation into a tree; reruns StrictlySimple when the output touches itself.
@@ -162,7 +167,7 @@ class GridRings {
     /// The hole prepared for direct intersections.
     const IntersectionRing& Direct(const HoleRef& r) {
         std::optional<IntersectionRing>& c = direct_[first_hole_[r.polygon] + r.hole];
-        if (!c) c.emplace(Hole(r).path());
+        if (!c) c.emplace(ToPath(polygons_[r.polygon].holes[r.hole].vertices, scale_));
         return *c;
     }
 
@@ -207,10 +212,7 @@ bool ClipPiece(const HolePiece& piece, GridRings& rings, double scale, cl::PolyT
 bool HasRepeatedVertex(const cl::Paths& paths) {
     cl::Path all;
     for (const cl::Path& path : paths) all.insert(all.end(), path.begin(), path.end());
-    std::sort(all.begin(), all.end(), [](const cl::IntPoint& a, const cl::IntPoint& b) {
-        return a.X != b.X ? a.X < b.X : a.Y < b.Y;
-    });
-    return std::adjacent_find(all.begin(), all.end()) != all.end();
+    return HasRepeated(all);
 }
 
 /// The overlap of the hole with one hole of a later polygon by Clipper, both cut to the piece's

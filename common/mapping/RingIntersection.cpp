@@ -17,7 +17,7 @@ __extension__ using Wide = __int128;  // a difference times a cross product, or 
 // differences is exact in 64 bits.
 constexpr Int kMaxCoordinate = Int{1} << 30;
 constexpr Int kMinSpacingSquared = 4;            // crossings and vertices stay 2 units apart
-constexpr std::size_t kMaxEdgePairs = 1u << 14;  // beyond this, Clipper's sweep is cheaper
+constexpr std::size_t kMaxEdgePairs = 1u << 14;  // bounds the pair tests; more go to Clipper
 
 using Box = IntersectionRing::Box;
 using Ring = IntersectionRing;
