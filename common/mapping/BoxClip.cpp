@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/GridRound.hpp"
+
 namespace ariadne::mapping {
 namespace {
 
@@ -30,7 +32,7 @@ int Code(const cl::IntPoint& p, const GridBox& box) {
            (p.Y > box.y1 ? 8 : 0);
 }
 
-cl::cInt Round(double v) { return static_cast<cl::cInt>(std::llround(v)); }
+cl::cInt Round(double v) { return RoundHalfAway(v); }
 
 /// One Sutherland-Hodgman step: the part of `in` on the inner side of one line of the box.
 template <typename Inside, typename Cross>

@@ -8,8 +8,11 @@
 namespace ariadne::mapping {
 namespace {
 
+/// floor(v / cell), inline (std::floor is a library call here).
 std::int64_t FloorDiv(double v, double cell) {
-    return static_cast<std::int64_t>(std::floor(v / cell));
+    const double q = v / cell;
+    const auto i = static_cast<std::int64_t>(q);
+    return q < static_cast<double>(i) ? i - 1 : i;
 }
 
 }  // namespace
@@ -24,6 +27,19 @@ void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         std::max<std::int64_t>(0, FloorDiv(std::min(pa.y(), pb.y()) - tol, cell_m_));
     const std::int64_t r_hi =
         std::min<std::int64_t>(rows_ - 1, FloorDiv(std::max(pa.y(), pb.y()) + tol, cell_m_));
+    // A short segment (at most 2 x 2 cells) takes every cell of its widened box: a superset, found
+    // without clipping it to each row.
+    const std::int64_t box_c_lo =
+        std::max<std::int64_t>(0, FloorDiv(std::min(pa.x(), pb.x()) - tol, cell_m_));
+    const std::int64_t box_c_hi =
+        std::min<std::int64_t>(cols_ - 1, FloorDiv(std::max(pa.x(), pb.x()) + tol, cell_m_));
+    if (r_hi - r_lo <= 1 && box_c_hi - box_c_lo <= 1) {
+        for (std::int64_t r = r_lo; r <= r_hi; ++r) {
+            for (std::int64_t c = box_c_lo; c <= box_c_hi; ++c)
+                visit(static_cast<std::size_t>(r * cols_ + c));
+        }
+        return;
+    }
     const double dy = pb.y() - pa.y();
     for (std::int64_t r = r_lo; r <= r_hi; ++r) {
         // The part of the segment inside this row's band widened by the tolerance.

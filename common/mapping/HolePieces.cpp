@@ -60,7 +60,8 @@ void Inside(const OuterEdges& outers, const Eigen::Vector2d& p, std::vector<std:
     for (std::size_t e : scratch) inside[outers.owner[e]] ^= 1;
 }
 
-/// For every hole, the holes of other polygons whose grown boxes overlap its own (sweep over x).
+/// For every hole, the holes of other polygons whose grown boxes overlap its own (sort and sweep
+/// over x). Each list holds its neighbours in the order of their boxes' lower x.
 std::vector<std::vector<std::size_t>> Neighbours(const std::vector<HoleRef>& holes,
                                                  const std::vector<Eigen::AlignedBox2d>& boxes) {
     std::vector<std::vector<std::size_t>> out(holes.size());
@@ -69,17 +70,16 @@ std::vector<std::vector<std::size_t>> Neighbours(const std::vector<HoleRef>& hol
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         return boxes[a].min().x() < boxes[b].min().x();
     });
-    std::vector<std::size_t> active;
-    for (std::size_t i : order) {
-        std::erase_if(active,
-                      [&](std::size_t j) { return boxes[j].max().x() < boxes[i].min().x(); });
-        for (std::size_t j : active) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        for (std::size_t l = k + 1; l < order.size(); ++l) {
+            const std::size_t j = order[l];
+            if (boxes[j].min().x() > boxes[i].max().x()) break;
             if (holes[i].polygon != holes[j].polygon && boxes[i].intersects(boxes[j])) {
                 out[i].push_back(j);
                 out[j].push_back(i);
             }
         }
-        active.push_back(i);
     }
     return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace ariadne::mapping {
@@ -47,11 +48,14 @@ std::optional<Interval> Restrict(Interval in, double k, double c, double lo, dou
 std::optional<Interval> Coverage(const Eigen::Vector2d& p, const Eigen::Vector2d& u, double length,
                                  const geometry::LabeledSegment& e, double tol, double max_sin) {
     const Eigen::Vector2d d = e.b - e.a;
-    const double e_length = d.norm();
-    if (e_length == 0.0) return std::nullopt;
+    const double d2 = d.squaredNorm();
+    if (d2 == 0.0) return std::nullopt;
+    // |sin| of the angle between the edges above max_sin, without the root. Short result edges
+    // (rounding at crossings) have no reliable direction.
+    const double cross = Cross(u, d);
+    if (cross * cross > max_sin * max_sin * d2 && length > 4.0 * tol) return std::nullopt;
+    const double e_length = std::sqrt(d2);
     const Eigen::Vector2d ue = d / e_length;
-    // Short result edges (rounding at crossings) have no reliable direction.
-    if (std::abs(Cross(u, ue)) > max_sin && length > 4.0 * tol) return std::nullopt;
     const Eigen::Vector2d ne(-ue.y(), ue.x());
     const Eigen::Vector2d rel = p - e.a;
     auto in = Restrict({0.0, length}, ne.dot(u), ne.dot(rel), -tol, tol);  // off the line
@@ -124,8 +128,13 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
     RelabeledRing out;
     const double tol = config.label_tolerance_m;
     const double max_sin = std::sin(config.label_max_angle_rad);
-    std::vector<std::size_t> near;
-    std::vector<Interval> seen, unseen;
+    thread_local std::vector<std::size_t> near;
+    thread_local std::vector<Interval> seen, unseen;
+    // An edge listed in several cells of a query is taken once: the query's number marks it.
+    thread_local std::vector<std::uint32_t> taken;
+    thread_local std::uint32_t query = 0;
+    if (taken.size() < inputs.edges().size()) taken.assign(inputs.edges().size(), query);
+    const double slack = tol + 1e-9;  // the box test below, with room for rounding
     out.ring.vertices.reserve(ring.size());
     out.ring.labels.reserve(ring.size());
     for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -136,9 +145,18 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         const Eigen::Vector2d u = (q - p) / length;
         seen.clear();
         unseen.clear();
-        inputs.NearUnsorted(p, q, near);  // an edge met twice only repeats its interval
+        inputs.NearUnsorted(p, q, near);
+        if (++query == 0) std::fill(taken.begin(), taken.end(), query++);  // wrapped around
+        const Eigen::Vector2d lo = p.cwiseMin(q).array() - slack;
+        const Eigen::Vector2d hi = p.cwiseMax(q).array() + slack;
         for (std::size_t k : near) {
+            if (taken[k] == query) continue;
+            taken[k] = query;
             const geometry::LabeledSegment& e = inputs.edges()[k];
+            // A cover lies within tol of e and on p-q: none unless their boxes meet so.
+            if (std::max(e.a.x(), e.b.x()) < lo.x() || std::min(e.a.x(), e.b.x()) > hi.x() ||
+                std::max(e.a.y(), e.b.y()) < lo.y() || std::min(e.a.y(), e.b.y()) > hi.y())
+                continue;
             const auto cover = Coverage(p, u, length, e, tol, max_sin);
             if (!cover) continue;
             (e.label == EdgeLabel::kSeen ? seen : unseen).push_back(*cover);

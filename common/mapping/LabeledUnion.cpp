@@ -7,6 +7,7 @@
 
 #include "mapping/BoxClip.hpp"
 #include "mapping/EdgeIndex.hpp"
+#include "mapping/GridRound.hpp"
 #include "mapping/HolePieces.hpp"
 #include "mapping/RingIntersection.hpp"
 #include "mapping/UnionAssembler.hpp"
@@ -22,8 +23,7 @@ cl::Path ToPath(const geometry::Ring2& ring, double scale) {
     cl::Path path;
     path.reserve(ring.size());
     for (const Eigen::Vector2d& v : ring) {
-        path.emplace_back(static_cast<cl::cInt>(std::llround(v.x() * scale)),
-                          static_cast<cl::cInt>(std::llround(v.y() * scale)));
+        path.emplace_back(RoundHalfAway(v.x() * scale), RoundHalfAway(v.y() * scale));
     }
     return path;
 }
@@ -41,6 +41,18 @@ LabeledPolygon Normalized(const LabeledPolygon& polygon) {
         if (hole.vertices.size() >= 3) out.holes.push_back(oriented(hole, false));
     }
     return out;
+}
+
+/// True when Normalized(polygon) would be the polygon itself: at least three vertices in every
+/// ring, a label for every edge, outer CCW, holes CW (a map's polygons usually are).
+bool IsNormalized(const LabeledPolygon& polygon) {
+    const auto ok = [](const LabeledRing& ring, bool ccw) {
+        return ring.vertices.size() >= 3 && ring.labels.size() == ring.vertices.size() &&
+               (geometry::SignedArea(ring.vertices) > 0.0) == ccw;
+    };
+    return ok(polygon.outer, true) &&
+           std::all_of(polygon.holes.begin(), polygon.holes.end(),
+                       [&](const LabeledRing& hole) { return ok(hole, false); });
 }
 
 void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>& edges) {
@@ -347,10 +359,13 @@ LabeledRing Reversed(const LabeledRing& ring) {
 
 UnionResult LabeledUnion(const std::vector<LabeledPolygon>& inputs, const UnionConfig& config) {
     UnionResult result;
-    std::vector<LabeledPolygon> polygons;
-    for (const LabeledPolygon& input : inputs) {
-        if (input.outer.vertices.size() >= 3) polygons.push_back(Normalized(input));
+    std::vector<LabeledPolygon> normalized;
+    if (!std::all_of(inputs.begin(), inputs.end(), IsNormalized)) {
+        for (const LabeledPolygon& input : inputs) {
+            if (input.outer.vertices.size() >= 3) normalized.push_back(Normalized(input));
+        }
     }
+    const std::vector<LabeledPolygon>& polygons = normalized.empty() ? inputs : normalized;
     if (polygons.empty()) return result;
     const double s = config.scale_per_m;
     // A ring within this of a hole's box takes part in its piece (and in its labels).

@@ -26,7 +26,8 @@ double Perimeter(const cl::Path& path) {
     for (std::size_t i = 0; i < path.size(); ++i) {
         const cl::IntPoint& a = path[i];
         const cl::IntPoint& b = path[(i + 1) % path.size()];
-        sum += std::hypot(static_cast<double>(b.X - a.X), static_cast<double>(b.Y - a.Y));
+        const auto dx = static_cast<double>(b.X - a.X), dy = static_cast<double>(b.Y - a.Y);
+        sum += std::sqrt(dx * dx + dy * dy);  // a double holds the squares of any cInt
     }
     return sum;
 }

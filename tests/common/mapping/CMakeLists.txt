@@ -14,6 +14,7 @@ foreach(src
     labeled_union_test.cpp
     hole_pieces_test.cpp
     box_clip_test.cpp
+    grid_round_test.cpp
     ring_intersection_test.cpp
     room_mapping_test.cpp
     labeled_map_test.cpp

@@ -121,6 +121,33 @@ TEST(LabeledUnion, WrongOrientationOfAnInputIsCorrected) {
     EXPECT_NEAR(Length(r, S), 6.0, 1e-9);
 }
 
+/// Inputs already oriented as the union needs are used as they are; others are copied and
+/// corrected first. Either way the union is the same, vertex for vertex and label for label.
+TEST(LabeledUnion, InputsNeedingCorrectionGiveTheSameUnionAsCorrectOnes) {
+    auto a = Rect(0, 0, 3, 2, {S, U, S, U});
+    a.holes.push_back(Reversed(Rect(0.5, 0.5, 1.0, 1.0, {U, S, U, S}).outer));  // CW
+    const auto b = Rect(2, 1, 5, 3, {U, U, S, S});
+    const auto correct = LabeledUnion({a, b}, UnionConfig{});
+    auto turned = a;
+    turned.outer = Reversed(a.outer);
+    turned.holes.front() = Reversed(a.holes.front());
+    auto degenerate = b;
+    degenerate.outer.vertices.resize(2);
+    for (const auto& inputs : {std::vector{turned, b}, std::vector{a, b, degenerate, b}}) {
+        const auto r = LabeledUnion(inputs, UnionConfig{});
+        ASSERT_EQ(r.polygons.size(), correct.polygons.size());
+        for (std::size_t i = 0; i < r.polygons.size(); ++i) {
+            EXPECT_EQ(r.polygons[i].outer.vertices, correct.polygons[i].outer.vertices);
+            EXPECT_EQ(r.polygons[i].outer.labels, correct.polygons[i].outer.labels);
+            ASSERT_EQ(r.polygons[i].holes.size(), correct.polygons[i].holes.size());
+            for (std::size_t h = 0; h < r.polygons[i].holes.size(); ++h) {
+                EXPECT_EQ(r.polygons[i].holes[h].vertices, correct.polygons[i].holes[h].vertices);
+                EXPECT_EQ(r.polygons[i].holes[h].labels, correct.polygons[i].holes[h].labels);
+            }
+        }
+    }
+}
+
 /// An unseen rectangle poking out of a seen square: the poking part stays unseen, the square's
 /// edge inside the rectangle and the rectangle's edge inside the square vanish.
 TEST(LabeledUnion, EdgesInsideTheOtherPolygonDisappear) {
