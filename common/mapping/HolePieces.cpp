@@ -141,8 +141,9 @@ HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygo
     const std::vector<std::vector<std::size_t>> neighbours = Neighbours(refs, grown);
     HolePiecePlan plan;
     plan.indexed.assign(refs.size(), false);
-    std::vector<std::size_t> scratch;
+    std::vector<std::size_t> scratch, near;
     std::vector<std::uint8_t> reach(polygons.size()), inside(polygons.size());
+    plan.pieces.reserve(refs.size());
     for (std::size_t h = 0; h < refs.size(); ++h) {
         const std::size_t k = refs[h].polygon;
         HolePiece piece{refs[h], PieceFate::kWhole, {}, {}, 0, grown[h]};
@@ -156,7 +157,6 @@ HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygo
                 if (refs[j].polygon == m) out.push_back(j);
             }
         };
-        std::vector<std::size_t> near;
         for (std::size_t m = 0; m < polygons.size() && piece.fate != PieceFate::kEmpty; ++m) {
             if (m == k) continue;
             if (reach[m]) {

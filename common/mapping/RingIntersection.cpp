@@ -210,6 +210,7 @@ std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, Scratch& w) {
     for (std::size_t start : order_a) {
         if (!cr[start].a_enters || visited[start]) continue;
         cl::Path ring;
+        ring.reserve(std::min(a.size() + b.size(), std::size_t{64}));  // seldom regrown
         std::size_t c = start;
         std::size_t steps = 0;
         do {
