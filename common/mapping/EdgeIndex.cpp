@@ -144,17 +144,22 @@ void EdgeIndex::RayCrossings(const Eigen::Vector2d& p, std::vector<std::size_t>&
     const std::int64_t r = FloorDiv(q.y(), cell_m_);
     if (r < 0 || r >= rows_) return;
     const std::int64_t c = std::clamp<std::int64_t>(FloorDiv(q.x(), cell_m_), 0, cols_ - 1);
-    const bool right = 2 * c >= cols_;  // the ray runs towards the nearer side
-    const std::int64_t c_lo = right ? c : 0, c_hi = right ? cols_ - 1 : c;
-    for (std::int64_t k = c_lo; k <= c_hi; ++k) {
-        const auto cell = static_cast<std::size_t>(r * cols_ + k);
-        for (std::uint32_t j = cell_start_[cell]; j < cell_start_[cell + 1]; ++j) {
-            const geometry::LabeledSegment& e = edges_[cell_edges_[j]];
-            if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
-            const double x =
-                e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
-            if (right ? x > p.x() : x < p.x()) out.push_back(cell_edges_[j]);
-        }
+    // A row's cells are consecutive in the lists: the ray runs towards the side whose cells list
+    // fewer edges, which it reads as one span.
+    const auto row = static_cast<std::size_t>(r * cols_);
+    const auto cell = row + static_cast<std::size_t>(c);
+    const std::uint32_t left_end = cell_start_[cell + 1];
+    const std::uint32_t right_begin = cell_start_[cell];
+    const bool right = cell_start_[row + static_cast<std::size_t>(cols_)] - right_begin <
+                       left_end - cell_start_[row];
+    const std::uint32_t first = right ? right_begin : cell_start_[row];
+    const std::uint32_t last =
+        right ? cell_start_[row + static_cast<std::size_t>(cols_)] : left_end;
+    for (std::uint32_t j = first; j < last; ++j) {
+        const geometry::LabeledSegment& e = edges_[cell_edges_[j]];
+        if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
+        const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
+        if (right ? x > p.x() : x < p.x()) out.push_back(cell_edges_[j]);
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());

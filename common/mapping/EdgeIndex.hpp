@@ -34,7 +34,8 @@ class EdgeIndex {
     void InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const;
 
     /// Replaces `out` with the sorted, distinct indices of the edges that cross the horizontal ray
-    /// from p towards the nearer side (-x or +x) of the grid: edges with exactly one end above
+    /// from p towards one side (-x or +x: the one whose cells in p's row list fewer edges, p's own
+    /// cell counted on both sides) of the grid: edges with exactly one end above
     /// p.y whose crossing lies beyond p in that direction. For a point on no edge of a closed
     /// ring, the parity of the ring's crossings says whether the ring holds the point.
     void RayCrossings(const Eigen::Vector2d& p, std::vector<std::size_t>& out) const;
