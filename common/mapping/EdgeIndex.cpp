@@ -15,6 +15,17 @@ std::int64_t FloorDiv(double v, double cell) {
     return q < static_cast<double>(i) ? i - 1 : i;
 }
 
+/// The direction of a-b as a line (either way along) on [0, 2): 0 along +x, 1 along +y, 2 back
+/// at +x. Its derivative by the angle (per radian) lies in [1/2, 1], so directions within an
+/// angle of each other lie within that angle (taken as a number) of each other, round the circle.
+double PseudoAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    Eigen::Vector2d d = b - a;
+    if (d.y() < 0.0 || (d.y() == 0.0 && d.x() < 0.0)) d = -d;
+    const double sum = std::abs(d.x()) + d.y();
+    if (sum == 0.0) return 0.0;
+    return d.x() >= 0.0 ? d.y() / sum : 1.0 - d.x() / sum;
+}
+
 }  // namespace
 
 template <typename Visit>
@@ -73,7 +84,7 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     if (edges_.empty()) lo = hi = Eigen::Vector2d::Zero();
     origin_ = lo - Eigen::Vector2d::Constant(tolerance_m_);
     const Eigen::Vector2d extent = (hi - lo).array() + 2.0 * tolerance_m_ + 1e-9;
-    const double cells_wanted = 2.0 * static_cast<double>(edges_.size()) + 16.0;
+    const double cells_wanted = 1.0 * static_cast<double>(edges_.size()) + 16.0;
     const double area = extent.x() * extent.y();
     cell_m_ = cell_m > 0.0 ? cell_m : std::sqrt(area / cells_wanted);
     cell_m_ = std::max({cell_m_, 2.0 * tolerance_m_, 1e-6});
@@ -97,8 +108,28 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     for (const auto& [c, i] : cell_edge) ++cell_start_[c + 1];
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_edges_.resize(cell_start_.back());
+    cell_directions_.resize(cell_edges_.size());
+    std::vector<float> direction(edges_.size());
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+        direction[i] = static_cast<float>(PseudoAngle(edges_[i].a, edges_[i].b));
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (const auto& [c, i] : cell_edge) cell_edges_[fill[c]++] = i;
+    for (const auto& [c, i] : cell_edge) {
+        cell_directions_[fill[c]] = direction[i];
+        cell_edges_[fill[c]++] = i;
+    }
+}
+
+void EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
+                          std::vector<std::size_t>& out) const {
+    out.clear();
+    const auto along = static_cast<float>(PseudoAngle(a, b));
+    const auto bound = static_cast<float>(max_angle_rad + 1e-5);  // room for the float rounding
+    ForEachCell(a, b, [&](std::size_t c) {
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            const float apart = std::abs(cell_directions_[k] - along);
+            if (std::min(apart, 2.0f - apart) <= bound) out.push_back(cell_edges_[k]);
+        }
+    });
 }
 
 void EdgeIndex::NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -29,6 +29,12 @@ class EdgeIndex {
     void NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                       std::vector<std::size_t>& out) const;
 
+    /// As NearUnsorted, but only edges whose direction lies within max_angle_rad of a-b's, either
+    /// way along (a superset of those: the test is on a pseudo-angle that never changes faster
+    /// than the angle). Edges of no length may come or not.
+    void NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
+                   std::vector<std::size_t>& out) const;
+
     /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
     /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.
     void InBox(const Eigen::AlignedBox2d& box, std::vector<std::size_t>& out) const;
@@ -56,6 +62,7 @@ class EdgeIndex {
     std::int64_t rows_ = 0;
     std::vector<std::uint32_t> cell_start_;  ///< CSR offsets into cell_edges_, size cells + 1
     std::vector<std::uint32_t> cell_edges_;
+    std::vector<float> cell_directions_;  ///< the pseudo-angle of each cell_edges_ entry's edge
 };
 
 }  // namespace ariadne::mapping

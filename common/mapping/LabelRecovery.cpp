@@ -145,7 +145,12 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         const Eigen::Vector2d u = (q - p) / length;
         seen.clear();
         unseen.clear();
-        inputs.NearUnsorted(p, q, near);
+        // Longer edges take only nearly parallel ones (the angle test in Coverage).
+        if (length > 4.0 * tol) {
+            inputs.NearAlong(p, q, config.label_max_angle_rad, near);
+        } else {
+            inputs.NearUnsorted(p, q, near);
+        }
         if (++query == 0) std::fill(taken.begin(), taken.end(), query++);  // wrapped around
         const Eigen::Vector2d lo = p.cwiseMin(q).array() - slack;
         const Eigen::Vector2d hi = p.cwiseMax(q).array() + slack;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
+#include "geometry/Angles.hpp"
 #include "geometry/Polygon2.hpp"
 #include "mapping/EdgeIndex.hpp"
 
@@ -52,6 +54,60 @@ TEST(EdgeIndex, NearReturnsEveryEdgeWithinTheTolerance) {
             EXPECT_LT(near.size(), edges.size() / 4);  // and it does prune
         }
         EXPECT_GT(found, 50u);
+    }
+}
+
+/// NearAlong() never misses an edge within the tolerance whose direction lies within the angle of
+/// the query's, either way along and round the wrap at 180°; it leaves out most of the others.
+TEST(EdgeIndex, NearAlongReturnsEveryNearlyParallelEdgeWithinTheTolerance) {
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> coord(-5.0, 5.0), unit(0.0, 1.0);
+    std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+    const auto segment = [&](const Vector2d& a, double yaw, double length) {
+        return geometry::LabeledSegment{a, a + length * Vector2d(std::cos(yaw), std::sin(yaw)),
+                                        geometry::EdgeLabel::kSeen};
+    };
+    for (double max_angle : {geometry::DegToRad(2.0), geometry::DegToRad(10.0)}) {
+        // Edges near the query lines, half at angles just inside and just outside the bound.
+        std::vector<geometry::LabeledSegment> edges;
+        std::vector<std::pair<Vector2d, double>> queries;  // start, yaw
+        for (int q = 0; q < 200; ++q) {
+            const Vector2d a(coord(rng), coord(rng));
+            const double yaw = q < 20 ? std::numbers::pi * (q % 4) / 2.0 : angle(rng);  // axes too
+            queries.emplace_back(a, yaw);
+            for (int i = 0; i < 10; ++i) {
+                const double off = max_angle * (2.0 * unit(rng) - 1.0) * 1.2;
+                const double flip = unit(rng) < 0.5 ? 0.0 : std::numbers::pi;  // either way along
+                edges.push_back(
+                    segment(a + 0.1 * unit(rng) * Vector2d(std::cos(yaw), std::sin(yaw)),
+                            yaw + off + flip, 0.05 + 0.3 * unit(rng)));
+                edges.push_back(segment(a + 0.3 * Vector2d(unit(rng), unit(rng)), angle(rng),
+                                        0.05 + 0.3 * unit(rng)));  // and clutter at any angle
+            }
+        }
+        const EdgeIndex index(edges, 0.005);
+        std::vector<std::size_t> along, near;
+        std::size_t kept = 0, parallel = 0, listed = 0;
+        for (const auto& [a, yaw] : queries) {
+            const geometry::LabeledSegment query = segment(a, yaw, 0.3);
+            index.NearAlong(query.a, query.b, max_angle, along);
+            std::sort(along.begin(), along.end());
+            index.NearUnsorted(query.a, query.b, near);
+            listed += near.size();
+            const Vector2d u = (query.b - query.a).normalized();
+            for (std::size_t i = 0; i < edges.size(); ++i) {
+                const Vector2d d = (edges[i].b - edges[i].a).normalized();
+                const double sin_apart = std::abs(u.x() * d.y() - u.y() * d.x());
+                if (SegmentDistance(query.a, query.b, edges[i].a, edges[i].b) > 0.005 ||
+                    sin_apart > std::sin(max_angle))
+                    continue;
+                ++parallel;
+                EXPECT_TRUE(std::binary_search(along.begin(), along.end(), i)) << "edge " << i;
+            }
+            kept += along.size();
+        }
+        EXPECT_GT(parallel, 500u);
+        EXPECT_LT(kept, listed * 3 / 4);  // and it leaves out edges at other angles
     }
 }
 
