@@ -12,13 +12,11 @@ namespace {
 
 namespace cl = ClipperLib;
 
-geometry::Ring2 FromPath(const cl::Path& path, double scale) {
-    geometry::Ring2 ring;
-    ring.reserve(path.size());
+void FromPath(const cl::Path& path, double scale, geometry::Ring2& ring) {
+    ring.clear();
     for (const cl::IntPoint& p : path) {
         ring.emplace_back(static_cast<double>(p.X) / scale, static_cast<double>(p.Y) / scale);
     }
-    return ring;
 }
 
 double Perimeter(const cl::Path& path) {
@@ -117,7 +115,8 @@ void UnionAssembler::PlaceHoles() {
 }
 
 geometry::LabeledRing UnionAssembler::Relabel(const cl::Path& path, bool ccw) {
-    geometry::Ring2 ring = FromPath(path, c_.scale_per_m);
+    thread_local geometry::Ring2 ring;  // kept from call to call
+    FromPath(path, c_.scale_per_m, ring);
     if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
     RelabeledRing r = RelabelRing(ring, index_, c_);
     result_.uncovered_length_m += r.stats.uncovered_m;
