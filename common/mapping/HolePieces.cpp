@@ -60,25 +60,64 @@ void Inside(const OuterEdges& outers, const Eigen::Vector2d& p, std::vector<std:
     for (std::size_t e : scratch) inside[outers.owner[e]] ^= 1;
 }
 
-/// For every hole, the holes of other polygons whose grown boxes overlap its own (sort and sweep
-/// over x). Each list holds its neighbours in the order of their boxes' lower x.
-std::vector<std::vector<std::size_t>> Neighbours(const std::vector<HoleRef>& holes,
-                                                 const std::vector<Eigen::AlignedBox2d>& boxes) {
-    std::vector<std::vector<std::size_t>> out(holes.size());
-    std::vector<std::size_t> order(holes.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+/// For every hole, the holes of other polygons whose grown boxes overlap its own, in one list:
+/// hole h's neighbours are holes[first[h]] .. holes[first[h + 1]), polygon by polygon, and within
+/// one polygon in the order of their boxes' lower x.
+struct Neighbourhood {
+    std::vector<std::uint32_t> first;
+    std::vector<std::uint32_t> holes;
+
+    /// Replaces `out` with the neighbours of hole h that belong to polygon m, in that order.
+    void Of(std::size_t h, std::size_t m, const std::vector<HoleRef>& refs,
+            std::vector<std::size_t>& out) const {
+        out.clear();
+        const auto begin = holes.begin() + first[h], end = holes.begin() + first[h + 1];
+        auto it = std::lower_bound(begin, end, m, [&](std::uint32_t j, std::size_t polygon) {
+            return refs[j].polygon < polygon;
+        });
+        for (; it != end && refs[*it].polygon == m; ++it) out.push_back(*it);
+    }
+};
+
+/// The neighbourhood by sort and sweep over x.
+Neighbourhood Neighbours(const std::vector<HoleRef>& holes,
+                         const std::vector<Eigen::AlignedBox2d>& boxes) {
+    std::vector<std::uint32_t> order(holes.size());
+    std::iota(order.begin(), order.end(), std::uint32_t{0});
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         return boxes[a].min().x() < boxes[b].min().x();
     });
+    // Both ends of every overlapping pair, in the sweep's order: each hole's partners come in
+    // the order of their lower x.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::size_t i = order[k];
+        const std::uint32_t i = order[k];
         for (std::size_t l = k + 1; l < order.size(); ++l) {
-            const std::size_t j = order[l];
+            const std::uint32_t j = order[l];
             if (boxes[j].min().x() > boxes[i].max().x()) break;
             if (holes[i].polygon != holes[j].polygon && boxes[i].intersects(boxes[j])) {
-                out[i].push_back(j);
-                out[j].push_back(i);
+                pairs.emplace_back(i, j);
+                pairs.emplace_back(j, i);
             }
+        }
+    }
+    Neighbourhood out;
+    out.first.assign(holes.size() + 2, 0);
+    for (const auto& [i, j] : pairs) ++out.first[i + 2];
+    for (std::size_t h = 2; h < out.first.size(); ++h) out.first[h] += out.first[h - 1];
+    out.holes.resize(pairs.size());
+    for (const auto& [i, j] : pairs) out.holes[out.first[i + 1]++] = j;
+    out.first.pop_back();
+    // Polygon by polygon, keeping the order within each (a stable insertion sort of short lists).
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+        const auto begin = out.holes.begin() + out.first[h],
+                   end = out.holes.begin() + out.first[h + 1];
+        for (auto it = begin; it != end; ++it) {
+            const std::uint32_t j = *it;
+            auto at = it;
+            for (; at != begin && holes[*(at - 1)].polygon > holes[j].polygon; --at)
+                *at = *(at - 1);
+            *at = j;
         }
     }
     return out;
@@ -138,7 +177,7 @@ HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygo
         return polygons[refs[h].polygon].holes[refs[h].hole].vertices;
     };
     const OuterEdges outers(polygons);
-    const std::vector<std::vector<std::size_t>> neighbours = Neighbours(refs, grown);
+    const Neighbourhood neighbours = Neighbours(refs, grown);
     HolePiecePlan plan;
     plan.indexed.assign(refs.size(), false);
     std::vector<std::size_t> scratch, near;
@@ -151,18 +190,12 @@ HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygo
         plan.indexed[h] = plan.indexed[h] || reach[k];  // near its own outer ring: labels
         const Eigen::Vector2d probe = ring(h).front();
         bool inside_known = false;
-        const auto later_holes = [&](std::size_t m, std::vector<std::size_t>& out) {
-            out.clear();
-            for (std::size_t j : neighbours[h]) {
-                if (refs[j].polygon == m) out.push_back(j);
-            }
-        };
         for (std::size_t m = 0; m < polygons.size() && piece.fate != PieceFate::kEmpty; ++m) {
             if (m == k) continue;
             if (reach[m]) {
                 piece.outers.push_back(m);
                 if (m > k) {
-                    later_holes(m, near);
+                    neighbours.Of(h, m, refs, near);
                     for (std::size_t j : near) piece.holes.push_back(refs[j]);
                 }
                 continue;
@@ -177,7 +210,7 @@ HolePiecePlan PlanHolePieces(const std::vector<geometry::LabeledPolygon>& polygo
                 piece.fate = PieceFate::kEmpty;
                 break;
             }
-            later_holes(m, near);
+            neighbours.Of(h, m, refs, near);
             if (std::any_of(near.begin(), near.end(),
                             [&](std::size_t j) { return HoldsBox(ring(j), exact[j], grown[h]); })) {
                 continue;  // the box lies in a hole of m: m adds no free space here
