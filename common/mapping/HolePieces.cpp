@@ -29,7 +29,8 @@ struct OuterEdges {
         for (std::size_t p = 0; p < polygons.size(); ++p) {
             const Ring2& ring = polygons[p].outer.vertices;
             for (std::size_t i = 0; i < ring.size(); ++i) {
-                edges.push_back({ring[i], ring[(i + 1) % ring.size()], geometry::EdgeLabel::kSeen});
+                edges.push_back(
+                    {ring[i], ring[i + 1 == ring.size() ? 0 : i + 1], geometry::EdgeLabel::kSeen});
                 owner.push_back(p);
             }
         }
@@ -128,7 +129,7 @@ bool HoldsBox(const Ring2& ring, const Eigen::AlignedBox2d& ring_box,
               const Eigen::AlignedBox2d& box) {
     if (!ring_box.contains(box)) return false;
     for (std::size_t i = 0; i < ring.size(); ++i) {
-        if (SegmentMeetsBox(ring[i], ring[(i + 1) % ring.size()], box)) return false;
+        if (SegmentMeetsBox(ring[i], ring[i + 1 == ring.size() ? 0 : i + 1], box)) return false;
     }
     return geometry::PointInRing(ring, box.min());
 }

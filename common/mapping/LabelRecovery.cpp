@@ -139,7 +139,7 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
     out.ring.labels.reserve(ring.size());
     for (std::size_t i = 0; i < ring.size(); ++i) {
         const Eigen::Vector2d& p = ring[i];
-        const Eigen::Vector2d& q = ring[(i + 1) % ring.size()];
+        const Eigen::Vector2d& q = ring[i + 1 == ring.size() ? 0 : i + 1];
         const double length = (q - p).norm();
         if (length == 0.0) continue;
         const Eigen::Vector2d u = (q - p) / length;

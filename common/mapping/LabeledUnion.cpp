@@ -58,7 +58,7 @@ bool IsNormalized(const LabeledPolygon& polygon) {
 void AppendEdges(const LabeledRing& ring, std::vector<geometry::LabeledSegment>& edges) {
     const std::size_t n = ring.vertices.size();
     for (std::size_t i = 0; i < n; ++i)
-        edges.push_back({ring.vertices[i], ring.vertices[(i + 1) % n], ring.labels[i]});
+        edges.push_back({ring.vertices[i], ring.vertices[i + 1 == n ? 0 : i + 1], ring.labels[i]});
 }
 
 /// Weakly simple output (a ring touching itself or another at a vertex) shows as a repeated vertex.
@@ -293,6 +293,12 @@ void UnionByPieces(const std::vector<LabeledPolygon>& polygons, double margin,
     };
     cl::Paths outers;
     std::vector<geometry::LabeledSegment> edges;
+    std::size_t edge_count = 0;
+    for (const LabeledPolygon& p : polygons) edge_count += p.outer.vertices.size();
+    for (std::size_t h = 0; h < plan.pieces.size(); ++h) {
+        if (plan.indexed[h]) edge_count += hole(plan.pieces[h].hole).vertices.size();
+    }
+    edges.reserve(edge_count);
     for (const LabeledPolygon& p : polygons) {
         outers.push_back(ToPath(p.outer.vertices, s));
         AppendEdges(p.outer, edges);
@@ -335,7 +341,7 @@ LabelLengths MeasureLabels(const LabeledPolygon& polygon) {
     const auto ring = [&](const LabeledRing& r) {
         const std::size_t n = r.vertices.size();
         for (std::size_t i = 0; i < n; ++i) {
-            const double length = (r.vertices[(i + 1) % n] - r.vertices[i]).norm();
+            const double length = (r.vertices[i + 1 == n ? 0 : i + 1] - r.vertices[i]).norm();
             const bool seen = i >= r.labels.size() || r.labels[i] == geometry::EdgeLabel::kSeen;
             (seen ? out.seen_m : out.unseen_m) += length;
         }

@@ -23,7 +23,7 @@ double Perimeter(const cl::Path& path) {
     double sum = 0.0;
     for (std::size_t i = 0; i < path.size(); ++i) {
         const cl::IntPoint& a = path[i];
-        const cl::IntPoint& b = path[(i + 1) % path.size()];
+        const cl::IntPoint& b = path[i + 1 == path.size() ? 0 : i + 1];
         const auto dx = static_cast<double>(b.X - a.X), dy = static_cast<double>(b.Y - a.Y);
         sum += std::sqrt(dx * dx + dy * dy);  // a double holds the squares of any cInt
     }
@@ -91,7 +91,8 @@ void UnionAssembler::PlaceHoles() {
         const auto& ring = result_.polygons[p].outer.vertices;
         area[p] = geometry::SignedArea(ring);
         for (std::size_t i = 0; i < ring.size(); ++i) {
-            edges.push_back({ring[i], ring[(i + 1) % ring.size()], geometry::EdgeLabel::kSeen});
+            edges.push_back(
+                {ring[i], ring[i + 1 == ring.size() ? 0 : i + 1], geometry::EdgeLabel::kSeen});
             owner.push_back(p);
         }
     }
