@@ -14,6 +14,7 @@ ariadne_add_library(mapping
     HolePieces.cpp
     RingIntersection.cpp
     BoxClip.cpp
+    PolygonCleaning.cpp
     UnionAssembler.cpp
     LabeledUnion.cpp
     LabeledMap.cpp

@@ -9,6 +9,7 @@
 #include "mapping/EdgeIndex.hpp"
 #include "mapping/GridRound.hpp"
 #include "mapping/HolePieces.hpp"
+#include "mapping/PolygonCleaning.hpp"
 #include "mapping/RingIntersection.hpp"
 #include "mapping/UnionAssembler.hpp"
 
@@ -138,7 +139,7 @@ void GlobalUnion(cl::Paths& paths, bool turn_wide, cl::PolyTree& tree, UnionResu
 void CleanTree(cl::PolyTree& tree, const UnionConfig& config) {
     if (config.clean_distance_m <= 0.0) return;
     for (cl::PolyNode* node = tree.GetFirst(); node != nullptr; node = node->GetNext()) {
-        cl::CleanPolygon(node->Contour, config.clean_distance_m * config.scale_per_m);
+        CleanPolygonWhereNeeded(node->Contour, config.clean_distance_m * config.scale_per_m);
     }
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "mapping/LabelRecovery.hpp"
+#include "mapping/PolygonCleaning.hpp"
 
 namespace ariadne::mapping {
 namespace {
@@ -63,7 +64,7 @@ void UnionAssembler::AddTree(const cl::PolyNode& node) {
 
 void UnionAssembler::AddHole(cl::Path path, const geometry::LabeledRing* unchanged) {
     if (c_.clean_distance_m > 0.0 && !unchanged)
-        cl::CleanPolygon(path, c_.clean_distance_m * c_.scale_per_m);
+        CleanPolygonWhereNeeded(path, c_.clean_distance_m * c_.scale_per_m);
     if (IsSliver(path, false, c_)) {
         ++result_.slivers_removed;
         return;

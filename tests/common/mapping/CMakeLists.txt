@@ -15,6 +15,7 @@ foreach(src
     hole_pieces_test.cpp
     box_clip_test.cpp
     grid_round_test.cpp
+    polygon_cleaning_test.cpp
     ring_intersection_test.cpp
     room_mapping_test.cpp
     labeled_map_test.cpp
