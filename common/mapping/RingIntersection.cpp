@@ -234,13 +234,10 @@ std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, Scratch& w) {
 
 }  // namespace
 
-IntersectionRing::IntersectionRing(const cl::Path& path, Region region)
-    : complement_(region == Region::kComplement) {
-    v_.reserve(path.size());
-    for (const cl::IntPoint& p : path) {
-        if (!InRange(p)) return;
-        if (v_.empty() || !(p == v_.back())) v_.push_back(p);
-    }
+IntersectionRing::IntersectionRing(cl::Path path, Region region)
+    : complement_(region == Region::kComplement), v_(std::move(path)) {
+    if (!std::all_of(v_.begin(), v_.end(), InRange)) return;
+    v_.erase(std::unique(v_.begin(), v_.end()), v_.end());
     while (v_.size() > 1 && v_.front() == v_.back()) v_.pop_back();
     const std::size_t n = v_.size();
     if (n < 3) return;
@@ -248,35 +245,40 @@ IntersectionRing::IntersectionRing(const cl::Path& path, Region region)
     for (std::size_t i = 1; i + 1 < n; ++i) area2 += Wide{Cross(v_[0], v_[i], v_[i + 1])};
     if (area2 == 0) return;
     if ((area2 < 0) != complement_) std::reverse(v_.begin(), v_.end());
-    edge_box_.reserve(n);
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    boxes_.reserve(n + chunks);  // the edges' boxes, then the chunks'
     for (std::size_t i = 0; i < n; ++i) {
         const cl::IntPoint &a = v_[i == 0 ? n - 1 : i - 1], &b = v_[i], &c = end(i);
         if (Cross(a, b, c) == 0 && (b.X - a.X) * (c.X - b.X) + (b.Y - a.Y) * (c.Y - b.Y) < 0)
             return;  // a spike: weakly simple at best
-        edge_box_.push_back(EdgeBox(b, c));
-        if (i % kChunk == 0) chunk_box_.push_back(edge_box_.back());
-        chunk_box_.back() = Joined(chunk_box_.back(), edge_box_.back());
+        boxes_.push_back(EdgeBox(b, c));
     }
-    box_ = chunk_box_.front();
-    for (const Box& c : chunk_box_) box_ = Joined(box_, c);
+    for (std::size_t c = 0; c < chunks; ++c) {
+        Box chunk = boxes_[c * kChunk];
+        for (std::size_t i = c * kChunk + 1; i < std::min(n, (c + 1) * kChunk); ++i)
+            chunk = Joined(chunk, boxes_[i]);
+        boxes_.push_back(chunk);
+    }
+    box_ = chunk_box(0);
+    for (std::size_t c = 1; c < chunks; ++c) box_ = Joined(box_, chunk_box(c));
     usable_ = true;
 }
 
 void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& out) const {
     out.clear();
-    for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
-        if (!Meet(chunk_box_[c], box)) continue;
+    for (std::size_t c = 0; c < chunks(); ++c) {
+        if (!Meet(chunk_box(c), box)) continue;
         const std::size_t last = std::min(v_.size(), (c + 1) * kChunk);
         for (std::size_t i = c * kChunk; i < last; ++i) {
-            if (Meet(edge_box_[i], box)) out.push_back(i);
+            if (Meet(boxes_[i], box)) out.push_back(i);
         }
     }
 }
 
 bool IntersectionRing::InRegion(const cl::IntPoint& p) const {
     bool inside = false;
-    for (std::size_t c = 0; c < chunk_box_.size(); ++c) {
-        const Box& box = chunk_box_[c];
+    for (std::size_t c = 0; c < chunks(); ++c) {
+        const Box& box = chunk_box(c);
         if (box.y1 < p.Y || box.y0 > p.Y || box.x1 < p.X) continue;  // no edge crosses the ray
         const std::size_t last = std::min(v_.size(), (c + 1) * kChunk);
         for (std::size_t i = c * kChunk; i < last; ++i) {

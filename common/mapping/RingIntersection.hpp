@@ -19,7 +19,7 @@ class IntersectionRing {
         ClipperLib::cInt x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     };
 
-    explicit IntersectionRing(const ClipperLib::Path& path, Region region = Region::kInterior);
+    explicit IntersectionRing(ClipperLib::Path path, Region region = Region::kInterior);
 
     /// False for rings IntersectRings leaves to Clipper: fewer than three distinct vertices, no
     /// area, a spike (an edge turning straight back), or a coordinate beyond ±2^30 units (107 km at
@@ -32,7 +32,7 @@ class IntersectionRing {
     const ClipperLib::IntPoint& end(std::size_t i) const {
         return v_[i + 1 == v_.size() ? 0 : i + 1];
     }
-    const Box& edge_box(std::size_t i) const { return edge_box_[i]; }
+    const Box& edge_box(std::size_t i) const { return boxes_[i]; }
     const Box& box() const { return box_; }
     const ClipperLib::Path& vertices() const { return v_; }
 
@@ -48,8 +48,12 @@ class IntersectionRing {
     bool usable_ = false;
     bool complement_ = false;
     ClipperLib::Path v_;
-    std::vector<Box> edge_box_;
-    std::vector<Box> chunk_box_;  ///< chunk c holds edges [c kChunk, (c + 1) kChunk)
+    std::size_t chunks() const { return usable_ ? boxes_.size() - v_.size() : 0; }
+    /// The box of chunk c: edges [c kChunk, (c + 1) kChunk).
+    const Box& chunk_box(std::size_t c) const { return boxes_[v_.size() + c]; }
+
+    /// The box of each edge, then of each chunk (one allocation for both).
+    std::vector<Box> boxes_;
     Box box_;
 };
 
