@@ -94,29 +94,30 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     cols_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.x() / cell_m_)));
     rows_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent.y() / cell_m_)));
 
-    // The cells of every edge are walked once; a counting sort by cell keeps each cell's edges in
-    // ascending order.
+    // The cells of every edge are walked once, counting each cell's edges on the way; a counting
+    // sort by cell then keeps each cell's edges in ascending order. The counts go two places up,
+    // so that after their running sum the fill can use the next cell's count as its cursor.
     const auto cells = static_cast<std::size_t>(cols_ * rows_);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> cell_edge;  // (cell, edge)
+    std::vector<float> direction(edges_.size());
     cell_edge.reserve(4 * edges_.size());
+    cell_start_.assign(cells + 2, 0);
     for (std::size_t i = 0; i < edges_.size(); ++i) {
+        direction[i] = static_cast<float>(PseudoAngle(edges_[i].a, edges_[i].b));
         ForEachCell(edges_[i].a, edges_[i].b, [&](std::size_t c) {
             cell_edge.emplace_back(static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(i));
+            ++cell_start_[c + 2];
         });
     }
-    cell_start_.assign(cells + 1, 0);
-    for (const auto& [c, i] : cell_edge) ++cell_start_[c + 1];
-    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    cell_edges_.resize(cell_start_.back());
-    cell_directions_.resize(cell_edges_.size());
-    std::vector<float> direction(edges_.size());
-    for (std::size_t i = 0; i < edges_.size(); ++i)
-        direction[i] = static_cast<float>(PseudoAngle(edges_[i].a, edges_[i].b));
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t c = 2; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    cell_edges_.resize(cell_edge.size());
+    cell_directions_.resize(cell_edge.size());
     for (const auto& [c, i] : cell_edge) {
-        cell_directions_[fill[c]] = direction[i];
-        cell_edges_[fill[c]++] = i;
+        const std::uint32_t at = cell_start_[c + 1]++;
+        cell_directions_[at] = direction[i];
+        cell_edges_[at] = i;
     }
+    cell_start_.pop_back();
 }
 
 void EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
