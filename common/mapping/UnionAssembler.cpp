@@ -32,31 +32,36 @@ double Perimeter(const cl::Path& path) {
 }
 
 /// Sliver rule: fewer than three vertices, or a mean width 2A/P below the tolerance; islands
-/// (outer rings) also go when smaller than min_island_area_m2.
-bool IsSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
-    if (path.size() < 3) return true;
+/// (outer rings) also go when smaller than min_island_area_m2. Returns the ring's signed area
+/// (integer units squared, > 0 counter-clockwise) when it stays, nullopt for a sliver.
+std::optional<double> AreaUnlessSliver(const cl::Path& path, bool outer, const UnionConfig& c) {
+    if (path.size() < 3) return std::nullopt;
     const double s = c.scale_per_m;
-    const double area = std::abs(cl::Area(path)) / (s * s);
+    const double signed_area = cl::Area(path);
+    const double area = std::abs(signed_area) / (s * s);
     const double perimeter = Perimeter(path) / s;
-    if (perimeter <= 0.0 || 2.0 * area / perimeter < c.sliver_width_m) return true;
-    return outer && area < c.min_island_area_m2;
+    if (perimeter <= 0.0 || 2.0 * area / perimeter < c.sliver_width_m) return std::nullopt;
+    if (outer && area < c.min_island_area_m2) return std::nullopt;
+    return signed_area;
 }
 
 }  // namespace
 
 void UnionAssembler::AddTree(const cl::PolyNode& node) {
-    if (IsSliver(node.Contour, true, c_)) {
+    const std::optional<double> area = AreaUnlessSliver(node.Contour, true, c_);
+    if (!area) {
         ++result_.slivers_removed;  // its holes and islands lie inside it, smaller still
         return;
     }
     geometry::LabeledPolygon polygon;
-    polygon.outer = Relabel(node.Contour, true);
+    polygon.outer = Relabel(node.Contour, *area, true);
     for (const cl::PolyNode* hole : node.Childs) {
-        if (IsSliver(hole->Contour, false, c_)) {
+        const std::optional<double> hole_area = AreaUnlessSliver(hole->Contour, false, c_);
+        if (!hole_area) {
             result_.slivers_removed += 1 + static_cast<std::size_t>(hole->ChildCount());
             continue;  // filled: islands inside it are now covered
         }
-        polygon.holes.push_back(Relabel(hole->Contour, false));
+        polygon.holes.push_back(Relabel(hole->Contour, *hole_area, false));
         for (const cl::PolyNode* island : hole->Childs) AddTree(*island);
     }
     result_.polygons.push_back(std::move(polygon));
@@ -65,20 +70,22 @@ void UnionAssembler::AddTree(const cl::PolyNode& node) {
 void UnionAssembler::AddHole(cl::Path path, const geometry::LabeledRing* unchanged) {
     if (c_.clean_distance_m > 0.0 && !unchanged)
         CleanPolygonWhereNeeded(path, c_.clean_distance_m * c_.scale_per_m);
-    if (IsSliver(path, false, c_)) {
+    const std::optional<double> area = AreaUnlessSliver(path, false, c_);
+    if (!area) {
         ++result_.slivers_removed;
         return;
     }
-    holes_.push_back(unchanged ? *unchanged : Relabel(path, false));
+    holes_.push_back(unchanged ? *unchanged : Relabel(path, *area, false));
 }
 
 void UnionAssembler::AddPiece(const cl::PolyTree& piece) {
     for (const cl::PolyNode* node : piece.Childs) {
-        if (IsSliver(node->Contour, false, c_)) {
+        const std::optional<double> area = AreaUnlessSliver(node->Contour, false, c_);
+        if (!area) {
             result_.slivers_removed += 1 + static_cast<std::size_t>(node->ChildCount());
             continue;  // filled: islands inside it are now covered
         }
-        holes_.push_back(Relabel(node->Contour, false));
+        holes_.push_back(Relabel(node->Contour, *area, false));
         for (const cl::PolyNode* island : node->Childs) AddTree(*island);
     }
 }
@@ -116,10 +123,10 @@ void UnionAssembler::PlaceHoles() {
     }
 }
 
-geometry::LabeledRing UnionAssembler::Relabel(const cl::Path& path, bool ccw) {
+geometry::LabeledRing UnionAssembler::Relabel(const cl::Path& path, double signed_area, bool ccw) {
     thread_local geometry::Ring2 ring;  // kept from call to call
     FromPath(path, c_.scale_per_m, ring);
-    if ((geometry::SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
+    if ((signed_area > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
     RelabeledRing r = RelabelRing(ring, index_, c_);
     result_.uncovered_length_m += r.stats.uncovered_m;
     return std::move(r.ring);

@@ -35,7 +35,9 @@ class UnionAssembler {
     void PlaceHoles();
 
   private:
-    geometry::LabeledRing Relabel(const ClipperLib::Path& path, bool ccw);
+    /// The ring relabelled, turned counter-clockwise (`ccw`) or clockwise; `signed_area` is the
+    /// path's (> 0 when counter-clockwise), which the sliver rule has measured already.
+    geometry::LabeledRing Relabel(const ClipperLib::Path& path, double signed_area, bool ccw);
 
     const EdgeIndex& index_;
     const UnionConfig& c_;
