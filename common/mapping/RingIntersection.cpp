@@ -129,9 +129,11 @@ bool FindCrossings(const Ring& a, const std::vector<std::size_t>& ea, const Ring
                    const std::vector<std::size_t>& eb, std::vector<Crossing>& out) {
     out.clear();
     for (std::size_t i : ea) {
-        const cl::IntPoint &p = a.vertex(i), &q = a.end(i);
+        // Copies: the pushes below could alias references, which would reload them every time.
+        const cl::IntPoint p = a.vertex(i), q = a.end(i);
+        const Box box = a.edge_box(i);
         for (std::size_t j : eb) {
-            if (!Meet(a.edge_box(i), b.edge_box(j))) continue;
+            if (!Meet(box, b.edge_box(j))) continue;
             const cl::IntPoint &r = b.vertex(j), &s = b.end(j);
             const Int op = Cross(r, s, p), oq = Cross(r, s, q);
             const int sp = Sign(op), sq = Sign(oq);
