@@ -98,10 +98,12 @@ void KeepMeeting(const Ring& ring, const Box& box, std::vector<std::size_t>& edg
 bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges) {
     const std::size_t n = ring.size();
     for (std::size_t x = 0; x < edges.size(); ++x) {
+        const std::size_t i = edges[x];
+        const Box box = ring.edge_box(i);
         for (std::size_t y = x + 1; y < edges.size(); ++y) {
-            const std::size_t i = edges[x], j = edges[y];
+            const std::size_t j = edges[y];
+            if (!Meet(box, ring.edge_box(j))) continue;
             if (j == i + 1 || (i == 0 && j == n - 1)) continue;
-            if (!Meet(ring.edge_box(i), ring.edge_box(j))) continue;
             if (SegmentsMeet(ring.vertex(i), ring.end(i), ring.vertex(j), ring.end(j))) return true;
         }
     }
