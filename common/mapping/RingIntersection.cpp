@@ -270,11 +270,15 @@ IntersectionRing::IntersectionRing(cl::Path path, Region region)
 
 void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& out) const {
     out.clear();
-    for (std::size_t c = 0; c < chunks(); ++c) {
-        if (!Meet(chunk_box(c), box)) continue;
-        const std::size_t last = std::min(v_.size(), (c + 1) * kChunk);
+    // Copies: the pushes could alias the reference and the members, which would reload them.
+    const Box near = box;
+    const std::size_t n = v_.size(), chunk_count = chunks();
+    const Box* const boxes = boxes_.data();
+    for (std::size_t c = 0; c < chunk_count; ++c) {
+        if (!Meet(boxes[n + c], near)) continue;
+        const std::size_t last = std::min(n, (c + 1) * kChunk);
         for (std::size_t i = c * kChunk; i < last; ++i) {
-            if (Meet(boxes_[i], box)) out.push_back(i);
+            if (Meet(boxes[i], near)) out.push_back(i);
         }
     }
 }
