@@ -22,8 +22,9 @@ constexpr std::size_t kMaxEdgePairs = 1u << 14;  // bounds the pair tests; more 
 using Box = IntersectionRing::Box;
 using Ring = IntersectionRing;
 
+/// Without short-circuits: one branch for the caller instead of four hard-to-predict ones.
 bool Meet(const Box& a, const Box& b) {
-    return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+    return (a.x0 <= b.x1) & (b.x0 <= a.x1) & (a.y0 <= b.y1) & (b.y0 <= a.y1);
 }
 
 Box EdgeBox(const cl::IntPoint& a, const cl::IntPoint& b) {
