@@ -126,10 +126,17 @@ void EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, do
     const auto along = static_cast<float>(PseudoAngle(a, b));
     const auto bound = static_cast<float>(max_angle_rad + 1e-5);  // room for the float rounding
     ForEachCell(a, b, [&](std::size_t c) {
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        // Every listed edge is written and kept by advancing past it or not: no branch on the
+        // direction test, which goes either way at random.
+        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+        std::size_t kept = out.size();
+        out.resize(kept + (end - begin));
+        for (std::uint32_t k = begin; k < end; ++k) {
             const float apart = std::abs(cell_directions_[k] - along);
-            if (std::min(apart, 2.0f - apart) <= bound) out.push_back(cell_edges_[k]);
+            out[kept] = cell_edges_[k];
+            kept += std::min(apart, 2.0f - apart) <= bound ? 1 : 0;
         }
+        out.resize(kept);
     });
 }
 
