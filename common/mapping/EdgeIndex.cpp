@@ -120,24 +120,24 @@ EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double toleran
     cell_start_.pop_back();
 }
 
-void EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
-                          std::vector<std::size_t>& out) const {
-    out.clear();
+std::size_t EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                 double max_angle_rad, std::vector<std::size_t>& buffer) const {
     const auto along = static_cast<float>(PseudoAngle(a, b));
     const auto bound = static_cast<float>(max_angle_rad + 1e-5);  // room for the float rounding
+    std::size_t kept = 0;
     ForEachCell(a, b, [&](std::size_t c) {
+        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+        if (buffer.size() < kept + (end - begin)) buffer.resize(2 * (kept + end - begin) + 16);
         // Every listed edge is written and kept by advancing past it or not: no branch on the
         // direction test, which goes either way at random.
-        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
-        std::size_t kept = out.size();
-        out.resize(kept + (end - begin));
+        std::size_t* const out = buffer.data();
         for (std::uint32_t k = begin; k < end; ++k) {
             const float apart = std::abs(cell_directions_[k] - along);
             out[kept] = cell_edges_[k];
             kept += std::min(apart, 2.0f - apart) <= bound ? 1 : 0;
         }
-        out.resize(kept);
     });
+    return kept;
 }
 
 void EdgeIndex::NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -31,9 +31,11 @@ class EdgeIndex {
 
     /// As NearUnsorted, but only edges whose direction lies within max_angle_rad of a-b's, either
     /// way along (a superset of those: the test is on a pseudo-angle that never changes faster
-    /// than the angle). Edges of no length may come or not.
-    void NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
-                   std::vector<std::size_t>& out) const;
+    /// than the angle). Edges of no length may come or not. Writes them to the front of `buffer`
+    /// and returns how many: the buffer is grown when needed and never shrunk or cleared, so a
+    /// caller reusing it pays for no clearing, and the filter runs without a branch on its test.
+    std::size_t NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_angle_rad,
+                          std::vector<std::size_t>& buffer) const;
 
     /// Replaces `out` with the sorted, distinct indices of the edges listed in the cells that the
     /// box (grown by tolerance_m) overlaps: a superset of the edges meeting the box.

@@ -146,15 +146,18 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         seen.clear();
         unseen.clear();
         // Longer edges take only nearly parallel ones (the angle test in Coverage).
+        std::size_t candidates = 0;
         if (length > 4.0 * tol) {
-            inputs.NearAlong(p, q, config.label_max_angle_rad, near);
+            candidates = inputs.NearAlong(p, q, config.label_max_angle_rad, near);
         } else {
             inputs.NearUnsorted(p, q, near);
+            candidates = near.size();
         }
         if (++query == 0) std::fill(taken.begin(), taken.end(), query++);  // wrapped around
         const Eigen::Vector2d lo = p.cwiseMin(q).array() - slack;
         const Eigen::Vector2d hi = p.cwiseMax(q).array() + slack;
-        for (std::size_t k : near) {
+        for (std::size_t n = 0; n < candidates; ++n) {
+            const std::size_t k = near[n];
             if (taken[k] == query) continue;
             taken[k] = query;
             const geometry::LabeledSegment& e = inputs.edges()[k];

@@ -90,7 +90,7 @@ TEST(EdgeIndex, NearAlongReturnsEveryNearlyParallelEdgeWithinTheTolerance) {
         std::size_t kept = 0, parallel = 0, listed = 0;
         for (const auto& [a, yaw] : queries) {
             const geometry::LabeledSegment query = segment(a, yaw, 0.3);
-            index.NearAlong(query.a, query.b, max_angle, along);
+            along.resize(index.NearAlong(query.a, query.b, max_angle, along));
             std::sort(along.begin(), along.end());
             index.NearUnsorted(query.a, query.b, near);
             listed += near.size();
