@@ -94,16 +94,31 @@ void KeepMeeting(const Ring& ring, const Box& box, std::vector<std::size_t>& edg
                 edges.end());
 }
 
+/// Writes to the front of `out` (grown when needed, never shrunk) those of the listed edges from
+/// position `from` on whose boxes meet `box`, and returns how many. Branch-free: whether a box
+/// meets goes either way at random.
+std::size_t Meeting(const Ring& ring, const std::vector<std::size_t>& edges, std::size_t from,
+                    const Box& box, std::vector<std::size_t>& out) {
+    if (out.size() < edges.size()) out.resize(2 * edges.size());
+    std::size_t kept = 0;
+    for (std::size_t y = from; y < edges.size(); ++y) {
+        out[kept] = edges[y];
+        kept += Meet(box, ring.edge_box(edges[y])) ? 1 : 0;
+    }
+    return kept;
+}
+
 /// True when two listed edges of the ring that are not neighbours meet (a ring touching or
 /// crossing itself there); neighbours share their vertex, and rings with spikes are not usable.
-bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges) {
+/// `meeting` is scratch.
+bool TouchesItself(const Ring& ring, const std::vector<std::size_t>& edges,
+                   std::vector<std::size_t>& meeting) {
     const std::size_t n = ring.size();
     for (std::size_t x = 0; x < edges.size(); ++x) {
         const std::size_t i = edges[x];
-        const Box box = ring.edge_box(i);
-        for (std::size_t y = x + 1; y < edges.size(); ++y) {
-            const std::size_t j = edges[y];
-            if (!Meet(box, ring.edge_box(j))) continue;
+        const std::size_t count = Meeting(ring, edges, x + 1, ring.edge_box(i), meeting);
+        for (std::size_t m = 0; m < count; ++m) {
+            const std::size_t j = meeting[m];
             if (j == i + 1 || (i == 0 && j == n - 1)) continue;
             if (SegmentsMeet(ring.vertex(i), ring.end(i), ring.vertex(j), ring.end(j))) return true;
         }
@@ -124,19 +139,21 @@ struct Scratch {
     std::vector<Crossing> crossings;
     std::vector<std::size_t> order_a, order_b, pos_a, pos_b;
     std::vector<std::uint8_t> visited;
+    std::vector<std::size_t> meeting;  ///< the edges one box meets
 };
 
 /// Every proper crossing of a's edges with b's into `out`; false where the rings touch without
-/// crossing.
+/// crossing. `meeting` is scratch.
 bool FindCrossings(const Ring& a, const std::vector<std::size_t>& ea, const Ring& b,
-                   const std::vector<std::size_t>& eb, std::vector<Crossing>& out) {
+                   const std::vector<std::size_t>& eb, std::vector<Crossing>& out,
+                   std::vector<std::size_t>& meeting) {
     out.clear();
     for (std::size_t i : ea) {
         // Copies: the pushes below could alias references, which would reload them every time.
         const cl::IntPoint p = a.vertex(i), q = a.end(i);
-        const Box box = a.edge_box(i);
-        for (std::size_t j : eb) {
-            if (!Meet(box, b.edge_box(j))) continue;
+        const std::size_t count = Meeting(b, eb, 0, a.edge_box(i), meeting);
+        for (std::size_t m = 0; m < count; ++m) {
+            const std::size_t j = meeting[m];
             const cl::IntPoint &r = b.vertex(j), &s = b.end(j);
             const Int op = Cross(r, s, p), oq = Cross(r, s, q);
             const int sp = Sign(op), sq = Sign(oq);
@@ -318,8 +335,8 @@ std::optional<cl::Paths> IntersectRings(const IntersectionRing& a, const Interse
     const std::size_t na = ea.size(), nb = eb.size();
     if (na * nb > kMaxEdgePairs || na * na > kMaxEdgePairs || nb * nb > kMaxEdgePairs)
         return std::nullopt;
-    if (TouchesItself(a, ea) || TouchesItself(b, eb)) return std::nullopt;
-    if (!FindCrossings(a, ea, b, eb, w.crossings)) return std::nullopt;
+    if (TouchesItself(a, ea, w.meeting) || TouchesItself(b, eb, w.meeting)) return std::nullopt;
+    if (!FindCrossings(a, ea, b, eb, w.crossings, w.meeting)) return std::nullopt;
     if (w.crossings.empty()) {
         if (b.complement() && a.InRegion(b.vertex(0))) return std::nullopt;  // a with b as a hole
         if (b.InRegion(a.vertex(0))) return cl::Paths{a.vertices()};
