@@ -292,13 +292,19 @@ void IntersectionRing::EdgesMeeting(const Box& box, std::vector<std::size_t>& ou
     const Box near = box;
     const std::size_t n = v_.size(), chunk_count = chunks();
     const Box* const boxes = boxes_.data();
+    std::size_t kept = 0;
     for (std::size_t c = 0; c < chunk_count; ++c) {
         if (!Meet(boxes[n + c], near)) continue;
         const std::size_t last = std::min(n, (c + 1) * kChunk);
+        if (out.size() < kept + kChunk) out.resize(kept + kChunk);
+        // Branch-free: whether an edge's box meets goes either way at random.
+        std::size_t* const to = out.data();
         for (std::size_t i = c * kChunk; i < last; ++i) {
-            if (Meet(boxes[i], near)) out.push_back(i);
+            to[kept] = i;
+            kept += Meet(boxes[i], near) ? 1 : 0;
         }
     }
+    out.resize(kept);
 }
 
 bool IntersectionRing::InRegion(const cl::IntPoint& p) const {
