@@ -29,8 +29,8 @@ double PseudoAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 }  // namespace
 
 template <typename Visit>
-void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                            Visit&& visit) const {
+void EdgeIndex::ForEachRowRun(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                              Visit&& visit) const {
     const double tol = tolerance_m_;
     const Eigen::Vector2d pa = a - origin_;
     const Eigen::Vector2d pb = b - origin_;
@@ -44,10 +44,11 @@ void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         std::max<std::int64_t>(0, FloorDiv(std::min(pa.x(), pb.x()) - tol, cell_m_));
     const std::int64_t box_c_hi =
         std::min<std::int64_t>(cols_ - 1, FloorDiv(std::max(pa.x(), pb.x()) + tol, cell_m_));
+    if (box_c_lo > box_c_hi) return;  // wholly left or right of the grid
     if (r_hi - r_lo <= 1 && box_c_hi - box_c_lo <= 1) {
         for (std::int64_t r = r_lo; r <= r_hi; ++r) {
-            for (std::int64_t c = box_c_lo; c <= box_c_hi; ++c)
-                visit(static_cast<std::size_t>(r * cols_ + c));
+            visit(static_cast<std::size_t>(r * cols_ + box_c_lo),
+                  static_cast<std::size_t>(r * cols_ + box_c_hi));
         }
         return;
     }
@@ -69,8 +70,19 @@ void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
             std::max<std::int64_t>(0, FloorDiv(std::min(x0, x1) - tol, cell_m_));
         const std::int64_t c_hi =
             std::min<std::int64_t>(cols_ - 1, FloorDiv(std::max(x0, x1) + tol, cell_m_));
-        for (std::int64_t c = c_lo; c <= c_hi; ++c) visit(static_cast<std::size_t>(r * cols_ + c));
+        if (c_lo <= c_hi) {
+            visit(static_cast<std::size_t>(r * cols_ + c_lo),
+                  static_cast<std::size_t>(r * cols_ + c_hi));
+        }
     }
+}
+
+template <typename Visit>
+void EdgeIndex::ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            Visit&& visit) const {
+    ForEachRowRun(a, b, [&](std::size_t first, std::size_t last) {
+        for (std::size_t c = first; c <= last; ++c) visit(c);
+    });
 }
 
 EdgeIndex::EdgeIndex(std::vector<geometry::LabeledSegment> edges, double tolerance_m, double cell_m)
@@ -125,8 +137,9 @@ std::size_t EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d
     const auto along = static_cast<float>(PseudoAngle(a, b));
     const auto bound = static_cast<float>(max_angle_rad + 1e-5);  // room for the float rounding
     std::size_t kept = 0;
-    ForEachCell(a, b, [&](std::size_t c) {
-        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+    ForEachRowRun(a, b, [&](std::size_t first, std::size_t last) {
+        // A run of cells in a row lists its edges as one span.
+        const std::uint32_t begin = cell_start_[first], end = cell_start_[last + 1];
         if (buffer.size() < kept + (end - begin)) buffer.resize(2 * (kept + end - begin) + 16);
         // Every listed edge is written and kept by advancing past it or not: no branch on the
         // direction test, which goes either way at random.
@@ -143,9 +156,9 @@ std::size_t EdgeIndex::NearAlong(const Eigen::Vector2d& a, const Eigen::Vector2d
 void EdgeIndex::NearUnsorted(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                              std::vector<std::size_t>& out) const {
     out.clear();
-    ForEachCell(a, b, [&](std::size_t c) {
-        out.insert(out.end(), cell_edges_.begin() + cell_start_[c],
-                   cell_edges_.begin() + cell_start_[c + 1]);
+    ForEachRowRun(a, b, [&](std::size_t first, std::size_t last) {
+        out.insert(out.end(), cell_edges_.begin() + cell_start_[first],
+                   cell_edges_.begin() + cell_start_[last + 1]);
     });
 }
 

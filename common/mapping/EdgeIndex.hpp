@@ -52,6 +52,11 @@ class EdgeIndex {
     double cell_m() const { return cell_m_; }
 
   private:
+    /// Calls visit(first cell, last cell) for every run of cells in one row that the widened
+    /// segment a-b may touch: rows in ascending order, each run's cells consecutive.
+    template <typename Visit>
+    void ForEachRowRun(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const;
+
     /// Calls visit(cell index) for every cell the widened segment a-b may touch.
     template <typename Visit>
     void ForEachCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const;
