@@ -156,15 +156,23 @@ RelabeledRing RelabelRing(const geometry::Ring2& ring, const EdgeIndex& inputs,
         if (++query == 0) std::fill(taken.begin(), taken.end(), query++);  // wrapped around
         const Eigen::Vector2d lo = p.cwiseMin(q).array() - slack;
         const Eigen::Vector2d hi = p.cwiseMax(q).array() + slack;
+        // The candidates worth a Coverage, kept in place without branches (both tests go either
+        // way at random): each edge once, and only where its box comes near enough, since a
+        // cover lies within tol of e and on p-q.
+        std::size_t kept = 0;
         for (std::size_t n = 0; n < candidates; ++n) {
             const std::size_t k = near[n];
-            if (taken[k] == query) continue;
+            const bool first = taken[k] != query;
             taken[k] = query;
             const geometry::LabeledSegment& e = inputs.edges()[k];
-            // A cover lies within tol of e and on p-q: none unless their boxes meet so.
-            if (std::max(e.a.x(), e.b.x()) < lo.x() || std::min(e.a.x(), e.b.x()) > hi.x() ||
-                std::max(e.a.y(), e.b.y()) < lo.y() || std::min(e.a.y(), e.b.y()) > hi.y())
-                continue;
+            const bool apart =
+                (std::max(e.a.x(), e.b.x()) < lo.x()) | (std::min(e.a.x(), e.b.x()) > hi.x()) |
+                (std::max(e.a.y(), e.b.y()) < lo.y()) | (std::min(e.a.y(), e.b.y()) > hi.y());
+            near[kept] = k;
+            kept += first & !apart ? 1 : 0;
+        }
+        for (std::size_t n = 0; n < kept; ++n) {
+            const geometry::LabeledSegment& e = inputs.edges()[near[n]];
             const auto cover = Coverage(p, u, length, e, tol, max_sin);
             if (!cover) continue;
             (e.label == EdgeLabel::kSeen ? seen : unseen).push_back(*cover);
