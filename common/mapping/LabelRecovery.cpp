@@ -34,10 +34,9 @@ std::optional<Interval> Restrict(Interval in, double k, double c, double lo, dou
         if (c < lo || c > hi) return std::nullopt;
         return in;
     }
-    double s0 = (lo - c) / k, s1 = (hi - c) / k;
-    if (s0 > s1) std::swap(s0, s1);
-    in.lo = std::max(in.lo, s0);
-    in.hi = std::min(in.hi, s1);
+    const double t0 = (lo - c) / k, t1 = (hi - c) / k;
+    in.lo = std::max(in.lo, std::min(t0, t1));  // min and max, not a swap: no branch
+    in.hi = std::min(in.hi, std::max(t0, t1));
     if (in.hi <= in.lo) return std::nullopt;
     return in;
 }
