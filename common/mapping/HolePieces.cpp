@@ -138,6 +138,10 @@ bool HoldsBox(const Ring2& ring, const Eigen::AlignedBox2d& ring_box,
 
 bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      const Eigen::AlignedBox2d& box) {
+    // Most segments asked about lie wholly to one side: their own box says so, in one branch.
+    if ((std::max(a.x(), b.x()) < box.min().x()) | (std::min(a.x(), b.x()) > box.max().x()) |
+        (std::max(a.y(), b.y()) < box.min().y()) | (std::min(a.y(), b.y()) > box.max().y()))
+        return false;
     double t0 = 0.0, t1 = 1.0;
     const Eigen::Vector2d d = b - a;
     for (int axis = 0; axis < 2; ++axis) {
