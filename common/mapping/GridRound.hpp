@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <polyclipping/clipper.hpp>
 
 namespace ariadne::mapping {
 
@@ -12,6 +13,15 @@ inline std::int64_t RoundHalfAway(double v) {
     if (fraction >= 0.5) return i + 1;
     if (fraction <= -0.5) return i - 1;
     return i;
+}
+
+/// Coordinates within ±2^30 units keep differences below 2^31, so that squared distances and
+/// cross products of differences are exact in 64 bits (107 km at 10^4 units per metre).
+constexpr ClipperLib::cInt kMaxExactCoordinate = ClipperLib::cInt{1} << 30;
+
+inline bool InExactRange(const ClipperLib::IntPoint& p) {
+    return p.X > -kMaxExactCoordinate && p.X < kMaxExactCoordinate && p.Y > -kMaxExactCoordinate &&
+           p.Y < kMaxExactCoordinate;
 }
 
 }  // namespace ariadne::mapping

@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "mapping/GridRound.hpp"
+
 namespace ariadne::mapping {
 namespace {
 
 namespace cl = ClipperLib;
 using Int = cl::cInt;
 
-// Within ±2^30 differences stay below 2^31, so squared distances and cross products are exact in
-// 64 bits (the same bound as RingIntersection's).
-constexpr Int kMaxCoordinate = Int{1} << 30;
 // Clipper compares in doubles; a relative margin far above their rounding keeps every test here
 // on the safe side of Clipper's.
 constexpr double kMargin = 1e-6;
@@ -21,16 +20,11 @@ double SquaredDistance(const cl::IntPoint& a, const cl::IntPoint& b) {
     return static_cast<double>(dx * dx + dy * dy);
 }
 
-bool InRange(const cl::IntPoint& p) {
-    return p.X > -kMaxCoordinate && p.X < kMaxCoordinate && p.Y > -kMaxCoordinate &&
-           p.Y < kMaxCoordinate;
-}
-
 }  // namespace
 
 bool CleaningKeepsEveryVertex(const cl::Path& path, double distance) {
     const std::size_t n = path.size();
-    if (n < 3 || !std::all_of(path.begin(), path.end(), InRange)) return false;
+    if (n < 3 || !std::all_of(path.begin(), path.end(), InExactRange)) return false;
     const double limit = distance * distance * (1.0 + kMargin) + kMargin;
     double before = SquaredDistance(path[n - 1], path[0]);  // the edge into vertex i
     for (std::size_t i = 0; i < n; ++i) {

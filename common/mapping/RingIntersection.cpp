@@ -6,6 +6,8 @@
 #include <numeric>
 #include <vector>
 
+#include "mapping/GridRound.hpp"
+
 namespace ariadne::mapping {
 namespace {
 
@@ -13,9 +15,6 @@ namespace cl = ClipperLib;
 using Int = cl::cInt;
 __extension__ using Wide = __int128;  // a difference times a cross product, or a sum of those
 
-// Coordinates within ±2^30 keep differences below 2^31, so that a cross product of two
-// differences is exact in 64 bits.
-constexpr Int kMaxCoordinate = Int{1} << 30;
 constexpr Int kMinSpacingSquared = 4;            // crossings and vertices stay 2 units apart
 constexpr std::size_t kMaxEdgePairs = 1u << 14;  // bounds the pair tests; more go to Clipper
 
@@ -59,11 +58,6 @@ Int RoundDiv(Wide num, Wide den) {
     return static_cast<Int>(q);
 }
 
-bool InRange(const cl::IntPoint& p) {
-    return p.X > -kMaxCoordinate && p.X < kMaxCoordinate && p.Y > -kMaxCoordinate &&
-           p.Y < kMaxCoordinate;
-}
-
 bool OnSegment(const cl::IntPoint& p, const cl::IntPoint& q, const cl::IntPoint& r) {
     return std::min(p.X, q.X) <= r.X && r.X <= std::max(p.X, q.X) && std::min(p.Y, q.Y) <= r.Y &&
            r.Y <= std::max(p.Y, q.Y);
@@ -87,13 +81,6 @@ Box BoxOfEdges(const Ring& ring, const std::vector<std::size_t>& edges) {
     return box;
 }
 
-/// Keeps the listed edges whose boxes meet `box`.
-void KeepMeeting(const Ring& ring, const Box& box, std::vector<std::size_t>& edges) {
-    edges.erase(std::remove_if(edges.begin(), edges.end(),
-                               [&](std::size_t i) { return !Meet(ring.edge_box(i), box); }),
-                edges.end());
-}
-
 /// Writes to the front of `out` (grown when needed, never shrunk) those of the listed edges from
 /// position `from` on whose boxes meet `box`, and returns how many. Branch-free: whether a box
 /// meets goes either way at random.
@@ -106,6 +93,12 @@ std::size_t Meeting(const Ring& ring, const std::vector<std::size_t>& edges, std
         kept += Meet(box, ring.edge_box(edges[y])) ? 1 : 0;
     }
     return kept;
+}
+
+/// Keeps the listed edges whose boxes meet `box`, in order (Meeting in place: each edge is
+/// written no later than it is read).
+void KeepMeeting(const Ring& ring, const Box& box, std::vector<std::size_t>& edges) {
+    edges.resize(Meeting(ring, edges, 0, box, edges));
 }
 
 /// True when two listed edges of the ring that are not neighbours meet (a ring touching or
@@ -258,7 +251,7 @@ std::optional<cl::Paths> Trace(const Ring& a, const Ring& b, Scratch& w) {
 
 IntersectionRing::IntersectionRing(cl::Path path, Region region)
     : complement_(region == Region::kComplement), v_(std::move(path)) {
-    if (!std::all_of(v_.begin(), v_.end(), InRange)) return;
+    if (!std::all_of(v_.begin(), v_.end(), InExactRange)) return;  // see kMaxExactCoordinate
     v_.erase(std::unique(v_.begin(), v_.end()), v_.end());
     while (v_.size() > 1 && v_.front() == v_.back()) v_.pop_back();
     const std::size_t n = v_.size();
